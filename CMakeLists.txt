@@ -1,0 +1,101 @@
+cmake_minimum_required(VERSION 3.25)
+project(hfdea VERSION 0.1.0 LANGUAGES C
+        DESCRIPTION "Simulator of hollow-fiber dielectric elastomer actuators")
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(HFDEA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HFDEA_BUILD_TESTS "Build the test suite" ON)
+option(HFDEA_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+include(GNUInstallDirs)
+
+# ---- dependencies: Debian packages only ------------------------------------
+find_package(SUNDIALS 6.4 REQUIRED
+             COMPONENTS ida kinsol nvecserial sunmatrixsparse sunlinsolklu)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(KLU_LIBRARY klu REQUIRED)
+find_library(AMD_LIBRARY amd REQUIRED)
+find_library(COLAMD_LIBRARY colamd REQUIRED)
+find_library(BTF_LIBRARY btf REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+find_library(MATH_LIBRARY m REQUIRED)
+
+add_compile_options(-Wall -Wextra -Werror)
+if(HFDEA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- libhfdea ----------------------------------------------------------------
+file(GLOB HFDEA_LIB_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/src/core/*.c
+     ${PROJECT_SOURCE_DIR}/src/scenario/*.c
+     ${PROJECT_SOURCE_DIR}/src/mesh/*.c
+     ${PROJECT_SOURCE_DIR}/src/material/*.c
+     ${PROJECT_SOURCE_DIR}/src/fem/*.c
+     ${PROJECT_SOURCE_DIR}/src/model/*.c
+     ${PROJECT_SOURCE_DIR}/src/analytic/*.c
+     ${PROJECT_SOURCE_DIR}/src/solver/*.c
+     ${PROJECT_SOURCE_DIR}/src/study/*.c
+     ${PROJECT_SOURCE_DIR}/src/output/*.c)
+add_library(hfdea ${HFDEA_LIB_SOURCES})
+add_library(hfdea::hfdea ALIAS hfdea)
+set_target_properties(hfdea PROPERTIES VERSION ${PROJECT_VERSION}
+                      SOVERSION ${PROJECT_VERSION_MAJOR} POSITION_INDEPENDENT_CODE ON)
+target_include_directories(hfdea
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src ${KLU_INCLUDE_DIR})
+target_compile_definitions(hfdea PRIVATE HFDEA_VERSION_STRING="${PROJECT_VERSION}")
+target_link_libraries(hfdea PRIVATE
+  SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse
+  SUNDIALS::sunlinsolklu PkgConfig::YAML
+  ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${BTF_LIBRARY}
+  ${SUITESPARSECONFIG_LIBRARY}
+  PUBLIC ${MATH_LIBRARY})
+
+# ---- the hfdea command ---------------------------------------------------------
+file(GLOB HFDEA_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.c)
+add_executable(hfdea_cli ${HFDEA_CLI_SOURCES})
+set_target_properties(hfdea_cli PROPERTIES OUTPUT_NAME hfdea)
+target_include_directories(hfdea_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(hfdea_cli PRIVATE HFDEA_VERSION_STRING="${PROJECT_VERSION}")
+target_link_libraries(hfdea_cli PRIVATE hfdea)
+
+# ---- install: library, headers, CMake package config, pkg-config ------------
+install(TARGETS hfdea hfdea_cli EXPORT hfdeaTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/hfdea DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT hfdeaTargets NAMESPACE hfdea::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hfdea)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/hfdeaConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/hfdeaConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hfdea)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/hfdeaConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/hfdeaConfig.cmake
+              ${PROJECT_BINARY_DIR}/hfdeaConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hfdea)
+configure_file(cmake/hfdea.pc.in ${PROJECT_BINARY_DIR}/hfdea.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/hfdea.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# ---- tests and benchmarks ------------------------------------------------------
+if(HFDEA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HFDEA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

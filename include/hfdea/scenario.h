@@ -1,0 +1,301 @@
+/* hfdea -- a scenario: the typed, validated, SI form of a YAML scenario file
+ * (schema version 1, see ../shared/design/scenarios-and-outputs.md).
+ *
+ * Every quantity is in SI units.  After hfdea_scenario_load() returns HFDEA_OK
+ * every default is filled in and every cross-field rule holds, so the rest of
+ * hfdea reads the struct as `const` and never re-checks it.
+ */
+#ifndef HFDEA_SCENARIO_H
+#define HFDEA_SCENARIO_H
+
+#include <stdio.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum {
+  HFDEA_MAX_BRANCHES = 8,      /* viscoelastic Maxwell branches              */
+  HFDEA_MAX_SWEEP_VALUES = 256,
+  HFDEA_MAX_FIELD_TIMES = 64,  /* explicit VTK snapshot times               */
+  HFDEA_MAX_EXPECT = 64,
+  HFDEA_KEY_LEN = 96,          /* a dotted key path such as geometry.length */
+  HFDEA_PATH_LEN = 1024
+};
+
+typedef enum { HFDEA_HYPER_NEO_HOOKEAN, HFDEA_HYPER_MOONEY_RIVLIN, HFDEA_HYPER_YEOH,
+               HFDEA_HYPER_GENT } hfdea_hyper_model;
+typedef enum { HFDEA_CORE_OPEN, HFDEA_CORE_SEALED } hfdea_core_type;
+typedef enum { HFDEA_END_SLIDING, HFDEA_END_CLAMPED } hfdea_end_type;
+typedef enum { HFDEA_PROTOCOL_STAIRCASE, HFDEA_PROTOCOL_RAMP, HFDEA_PROTOCOL_SINE,
+               HFDEA_PROTOCOL_TABLE, HFDEA_PROTOCOL_CHARGE } hfdea_protocol_type;
+typedef enum { HFDEA_STUDY_TRANSIENT, HFDEA_STUDY_STATIC, HFDEA_STUDY_FREQUENCY_RESPONSE,
+               HFDEA_STUDY_SWEEP } hfdea_study_type;
+typedef enum { HFDEA_MODEL_AXISYMMETRIC, HFDEA_MODEL_LONG_FIBER,
+               HFDEA_MODEL_ANALYTIC } hfdea_model_type;
+typedef enum { HFDEA_FR_SMALL_SIGNAL, HFDEA_FR_TIME_DOMAIN, HFDEA_FR_BOTH } hfdea_fr_method;
+typedef enum { HFDEA_SPACING_LOG, HFDEA_SPACING_LINEAR } hfdea_spacing;
+typedef enum { HFDEA_FIELDS_NONE, HFDEA_FIELDS_END, HFDEA_FIELDS_STEPS,
+               HFDEA_FIELDS_TIMES } hfdea_fields_mode;
+
+/* Where a value came from in its file (1-based; 0 when it is a default). */
+typedef struct hfdea_source_loc {
+  int line;
+  int column;
+} hfdea_source_loc;
+
+/* Hyperelastic constants; only those of `model` are meaningful, the others 0.
+ * Initial shear modulus mu0 = 2 (C10 + C01) for every model (hfdea_material_mu0). */
+typedef struct hfdea_hyperelastic {
+  hfdea_hyper_model model;
+  double mu;   /* Pa   neo-hookean, gent                                   */
+  double C10;  /* Pa   mooney-rivlin, yeoh                                 */
+  double C01;  /* Pa   mooney-rivlin                                       */
+  double C20;  /* Pa   yeoh                                                */
+  double C30;  /* Pa   yeoh                                                */
+  double Jm;   /* 1    gent locking parameter (Ī1 - 3 < Jm)                */
+} hfdea_hyperelastic;
+
+typedef struct hfdea_maxwell_branch {
+  double shear_modulus;    /* Pa */
+  double relaxation_time;  /* s  */
+} hfdea_maxwell_branch;
+
+typedef struct hfdea_material {
+  hfdea_hyperelastic hyperelastic;
+  double bulk_modulus;           /* Pa                                    */
+  double density;                /* kg/m^3                                */
+  double relative_permittivity;  /* 1 (>= 1)                              */
+  int n_branches;
+  hfdea_maxwell_branch branch[HFDEA_MAX_BRANCHES];
+  double breakdown_field;        /* V/m; 0 = no breakdown event           */
+} hfdea_material;
+
+typedef struct hfdea_geometry {
+  double inner_radius;   /* m, reference A                               */
+  double outer_radius;   /* m, reference B                               */
+  double wall_thickness; /* m, B - A (always filled in)                  */
+  double length;         /* m, unstretched active length L0              */
+} hfdea_geometry;
+
+typedef struct hfdea_core {
+  hfdea_core_type type;
+  double liquid_density;       /* kg/m^3 (sealed)                       */
+  double liquid_bulk_modulus;  /* Pa (sealed; 0 = incompressible)       */
+} hfdea_core;
+
+typedef struct hfdea_ends {
+  hfdea_end_type top;
+  hfdea_end_type bottom;
+} hfdea_ends;
+
+typedef struct hfdea_electrodes {
+  double outer_coverage[2];      /* fractions of L0, 0 <= c0 < c1 <= 1  */
+  double series_resistance;      /* ohm                                  */
+  double leakage_conductivity;   /* S/m                                  */
+} hfdea_electrodes;
+
+typedef struct hfdea_load {
+  double hanging_mass;   /* kg; when prestretch_given it is solved for     */
+  double prestretch;     /* 1; > 1 when given, else 0                      */
+  int prestretch_given;  /* 1: `prestretch:` was given instead of the mass */
+  double gravity;        /* m/s^2                                          */
+  double mass_damping;   /* N s/m                                          */
+  int fixed_length;      /* 1: hold the loaded length (blocked force)      */
+} hfdea_load;
+
+/* The source voltage V_s(t).  Only the members of `type` are meaningful. */
+typedef struct hfdea_protocol {
+  hfdea_protocol_type type;
+  /* staircase */
+  double start;      /* V                                                  */
+  double step;       /* V (> 0)                                             */
+  double max;        /* V  (staircase, ramp); C for charge                 */
+  double dwell;      /* s  hold time of each level                         */
+  double rise_time;  /* s  linear rise between levels, 0 = jump            */
+  int down;          /* 1: also step back down to start                    */
+  /* ramp */
+  double rate;       /* V/s                                                */
+  /* sine: V = dc + amplitude sin(2 pi frequency t) */
+  double dc, amplitude, frequency; /* V, V, Hz                            */
+  int cycles;
+  /* table: CSV with columns t [s], V [V]; path resolved against the scenario's folder */
+  char table_file[HFDEA_PATH_LEN];
+  /* charge (static only): inner-electrode charge from 0 to `max` in `points` */
+  int points;
+} hfdea_protocol;
+
+typedef struct hfdea_mesh_params {
+  int radial_elements;
+  int axial_elements;
+  int order;             /* 2 (Q2 displacement/potential, Q1 pressure)  */
+  double axial_grading;  /* ratio end-element / middle-element size, (0, 1]; 1 = uniform */
+} hfdea_mesh_params;
+
+typedef struct hfdea_solver_params {
+  double rtol;      /* 1                                               */
+  double atol;      /* scaled per field by the model                    */
+  double max_step;  /* s; 0 = no limit                                  */
+} hfdea_solver_params;
+
+typedef struct hfdea_output {
+  char directory[HFDEA_PATH_LEN];
+  double history_interval;       /* s                                   */
+  hfdea_fields_mode fields;
+  int n_field_times;
+  double field_times[HFDEA_MAX_FIELD_TIMES]; /* s, increasing (HFDEA_FIELDS_TIMES) */
+  int fields_end;                /* also write at the end (with TIMES) */
+  int plots;
+  double checkpoint_interval;    /* s; 0 = none                         */
+} hfdea_output;
+
+typedef struct hfdea_frequency_response {
+  hfdea_fr_method method;
+  double dc;          /* V  */
+  double amplitude;   /* V  */
+  double f_from, f_to;/* Hz, 0 < from < to                            */
+  int points;
+  hfdea_spacing spacing;
+  int cycles;
+} hfdea_frequency_response;
+
+typedef struct hfdea_sweep {
+  char parameter[HFDEA_KEY_LEN]; /* a numeric key path, e.g. geometry.inner_radius */
+  int n_values;
+  double values[HFDEA_MAX_SWEEP_VALUES];  /* SI, in the parameter's dimension */
+  char hold[HFDEA_KEY_LEN];      /* "" or a key kept fixed while the parameter varies */
+  hfdea_study_type inner_study;  /* static or transient                     */
+} hfdea_sweep;
+
+/* One expectation of `hfdea check`. */
+typedef struct hfdea_expect {
+  char quantity[HFDEA_KEY_LEN];  /* steady.<col> | history.<col> | summary.<key> */
+  int has_at;
+  double at;                     /* SI: V for steady, s for history            */
+  char at_unit_dimension[16];    /* "voltage" | "time" | "" as written          */
+  double value;
+  double rel_tol;                /* < 0 when not given                          */
+  double abs_tol;                /* < 0 when not given                          */
+  hfdea_source_loc loc;          /* of the list item, for messages             */
+} hfdea_expect;
+
+typedef struct hfdea_scenario {
+  char source_path[HFDEA_PATH_LEN]; /* the file it was read from ("" if none) */
+  int schema_version;               /* 1                                      */
+  char name[128];
+  char description[512];
+  hfdea_geometry geometry;
+  hfdea_material material;
+  hfdea_core core;
+  hfdea_ends ends;
+  hfdea_electrodes electrodes;
+  hfdea_load load;
+  hfdea_protocol protocol;
+  hfdea_study_type study;
+  hfdea_model_type model;
+  hfdea_mesh_params mesh;
+  hfdea_solver_params solver;
+  hfdea_output output;
+  int has_compare;
+  char compare_file[HFDEA_PATH_LEN]; /* resolved against the scenario's folder */
+  hfdea_frequency_response frequency_response;
+  int has_sweep;
+  hfdea_sweep sweep;
+  int n_expect;
+  hfdea_expect expect[HFDEA_MAX_EXPECT];
+} hfdea_scenario;
+
+/* ---- diagnostics: every error of a file, in order ------------------------- */
+
+typedef struct hfdea_diagnostics hfdea_diagnostics;
+
+/* Create an empty list.  Returns NULL on allocation failure. */
+hfdea_diagnostics *hfdea_diagnostics_create(void);
+/* Free `*d` (may be NULL) and set it to NULL. */
+void hfdea_diagnostics_free(hfdea_diagnostics **d);
+/* Number of errors recorded. */
+int hfdea_diagnostics_count(const hfdea_diagnostics *d);
+/* The i-th message, formatted "file:line:col: key.path: what (found ...; expected ...)". */
+const char *hfdea_diagnostics_message(const hfdea_diagnostics *d, int i);
+/* Print every message, one per line, to `out`. */
+void hfdea_diagnostics_print(const hfdea_diagnostics *d, FILE *out);
+
+/* ---- loading ------------------------------------------------------------- */
+
+/* One `--set KEY=VALUE` override: `value` is YAML scalar text ("150 um", "3.2",
+ * "mooney-rivlin", "true"), validated exactly like the file. */
+typedef struct hfdea_override {
+  const char *key;    /* dotted path, e.g. material.relative_permittivity */
+  const char *value;
+} hfdea_override;
+
+/* Read, validate and resolve a scenario file.
+ *   path       in   the YAML file
+ *   overrides  in   n_overrides `--set` overrides, applied after the file (may be NULL)
+ *   out        out  on HFDEA_OK, a new scenario owned by the caller (hfdea_scenario_free);
+ *                   on error, *out is NULL
+ *   diag       out  receives every error (may be NULL: then they are lost)
+ * Returns HFDEA_OK, HFDEA_ERR_INPUT (invalid file or override: see diag),
+ * HFDEA_ERR_IO (unreadable file) or HFDEA_ERR_MEMORY. */
+int hfdea_scenario_load(const char *path, const hfdea_override *overrides, int n_overrides,
+                        hfdea_scenario **out, hfdea_diagnostics *diag);
+
+/* As hfdea_scenario_load, from YAML text in memory; `name` stands for the file
+ * name in messages. */
+int hfdea_scenario_load_string(const char *text, size_t length, const char *name,
+                               const hfdea_override *overrides, int n_overrides,
+                               hfdea_scenario **out, hfdea_diagnostics *diag);
+
+/* Free `*s` (may be NULL) and set it to NULL. */
+void hfdea_scenario_free(hfdea_scenario **s);
+
+/* Set one numeric key (the keys that `--set` and `sweep.parameter` accept, e.g.
+ * "geometry.inner_radius") to `value` in SI, keeping the key named by `hold`
+ * (may be NULL or "") fixed, then re-run every cross-field check.
+ * Returns HFDEA_OK or HFDEA_ERR_INPUT (unknown key, or the result is invalid;
+ * see diag). */
+int hfdea_scenario_set_number(hfdea_scenario *s, const char *key, double value,
+                              const char *hold, hfdea_diagnostics *diag);
+
+/* 1 if `key` names a numeric scalar key (sweepable), else 0. */
+int hfdea_scenario_key_is_numeric(const char *key);
+
+/* Write the resolved scenario as a YAML scenario file that loads back to an
+ * identical struct (every value in SI, `%.17g`). */
+int hfdea_scenario_write_yaml(const hfdea_scenario *s, FILE *out);
+
+/* Write the resolved scenario as one JSON object (for summary.json). */
+int hfdea_scenario_write_json(const hfdea_scenario *s, FILE *out, int indent);
+
+/* Names of enum values as written in scenario files (static storage). */
+const char *hfdea_hyper_model_name(hfdea_hyper_model m);
+const char *hfdea_study_name(hfdea_study_type s);
+const char *hfdea_model_name(hfdea_model_type m);
+const char *hfdea_protocol_name(hfdea_protocol_type p);
+
+/* ---- units --------------------------------------------------------------- */
+
+typedef enum {
+  HFDEA_DIM_NONE, HFDEA_DIM_LENGTH, HFDEA_DIM_MASS, HFDEA_DIM_TIME, HFDEA_DIM_FREQUENCY,
+  HFDEA_DIM_VOLTAGE, HFDEA_DIM_PRESSURE, HFDEA_DIM_RESISTANCE, HFDEA_DIM_CONDUCTIVITY,
+  HFDEA_DIM_FIELD, HFDEA_DIM_FORCE, HFDEA_DIM_CHARGE, HFDEA_DIM_DAMPING,
+  HFDEA_DIM_DENSITY, HFDEA_DIM_ACCELERATION, HFDEA_DIM_RATE /* V/s */
+} hfdea_dimension;
+
+/* Parse "<number>" or "<number> <unit>" into SI.
+ *   text      in   the scalar text
+ *   expected  in   the dimension the key wants (HFDEA_DIM_NONE: a plain number)
+ *   value     out  the SI value
+ *   why       out  on error, a message naming what was found and what was expected
+ * Returns HFDEA_OK or HFDEA_ERR_INPUT.  NaN and infinities are rejected. */
+int hfdea_parse_quantity(const char *text, hfdea_dimension expected, double *value,
+                         char *why, size_t why_size);
+
+/* Name of a dimension ("length", ...) and its SI unit ("m", ...) (static storage). */
+const char *hfdea_dimension_name(hfdea_dimension d);
+const char *hfdea_dimension_si_unit(hfdea_dimension d);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* HFDEA_SCENARIO_H */

@@ -1,0 +1,74 @@
+/* hfdea -- status codes and the one error-propagation macro.
+ *
+ * Every fallible function returns an `int`: HFDEA_OK (0) on success, a negative
+ * hfdea_status on error, a positive value for a recoverable condition (for
+ * example an inverted element, which tells IDA to cut the step).
+ *
+ * HFDEA_ERROR(code, fmt, ...) records (file, line, function, message) on a
+ * small per-call-chain trace and returns `code`; HFDEA_CALL(expr) propagates a
+ * negative code from `expr` while adding its own frame.  The CLI prints the
+ * trace, so a failure deep in assembly reads as a short stack, not a guess.
+ */
+#ifndef HFDEA_STATUS_H
+#define HFDEA_STATUS_H
+
+#include <stdio.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum hfdea_status {
+  HFDEA_OK = 0,
+  HFDEA_ERR_INPUT = -1,     /* bad scenario, argument or data file (exit 2)     */
+  HFDEA_ERR_IO = -2,        /* a file could not be read or written (exit 2)     */
+  HFDEA_ERR_MEMORY = -3,    /* allocation failed (exit 4)                       */
+  HFDEA_ERR_SOLVER = -4,    /* a solver failed to converge (exit 3)             */
+  HFDEA_ERR_PHYSICS = -5,   /* a physical event ended the run (exit 3)          */
+  HFDEA_ERR_INTERNAL = -6,  /* a bug: an invariant did not hold (exit 4)        */
+  HFDEA_ERR_UNSUPPORTED = -7 /* a valid request this build cannot do (exit 2)    */
+} hfdea_status;
+
+/* Recoverable (> 0) codes returned by residual/Jacobian callbacks. */
+#define HFDEA_RECOVERABLE_INVERTED 1 /* J <= 0 somewhere: cut the step */
+
+/* Short human name of a status code (static storage). */
+const char *hfdea_status_name(int code);
+
+/* Process exit code of the CLI contract for a (negative) status. */
+int hfdea_status_exit_code(int code);
+
+/* Record one frame of an error.  `code` is returned unchanged so the macros
+ * below can `return` it.  Not thread-safe: one trace per process, which is
+ * what a command-line simulation needs. */
+int hfdea_error_push(int code, const char *file, int line, const char *func,
+                     const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 5, 6)))
+#endif
+    ;
+
+/* Print the recorded trace (innermost first) to `out` and clear it. */
+void hfdea_error_print(FILE *out);
+
+/* Message of the innermost (first recorded) frame, or "" (static storage). */
+const char *hfdea_error_message(void);
+
+/* Forget the recorded trace (after an error was handled). */
+void hfdea_error_clear(void);
+
+#define HFDEA_ERROR(code, ...) \
+  return hfdea_error_push((code), __FILE__, __LINE__, __func__, __VA_ARGS__)
+
+#define HFDEA_CALL(expr)                                                  \
+  do {                                                                    \
+    int hfdea_call_rc_ = (expr);                                          \
+    if (hfdea_call_rc_ < 0)                                               \
+      return hfdea_error_push(hfdea_call_rc_, __FILE__, __LINE__, __func__, \
+                              "%s", #expr);                               \
+  } while (0)
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* HFDEA_STATUS_H */

@@ -1,0 +1,76 @@
+#include "fem/csc_pattern.h"
+
+#include <stdlib.h>
+
+#include "hfdea/status.h"
+
+enum { PAIR_LIST_INITIAL = 1024 };
+
+void hfdea_pair_list_init(hfdea_pair_list *l, hfdea_index n) {
+  *l = (hfdea_pair_list){0, 0, NULL, n};
+}
+
+int hfdea_pair_list_add(hfdea_pair_list *l, hfdea_index row, hfdea_index col) {
+  if (row < 0 || col < 0) return HFDEA_OK;
+  if (l->count == l->capacity) {
+    size_t cap = l->capacity ? 2 * l->capacity : PAIR_LIST_INITIAL;
+    hfdea_index *k = realloc(l->key, cap * sizeof *k);
+    if (!k) HFDEA_ERROR(HFDEA_ERR_MEMORY, "pattern pairs (%zu)", cap);
+    l->key = k;
+    l->capacity = cap;
+  }
+  l->key[l->count++] = col * l->n + row;
+  return HFDEA_OK;
+}
+
+void hfdea_pair_list_release(hfdea_pair_list *l) {
+  free(l->key);
+  *l = (hfdea_pair_list){0};
+}
+
+static int compare_index(const void *a, const void *b) {
+  const hfdea_index x = *(const hfdea_index *)a, y = *(const hfdea_index *)b;
+  return (x > y) - (x < y);
+}
+
+int hfdea_csc_pattern_build(hfdea_pair_list *l, hfdea_csc_pattern *out) {
+  const hfdea_index n = l->n;
+  *out = (hfdea_csc_pattern){0};
+  qsort(l->key, l->count, sizeof *l->key, compare_index);
+  size_t unique = 0;
+  for (size_t i = 0; i < l->count; i++)
+    if (i == 0 || l->key[i] != l->key[unique - 1]) l->key[unique++] = l->key[i];
+  out->n = n;
+  out->nnz = (hfdea_index)unique;
+  out->colptr = calloc((size_t)n + 1, sizeof *out->colptr);
+  out->rowval = malloc((unique ? unique : 1) * sizeof *out->rowval);
+  if (!out->colptr || !out->rowval) {
+    hfdea_csc_pattern_release(out);
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "pattern with %zu entries", unique);
+  }
+  for (size_t i = 0; i < unique; i++) {
+    const hfdea_index col = l->key[i] / n;
+    out->rowval[i] = l->key[i] % n;
+    out->colptr[col + 1]++;
+  }
+  for (hfdea_index j = 0; j < n; j++) out->colptr[j + 1] += out->colptr[j];
+  return HFDEA_OK;
+}
+
+hfdea_index hfdea_csc_slot(const hfdea_csc_pattern *p, hfdea_index row, hfdea_index col) {
+  if (row < 0 || col < 0) return -1;
+  hfdea_index lo = p->colptr[col], hi = p->colptr[col + 1] - 1;
+  while (lo <= hi) {
+    const hfdea_index mid = lo + (hi - lo) / 2;
+    if (p->rowval[mid] == row) return mid;
+    if (p->rowval[mid] < row) lo = mid + 1;
+    else hi = mid - 1;
+  }
+  return -1;
+}
+
+void hfdea_csc_pattern_release(hfdea_csc_pattern *p) {
+  free(p->colptr);
+  free(p->rowval);
+  *p = (hfdea_csc_pattern){0};
+}

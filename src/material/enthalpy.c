@@ -1,0 +1,169 @@
+/* Electro-elastic enthalpy of an axisymmetric material point with its exact
+ * gradient and Hessian in x = (F_rr, F_rz, F_zr, F_zz, F_θθ, E0_R, E0_Z).
+ *
+ * Every term is written as a scalar function of a few polynomial invariants of
+ * x, whose gradients and Hessians are simple; the chain rule then gives the
+ * full 7x7 Hessian.  With F = [[a, b], [c, d]] in the rz block and t = F_θθ:
+ *   j2 = ad - bc,          J  = t j2,
+ *   I1 = a²+b²+c²+d²+t²,   I2 = t² (a²+b²+c²+d²) + j2²  (= |cof F|²),
+ *   k  = (d E_R - c E_Z, -b E_R + a E_Z)  (= j2 F⁻ᵀ E0),
+ *   J C⁻¹ : (E0 ⊗ E0) = t |k|² / j2.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "hfdea/status.h"
+#include "material/material.h"
+
+enum { NV = HFDEA_PT_NVAR, A_ = HFDEA_PT_FRR, B_ = HFDEA_PT_FRZ, C_ = HFDEA_PT_FZR,
+       D_ = HFDEA_PT_FZZ, T_ = HFDEA_PT_FTT, ER_ = HFDEA_PT_ER, EZ_ = HFDEA_PT_EZ };
+
+typedef double vec7[NV];
+typedef double mat7[NV][NV];
+
+/* H += s (u vᵀ + v uᵀ) */
+static void add_sym_outer(mat7 H, double s, const vec7 u, const vec7 v) {
+  for (int i = 0; i < NV; i++)
+    for (int j = 0; j < NV; j++) H[i][j] += s * (u[i] * v[j] + v[i] * u[j]);
+}
+
+/* H += s u uᵀ */
+static void add_outer(mat7 H, double s, const vec7 u) {
+  for (int i = 0; i < NV; i++)
+    for (int j = 0; j < NV; j++) H[i][j] += s * u[i] * u[j];
+}
+
+static void add_scaled(mat7 H, double s, const mat7 G) {
+  for (int i = 0; i < NV; i++)
+    for (int j = 0; j < NV; j++) H[i][j] += s * G[i][j];
+}
+
+/* Set a symmetric pair of entries. */
+static void set_pair(mat7 H, int i, int j, double v) {
+  H[i][j] = v;
+  H[j][i] = v;
+}
+
+/* f = J^alpha * I: gradient and Hessian from those of J and I. */
+static void power_product(double alpha, double J, const vec7 dJ, const mat7 HJ, double I,
+                          const vec7 dI, const mat7 HI, int want_hessian, double *f, vec7 df,
+                          mat7 Hf) {
+  const double Ja = pow(J, alpha);
+  const double Ja1 = alpha * Ja / J;               /* α J^(α-1)          */
+  const double Ja2 = alpha * (alpha - 1.0) * Ja / (J * J); /* α(α-1) J^(α-2) */
+  *f = Ja * I;
+  for (int i = 0; i < NV; i++) df[i] = Ja1 * I * dJ[i] + Ja * dI[i];
+  if (!want_hessian) return;
+  memset(Hf, 0, sizeof(mat7));
+  add_outer(Hf, Ja2 * I, dJ);
+  add_sym_outer(Hf, Ja1, dI, dJ);
+  add_scaled(Hf, Ja1 * I, HJ);
+  add_scaled(Hf, Ja, HI);
+}
+
+int hfdea_point_enthalpy(const hfdea_point_params *prm, const double x[HFDEA_PT_NVAR], double p,
+                         int want_hessian, hfdea_point_eval *out) {
+  const double a = x[A_], b = x[B_], c = x[C_], d = x[D_], t = x[T_];
+  const double er = x[ER_], ez = x[EZ_];
+  const double j2 = a * d - b * c;
+  const double J = t * j2;
+  if (!(t > 0.0) || !(j2 > 0.0)) return HFDEA_RECOVERABLE_INVERTED;
+
+  /* --- polynomial invariants, gradients, Hessians --- */
+  vec7 dj2 = {0}, dJ = {0}, dI1 = {0}, dI2 = {0};
+  mat7 Hj2 = {{0}}, HJ = {{0}}, HI1 = {{0}}, HI2 = {{0}};
+  dj2[A_] = d; dj2[B_] = -c; dj2[C_] = -b; dj2[D_] = a;
+  set_pair(Hj2, A_, D_, 1.0);
+  set_pair(Hj2, B_, C_, -1.0);
+
+  for (int i = 0; i < NV; i++) dJ[i] = t * dj2[i];
+  dJ[T_] = j2;
+  for (int i = 0; i < NV; i++)
+    for (int j = 0; j < NV; j++) HJ[i][j] = t * Hj2[i][j];
+  for (int i = A_; i <= D_; i++) set_pair(HJ, i, T_, dj2[i]);
+
+  const double s4 = a * a + b * b + c * c + d * d;
+  const double I1 = s4 + t * t;
+  const double I2 = t * t * s4 + j2 * j2;
+  for (int i = A_; i <= T_; i++) {
+    dI1[i] = 2.0 * x[i];
+    HI1[i][i] = 2.0;
+  }
+  for (int i = A_; i <= D_; i++) {
+    dI2[i] = 2.0 * t * t * x[i] + 2.0 * j2 * dj2[i];
+    HI2[i][i] += 2.0 * t * t;
+    HI2[i][T_] = HI2[T_][i] = 4.0 * t * x[i];
+  }
+  dI2[T_] = 2.0 * t * s4;
+  HI2[T_][T_] = 2.0 * s4;
+  add_outer(HI2, 2.0, dj2);
+  add_scaled(HI2, 2.0 * j2, Hj2);
+
+  /* --- isochoric invariants Ī1 = J^(-2/3) I1, Ī2 = J^(-4/3) I2 --- */
+  double I1b, I2b;
+  vec7 dI1b, dI2b;
+  mat7 HI1b, HI2b;
+  power_product(-2.0 / 3.0, J, dJ, HJ, I1, dI1, HI1, want_hessian, &I1b, dI1b, HI1b);
+  power_product(-4.0 / 3.0, J, dJ, HJ, I2, dI2, HI2, want_hessian, &I2b, dI2b, HI2b);
+
+  hfdea_wiso w;
+  int rc = hfdea_wiso_eval(&prm->hyper, I1b, I2b, &w);
+  if (rc != HFDEA_OK) return rc;
+
+  /* --- electric part: Ψe = -(ε/2) t q / j2, q = |k|² --- */
+  vec7 dk1 = {0}, dk2 = {0}, dq = {0}, dt = {0};
+  const double k1 = d * er - c * ez, k2 = -b * er + a * ez;
+  dk1[C_] = -ez; dk1[D_] = er; dk1[ER_] = d; dk1[EZ_] = -c;
+  dk2[A_] = ez; dk2[B_] = -er; dk2[ER_] = -b; dk2[EZ_] = a;
+  const double q = k1 * k1 + k2 * k2;
+  for (int i = 0; i < NV; i++) dq[i] = 2.0 * (k1 * dk1[i] + k2 * dk2[i]);
+  dt[T_] = 1.0;
+  const double f = t * q / j2;
+  const double f_t = q / j2, f_q = t / j2, f_j = -t * q / (j2 * j2);
+  const double half_eps = 0.5 * prm->permittivity;
+  const double kappa = prm->bulk_modulus;
+
+  out->J = J;
+  out->psi = w.W + p * (J - 1.0) - p * p / (2.0 * kappa) - half_eps * f;
+  for (int i = 0; i < NV; i++) {
+    const double dfi = f_t * dt[i] + f_q * dq[i] + f_j * dj2[i];
+    out->dpsi[i] = w.W1 * dI1b[i] + w.W2 * dI2b[i] + p * dJ[i] - half_eps * dfi;
+    out->d2psi_dxdp[i] = dJ[i];
+  }
+  out->dpsi_dp = J - 1.0 - p / kappa;
+  out->d2psi_dp2 = -1.0 / kappa;
+  if (!want_hessian) return HFDEA_OK;
+
+  mat7 *H = &out->d2psi;
+  memset(*H, 0, sizeof(mat7));
+  /* isochoric */
+  add_outer(*H, w.W11, dI1b);
+  add_sym_outer(*H, w.W12, dI1b, dI2b);
+  add_outer(*H, w.W22, dI2b);
+  add_scaled(*H, w.W1, HI1b);
+  add_scaled(*H, w.W2, HI2b);
+  /* volumetric */
+  add_scaled(*H, p, HJ);
+  /* electric: Hf = f_q Hq + f_j Hj2 + mixed second derivatives of f(t, q, j2) */
+  mat7 Hf = {{0}}, Hq = {{0}};
+  add_outer(Hq, 2.0, dk1);
+  add_outer(Hq, 2.0, dk2);
+  set_pair(Hq, D_, ER_, Hq[D_][ER_] + 2.0 * k1);
+  set_pair(Hq, C_, EZ_, Hq[C_][EZ_] - 2.0 * k1);
+  set_pair(Hq, B_, ER_, Hq[B_][ER_] - 2.0 * k2);
+  set_pair(Hq, A_, EZ_, Hq[A_][EZ_] + 2.0 * k2);
+  add_scaled(Hf, f_q, Hq);
+  add_scaled(Hf, f_j, Hj2);
+  const double f_tq = 1.0 / j2, f_tj = -q / (j2 * j2), f_qj = -t / (j2 * j2);
+  const double f_jj = 2.0 * t * q / (j2 * j2 * j2);
+  add_sym_outer(Hf, f_tq, dt, dq);
+  add_sym_outer(Hf, f_tj, dt, dj2);
+  add_sym_outer(Hf, f_qj, dq, dj2);
+  add_outer(Hf, f_jj, dj2);
+  add_scaled(*H, -half_eps, Hf);
+  /* Round-off in the outer products leaves the two triangles a few ulps apart;
+   * make the Hessian exactly symmetric, as the global Jacobian should be. */
+  for (int i = 0; i < NV; i++)
+    for (int j = i + 1; j < NV; j++) (*H)[i][j] = (*H)[j][i] = 0.5 * ((*H)[i][j] + (*H)[j][i]);
+  return HFDEA_OK;
+}

@@ -1,0 +1,533 @@
+/* The axisymmetric (r, z) finite-element model of the fiber wall.
+ *
+ * Unknowns per node: u_r, u_z, φ (Q2), and p at element corners (Q1); then
+ * the global w (bottom cap displacement, all bottom u_z tied to it), V_e
+ * (inner electrode potential, all inner φ tied to it) and, for a sealed core,
+ * the lumen pressure P (Lagrange multiplier of the bore volume).
+ * Fixed dofs (top u_z, clamped u_r, outer-electrode φ) are eliminated; all
+ * their values are zero.  Everything is non-dimensional (see model.h).
+ *
+ * Assembly allocates nothing: the element-to-slot map, the Gauss-point shape
+ * data and the work arrays are built once in axisymmetric_create().
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/constants.h"
+#include "fem/csc_pattern.h"
+#include "fem/wall_element.h"
+#include "hfdea/status.h"
+#include "material/material.h"
+#include "mesh/mesh.h"
+#include "model/model.h"
+#include "model/model_impl.h"
+
+enum {
+  DOF_FIXED = -1,     /* eliminated, value 0                              */
+  DOF_FIXED_TOP = -2, /* eliminated top u_z: its residual is the clamp force */
+  EDGE_NLOC = 7       /* sealed-core edge: u_r, u_z of 3 nodes and P       */
+};
+
+/* Relative tolerance for locating nodes on the electrode coverage (1). */
+#define COVERAGE_TOL 1e-9
+
+typedef struct axi_model {
+  hfdea_model base;
+  hfdea_mesh *mesh;
+  hfdea_point_params prm; /* scaled material                             */
+  double body_force;      /* wall weight per volume, scaled               */
+  double L0;              /* scaled reference length                      */
+  double A, B;            /* scaled reference radii                       */
+  hfdea_wall_qp (*qp)[HFDEA_GAUSS_2D];
+  hfdea_index (*ldof)[WALL_NLOC];
+  hfdea_index *slot;      /* n_elements x WALL_NLOC², -1 outside          */
+  hfdea_csc_pattern pattern;
+  /* rows replaced in fixed mode: the slots of row w and row V_e */
+  hfdea_index *w_row_slots, n_w_row_slots, w_diag_slot;
+  hfdea_index *ve_row_slots, n_ve_row_slots, ve_diag_slot;
+  /* sealed core */
+  int sealed;
+  hfdea_index p_index;
+  double G0;              /* reference bore volume / 2π, scaled            */
+  double G0_over_K;       /* G0 / K_liquid (0: incompressible liquid)     */
+  double liquid_weight;   /* scaled weight of the liquid on the end cap   */
+  hfdea_index (*edof)[EDGE_NLOC];
+  double (*edge_Z)[3];
+  hfdea_index *edge_slot; /* nz x EDGE_NLOC²                              */
+  /* SI values the control needs */
+  double gravity;         /* m/s^2                                        */
+  double permittivity;    /* F/m                                          */
+  /* control, scaled */
+  hfdea_control control;
+  double mass_force;      /* m g / (2π μ0 H²)                             */
+  double w_target, ve_target, charge_load;
+  hfdea_index (*node_dof)[4]; /* node -> dof of u_r, u_z, φ, p (or DOF_*) */
+  double *work_residual;  /* n                                            */
+  /* work */
+  double ue[WALL_NLOC], re[WALL_NLOC], Ke[WALL_NLOC * WALL_NLOC];
+  /* mid-length node row */
+  int mid_row;
+} axi_model;
+
+/* ---- edges of the sealed bore: G = ½ ∫ r² dz along R = A --------------- */
+
+/* Residual (gradient of -P (G - G0)) and Hessian of one inner edge.
+ * ue: u_r(3), u_z(3), P; Z: reference Z of the 3 nodes. Returns G of the edge. */
+static double bore_edge(double A, const double Z[3], const double ue[EDGE_NLOC],
+                        double re[EDGE_NLOC], double Ke[EDGE_NLOC * EDGE_NLOC]) {
+  const double P = ue[6];
+  double G = 0.0;
+  if (re) memset(re, 0, sizeof(double) * EDGE_NLOC);
+  if (Ke) memset(Ke, 0, sizeof(double) * EDGE_NLOC * EDGE_NLOC);
+  for (int g = 0; g < HFDEA_GAUSS_1D; g++) {
+    double N[3], dN[3];
+    hfdea_shape_q2_1d(hfdea_gauss3_x[g], N, dN);
+    const double wq = hfdea_gauss3_w[g];
+    double r = 0, zeta = 0;
+    for (int k = 0; k < 3; k++) {
+      r += N[k] * (A + ue[k]);
+      zeta += dN[k] * (Z[k] + ue[3 + k]);
+    }
+    G += wq * 0.5 * r * r * zeta;
+    double dG[6];
+    for (int k = 0; k < 3; k++) {
+      dG[k] = wq * r * N[k] * zeta;
+      dG[3 + k] = wq * 0.5 * r * r * dN[k];
+    }
+    if (re) {
+      for (int k = 0; k < 6; k++) re[k] -= P * dG[k];
+    }
+    if (Ke) {
+      for (int k = 0; k < 6; k++) {
+        Ke[k * EDGE_NLOC + 6] -= dG[k];
+        Ke[6 * EDGE_NLOC + k] -= dG[k];
+      }
+      for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++) {
+          Ke[a * EDGE_NLOC + b] -= P * wq * N[a] * N[b] * zeta;
+          const double rz = P * wq * r * N[a] * dN[b];
+          Ke[a * EDGE_NLOC + 3 + b] -= rz;
+          Ke[(3 + b) * EDGE_NLOC + a] -= rz;
+        }
+    }
+  }
+  return G;
+}
+
+/* ---- gather / scatter ---------------------------------------------------- */
+
+static void gather(const hfdea_index *ld, int nloc, const double *x, double *ue) {
+  for (int i = 0; i < nloc; i++) ue[i] = ld[i] >= 0 ? x[ld[i]] : 0.0;
+}
+
+/* Free residual: element and edge sums without the rows' load or
+ * replacement terms.  Also returns the clamp reaction (scaled). */
+static int assemble_free_residual(axi_model *am, const double *x, double *r, double *clamp,
+                                  double *bore_G) {
+  const hfdea_mesh *mesh = am->mesh;
+  memset(r, 0, sizeof(double) * (size_t)am->base.n);
+  double reaction = 0.0;
+  for (int e = 0; e < mesh->n_elements; e++) {
+    const hfdea_index *ld = am->ldof[e];
+    gather(ld, WALL_NLOC, x, am->ue);
+    int rc = hfdea_wall_element(&am->prm, am->qp[e], am->body_force, am->ue, am->re, NULL);
+    if (rc != HFDEA_OK) return rc;
+    for (int i = 0; i < WALL_NLOC; i++) {
+      if (ld[i] >= 0) r[ld[i]] += am->re[i];
+      else if (ld[i] == DOF_FIXED_TOP) reaction += am->re[i];
+    }
+  }
+  double G = 0.0;
+  if (am->sealed) {
+    double ue[EDGE_NLOC], re[EDGE_NLOC];
+    for (int k = 0; k < mesh->nz; k++) {
+      gather(am->edof[k], EDGE_NLOC, x, ue);
+      G += bore_edge(am->A, am->edge_Z[k], ue, re, NULL);
+      for (int i = 0; i < EDGE_NLOC; i++)
+        if (am->edof[k][i] >= 0) r[am->edof[k][i]] += re[i];
+    }
+  }
+  if (clamp) *clamp = reaction;
+  if (bore_G) *bore_G = G;
+  return HFDEA_OK;
+}
+
+static int axi_residual(hfdea_model *m, const double *x, double *r) {
+  axi_model *am = (axi_model *)m;
+  double G;
+  int rc = assemble_free_residual(am, x, r, NULL, &G);
+  if (rc != HFDEA_OK) return rc;
+  const hfdea_index w = m->w_index, ve = m->ve_index;
+  r[w] = am->control.length_control ? x[w] - am->w_target
+                                    : r[w] + am->mass_force + am->liquid_weight;
+  r[ve] = am->control.charge_control ? r[ve] + am->charge_load : x[ve] - am->ve_target;
+  if (am->sealed) {
+    const double P = x[am->p_index];
+    r[am->p_index] = am->G0 - G - P * am->G0_over_K;
+  }
+  return HFDEA_OK;
+}
+
+static int axi_jacobian(hfdea_model *m, const double *x, hfdea_index *colptr,
+                        hfdea_index *rowval, double *val) {
+  axi_model *am = (axi_model *)m;
+  const hfdea_mesh *mesh = am->mesh;
+  const hfdea_csc_pattern *P = &am->pattern;
+  memcpy(colptr, P->colptr, sizeof(hfdea_index) * (size_t)(P->n + 1));
+  memcpy(rowval, P->rowval, sizeof(hfdea_index) * (size_t)P->nnz);
+  memset(val, 0, sizeof(double) * (size_t)P->nnz);
+  for (int e = 0; e < mesh->n_elements; e++) {
+    gather(am->ldof[e], WALL_NLOC, x, am->ue);
+    int rc = hfdea_wall_element(&am->prm, am->qp[e], am->body_force, am->ue, am->re, am->Ke);
+    if (rc != HFDEA_OK) return rc;
+    const hfdea_index *slot = am->slot + (size_t)e * WALL_NLOC * WALL_NLOC;
+    for (int k = 0; k < WALL_NLOC * WALL_NLOC; k++)
+      if (slot[k] >= 0) val[slot[k]] += am->Ke[k];
+  }
+  if (am->sealed) {
+    double ue[EDGE_NLOC], Ke[EDGE_NLOC * EDGE_NLOC];
+    for (int k = 0; k < mesh->nz; k++) {
+      gather(am->edof[k], EDGE_NLOC, x, ue);
+      bore_edge(am->A, am->edge_Z[k], ue, NULL, Ke);
+      const hfdea_index *slot = am->edge_slot + (size_t)k * EDGE_NLOC * EDGE_NLOC;
+      for (int i = 0; i < EDGE_NLOC * EDGE_NLOC; i++)
+        if (slot[i] >= 0) val[slot[i]] += Ke[i];
+    }
+    hfdea_index d = hfdea_csc_slot(P, am->p_index, am->p_index);
+    val[d] -= am->G0_over_K;
+  }
+  if (am->control.length_control) {
+    for (hfdea_index k = 0; k < am->n_w_row_slots; k++) val[am->w_row_slots[k]] = 0.0;
+    val[am->w_diag_slot] = 1.0;
+  }
+  if (!am->control.charge_control) {
+    for (hfdea_index k = 0; k < am->n_ve_row_slots; k++) val[am->ve_row_slots[k]] = 0.0;
+    val[am->ve_diag_slot] = 1.0;
+  }
+  return HFDEA_OK;
+}
+
+static int axi_set_control(hfdea_model *m, const hfdea_control *c) {
+  axi_model *am = (axi_model *)m;
+  const double H = m->length_scale, mu0 = m->stress_scale, Vr = m->voltage_scale;
+  am->control = *c;
+  am->mass_force = c->hanging_mass * am->gravity / (HFDEA_TWO_PI * mu0 * H * H);
+  am->w_target = am->L0 - c->length / H;
+  am->ve_target = c->voltage / Vr;
+  /* Q = -2π ε V_ref H r_ve  =>  the load term is Q / (2π ε V_ref H) */
+  am->charge_load = c->charge / (HFDEA_TWO_PI * am->permittivity * Vr * H);
+  return HFDEA_OK;
+}
+
+static void axi_reference_state(const hfdea_model *m, double *x) {
+  memset(x, 0, sizeof(double) * (size_t)m->n);
+}
+
+/* Element and local point holding node (i, j) of the mesh; i is 0 or the last
+ * radial node. */
+static void locate_node(const hfdea_mesh *mesh, int i, int j, int *elem, double *xi, double *eta) {
+  const int er = i == 0 ? 0 : mesh->nr - 1;
+  int ez = j / 2;
+  if (ez >= mesh->nz) ez = mesh->nz - 1;
+  *elem = er + mesh->nr * ez;
+  *xi = i == 0 ? -1.0 : 1.0;
+  *eta = (double)(j - 2 * ez) - 1.0;
+}
+
+/* Point state (F, E0) and enthalpy evaluation at local (ξ, η) of element e. */
+static int eval_at(axi_model *am, const double *x, int e, double xi, double eta,
+                   double pt[HFDEA_PT_NVAR], hfdea_point_eval *ev) {
+  const hfdea_mesh *mesh = am->mesh;
+  double Rn[9], Zn[9];
+  for (int k = 0; k < 9; k++) {
+    Rn[k] = mesh->R[mesh->conn[e][k]];
+    Zn[k] = mesh->Z[mesh->conn[e][k]];
+  }
+  hfdea_wall_qp q;
+  HFDEA_CALL(hfdea_wall_point_geometry(Rn, Zn, xi, eta, &q));
+  double ue[WALL_NLOC], p;
+  gather(am->ldof[e], WALL_NLOC, x, ue);
+  hfdea_wall_point_state(&q, ue, pt, &p);
+  int rc = hfdea_point_enthalpy(&am->prm, pt, p, 0, ev);
+  if (rc != HFDEA_OK) HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element %d", e);
+  return HFDEA_OK;
+}
+
+/* Magnitude of the true field e = F⁻ᵀ E0 at a point. */
+static double true_field(const double x[HFDEA_PT_NVAR]) {
+  const double a = x[HFDEA_PT_FRR], b = x[HFDEA_PT_FRZ], c = x[HFDEA_PT_FZR],
+               d = x[HFDEA_PT_FZZ];
+  const double j2 = a * d - b * c;
+  const double er = (d * x[HFDEA_PT_ER] - c * x[HFDEA_PT_EZ]) / j2;
+  const double ez = (-b * x[HFDEA_PT_ER] + a * x[HFDEA_PT_EZ]) / j2;
+  return sqrt(er * er + ez * ez);
+}
+
+/* Charge per current area on a surface R = const (reference normal ±e_R). */
+static double surface_charge(const double x[HFDEA_PT_NVAR], const hfdea_point_eval *ev) {
+  const double b = x[HFDEA_PT_FRZ], d = x[HFDEA_PT_FZZ], t = x[HFDEA_PT_FTT];
+  return fabs(ev->dpsi[HFDEA_PT_ER]) / (t * sqrt(b * b + d * d));
+}
+
+static int axi_observe(hfdea_model *m, const double *x, hfdea_observables *o) {
+  axi_model *am = (axi_model *)m;
+  const hfdea_mesh *mesh = am->mesh;
+  const double H = m->length_scale, mu0 = m->stress_scale, Vr = m->voltage_scale;
+  const double eps = am->permittivity;
+  double *r = am->work_residual;
+  double clamp, G;
+  HFDEA_CALL(assemble_free_residual(am, x, r, &clamp, &G));
+  memset(o, 0, sizeof *o);
+  o->voltage = x[m->ve_index] * Vr;
+  o->length = (am->L0 - x[m->w_index]) * H;
+  const int in = hfdea_mesh_node(mesh, 0, am->mid_row);
+  const int out = hfdea_mesh_node(mesh, mesh->nodes_r - 1, am->mid_row);
+  o->inner_radius = (mesh->R[in] + x[am->node_dof[in][0]]) * H;
+  o->outer_radius = (mesh->R[out] + x[am->node_dof[out][0]]) * H;
+  o->charge = -HFDEA_TWO_PI * eps * Vr * H * r[m->ve_index];
+  const double force_scale = HFDEA_TWO_PI * mu0 * H * H;
+  o->clamp_force = clamp * force_scale;
+  o->hold_force = -r[m->w_index] * force_scale;
+  if (am->sealed) {
+    o->lumen_pressure = x[am->p_index] * mu0;
+    o->bore_volume = HFDEA_TWO_PI * G * H * H * H;
+  }
+  const double sigma_scale = eps * Vr / H;
+  int e;
+  double xi, eta, pt[HFDEA_PT_NVAR];
+  hfdea_point_eval ev;
+  locate_node(mesh, 0, am->mid_row, &e, &xi, &eta);
+  HFDEA_CALL(eval_at(am, x, e, xi, eta, pt, &ev));
+  o->inner_charge_density = surface_charge(pt, &ev) * sigma_scale;
+  locate_node(mesh, mesh->nodes_r - 1, am->mid_row, &e, &xi, &eta);
+  HFDEA_CALL(eval_at(am, x, e, xi, eta, pt, &ev));
+  o->outer_charge_density = surface_charge(pt, &ev) * sigma_scale;
+  /* max true field over the element nodes (the maximum sits on the surfaces) */
+  double emax = 0.0;
+  for (int el = 0; el < mesh->n_elements; el++)
+    for (int kz = 0; kz < 3; kz++)
+      for (int kr = 0; kr < 3; kr++) {
+        HFDEA_CALL(eval_at(am, x, el, kr - 1.0, kz - 1.0, pt, &ev));
+        const double f = true_field(pt);
+        if (f > emax) emax = f;
+      }
+  o->max_field = emax * Vr / H;
+  return HFDEA_OK;
+}
+
+static void axi_destroy(hfdea_model *m) {
+  axi_model *am = (axi_model *)m;
+  hfdea_mesh_free(&am->mesh);
+  free(am->qp);
+  free(am->ldof);
+  free(am->slot);
+  free(am->node_dof);
+  free(am->w_row_slots);
+  free(am->ve_row_slots);
+  free(am->edof);
+  free(am->edge_Z);
+  free(am->edge_slot);
+  free(am->work_residual);
+  free(m->unknown_scale);
+  hfdea_csc_pattern_release(&am->pattern);
+  free(am);
+}
+
+static const hfdea_model_ops axi_ops = {
+    .name = "axisymmetric",
+    .set_control = axi_set_control,
+    .reference_state = axi_reference_state,
+    .residual = axi_residual,
+    .jacobian = axi_jacobian,
+    .observe = axi_observe,
+    .destroy = axi_destroy,
+};
+
+/* Slots of one row (scan of the pattern: done once). */
+static int row_slots(const hfdea_csc_pattern *P, hfdea_index row, hfdea_index **slots,
+                     hfdea_index *count) {
+  hfdea_index n = 0;
+  for (hfdea_index j = 0; j < P->n; j++)
+    if (hfdea_csc_slot(P, row, j) >= 0) n++;
+  *slots = malloc(sizeof(hfdea_index) * (size_t)(n ? n : 1));
+  if (!*slots) HFDEA_ERROR(HFDEA_ERR_MEMORY, "row slots");
+  *count = 0;
+  for (hfdea_index j = 0; j < P->n; j++) {
+    hfdea_index s = hfdea_csc_slot(P, row, j);
+    if (s >= 0) (*slots)[(*count)++] = s;
+  }
+  return HFDEA_OK;
+}
+
+static int axi_build(axi_model *am, const hfdea_scenario *s) {
+  hfdea_mesh *mesh = am->mesh;
+  const int top_row = mesh->nodes_z - 1;
+  const double c0 = s->electrodes.outer_coverage[0] * am->L0;
+  const double c1 = s->electrodes.outer_coverage[1] * am->L0;
+  const double ctol = COVERAGE_TOL * am->L0;
+  /* number the dofs node by node */
+  am->node_dof = malloc(sizeof(*am->node_dof) * (size_t)mesh->n_nodes);
+  if (!am->node_dof) HFDEA_ERROR(HFDEA_ERR_MEMORY, "dof map");
+  hfdea_index n = 0;
+  const hfdea_index TIE_W = -10, TIE_VE = -11; /* resolved after counting */
+  for (int j = 0; j < mesh->nodes_z; j++)
+    for (int i = 0; i < mesh->nodes_r; i++) {
+      const int nd = hfdea_mesh_node(mesh, i, j);
+      hfdea_index *d = am->node_dof[nd];
+      const int bottom = j == 0, top = j == top_row;
+      const int clamped = (bottom && s->ends.bottom == HFDEA_END_CLAMPED) ||
+                          (top && s->ends.top == HFDEA_END_CLAMPED);
+      d[0] = clamped ? DOF_FIXED : n++;
+      d[1] = top ? DOF_FIXED_TOP : bottom ? TIE_W : n++;
+      const double Z = mesh->Z[nd];
+      if (i == 0) d[2] = TIE_VE;
+      else if (i == mesh->nodes_r - 1 && Z >= c0 - ctol && Z <= c1 + ctol) d[2] = DOF_FIXED;
+      else d[2] = n++;
+      d[3] = mesh->pressure_node[nd] >= 0 ? n++ : DOF_FIXED;
+    }
+  am->base.w_index = n++;
+  am->base.ve_index = n++;
+  if (am->sealed) am->p_index = n++;
+  am->base.n = n;
+  for (int nd = 0; nd < mesh->n_nodes; nd++)
+    for (int f = 0; f < 4; f++) {
+      if (am->node_dof[nd][f] == TIE_W) am->node_dof[nd][f] = am->base.w_index;
+      if (am->node_dof[nd][f] == TIE_VE) am->node_dof[nd][f] = am->base.ve_index;
+    }
+  /* element dof lists and Gauss data */
+  am->ldof = malloc(sizeof(*am->ldof) * (size_t)mesh->n_elements);
+  am->qp = malloc(sizeof(*am->qp) * (size_t)mesh->n_elements);
+  if (!am->ldof || !am->qp) HFDEA_ERROR(HFDEA_ERR_MEMORY, "element data");
+  for (int e = 0; e < mesh->n_elements; e++) {
+    double Rn[9], Zn[9];
+    for (int k = 0; k < 9; k++) {
+      const int nd = mesh->conn[e][k];
+      Rn[k] = mesh->R[nd];
+      Zn[k] = mesh->Z[nd];
+      am->ldof[e][WALL_UR + k] = am->node_dof[nd][0];
+      am->ldof[e][WALL_UZ + k] = am->node_dof[nd][1];
+      am->ldof[e][WALL_PHI + k] = am->node_dof[nd][2];
+    }
+    for (int k = 0; k < HFDEA_Q1_NODES; k++)
+      am->ldof[e][WALL_P + k] = am->node_dof[mesh->conn[e][hfdea_q1_corner_of[k]]][3];
+    if (hfdea_wall_geometry(Rn, Zn, am->qp[e]) != HFDEA_OK)
+      HFDEA_ERROR(HFDEA_ERR_INPUT, "mesh element %d is inverted or degenerate", e);
+  }
+  /* sealed-core edges along R = A */
+  if (am->sealed) {
+    am->edof = malloc(sizeof(*am->edof) * (size_t)mesh->nz);
+    am->edge_Z = malloc(sizeof(*am->edge_Z) * (size_t)mesh->nz);
+    if (!am->edof || !am->edge_Z) HFDEA_ERROR(HFDEA_ERR_MEMORY, "edges");
+    for (int k = 0; k < mesh->nz; k++) {
+      for (int a = 0; a < 3; a++) {
+        const int nd = hfdea_mesh_node(mesh, 0, 2 * k + a);
+        am->edof[k][a] = am->node_dof[nd][0];
+        am->edof[k][3 + a] = am->node_dof[nd][1] == DOF_FIXED_TOP ? DOF_FIXED
+                                                                   : am->node_dof[nd][1];
+        am->edge_Z[k][a] = mesh->Z[nd];
+      }
+      am->edof[k][6] = am->p_index;
+    }
+  }
+  /* pattern */
+  hfdea_pair_list pairs;
+  hfdea_pair_list_init(&pairs, n);
+  int rc = HFDEA_OK;
+  for (int e = 0; e < mesh->n_elements && rc == HFDEA_OK; e++)
+    for (int i = 0; i < WALL_NLOC && rc == HFDEA_OK; i++)
+      for (int j = 0; j < WALL_NLOC && rc == HFDEA_OK; j++)
+        rc = hfdea_pair_list_add(&pairs, am->ldof[e][i], am->ldof[e][j]);
+  for (int k = 0; am->sealed && k < mesh->nz && rc == HFDEA_OK; k++)
+    for (int i = 0; i < EDGE_NLOC && rc == HFDEA_OK; i++)
+      for (int j = 0; j < EDGE_NLOC && rc == HFDEA_OK; j++)
+        rc = hfdea_pair_list_add(&pairs, am->edof[k][i], am->edof[k][j]);
+  if (rc == HFDEA_OK) rc = hfdea_pair_list_add(&pairs, am->base.w_index, am->base.w_index);
+  if (rc == HFDEA_OK) rc = hfdea_pair_list_add(&pairs, am->base.ve_index, am->base.ve_index);
+  if (rc == HFDEA_OK) rc = hfdea_csc_pattern_build(&pairs, &am->pattern);
+  hfdea_pair_list_release(&pairs);
+  HFDEA_CALL(rc);
+  am->base.nnz = am->pattern.nnz;
+  /* element-to-slot maps */
+  const size_t per = (size_t)WALL_NLOC * WALL_NLOC;
+  am->slot = malloc(sizeof(hfdea_index) * per * (size_t)mesh->n_elements);
+  if (!am->slot) HFDEA_ERROR(HFDEA_ERR_MEMORY, "slot map");
+  for (int e = 0; e < mesh->n_elements; e++)
+    for (int i = 0; i < WALL_NLOC; i++)
+      for (int j = 0; j < WALL_NLOC; j++)
+        am->slot[e * per + (size_t)i * WALL_NLOC + j] =
+            hfdea_csc_slot(&am->pattern, am->ldof[e][i], am->ldof[e][j]);
+  if (am->sealed) {
+    const size_t pe = (size_t)EDGE_NLOC * EDGE_NLOC;
+    am->edge_slot = malloc(sizeof(hfdea_index) * pe * (size_t)mesh->nz);
+    if (!am->edge_slot) HFDEA_ERROR(HFDEA_ERR_MEMORY, "edge slots");
+    for (int k = 0; k < mesh->nz; k++)
+      for (int i = 0; i < EDGE_NLOC; i++)
+        for (int j = 0; j < EDGE_NLOC; j++)
+          am->edge_slot[k * pe + (size_t)i * EDGE_NLOC + j] =
+              hfdea_csc_slot(&am->pattern, am->edof[k][i], am->edof[k][j]);
+  }
+  HFDEA_CALL(row_slots(&am->pattern, am->base.w_index, &am->w_row_slots, &am->n_w_row_slots));
+  HFDEA_CALL(row_slots(&am->pattern, am->base.ve_index, &am->ve_row_slots, &am->n_ve_row_slots));
+  am->w_diag_slot = hfdea_csc_slot(&am->pattern, am->base.w_index, am->base.w_index);
+  am->ve_diag_slot = hfdea_csc_slot(&am->pattern, am->base.ve_index, am->base.ve_index);
+  am->work_residual = malloc(sizeof(double) * (size_t)n);
+  am->base.unknown_scale = malloc(sizeof(double) * (size_t)n);
+  if (!am->work_residual || !am->base.unknown_scale) HFDEA_ERROR(HFDEA_ERR_MEMORY, "work");
+  for (hfdea_index k = 0; k < n; k++) am->base.unknown_scale[k] = 1.0;
+  return HFDEA_OK;
+}
+
+int hfdea_model_axisymmetric_create(const hfdea_scenario *s, hfdea_model **out) {
+  *out = NULL;
+  axi_model *am = calloc(1, sizeof *am);
+  if (!am) HFDEA_ERROR(HFDEA_ERR_MEMORY, "axisymmetric model");
+  am->base.ops = &axi_ops;
+  int rc = hfdea_model_scales(s, &am->base);
+  const double H = am->base.length_scale, mu0 = am->base.stress_scale;
+  am->A = s->geometry.inner_radius / H;
+  am->B = s->geometry.outer_radius / H;
+  am->L0 = s->geometry.length / H;
+  am->gravity = s->load.gravity;
+  am->permittivity = HFDEA_EPSILON0 * s->material.relative_permittivity;
+  hfdea_hyperelastic_scale(&s->material.hyperelastic, mu0, &am->prm.hyper);
+  am->prm.bulk_modulus = s->material.bulk_modulus / mu0;
+  am->prm.permittivity = 1.0;
+  am->body_force = s->material.density * s->load.gravity * H / mu0;
+  am->sealed = s->core.type == HFDEA_CORE_SEALED;
+  if (am->sealed) {
+    am->G0 = 0.5 * am->A * am->A * am->L0;
+    am->G0_over_K = s->core.liquid_bulk_modulus > 0.0
+                        ? am->G0 / (s->core.liquid_bulk_modulus / mu0) : 0.0;
+    const double liquid_mass = s->core.liquid_density * HFDEA_PI *
+                               s->geometry.inner_radius * s->geometry.inner_radius *
+                               s->geometry.length;
+    am->liquid_weight = liquid_mass * s->load.gravity / (HFDEA_TWO_PI * mu0 * H * H);
+  }
+  if (rc == HFDEA_OK)
+    rc = hfdea_mesh_create(am->A, am->B, am->L0, s->mesh.radial_elements,
+                           s->mesh.axial_elements, s->mesh.axial_grading, &am->mesh);
+  am->mid_row = s->mesh.axial_elements; /* node row at Z = L0/2 (symmetric grading) */
+  if (rc == HFDEA_OK) rc = axi_build(am, s);
+  if (rc != HFDEA_OK) {
+    axi_destroy(&am->base);
+    HFDEA_CALL(rc);
+  }
+  *out = &am->base;
+  return HFDEA_OK;
+}
+
+int hfdea_model_axisymmetric_distort(hfdea_model *m, double amplitude) {
+  axi_model *am = (axi_model *)m;
+  hfdea_mesh_distort(am->mesh, amplitude);
+  for (int e = 0; e < am->mesh->n_elements; e++) {
+    double Rn[9], Zn[9];
+    for (int k = 0; k < 9; k++) {
+      Rn[k] = am->mesh->R[am->mesh->conn[e][k]];
+      Zn[k] = am->mesh->Z[am->mesh->conn[e][k]];
+    }
+    if (hfdea_wall_geometry(Rn, Zn, am->qp[e]) != HFDEA_OK)
+      HFDEA_ERROR(HFDEA_ERR_INPUT, "distortion %g inverts element %d", amplitude, e);
+  }
+  return HFDEA_OK;
+}

@@ -1,0 +1,35 @@
+#include <math.h>
+
+#include "core/constants.h"
+#include "hfdea/status.h"
+#include "material/material.h"
+#include "model/model_impl.h"
+
+int hfdea_model_scales(const hfdea_scenario *s, hfdea_model *m) {
+  const double H = s->geometry.outer_radius - s->geometry.inner_radius;
+  const double mu0 = hfdea_material_mu0(&s->material.hyperelastic);
+  const double eps = HFDEA_EPSILON0 * s->material.relative_permittivity;
+  if (!(H > 0.0) || !(mu0 > 0.0) || !(eps > 0.0))
+    HFDEA_ERROR(HFDEA_ERR_INPUT, "model scales need a wall, a modulus and a permittivity");
+  m->length_scale = H;
+  m->stress_scale = mu0;
+  m->voltage_scale = H * sqrt(mu0 / eps);
+  return HFDEA_OK;
+}
+
+int hfdea_model_create(const hfdea_scenario *s, hfdea_model **out) {
+  *out = NULL;
+  switch (s->model) {
+    case HFDEA_MODEL_AXISYMMETRIC: HFDEA_CALL(hfdea_model_axisymmetric_create(s, out)); break;
+    case HFDEA_MODEL_LONG_FIBER: HFDEA_CALL(hfdea_model_long_fiber_create(s, out)); break;
+    case HFDEA_MODEL_ANALYTIC:
+      HFDEA_ERROR(HFDEA_ERR_INTERNAL, "the analytic model has no discrete unknowns");
+  }
+  return HFDEA_OK;
+}
+
+void hfdea_model_free(hfdea_model **m) {
+  if (!m || !*m) return;
+  (*m)->ops->destroy(*m);
+  *m = NULL;
+}

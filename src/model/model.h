@@ -1,0 +1,91 @@
+/* A model: the discrete equilibrium equations of one fiber description
+ * (axisymmetric r-z FEM, 1-D long fiber) behind one small interface that the
+ * static solver (KINSOL), and later IDA and the small-signal solver, drive.
+ *
+ * Unknowns are non-dimensional: lengths in units of the wall thickness H,
+ * stresses in units of the initial shear modulus mu0, potentials in units of
+ * V_ref = H sqrt(mu0 / ε).  Observables are reported in SI.
+ *
+ * Two global unknowns make the four load cases one pattern:
+ *   w   vertical displacement of the bottom end cap (tied dofs)  -- force or length control
+ *   V_e potential of the inner electrode (tied dofs)             -- voltage or charge control
+ * In "fixed" mode a global unknown's row is replaced by (unknown - target) = 0;
+ * the reaction (clamp force, charge) is then read from the free residual.
+ */
+#ifndef HFDEA_MODEL_H
+#define HFDEA_MODEL_H
+
+#include <stdint.h>
+
+#include "hfdea/scenario.h"
+
+typedef int64_t hfdea_index; /* = sunindextype on Debian's 64-bit-index SUNDIALS */
+
+/* What is prescribed at one static solve. */
+typedef struct hfdea_control {
+  int charge_control;  /* 0: prescribe voltage, 1: prescribe inner-electrode charge   */
+  double voltage;      /* V (voltage control)                                         */
+  double charge;       /* C (charge control)                                          */
+  int length_control;  /* 0: hanging mass hangs free, 1: bottom held at `length`      */
+  double hanging_mass; /* kg (force control)                                          */
+  double length;       /* m, distance between the end caps (length control)          */
+} hfdea_control;
+
+/* Quantities of one state, SI. */
+typedef struct hfdea_observables {
+  double voltage;               /* V   electrode voltage                          */
+  double length;                /* m   distance between the end caps               */
+  double inner_radius;          /* m   at mid-length                               */
+  double outer_radius;          /* m   at mid-length                               */
+  double charge;                /* C   on the inner electrode                      */
+  double inner_charge_density;  /* C/m^2 current, at mid-length                    */
+  double outer_charge_density;  /* C/m^2 current, at mid-length (magnitude)        */
+  double max_field;             /* V/m max true field                              */
+  double clamp_force;           /* N   force the top clamp carries                 */
+  double hold_force;            /* N   force holding the bottom cap (length control) */
+  double lumen_pressure;        /* Pa  sealed core                                 */
+  double bore_volume;           /* m^3 sealed or open: current bore volume          */
+} hfdea_observables;
+
+typedef struct hfdea_model hfdea_model;
+
+typedef struct hfdea_model_ops {
+  const char *name;
+  /* The prescribed loads of the next solves. */
+  int (*set_control)(hfdea_model *m, const hfdea_control *c);
+  /* Unknowns of the reference (undeformed, 0 V) state. */
+  void (*reference_state)(const hfdea_model *m, double *x);
+  /* Residual r(x) of the static equations; > 0 return: inverted element. */
+  int (*residual)(hfdea_model *m, const double *x, double *r);
+  /* Jacobian dr/dx in CSC on the model's fixed pattern: writes colptr, rowval
+   * (always, see SUNMatZero) and values. */
+  int (*jacobian)(hfdea_model *m, const double *x, hfdea_index *colptr, hfdea_index *rowval,
+                  double *values);
+  /* Observables of state x under the current control. */
+  int (*observe)(hfdea_model *m, const double *x, hfdea_observables *obs);
+  void (*destroy)(hfdea_model *m);
+} hfdea_model_ops;
+
+/* Common header of every model; implementations embed it first. */
+struct hfdea_model {
+  const hfdea_model_ops *ops;
+  hfdea_index n;            /* unknowns                                 */
+  hfdea_index nnz;          /* structural nonzeros of the Jacobian      */
+  double length_scale;      /* m   H = B - A                            */
+  double stress_scale;      /* Pa  mu0                                  */
+  double voltage_scale;     /* V   H sqrt(mu0 / ε)                      */
+  double *unknown_scale;    /* n: typical magnitude of each unknown (KINSOL uscale) */
+  hfdea_index w_index;      /* row/column of w                          */
+  hfdea_index ve_index;     /* row/column of V_e                        */
+};
+
+/* Create the model the scenario names (axisymmetric or long-fiber).
+ *   s     in   validated scenario (read, not kept)
+ *   out   out  new model, owned by the caller (hfdea_model_free)
+ * Returns HFDEA_OK, HFDEA_ERR_UNSUPPORTED or HFDEA_ERR_MEMORY. */
+int hfdea_model_create(const hfdea_scenario *s, hfdea_model **out);
+
+/* Free `*m` (may be NULL) and set it to NULL. */
+void hfdea_model_free(hfdea_model **m);
+
+#endif /* HFDEA_MODEL_H */

@@ -1,0 +1,23 @@
+# Tests mirror the source folders; each folder's CMakeLists.txt adds its own.
+# hfdea_add_test(NAME SOURCES... [LABELS ...]) builds one test program
+# against libhfdea (and its private headers) and registers it with ctest.
+function(hfdea_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LABELS;ARGS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src
+                             ${PROJECT_SOURCE_DIR}/tests ${KLU_INCLUDE_DIR})
+  target_link_libraries(${name} PRIVATE hfdea ${MATH_LIBRARY})
+  add_test(NAME ${name} COMMAND ${name} ${T_ARGS}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  if(T_LABELS)
+    set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
+  endif()
+endfunction()
+
+file(GLOB HFDEA_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${HFDEA_TEST_DIRS})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+hfdea_add_test(material_enthalpy SOURCES test_enthalpy.c LABELS material)

@@ -1,0 +1,127 @@
+/* Material point: the analytic gradient and Hessian of the electro-elastic
+ * enthalpy against central finite differences for every hyperelastic model,
+ * and the stresses against closed forms (isochoric tensions, Maxwell stress). */
+#include <string.h>
+
+#include "check.h"
+#include "hfdea/status.h"
+#include "material/material.h"
+
+static hfdea_point_params params_for(hfdea_hyper_model m) {
+  hfdea_point_params prm = {.bulk_modulus = 50.0, .permittivity = 1.3};
+  prm.hyper.model = m;
+  switch (m) {
+    case HFDEA_HYPER_NEO_HOOKEAN: prm.hyper.mu = 1.0; break;
+    case HFDEA_HYPER_MOONEY_RIVLIN: prm.hyper.C10 = 0.39; prm.hyper.C01 = 0.11; break;
+    case HFDEA_HYPER_YEOH: prm.hyper.C10 = 0.5; prm.hyper.C20 = -0.05; prm.hyper.C30 = 0.01; break;
+    case HFDEA_HYPER_GENT: prm.hyper.mu = 1.0; prm.hyper.Jm = 3.0; break;
+  }
+  return prm;
+}
+
+static double psi_at(const hfdea_point_params *prm, const double *x, double p) {
+  hfdea_point_eval e;
+  int rc = hfdea_point_enthalpy(prm, x, p, 0, &e);
+  CHECK(rc == HFDEA_OK);
+  return e.psi;
+}
+
+/* Relative error of analytic derivatives against central differences. */
+static double derivative_error(const hfdea_point_params *prm, const double *x0, double p) {
+  const double h = 1e-6;
+  hfdea_point_eval e0;
+  CHECK(hfdea_point_enthalpy(prm, x0, p, 1, &e0) == HFDEA_OK);
+  double worst = 0.0, scale = 1e-300;
+  for (int i = 0; i < HFDEA_PT_NVAR; i++) {
+    scale = fmax(scale, fabs(e0.dpsi[i]));
+    for (int j = 0; j < HFDEA_PT_NVAR; j++) scale = fmax(scale, fabs(e0.d2psi[i][j]));
+  }
+  for (int j = 0; j < HFDEA_PT_NVAR; j++) {
+    double xp[HFDEA_PT_NVAR], xm[HFDEA_PT_NVAR];
+    memcpy(xp, x0, sizeof xp);
+    memcpy(xm, x0, sizeof xm);
+    xp[j] += h;
+    xm[j] -= h;
+    const double g_fd = (psi_at(prm, xp, p) - psi_at(prm, xm, p)) / (2 * h);
+    worst = fmax(worst, fabs(g_fd - e0.dpsi[j]) / scale);
+    hfdea_point_eval ep, em;
+    CHECK(hfdea_point_enthalpy(prm, xp, p, 0, &ep) == HFDEA_OK);
+    CHECK(hfdea_point_enthalpy(prm, xm, p, 0, &em) == HFDEA_OK);
+    for (int i = 0; i < HFDEA_PT_NVAR; i++) {
+      const double h_fd = (ep.dpsi[i] - em.dpsi[i]) / (2 * h);
+      worst = fmax(worst, fabs(h_fd - e0.d2psi[i][j]) / scale);
+      CHECK(e0.d2psi[i][j] == e0.d2psi[j][i]);
+    }
+    /* mixed x-p derivative */
+    const double dp = 1e-6;
+    hfdea_point_eval eq, er;
+    CHECK(hfdea_point_enthalpy(prm, x0, p + dp, 0, &eq) == HFDEA_OK);
+    CHECK(hfdea_point_enthalpy(prm, x0, p - dp, 0, &er) == HFDEA_OK);
+    worst = fmax(worst, fabs((eq.dpsi[j] - er.dpsi[j]) / (2 * dp) - e0.d2psi_dxdp[j]) / scale);
+    if (j == 0)
+      worst = fmax(worst, fabs((eq.psi - er.psi) / (2 * dp) - e0.dpsi_dp) / scale);
+  }
+  return worst;
+}
+
+int main(void) {
+  const double x_general[HFDEA_PT_NVAR] = {1.12, 0.07, -0.05, 0.93, 1.08, 0.8, -0.3};
+  const double x_nofield[HFDEA_PT_NVAR] = {0.97, -0.04, 0.06, 1.18, 0.91, 0.0, 0.0};
+  for (int m = HFDEA_HYPER_NEO_HOOKEAN; m <= HFDEA_HYPER_GENT; m++) {
+    hfdea_point_params prm = params_for((hfdea_hyper_model)m);
+    const double e1 = derivative_error(&prm, x_general, 0.37);
+    const double e2 = derivative_error(&prm, x_nofield, -0.2);
+    printf("model %d: FD relative error with field %.2e, without %.2e\n", m, e1, e2);
+    CHECK(e1 < 1e-7);
+    CHECK(e2 < 1e-7);
+  }
+
+  /* Isochoric stress at F = diag(λr, λz, λθ), J = 1, p = 0, no field:
+   * Cauchy σ_i = λi ∂Ψ/∂F_ii = m_i - (1/3) Σ m_j (deviatoric tensions). */
+  {
+    hfdea_point_params prm = params_for(HFDEA_HYPER_MOONEY_RIVLIN);
+    const double lr = 0.8, lz = 1.3, lt = 1.0 / (lr * lz);
+    const double x[HFDEA_PT_NVAR] = {lr, 0, 0, lz, lt, 0, 0};
+    hfdea_point_eval e;
+    CHECK(hfdea_point_enthalpy(&prm, x, 0.0, 0, &e) == HFDEA_OK);
+    double lam[3] = {lr, lz, lt}, mt[3];
+    CHECK(hfdea_principal_tensions(&prm.hyper, lam, mt) == HFDEA_OK);
+    const double mean = (mt[0] + mt[1] + mt[2]) / 3.0;
+    CHECK_CLOSE(lr * e.dpsi[HFDEA_PT_FRR], mt[0] - mean, 1e-13);
+    CHECK_CLOSE(lz * e.dpsi[HFDEA_PT_FZZ], mt[1] - mean, 1e-13);
+    CHECK_CLOSE(lt * e.dpsi[HFDEA_PT_FTT], mt[2] - mean, 1e-13);
+    CHECK_CLOSE(e.J, 1.0, 1e-15);
+  }
+
+  /* Maxwell stress and displacement at F = I with a radial field E:
+   * σ_rr = +εE²/2, σ_zz = σ_θθ = -εE²/2, D0 = -∂Ψ/∂E0 = ε E. */
+  {
+    hfdea_point_params prm = params_for(HFDEA_HYPER_NEO_HOOKEAN);
+    const double E = 0.7, eps = prm.permittivity;
+    const double x[HFDEA_PT_NVAR] = {1, 0, 0, 1, 1, E, 0};
+    hfdea_point_eval e;
+    CHECK(hfdea_point_enthalpy(&prm, x, 0.0, 0, &e) == HFDEA_OK);
+    CHECK_CLOSE(e.dpsi[HFDEA_PT_FRR], 0.5 * eps * E * E, 1e-14);
+    CHECK_CLOSE(e.dpsi[HFDEA_PT_FZZ], -0.5 * eps * E * E, 1e-14);
+    CHECK_CLOSE(e.dpsi[HFDEA_PT_FTT], -0.5 * eps * E * E, 1e-14);
+    CHECK_CLOSE(e.dpsi[HFDEA_PT_FRZ], 0.0, 1e-15);
+    CHECK_CLOSE(-e.dpsi[HFDEA_PT_ER], eps * E, 1e-14);
+    /* Stretching the wall radially by λr lowers the reference displacement:
+     * D0_R = ε J C⁻¹ E0 = ε λz λθ / λr E. */
+    const double lr = 0.9, lz = 1.2, lt = 1.05;
+    const double y[HFDEA_PT_NVAR] = {lr, 0, 0, lz, lt, E, 0};
+    CHECK(hfdea_point_enthalpy(&prm, y, 0.0, 0, &e) == HFDEA_OK);
+    CHECK_CLOSE(-e.dpsi[HFDEA_PT_ER], eps * lz * lt / lr * E, 1e-14);
+  }
+
+  /* Inversion and Gent locking are reported as recoverable. */
+  {
+    hfdea_point_params prm = params_for(HFDEA_HYPER_GENT);
+    hfdea_point_eval e;
+    const double inverted[HFDEA_PT_NVAR] = {-0.1, 0, 0, 1, 1, 0, 0};
+    CHECK(hfdea_point_enthalpy(&prm, inverted, 0.0, 1, &e) == HFDEA_RECOVERABLE_INVERTED);
+    const double locked[HFDEA_PT_NVAR] = {0.5, 0, 0, 4.0, 0.5, 0, 0}; /* Ī1-3 > Jm */
+    CHECK(hfdea_point_enthalpy(&prm, locked, 0.0, 1, &e) == HFDEA_RECOVERABLE_INVERTED);
+  }
+  CHECK_DONE();
+}
