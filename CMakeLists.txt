@@ -29,6 +29,8 @@ find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 find_library(MATH_LIBRARY m REQUIRED)
 
 add_compile_options(-Wall -Wextra -Werror)
+# POSIX.1-2008 for clock_gettime, mkdir, fsync and friends; the code is C11 otherwise.
+add_compile_definitions(_POSIX_C_SOURCE=200809L)
 if(HFDEA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)

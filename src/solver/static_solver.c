@@ -1,0 +1,155 @@
+#include "solver/static_solver.h"
+
+#include <kinsol/kinsol.h>
+#include <math.h>
+#include <nvector/nvector_serial.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+#include <time.h>
+
+#include "hfdea/status.h"
+
+/* Convergence: max-norm of the (non-dimensional) residual, and the scaled
+ * step below which Newton has stalled at round-off. */
+#define STATIC_FNORM_TOL 1e-10
+#define STATIC_STEP_TOL 1e-14
+#define STATIC_STALL_ACCEPT 1e-8
+#define STATIC_MAX_STEP 1e12
+enum { STATIC_MAX_NEWTON = 60 };
+
+struct hfdea_static_solver {
+  hfdea_model *model;
+  SUNContext ctx;
+  void *kin;
+  N_Vector x, scale;
+  SUNMatrix J;
+  SUNLinearSolver LS;
+  hfdea_static_stats stats;
+};
+
+static double now_seconds(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int kin_residual(N_Vector x, N_Vector r, void *user) {
+  hfdea_static_solver *s = user;
+  const double t0 = now_seconds();
+  int rc = s->model->ops->residual(s->model, N_VGetArrayPointer(x), N_VGetArrayPointer(r));
+  s->stats.residual_seconds += now_seconds() - t0;
+  s->stats.residual_evals++;
+  if (rc > 0) return 1;  /* inverted element: KINSOL backtracks */
+  return rc < 0 ? -1 : 0;
+}
+
+static int kin_jacobian(N_Vector x, N_Vector r, SUNMatrix J, void *user, N_Vector t1,
+                        N_Vector t2) {
+  (void)r; (void)t1; (void)t2;
+  hfdea_static_solver *s = user;
+  const double t0 = now_seconds();
+  int rc = s->model->ops->jacobian(s->model, N_VGetArrayPointer(x), SUNSparseMatrix_IndexPointers(J),
+                                   SUNSparseMatrix_IndexValues(J), SUNSparseMatrix_Data(J));
+  s->stats.jacobian_seconds += now_seconds() - t0;
+  s->stats.jacobian_evals++;
+  if (rc > 0) return 1;
+  return rc < 0 ? -1 : 0;
+}
+
+/* KINSOL's own messages are folded into hfdea's error trace instead of stderr. */
+static void kin_error_handler(int code, const char *module, const char *function, char *msg,
+                              void *user) {
+  (void)code; (void)module; (void)function; (void)msg; (void)user;
+}
+
+int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out) {
+  *out = NULL;
+  hfdea_static_solver *s = calloc(1, sizeof *s);
+  if (!s) HFDEA_ERROR(HFDEA_ERR_MEMORY, "static solver");
+  s->model = m;
+  int ok = SUNContext_Create(NULL, &s->ctx) == 0;
+  if (ok) ok = (s->x = N_VNew_Serial(m->n, s->ctx)) != NULL;
+  if (ok) ok = (s->scale = N_VNew_Serial(m->n, s->ctx)) != NULL;
+  if (ok) ok = (s->J = SUNSparseMatrix(m->n, m->n, m->nnz, CSC_MAT, s->ctx)) != NULL;
+  if (ok) ok = (s->LS = SUNLinSol_KLU(s->x, s->J, s->ctx)) != NULL;
+  if (ok) ok = (s->kin = KINCreate(s->ctx)) != NULL;
+  if (ok) ok = KINInit(s->kin, kin_residual, s->x) == KIN_SUCCESS;
+  if (ok) ok = KINSetUserData(s->kin, s) == KIN_SUCCESS;
+  if (ok) ok = KINSetLinearSolver(s->kin, s->LS, s->J) == KIN_SUCCESS;
+  if (ok) ok = KINSetJacFn(s->kin, kin_jacobian) == KIN_SUCCESS;
+  if (ok) ok = KINSetMaxSetupCalls(s->kin, 1) == KIN_SUCCESS; /* exact Newton */
+  if (ok) ok = KINSetFuncNormTol(s->kin, STATIC_FNORM_TOL) == KIN_SUCCESS;
+  if (ok) ok = KINSetScaledStepTol(s->kin, STATIC_STEP_TOL) == KIN_SUCCESS;
+  if (ok) ok = KINSetNumMaxIters(s->kin, STATIC_MAX_NEWTON) == KIN_SUCCESS;
+  /* The line search, not a step cap, keeps Newton honest; KINSOL's default
+   * cap (1000 x |u0|) is too small when starting from the reference state. */
+  if (ok) ok = KINSetMaxNewtonStep(s->kin, STATIC_MAX_STEP) == KIN_SUCCESS;
+  if (ok) ok = KINSetErrHandlerFn(s->kin, kin_error_handler, NULL) == KIN_SUCCESS;
+  if (!ok) {
+    hfdea_static_solver_free(&s);
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "setting up KINSOL/KLU for %lld unknowns", (long long)m->n);
+  }
+  double *sc = N_VGetArrayPointer(s->scale);
+  for (hfdea_index i = 0; i < m->n; i++) sc[i] = 1.0 / m->unknown_scale[i];
+  *out = s;
+  return HFDEA_OK;
+}
+
+static const char *kin_flag_text(int flag) {
+  switch (flag) {
+    case KIN_LINESEARCH_NONCONV: return "the line search could not reduce the residual";
+    case KIN_MAXITER_REACHED: return "the Newton iteration limit was reached";
+    case KIN_MXNEWT_5X_EXCEEDED: return "five steps in a row were too large";
+    case KIN_LINESEARCH_BCFAIL: return "the line search failed its beta condition";
+    case KIN_LINSOLV_NO_RECOVERY: return "the Jacobian was singular";
+    case KIN_LSETUP_FAIL: return "the KLU factorization failed (singular Jacobian)";
+    case KIN_LSOLVE_FAIL: return "the KLU solve failed";
+    case KIN_SYSFUNC_FAIL: return "the residual failed";
+    case KIN_FIRST_SYSFUNC_ERR: return "the residual of the initial guess failed (inverted element)";
+    case KIN_REPTD_SYSFUNC_ERR: return "repeated inverted elements";
+    default: return "KINSOL failed";
+  }
+}
+
+int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
+  const hfdea_index n = s->model->n;
+  double *xv = N_VGetArrayPointer(s->x);
+  memcpy(xv, x, sizeof(double) * (size_t)n);
+  const double t0 = now_seconds();
+  int flag = KINSol(s->kin, s->x, KIN_LINESEARCH, s->scale, s->scale);
+  s->stats.solve_seconds += now_seconds() - t0;
+  long iters = 0;
+  KINGetNumNonlinSolvIters(s->kin, &iters);
+  s->stats.newton_iterations = iters;
+  double fnorm = 0.0;
+  KINGetFuncNorm(s->kin, &fnorm);
+  s->stats.final_residual = fnorm;
+  /* KIN_STEP_LT_STPTOL: stalled at round-off; accept only if the residual is small. */
+  const int converged = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
+                        (flag == KIN_STEP_LT_STPTOL && fnorm < STATIC_STALL_ACCEPT);
+  if (!converged)
+    HFDEA_ERROR(HFDEA_ERR_SOLVER, "static equilibrium not found: %s (KINSOL flag %d, %ld iterations, residual %.3g)",
+                kin_flag_text(flag), flag, iters, fnorm);
+  memcpy(x, xv, sizeof(double) * (size_t)n);
+  return HFDEA_OK;
+}
+
+void hfdea_static_solver_stats(const hfdea_static_solver *s, hfdea_static_stats *st) {
+  *st = s->stats;
+}
+
+void hfdea_static_solver_free(hfdea_static_solver **ps) {
+  if (!ps || !*ps) return;
+  hfdea_static_solver *s = *ps;
+  if (s->kin) KINFree(&s->kin);
+  if (s->LS) SUNLinSolFree(s->LS);
+  if (s->J) SUNMatDestroy(s->J);
+  if (s->x) N_VDestroy(s->x);
+  if (s->scale) N_VDestroy(s->scale);
+  if (s->ctx) SUNContext_Free(&s->ctx);
+  free(s);
+  *ps = NULL;
+}

@@ -1,0 +1,34 @@
+/* Static equilibrium of a model: KINSOL Newton with line search, the model's
+ * analytic sparse Jacobian and KLU. */
+#ifndef HFDEA_STATIC_SOLVER_H
+#define HFDEA_STATIC_SOLVER_H
+
+#include "model/model.h"
+
+typedef struct hfdea_static_stats {
+  long newton_iterations;   /* of the last solve                       */
+  long residual_evals;      /* cumulative                              */
+  long jacobian_evals;      /* cumulative                              */
+  double residual_seconds;  /* cumulative wall time in residuals        */
+  double jacobian_seconds;  /* cumulative wall time in Jacobians        */
+  double solve_seconds;     /* cumulative wall time in KINSol           */
+  double final_residual;    /* max-norm of the residual at the end      */
+} hfdea_static_stats;
+
+typedef struct hfdea_static_solver hfdea_static_solver;
+
+/* Create a solver for model `m` (borrowed, must outlive the solver).
+ *   out  out  new solver (hfdea_static_solver_free) */
+int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out);
+
+/* Solve r(x) = 0 under the model's current control.
+ *   x  in/out  initial guess; on HFDEA_OK the solution, else unchanged
+ * Returns HFDEA_OK, or HFDEA_ERR_SOLVER (no convergence: message recorded). */
+int hfdea_static_solver_solve(hfdea_static_solver *s, double *x);
+
+/* Statistics so far. */
+void hfdea_static_solver_stats(const hfdea_static_solver *s, hfdea_static_stats *st);
+
+void hfdea_static_solver_free(hfdea_static_solver **s);
+
+#endif
