@@ -1,6 +1,10 @@
-/* Study dispatch: picks the study and model the scenario asks for. */
+/* Study dispatch: creates the output directory and runs the study the
+ * scenario names. */
 #include "hfdea/study.h"
+
 #include "hfdea/status.h"
+#include "output/output.h"
+#include "study/study_impl.h"
 
 #ifndef HFDEA_VERSION_STRING
 #define HFDEA_VERSION_STRING "unknown"
@@ -9,8 +13,20 @@
 const char *hfdea_version(void) { return HFDEA_VERSION_STRING; }
 
 int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
-  (void)opt;
+  static const hfdea_run_options defaults = {0};
+  if (!opt) opt = &defaults;
+  const char *dir = opt->output_directory ? opt->output_directory : s->output.directory;
+  switch (s->study) {
+    case HFDEA_STUDY_STATIC:
+      HFDEA_CALL(hfdea_output_mkdir(dir));
+      HFDEA_CALL(hfdea_study_static(s, dir, opt));
+      return HFDEA_OK;
+    case HFDEA_STUDY_TRANSIENT:
+    case HFDEA_STUDY_FREQUENCY_RESPONSE:
+    case HFDEA_STUDY_SWEEP:
+      break;
+  }
   HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
-              "study '%s' with model '%s' is not available in hfdea %s yet",
-              hfdea_study_name(s->study), hfdea_model_name(s->model), hfdea_version());
+              "study '%s' is not available in hfdea %s yet (available: static)",
+              hfdea_study_name(s->study), hfdea_version());
 }

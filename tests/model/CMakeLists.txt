@@ -1,1 +1,2 @@
 hfdea_add_test(model_jacobian_fd SOURCES test_jacobian_fd.c LABELS model)
+hfdea_add_test(model_longtube_agreement SOURCES test_longtube_agreement.c LABELS model verification)

@@ -1,0 +1,110 @@
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "hfdea/status.h"
+#include "output/output.h"
+
+enum { CSV_NUMBER_CHARS = 32 };
+
+struct hfdea_csv {
+  FILE *f;
+  int n_columns;
+  char path[1024];
+  char *row; /* one row's text, written with a single fwrite */
+  size_t row_capacity;
+};
+
+int hfdea_output_mkdir(const char *path) {
+  char buf[4096];
+  if (strlen(path) >= sizeof buf) HFDEA_ERROR(HFDEA_ERR_IO, "path too long: %s", path);
+  strcpy(buf, path);
+  for (char *p = buf + 1; *p; p++) {
+    if (*p != '/') continue;
+    *p = '\0';
+    if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+      HFDEA_ERROR(HFDEA_ERR_IO, "cannot create directory %s: %s", buf, strerror(errno));
+    *p = '/';
+  }
+  if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+    HFDEA_ERROR(HFDEA_ERR_IO, "cannot create directory %s: %s", buf, strerror(errno));
+  struct stat st;
+  if (stat(buf, &st) != 0 || !S_ISDIR(st.st_mode))
+    HFDEA_ERROR(HFDEA_ERR_IO, "%s exists and is not a directory", buf);
+  return HFDEA_OK;
+}
+
+int hfdea_output_path(char *out, size_t n, const char *dir, const char *file) {
+  int len = snprintf(out, n, "%s/%s", dir, file);
+  if (len < 0 || (size_t)len >= n) HFDEA_ERROR(HFDEA_ERR_IO, "path too long: %s/%s", dir, file);
+  return HFDEA_OK;
+}
+
+int hfdea_csv_open(const char *path, const char *const *columns, int n_columns, hfdea_csv **out) {
+  *out = NULL;
+  hfdea_csv *c = calloc(1, sizeof *c);
+  if (!c) HFDEA_ERROR(HFDEA_ERR_MEMORY, "csv writer");
+  c->n_columns = n_columns;
+  snprintf(c->path, sizeof c->path, "%s", path);
+  c->row_capacity = (size_t)n_columns * CSV_NUMBER_CHARS + 256;
+  c->row = malloc(c->row_capacity);
+  c->f = fopen(path, "w");
+  if (!c->row || !c->f) {
+    int err = errno;
+    hfdea_csv_close(&c);
+    HFDEA_ERROR(HFDEA_ERR_IO, "cannot write %s: %s", path, strerror(err));
+  }
+  for (int i = 0; i < n_columns; i++) fprintf(c->f, "%s%s", i ? "," : "", columns[i]);
+  fputc('\n', c->f);
+  if (fflush(c->f) != 0) HFDEA_ERROR(HFDEA_ERR_IO, "cannot write %s", path);
+  *out = c;
+  return HFDEA_OK;
+}
+
+static int csv_emit(hfdea_csv *c, const double *v, int text_column, const char *text) {
+  size_t len = 0;
+  const size_t text_len = text ? strlen(text) : 0;
+  if (c->row_capacity < (size_t)c->n_columns * CSV_NUMBER_CHARS + text_len + 8) {
+    size_t cap = (size_t)c->n_columns * CSV_NUMBER_CHARS + text_len + 256;
+    char *r = realloc(c->row, cap);
+    if (!r) HFDEA_ERROR(HFDEA_ERR_MEMORY, "csv row");
+    c->row = r;
+    c->row_capacity = cap;
+  }
+  for (int i = 0; i < c->n_columns; i++) {
+    if (i) c->row[len++] = ',';
+    if (i == text_column) {
+      memcpy(c->row + len, text, text_len);
+      len += text_len;
+    } else if (isfinite(v[i])) {
+      len += (size_t)snprintf(c->row + len, c->row_capacity - len, "%.17g", v[i]);
+    } else {
+      len += (size_t)snprintf(c->row + len, c->row_capacity - len, "nan");
+    }
+  }
+  c->row[len++] = '\n';
+  if (fwrite(c->row, 1, len, c->f) != len || fflush(c->f) != 0)
+    HFDEA_ERROR(HFDEA_ERR_IO, "cannot write %s", c->path);
+  return HFDEA_OK;
+}
+
+int hfdea_csv_row(hfdea_csv *c, const double *values) { return csv_emit(c, values, -1, NULL); }
+
+int hfdea_csv_row_text(hfdea_csv *c, const double *values, int text_column, const char *text) {
+  return csv_emit(c, values, text_column, text);
+}
+
+int hfdea_csv_close(hfdea_csv **pc) {
+  if (!pc || !*pc) return HFDEA_OK;
+  hfdea_csv *c = *pc;
+  int bad = c->f && fclose(c->f) != 0;
+  char path[sizeof c->path];
+  memcpy(path, c->path, sizeof path);
+  free(c->row);
+  free(c);
+  *pc = NULL;
+  if (bad) HFDEA_ERROR(HFDEA_ERR_IO, "cannot close %s", path);
+  return HFDEA_OK;
+}

@@ -1,0 +1,59 @@
+/* Output files: the output directory, CSV tables written and flushed a whole
+ * row at a time (a killed run leaves a valid file), and a small JSON writer
+ * for summary.json (written to a temporary file and renamed into place). */
+#ifndef HFDEA_OUTPUT_H
+#define HFDEA_OUTPUT_H
+
+#include <stdio.h>
+
+/* Create `path` and its parents (like mkdir -p).  HFDEA_ERR_IO on failure. */
+int hfdea_output_mkdir(const char *path);
+
+/* Join directory and file name into `out` (size `n`). HFDEA_ERR_IO if too long. */
+int hfdea_output_path(char *out, size_t n, const char *dir, const char *file);
+
+/* ---- CSV --------------------------------------------------------------- */
+typedef struct hfdea_csv hfdea_csv;
+
+/* Create (truncate) `path` and write the header row.
+ *   columns   in   n_columns column names
+ *   out       out  writer (hfdea_csv_close) */
+int hfdea_csv_open(const char *path, const char *const *columns, int n_columns, hfdea_csv **out);
+
+/* Append one row of numbers (`%.17g`, C locale) and flush it. */
+int hfdea_csv_row(hfdea_csv *c, const double *values);
+
+/* Append one row whose `text_column` is a string and the others numbers. */
+int hfdea_csv_row_text(hfdea_csv *c, const double *values, int text_column, const char *text);
+
+/* Close and free `*c` (may be NULL); sets it to NULL. HFDEA_ERR_IO if the close fails. */
+int hfdea_csv_close(hfdea_csv **c);
+
+/* ---- JSON -------------------------------------------------------------- */
+enum { HFDEA_JSON_MAX_DEPTH = 32 };
+typedef struct hfdea_json {
+  FILE *f;
+  int depth;
+  int after_key;                    /* a key was written: its value follows    */
+  int first[HFDEA_JSON_MAX_DEPTH];  /* no member written yet at this depth     */
+} hfdea_json;
+
+void hfdea_json_begin(hfdea_json *j, FILE *f);           /* opens the top object */
+void hfdea_json_key(hfdea_json *j, const char *key);    /* then a value call     */
+void hfdea_json_object(hfdea_json *j);                  /* opens a nested object */
+void hfdea_json_array(hfdea_json *j);
+void hfdea_json_close_object(hfdea_json *j);
+void hfdea_json_close_array(hfdea_json *j);
+void hfdea_json_number(hfdea_json *j, double v);        /* null for NaN/inf      */
+void hfdea_json_integer(hfdea_json *j, long long v);
+void hfdea_json_string(hfdea_json *j, const char *s);
+void hfdea_json_bool(hfdea_json *j, int v);
+/* Raw JSON text as the value (e.g. from hfdea_scenario_write_json into a buffer). */
+void hfdea_json_raw(hfdea_json *j, const char *text);
+void hfdea_json_end(hfdea_json *j);                     /* closes the top object */
+
+/* Write `path` atomically: `write(f, ctx)` fills a temporary file that is then
+ * renamed over `path`. */
+int hfdea_output_write_atomic(const char *path, int (*write)(FILE *f, void *ctx), void *ctx);
+
+#endif

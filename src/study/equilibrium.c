@@ -1,0 +1,154 @@
+/* Equilibrium backends: FEM model + KINSOL, or the analytic long tube. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analytic/longtube.h"
+#include "core/constants.h"
+#include "hfdea/status.h"
+#include "material/material.h"
+#include "solver/static_solver.h"
+#include "study/study_impl.h"
+
+struct hfdea_equilibrium {
+  const hfdea_scenario *scenario;
+  /* FEM */
+  hfdea_model *model;
+  hfdea_static_solver *solver;
+  double *x, *x_trial;
+  /* analytic */
+  int analytic;
+  hfdea_longtube_params tube;
+  hfdea_longtube_state state;
+  int have_state;
+  long analytic_iterations;
+  double voltage_scale;
+};
+
+int hfdea_equilibrium_create(const hfdea_scenario *s, hfdea_equilibrium **out) {
+  *out = NULL;
+  hfdea_equilibrium *e = calloc(1, sizeof *e);
+  if (!e) HFDEA_ERROR(HFDEA_ERR_MEMORY, "equilibrium");
+  e->scenario = s;
+  const double eps = HFDEA_EPSILON0 * s->material.relative_permittivity;
+  if (s->model == HFDEA_MODEL_ANALYTIC) {
+    e->analytic = 1;
+    e->tube = (hfdea_longtube_params){.hyper = s->material.hyperelastic,
+                                      .A = s->geometry.inner_radius,
+                                      .B = s->geometry.outer_radius,
+                                      .permittivity = eps,
+                                      .sealed = s->core.type == HFDEA_CORE_SEALED,
+                                      .sealed_a2lz = 0.0};
+    int rc = hfdea_longtube_check(&e->tube);
+    if (rc != HFDEA_OK) {
+      free(e);
+      HFDEA_CALL(rc);
+    }
+    e->voltage_scale = (s->geometry.outer_radius - s->geometry.inner_radius) *
+                       sqrt(hfdea_material_mu0(&s->material.hyperelastic) / eps);
+    *out = e;
+    return HFDEA_OK;
+  }
+  int rc = hfdea_model_create(s, &e->model);
+  if (rc == HFDEA_OK) rc = hfdea_static_solver_create(e->model, &e->solver);
+  if (rc == HFDEA_OK) {
+    e->x = malloc(sizeof(double) * (size_t)e->model->n);
+    e->x_trial = malloc(sizeof(double) * (size_t)e->model->n);
+    if (!e->x || !e->x_trial) rc = HFDEA_ERR_MEMORY;
+  }
+  if (rc != HFDEA_OK) {
+    hfdea_equilibrium_free(&e);
+    HFDEA_CALL(rc);
+  }
+  e->model->ops->reference_state(e->model, e->x);
+  e->voltage_scale = e->model->voltage_scale;
+  *out = e;
+  return HFDEA_OK;
+}
+
+double hfdea_equilibrium_voltage_scale(const hfdea_equilibrium *e) { return e->voltage_scale; }
+
+/* Wall weight (N): the analytic tube reports the section at mid-length, which
+ * carries the mass and half the wall; the clamp carries all of it. */
+static double wall_weight(const hfdea_scenario *s) {
+  const hfdea_geometry *g = &s->geometry;
+  return s->material.density * s->load.gravity * HFDEA_PI *
+         (g->outer_radius * g->outer_radius - g->inner_radius * g->inner_radius) * g->length;
+}
+
+static int analytic_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_observables *o) {
+  const hfdea_scenario *s = e->scenario;
+  const double L0 = s->geometry.length, Ww = wall_weight(s);
+  const double F = c->hanging_mass * s->load.gravity + 0.5 * Ww;
+  const double lz = c->length / L0, Q = c->charge / L0;
+  const hfdea_longtube_state *guess = e->have_state ? &e->state : NULL;
+  hfdea_longtube_state st;
+  int rc;
+  if (c->charge_control)
+    rc = c->length_control ? hfdea_longtube_solve_length_charge(&e->tube, Q, lz, guess, &st)
+                           : hfdea_longtube_solve_force_charge(&e->tube, Q, F, guess, &st);
+  else
+    rc = c->length_control ? hfdea_longtube_solve_length(&e->tube, c->voltage, lz, guess, &st)
+                           : hfdea_longtube_solve_force(&e->tube, c->voltage, F, guess, &st);
+  if (rc != HFDEA_OK) HFDEA_CALL(rc);
+  e->state = st;
+  e->have_state = 1;
+  e->analytic_iterations += st.newton_iterations;
+  memset(o, 0, sizeof *o);
+  o->voltage = st.voltage;
+  o->length = st.lambda_z * L0;
+  o->inner_radius = st.a;
+  o->outer_radius = st.b;
+  o->charge = st.charge_per_ref_length * L0;
+  o->inner_charge_density = st.inner_charge_density;
+  o->outer_charge_density = st.outer_charge_density;
+  o->max_field = st.max_field;
+  o->hold_force = st.axial_force - 0.5 * Ww;
+  o->clamp_force = o->hold_force + Ww;
+  o->lumen_pressure = st.lumen_pressure;
+  o->bore_volume = HFDEA_PI * st.a * st.a * o->length;
+  return HFDEA_OK;
+}
+
+int hfdea_equilibrium_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_observables *o) {
+  if (e->analytic) return analytic_solve(e, c, o);
+  hfdea_model *m = e->model;
+  HFDEA_CALL(m->ops->set_control(m, c));
+  memcpy(e->x_trial, e->x, sizeof(double) * (size_t)m->n);
+  /* Start the prescribed global unknowns at their targets: continuation from
+   * the last state, shifted to the new load. */
+  if (!c->charge_control) e->x_trial[m->ve_index] = c->voltage / m->voltage_scale;
+  HFDEA_CALL(hfdea_static_solver_solve(e->solver, e->x_trial));
+  HFDEA_CALL(m->ops->observe(m, e->x_trial, o));
+  memcpy(e->x, e->x_trial, sizeof(double) * (size_t)m->n);
+  return HFDEA_OK;
+}
+
+void hfdea_equilibrium_get_stats(const hfdea_equilibrium *e, hfdea_equilibrium_stats *st) {
+  memset(st, 0, sizeof *st);
+  if (e->analytic) {
+    st->newton_iterations = e->analytic_iterations;
+    return;
+  }
+  hfdea_static_stats ss;
+  hfdea_static_solver_stats(e->solver, &ss);
+  st->newton_iterations = ss.newton_iterations_total;
+  st->residual_evals = ss.residual_evals;
+  st->jacobian_evals = ss.jacobian_evals;
+  st->residual_seconds = ss.residual_seconds;
+  st->jacobian_seconds = ss.jacobian_seconds;
+  st->solve_seconds = ss.solve_seconds;
+  st->n_unknowns = (long)e->model->n;
+  st->nnz = (long)e->model->nnz;
+}
+
+void hfdea_equilibrium_free(hfdea_equilibrium **pe) {
+  if (!pe || !*pe) return;
+  hfdea_equilibrium *e = *pe;
+  hfdea_static_solver_free(&e->solver);
+  hfdea_model_free(&e->model);
+  free(e->x);
+  free(e->x_trial);
+  free(e);
+  *pe = NULL;
+}
