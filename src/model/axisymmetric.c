@@ -531,3 +531,24 @@ int hfdea_model_axisymmetric_distort(hfdea_model *m, double amplitude) {
   }
   return HFDEA_OK;
 }
+
+int hfdea_model_axisymmetric_node_count(const hfdea_model *m) {
+  return ((const axi_model *)m)->mesh->n_nodes;
+}
+
+int hfdea_model_axisymmetric_nodal(const hfdea_model *m, const double *x, int node,
+                                   hfdea_nodal_values *out) {
+  const axi_model *am = (const axi_model *)m;
+  const hfdea_mesh *mesh = am->mesh;
+  if (node < 0 || node >= mesh->n_nodes) HFDEA_ERROR(HFDEA_ERR_INTERNAL, "node %d", node);
+  const double H = m->length_scale;
+  const hfdea_index *d = am->node_dof[node];
+  out->R = mesh->R[node] * H;
+  out->Z = mesh->Z[node] * H;
+  out->ur = (d[0] >= 0 ? x[d[0]] : 0.0) * H;
+  out->uz = (d[1] >= 0 ? x[d[1]] : 0.0) * H;
+  out->phi = (d[2] >= 0 ? x[d[2]] : 0.0) * m->voltage_scale;
+  out->has_pressure = d[3] >= 0;
+  out->p = (d[3] >= 0 ? x[d[3]] : 0.0) * m->stress_scale;
+  return HFDEA_OK;
+}

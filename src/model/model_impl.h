@@ -15,4 +15,17 @@ int hfdea_model_long_fiber_create(const hfdea_scenario *s, hfdea_model **out);
 /* Verification only: distort the axisymmetric mesh's interior nodes. */
 int hfdea_model_axisymmetric_distort(hfdea_model *m, double amplitude);
 
+/* Values at one node of the axisymmetric mesh, SI. */
+typedef struct hfdea_nodal_values {
+  double R, Z;        /* reference position          */
+  double ur, uz;      /* displacement                */
+  double phi;         /* potential                   */
+  int has_pressure;   /* corner node                 */
+  double p;           /* pressure (corner nodes)     */
+} hfdea_nodal_values;
+
+int hfdea_model_axisymmetric_node_count(const hfdea_model *m);
+int hfdea_model_axisymmetric_nodal(const hfdea_model *m, const double *x, int node,
+                                   hfdea_nodal_values *out);
+
 #endif
