@@ -124,6 +124,7 @@ int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
   long iters = 0;
   KINGetNumNonlinSolvIters(s->kin, &iters);
   s->stats.newton_iterations = iters;
+  s->stats.newton_iterations_total += iters;
   double fnorm = 0.0;
   KINGetFuncNorm(s->kin, &fnorm);
   s->stats.final_residual = fnorm;

@@ -7,6 +7,7 @@
 
 typedef struct hfdea_static_stats {
   long newton_iterations;   /* of the last solve                       */
+  long newton_iterations_total; /* cumulative                          */
   long residual_evals;      /* cumulative                              */
   long jacobian_evals;      /* cumulative                              */
   double residual_seconds;  /* cumulative wall time in residuals        */

@@ -79,7 +79,10 @@ static double wall_weight(const hfdea_scenario *s) {
 static int analytic_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_observables *o) {
   const hfdea_scenario *s = e->scenario;
   const double L0 = s->geometry.length, Ww = wall_weight(s);
-  const double F = c->hanging_mass * s->load.gravity + 0.5 * Ww;
+  double F = c->hanging_mass * s->load.gravity + 0.5 * Ww;
+  if (s->core.type == HFDEA_CORE_SEALED) /* the liquid hangs on the bottom cap */
+    F += s->core.liquid_density * s->load.gravity * HFDEA_PI * s->geometry.inner_radius *
+         s->geometry.inner_radius * L0;
   const double lz = c->length / L0, Q = c->charge / L0;
   const hfdea_longtube_state *guess = e->have_state ? &e->state : NULL;
   hfdea_longtube_state st;
@@ -103,7 +106,7 @@ static int analytic_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_ob
   o->inner_charge_density = st.inner_charge_density;
   o->outer_charge_density = st.outer_charge_density;
   o->max_field = st.max_field;
-  o->hold_force = st.axial_force - 0.5 * Ww;
+  o->hold_force = st.axial_force - 0.5 * Ww; /* mass (+ liquid) on the bottom cap */
   o->clamp_force = o->hold_force + Ww;
   o->lumen_pressure = st.lumen_pressure;
   o->bore_volume = HFDEA_PI * st.a * st.a * o->length;

@@ -40,6 +40,7 @@ static double jacobian_error(hfdea_model *m, const double *x0) {
 
 int main(void) {
   const char *names[] = {"neo-hookean", "mooney-rivlin", "yeoh", "gent"};
+  for (int model = 0; model < 2; model++)
   for (int core = 0; core < 2; core++)
     for (int hm = HFDEA_HYPER_NEO_HOOKEAN; hm <= HFDEA_HYPER_GENT; hm++)
       for (int volt = 0; volt < 2; volt++) {
@@ -49,9 +50,14 @@ int main(void) {
         s.mesh.radial_elements = 2;
         s.mesh.axial_elements = 3;
         s.geometry.length = 0.5e-3; /* short: the mesh stays well shaped */
-        s.electrodes.outer_coverage[0] = 0.2; /* fringe field at the edge */
-        s.electrodes.outer_coverage[1] = 0.9;
-        s.ends.top = HFDEA_END_CLAMPED;
+        if (model == 0) {
+          s.electrodes.outer_coverage[0] = 0.2; /* fringe field at the edge */
+          s.electrodes.outer_coverage[1] = 0.9;
+          s.ends.top = HFDEA_END_CLAMPED;
+        } else {
+          s.model = HFDEA_MODEL_LONG_FIBER;
+          s.mesh.radial_elements = 3;
+        }
         if (core) {
           s.core.type = HFDEA_CORE_SEALED;
           s.core.liquid_density = 1500;
@@ -60,7 +66,7 @@ int main(void) {
         hfdea_model *m = NULL;
         CHECK(hfdea_model_create(&s, &m) == HFDEA_OK);
         if (!m) continue;
-        CHECK(hfdea_model_axisymmetric_distort(m, 0.15) == HFDEA_OK);
+        if (model == 0) CHECK(hfdea_model_axisymmetric_distort(m, 0.15) == HFDEA_OK);
         double *x = malloc(sizeof *x * (size_t)m->n);
         srand(12345u + (unsigned)(hm * 7 + core * 3 + volt));
         for (hfdea_index i = 0; i < m->n; i++) x[i] = 0.04 * ((double)rand() / RAND_MAX - 0.5);
@@ -72,8 +78,8 @@ int main(void) {
                              .length = 0.6e-3};
           CHECK(m->ops->set_control(m, &c) == HFDEA_OK);
           const double e = jacobian_error(m, x);
-          printf("%-13s %-6s V%s mode %d (charge %d, length %d): n = %lld, rel. error %.2e\n",
-                 names[hm], core ? "sealed" : "open", volt ? ">0" : "=0", mode, mode & 1,
+          printf("%-12s %-13s %-6s V%s mode %d (charge %d, length %d): n = %lld, rel. error %.2e\n",
+                 m->ops->name, names[hm], core ? "sealed" : "open", volt ? ">0" : "=0", mode, mode & 1,
                  (mode >> 1) & 1, (long long)m->n, e);
           CHECK(e < 1e-6);
         }

@@ -16,9 +16,10 @@ typedef struct geometry_case {
 } geometry_case;
 
 /* Solve 0 V (loaded) then each level; returns the largest relative difference. */
-static double compare(const hfdea_scenario *base, int nr, double vmax, int print) {
+static double compare(const hfdea_scenario *base, hfdea_model_type model, int nr, double vmax,
+                      int print) {
   hfdea_scenario fem = *base, ana = *base;
-  fem.model = HFDEA_MODEL_AXISYMMETRIC;
+  fem.model = model;
   fem.mesh.radial_elements = nr;
   ana.model = HFDEA_MODEL_ANALYTIC;
   hfdea_equilibrium *ef = NULL, *ea = NULL;
@@ -101,9 +102,12 @@ int main(void) {
     const double vmax = cases[i].hyper == HFDEA_HYPER_GENT ? 700.0 : 2000.0;
     printf("%s, A = %g um, B = %g um, up to %g V, 8 radial elements:\n", cases[i].name,
            cases[i].A * 1e6, cases[i].B * 1e6, vmax);
-    const double worst = compare(&s, 8, vmax, 1);
-    printf("  largest relative difference %.3e\n", worst);
+    const double worst = compare(&s, HFDEA_MODEL_AXISYMMETRIC, 8, vmax, 1);
+    printf("  axisymmetric: largest relative difference %.3e\n", worst);
     CHECK(worst < 1e-5);
+    const double worst1d = compare(&s, HFDEA_MODEL_LONG_FIBER, 32, vmax, 0);
+    printf("  long-fiber, 32 radial elements: largest relative difference %.3e\n", worst1d);
+    CHECK(worst1d < 1e-7);
   }
 
   /* convergence of the inner radius at 2 kV, fiber I */
@@ -115,6 +119,7 @@ int main(void) {
   s.mesh.axial_elements = 2;
   const int nrs[] = {1, 2, 4};
   double err[3];
+  printf("axisymmetric, fiber I at 2 kV, radial refinement:\n");
   for (int k = 0; k < 3; k++) {
     err[k] = inner_radius_error(&s, nrs[k], 2000.0);
     printf("radial elements %d: inner-radius relative error %.3e", nrs[k], err[k]);
