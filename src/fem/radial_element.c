@@ -2,6 +2,8 @@
 
 #include <string.h>
 
+#include "fem/bmatrix.h"
+
 #include "hfdea/status.h"
 
 void hfdea_radial_point_geometry(double R0, double R1, double xi, hfdea_radial_qp *q) {
@@ -40,11 +42,7 @@ void hfdea_radial_point_state(const hfdea_radial_qp *q, double L0, const double 
   if (p) *p = q->Np[0] * ue[RAD_P] + q->Np[1] * ue[RAD_P + 1];
 }
 
-typedef struct bcol {
-  int n;
-  int var[2];
-  double coef[2];
-} bcol;
+typedef hfdea_bcol bcol;
 
 int hfdea_radial_element(const hfdea_point_params *prm, const hfdea_radial_qp qp[HFDEA_GAUSS_1D],
                          double L0, const double ue[RAD_NLOC], double re[RAD_NLOC], double *Ke) {
@@ -62,10 +60,10 @@ int hfdea_radial_element(const hfdea_point_params *prm, const hfdea_radial_qp qp
     if (rc != HFDEA_OK) return rc;
     bcol B[7];
     for (int k = 0; k < 3; k++) {
-      B[k] = (bcol){2, {HFDEA_PT_FRR, HFDEA_PT_FTT}, {q->dNdR[k], q->N[k] / q->R}};
-      B[3 + k] = (bcol){1, {HFDEA_PT_ER, 0}, {-q->dNdR[k], 0}};
+      B[k] = (bcol){2, {HFDEA_PT_FRR, HFDEA_PT_FTT, 0}, {q->dNdR[k], q->N[k] / q->R, 0}};
+      B[3 + k] = (bcol){1, {HFDEA_PT_ER, 0, 0}, {-q->dNdR[k], 0, 0}};
     }
-    B[6] = (bcol){1, {HFDEA_PT_FZZ, 0}, {-1.0 / L0, 0}};
+    B[6] = (bcol){1, {HFDEA_PT_FZZ, 0, 0}, {-1.0 / L0, 0, 0}};
     /* L0 ∫ ... R dR: the axial length multiplies every term */
     const double w = q->weight * L0;
     for (int i = 0; i < 7; i++) {

@@ -3,6 +3,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "fem/bmatrix.h"
+
 #include "hfdea/status.h"
 
 int hfdea_wall_point_geometry(const double Rn[9], const double Zn[9], double xi, double eta,
@@ -66,13 +68,7 @@ void hfdea_wall_point_state(const hfdea_wall_qp *q, const double ue[WALL_NLOC],
   }
 }
 
-/* Sparse columns of B = ∂x/∂(local dof): each Q2 dof moves at most 3 of the
- * 7 point variables. */
-typedef struct bcol {
-  int n;
-  int var[3];
-  double coef[3];
-} bcol;
+typedef hfdea_bcol bcol;
 
 static void build_b(const hfdea_wall_qp *q, bcol B[27]) {
   for (int k = 0; k < 9; k++) {

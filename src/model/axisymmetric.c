@@ -16,6 +16,7 @@
 
 #include "core/constants.h"
 #include "fem/csc_pattern.h"
+#include "fem/visco_qp.h"
 #include "fem/wall_element.h"
 #include "hfdea/status.h"
 #include "material/material.h"
@@ -63,6 +64,16 @@ typedef struct axi_model {
   double mass_force;      /* m g / (2π μ0 H²)                             */
   double w_target, ve_target, charge_load;
   hfdea_index (*node_dof)[4]; /* node -> dof of u_r, u_z, φ, p (or DOF_*) */
+  /* dynamics */
+  double mass_density;    /* ρ H²/μ0 (s²)                                  */
+  double hanging_mass_scale; /* 1/(2π μ0 H): kg -> scaled (s²)            */
+  double damping;         /* scaled drag on w (s)                          */
+  int n_branches;
+  double branch_G[HFDEA_MAX_BRANCHES], branch_tau[HFDEA_MAX_BRANCHES];
+  unsigned char *is_disp;
+  hfdea_index n_mass, *mass_row, *mass_col;
+  double *mass_val;
+  hfdea_index n_int, n_int_pairs, *int_row, *int_col;
   double *work_residual;  /* n                                            */
   /* work */
   double ue[WALL_NLOC], re[WALL_NLOC], Ke[WALL_NLOC * WALL_NLOC];
@@ -329,10 +340,21 @@ static void axi_destroy(hfdea_model *m) {
   free(am->edge_Z);
   free(am->edge_slot);
   free(am->work_residual);
+  free(am->is_disp);
+  free(am->mass_row);
+  free(am->mass_col);
+  free(am->mass_val);
+  free(am->int_row);
+  free(am->int_col);
   free(m->unknown_scale);
   hfdea_csc_pattern_release(&am->pattern);
   free(am);
 }
+
+static int axi_dynamics(hfdea_model *m, hfdea_dynamics *d);
+static int axi_internal_relaxed(hfdea_model *m, const double *x, double *A);
+static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, double *r,
+                             double *gA, double *jac);
 
 static const hfdea_model_ops axi_ops = {
     .name = "axisymmetric",
@@ -341,6 +363,9 @@ static const hfdea_model_ops axi_ops = {
     .residual = axi_residual,
     .jacobian = axi_jacobian,
     .observe = axi_observe,
+    .dynamics = axi_dynamics,
+    .internal_relaxed = axi_internal_relaxed,
+    .internal_eval = axi_internal_eval,
     .destroy = axi_destroy,
 };
 
@@ -494,6 +519,14 @@ int hfdea_model_axisymmetric_create(const hfdea_scenario *s, hfdea_model **out) 
   am->prm.bulk_modulus = s->material.bulk_modulus / mu0;
   am->prm.permittivity = 1.0;
   am->body_force = s->material.density * s->load.gravity * H / mu0;
+  am->mass_density = s->material.density * H * H / mu0;
+  am->hanging_mass_scale = 1.0 / (HFDEA_TWO_PI * mu0 * H);
+  am->damping = s->load.mass_damping / (HFDEA_TWO_PI * mu0 * H);
+  am->n_branches = s->material.n_branches;
+  for (int k = 0; k < s->material.n_branches; k++) {
+    am->branch_G[k] = s->material.branch[k].shear_modulus / mu0;
+    am->branch_tau[k] = s->material.branch[k].relaxation_time;
+  }
   am->sealed = s->core.type == HFDEA_CORE_SEALED;
   if (am->sealed) {
     am->G0 = 0.5 * am->A * am->A * am->L0;
@@ -550,5 +583,166 @@ int hfdea_model_axisymmetric_nodal(const hfdea_model *m, const double *x, int no
   out->phi = (d[2] >= 0 ? x[d[2]] : 0.0) * m->voltage_scale;
   out->has_pressure = d[3] >= 0;
   out->p = (d[3] >= 0 ? x[d[3]] : 0.0) * m->stress_scale;
+  return HFDEA_OK;
+}
+
+/* ---- dynamics ------------------------------------------------------------ */
+
+enum { AXI_NU = 18 }; /* displacement dofs of an element: u_r(9), u_z(9) */
+
+/* Local element dof of displacement dof k (0..17). */
+static int axi_udof(int k) { return k < 9 ? WALL_UR + k : WALL_UZ + (k - 9); }
+
+/* B columns of the 18 displacement dofs at a point. */
+static void axi_ucols(const hfdea_wall_qp *q, hfdea_bcol B[AXI_NU]) {
+  for (int k = 0; k < 9; k++) {
+    B[k] = (hfdea_bcol){3, {HFDEA_PT_FRR, HFDEA_PT_FRZ, HFDEA_PT_FTT},
+                        {q->dNdR[k], q->dNdZ[k], q->N[k] / q->R}};
+    B[9 + k] = (hfdea_bcol){2, {HFDEA_PT_FZR, HFDEA_PT_FZZ, 0}, {q->dNdR[k], q->dNdZ[k], 0}};
+  }
+}
+
+/* Internal-variable index of (element, Gauss point, branch, component). */
+static hfdea_index axi_aidx(const axi_model *am, int e, int g, int k, int c) {
+  return (((hfdea_index)e * HFDEA_GAUSS_2D + g) * am->n_branches + k) * HFDEA_SYM4_N + c;
+}
+
+/* Pairs of one element: the uu block, then per (point, branch) uA, Au, AA. */
+static hfdea_index axi_pairs_per_element(const axi_model *am) {
+  return AXI_NU * AXI_NU +
+         (hfdea_index)HFDEA_GAUSS_2D * am->n_branches * (2 * AXI_NU * HFDEA_SYM4_N + HFDEA_SYM4_N);
+}
+
+static int axi_build_dynamics(axi_model *am) {
+  const hfdea_mesh *mesh = am->mesh;
+  const hfdea_index n = am->base.n;
+  am->is_disp = calloc((size_t)n, 1);
+  const size_t nm = (size_t)mesh->n_elements * 2 * 81 + 1;
+  am->mass_row = malloc(sizeof(hfdea_index) * nm);
+  am->mass_col = malloc(sizeof(hfdea_index) * nm);
+  am->mass_val = malloc(sizeof(double) * nm);
+  if (!am->is_disp || !am->mass_row || !am->mass_col || !am->mass_val)
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "mass matrix");
+  for (int nd = 0; nd < mesh->n_nodes; nd++)
+    for (int f = 0; f < 2; f++)
+      if (am->node_dof[nd][f] >= 0) am->is_disp[am->node_dof[nd][f]] = 1;
+  am->is_disp[am->base.w_index] = 1;
+  /* consistent mass: the same scalar block for u_r and u_z */
+  hfdea_index c = 0;
+  for (int e = 0; e < mesh->n_elements; e++)
+    for (int f = 0; f < 2; f++)
+      for (int a = 0; a < 9; a++)
+        for (int b = 0; b < 9; b++) {
+          const hfdea_index i = am->ldof[e][(f ? WALL_UZ : WALL_UR) + a];
+          const hfdea_index j = am->ldof[e][(f ? WALL_UZ : WALL_UR) + b];
+          if (i < 0 || j < 0) continue;
+          double v = 0;
+          for (int g = 0; g < HFDEA_GAUSS_2D; g++)
+            v += am->qp[e][g].weight * am->qp[e][g].N[a] * am->qp[e][g].N[b];
+          am->mass_row[c] = i;
+          am->mass_col[c] = j;
+          am->mass_val[c++] = am->mass_density * v;
+        }
+  /* the last entry is the hanging mass on w (set from the control) */
+  am->mass_row[c] = am->mass_col[c] = am->base.w_index;
+  am->mass_val[c++] = 0.0;
+  am->n_mass = c;
+  /* internal variables and their Jacobian pairs */
+  am->n_int = am->n_branches ? axi_aidx(am, mesh->n_elements, 0, 0, 0) : 0;
+  if (!am->n_branches) return HFDEA_OK;
+  const hfdea_index per = axi_pairs_per_element(am);
+  am->n_int_pairs = per * mesh->n_elements;
+  am->int_row = malloc(sizeof(hfdea_index) * (size_t)am->n_int_pairs);
+  am->int_col = malloc(sizeof(hfdea_index) * (size_t)am->n_int_pairs);
+  if (!am->int_row || !am->int_col) HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal pattern");
+  for (int e = 0; e < mesh->n_elements; e++) {
+    hfdea_index *row = am->int_row + per * e, *col = am->int_col + per * e, p = 0;
+    for (int i = 0; i < AXI_NU; i++)
+      for (int j = 0; j < AXI_NU; j++, p++) {
+        row[p] = am->ldof[e][axi_udof(i)];
+        col[p] = am->ldof[e][axi_udof(j)];
+      }
+    for (int g = 0; g < HFDEA_GAUSS_2D; g++)
+      for (int k = 0; k < am->n_branches; k++) {
+        const hfdea_index a0 = n + axi_aidx(am, e, g, k, 0);
+        for (int i = 0; i < AXI_NU; i++)
+          for (int m = 0; m < HFDEA_SYM4_N; m++, p++) {
+            row[p] = am->ldof[e][axi_udof(i)];
+            col[p] = a0 + m;
+          }
+        for (int m = 0; m < HFDEA_SYM4_N; m++)
+          for (int i = 0; i < AXI_NU; i++, p++) {
+            row[p] = a0 + m;
+            col[p] = am->ldof[e][axi_udof(i)];
+          }
+        for (int m = 0; m < HFDEA_SYM4_N; m++, p++) row[p] = col[p] = a0 + m;
+      }
+  }
+  return HFDEA_OK;
+}
+
+static int axi_dynamics(hfdea_model *m, hfdea_dynamics *d) {
+  axi_model *am = (axi_model *)m;
+  if (!am->is_disp) HFDEA_CALL(axi_build_dynamics(am));
+  am->mass_val[am->n_mass - 1] = am->control.hanging_mass * am->hanging_mass_scale;
+  *d = (hfdea_dynamics){.is_displacement = am->is_disp, .n_mass = am->n_mass,
+                        .mass_row = am->mass_row, .mass_col = am->mass_col,
+                        .mass_val = am->mass_val, .w_damping = am->damping,
+                        .n_internal = am->n_int, .n_internal_pairs = am->n_int_pairs,
+                        .internal_row = am->int_row, .internal_col = am->int_col};
+  return HFDEA_OK;
+}
+
+static int axi_internal_relaxed(hfdea_model *m, const double *x, double *A) {
+  axi_model *am = (axi_model *)m;
+  for (int e = 0; e < am->mesh->n_elements; e++) {
+    gather(am->ldof[e], WALL_NLOC, x, am->ue);
+    for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
+      double pt[HFDEA_PT_NVAR];
+      hfdea_wall_point_state(&am->qp[e][g], am->ue, pt, NULL);
+      double cinv[HFDEA_SYM4_N];
+      if (hfdea_maxwell_relaxed(pt, cinv) != HFDEA_OK)
+        HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element %d in the initial state", e);
+      for (int k = 0; k < am->n_branches; k++)
+        for (int c = 0; c < HFDEA_SYM4_N; c++) A[axi_aidx(am, e, g, k, c)] = cinv[c];
+    }
+  }
+  return HFDEA_OK;
+}
+
+static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, double *r,
+                             double *gA, double *jac) {
+  axi_model *am = (axi_model *)m;
+  const hfdea_index per = axi_pairs_per_element(am);
+  for (int e = 0; e < am->mesh->n_elements; e++) {
+    gather(am->ldof[e], WALL_NLOC, x, am->ue);
+    double r_u[AXI_NU] = {0};
+    double *J = jac ? jac + per * e : NULL;
+    double *K_uu = J, *blocks = J ? J + AXI_NU * AXI_NU : NULL;
+    if (J) memset(K_uu, 0, sizeof(double) * AXI_NU * AXI_NU);
+    for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
+      const hfdea_wall_qp *q = &am->qp[e][g];
+      double pt[HFDEA_PT_NVAR];
+      hfdea_wall_point_state(q, am->ue, pt, NULL);
+      hfdea_bcol B[AXI_NU];
+      axi_ucols(q, B);
+      for (int k = 0; k < am->n_branches; k++) {
+        const hfdea_index a0 = axi_aidx(am, e, g, k, 0);
+        double *K_uA = blocks, *K_Au = blocks ? blocks + AXI_NU * HFDEA_SYM4_N : NULL;
+        int rc = hfdea_visco_qp(am->branch_G[k], am->branch_tau[k], pt, A + a0, B, AXI_NU,
+                                q->weight, r_u, gA + a0, K_uu, K_uA, K_Au);
+        if (rc != HFDEA_OK) return rc;
+        if (blocks) {
+          double *K_AA = K_Au + HFDEA_SYM4_N * AXI_NU;
+          for (int c = 0; c < HFDEA_SYM4_N; c++) K_AA[c] = 1.0 / am->branch_tau[k];
+          blocks = K_AA + HFDEA_SYM4_N;
+        }
+      }
+    }
+    for (int i = 0; i < AXI_NU; i++) {
+      const hfdea_index gi = am->ldof[e][axi_udof(i)];
+      if (gi >= 0) r[gi] += r_u[i];
+    }
+  }
   return HFDEA_OK;
 }

@@ -49,6 +49,21 @@ typedef struct hfdea_observables {
 
 typedef struct hfdea_model hfdea_model;
 
+/* The dynamic extension of a model, for the transient DAE (solver/transient.c).
+ * "Extended" indices number the static unknowns 0..n-1 and then the internal
+ * (viscoelastic) variables n..n+n_internal-1.  All arrays are owned by the model. */
+typedef struct hfdea_dynamics {
+  const unsigned char *is_displacement; /* n: 1 where the unknown gets a velocity    */
+  hfdea_index n_mass;                   /* consistent mass entries (static indices) */
+  const hfdea_index *mass_row, *mass_col;
+  const double *mass_val;               /* scaled: ρ H²/μ0 ∫ N N R, s²              */
+  double w_damping;                     /* drag on w, scaled (s)                    */
+  hfdea_index n_internal;               /* Maxwell-branch variables                 */
+  hfdea_index n_internal_pairs;         /* Jacobian entries of the internal terms   */
+  const hfdea_index *internal_row;      /* extended row, or -1 (skipped entry)      */
+  const hfdea_index *internal_col;      /* extended column, or -1                   */
+} hfdea_dynamics;
+
 typedef struct hfdea_model_ops {
   const char *name;
   /* The prescribed loads of the next solves. */
@@ -63,6 +78,15 @@ typedef struct hfdea_model_ops {
                   double *values);
   /* Observables of state x under the current control. */
   int (*observe)(hfdea_model *m, const double *x, hfdea_observables *obs);
+  /* Dynamic extension under the current control (mass of the hanging load). */
+  int (*dynamics)(hfdea_model *m, hfdea_dynamics *d);
+  /* Relaxed internal variables A = C̄⁻¹ of state x (n_internal values). */
+  int (*internal_relaxed)(hfdea_model *m, const double *x, double *A);
+  /* Viscoelastic terms at (x, A): r_static += overstress forces (n), gA =
+   * (A - C̄⁻¹)/τ (n_internal), jac = the n_internal_pairs Jacobian values
+   * (∂(r_static, gA)/∂(x, A)), or NULL. > 0 return: inverted element. */
+  int (*internal_eval)(hfdea_model *m, const double *x, const double *A, double *r_static,
+                       double *gA, double *jac);
   void (*destroy)(hfdea_model *m);
 } hfdea_model_ops;
 

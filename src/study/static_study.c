@@ -115,7 +115,7 @@ static int capacitance(static_run *r, const hfdea_control *c, const hfdea_observ
 static int write_level(static_run *r, hfdea_csv *csv, const hfdea_control *c,
                        const hfdea_observables *o, int newton) {
   const hfdea_observables *z = &r->ref;
-  double C;
+  double C = 0.0;
   HFDEA_CALL(capacitance(r, c, o, &C));
   const double row[N_STEADY] = {
       o->voltage,

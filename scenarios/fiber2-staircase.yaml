@@ -1,0 +1,70 @@
+# Fiber II of the paper (hfdea-paper.md, Table 1 and Table 2): a hollow silicone
+# fiber with an ionic-liquid core electrode and a carbon-grease outer electrode,
+# hung with a 0.6 g weight and driven 0 -> 2 kV in 250 V steps.
+#
+# Values marked "paper" come from the paper; every other value is our choice
+# and its comment says why.
+hfdea: 1
+name: fiber2-staircase
+description: Fiber II of Table 1, 0.6 g load, 0 to 2 kV in 250 V steps of 5 s
+geometry:
+  outer_radius: 303 um        # paper, Table 1
+  inner_radius: 222 um        # paper, Table 1 (wall 81 um follows)
+  # Not in the paper.  The fibers are microscale in section but were hung in
+  # front of a camera and tracked by video (Tracker), which needs a length of
+  # centimetres; 20 mm is a typical free length for such a rig.  Strains do not
+  # depend on it for full-length electrodes (the long-tube limit).
+  length: 20 mm
+material:
+  # paper, Table 2: two-parameter Mooney-Rivlin fit, mu0 = 2 (C10 + C01) = 163.6 kPa
+  hyperelastic: {model: mooney-rivlin, C10: 64.5 kPa, C01: 17.3 kPa}
+  # Not in the paper: ~1000 mu0 makes the silicone nearly incompressible
+  # (Poisson's ratio 0.4995), as rubber is, while keeping the mixed u-p problem
+  # well conditioned.
+  bulk_modulus: 163.6 MPa
+  # Not in the paper: PDMS is about 970 kg/m^3; 1000 is within 3 % and gravity
+  # on the wall is tiny next to the 0.6 g weight anyway.
+  density: 1000 kg/m^3
+  # Measured by DRS in the paper but the number is not given.  Thiol-ene
+  # cross-linked PDMS/silicone elastomers are typically 2.7-3.0 at low
+  # frequency (Sylgard 184: 2.7-2.8); we take 2.8.
+  relative_permittivity: 2.8
+core: {type: open}            # the paper's COMSOL model: traction-free bore
+ends: {top: sliding, bottom: sliding}
+electrodes:
+  outer_coverage: [0.0, 1.0]  # carbon grease over the whole length
+  series_resistance: 0 ohm    # not in the paper: an ideal source
+  leakage_conductivity: 0 S/m # not in the paper: an ideal dielectric
+load:
+  # paper: "pre-strained by 20% using a 0.6 g weight".  Note: with mu0 = 163.6 kPa
+  # and fiber II's section pi (303^2 - 222^2) um^2 = 0.133 mm^2, the 0.6 g
+  # weight (5.9 mN) gives a nominal stress of ~44 kPa, i.e. only ~9 % stretch
+  # in this model, not the 20 % the paper reports.  To reproduce the paper's
+  # condition instead, use `--set load.prestretch=1.2` (hfdea then solves for
+  # the mass that gives it).
+  hanging_mass: 0.6 g
+  gravity: 9.81 m/s^2
+  mass_damping: 0 N s/m       # not in the paper: no drag on the weight
+protocol:
+  type: staircase             # paper: increments of 250 V up to 2 kV
+  start: 0 V
+  step: 250 V
+  max: 2 kV
+  # Not in the paper: 5 s per level lets the (elastic) fiber and the hanging
+  # mass settle well before the next step, as the video recordings did.
+  dwell: 5 s
+  # Not in the paper: 1 ms ramps between levels avoid an infinitely fast jump
+  # while being much faster than the mechanical response.
+  rise_time: 1 ms
+  down: false
+study: transient
+model: axisymmetric
+# Not in the paper (COMSOL mesh unknown): 4 quadratic elements through the
+# 81 um wall and 40 along the 20 mm resolve the uniform state and the end zones.
+mesh: {radial_elements: 4, axial_elements: 40, order: 2}
+solver: {rtol: 1.0e-6, atol: 1.0e-10, max_step: 0 s}
+output:
+  directory: out/fiber2-staircase
+  history_interval: 1 ms
+  fields: [steps]             # one snapshot at the end of each level
+  plots: true

@@ -1,0 +1,235 @@
+/* hfdea run / hfdea validate. */
+#define _POSIX_C_SOURCE 200809L
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli/cli.h"
+#include "hfdea/scenario.h"
+#include "hfdea/status.h"
+#include "hfdea/study.h"
+
+/* Parsed arguments shared by run and validate. */
+typedef struct cli_args {
+  const char **files;
+  int n_files;
+  hfdea_override *set;
+  int n_set;
+  const char *output;
+  int quiet;
+  int help;
+} cli_args;
+
+static void args_free(cli_args *a) {
+  free(a->files);
+  for (int i = 0; i < a->n_set; i++) free((char *)a->set[i].key);
+  free(a->set);
+  memset(a, 0, sizeof *a);
+}
+
+/* Split "KEY=VALUE" into a new override (key allocated, value points into arg). */
+static int add_set(cli_args *a, const char *cmd, const char *arg) {
+  const char *eq = arg ? strchr(arg, '=') : NULL;
+  if (!eq || eq == arg) {
+    fprintf(stderr, "hfdea %s: --set needs KEY=VALUE (found '%s'; expected e.g. --set "
+            "geometry.inner_radius=\"150 um\")\n", cmd, arg ? arg : "");
+    return CLI_EXIT_BAD_INPUT;
+  }
+  char *key = malloc((size_t)(eq - arg) + 1);
+  if (!key) return CLI_EXIT_INTERNAL;
+  memcpy(key, arg, (size_t)(eq - arg));
+  key[eq - arg] = '\0';
+  a->set[a->n_set].key = key;
+  a->set[a->n_set].value = eq + 1;
+  a->n_set++;
+  return CLI_EXIT_OK;
+}
+
+/* Parse argv (argv[0] is the subcommand).  `with_run` enables -o and --quiet. */
+static int parse_args(int argc, char **argv, int with_run, cli_args *a) {
+  static const char *const run_opts[] = {"--set", "--output", "-o", "--quiet", "-q", "--help",
+                                         NULL};
+  static const char *const validate_opts[] = {"--set", "--help", NULL};
+  const char *cmd = argv[0];
+  memset(a, 0, sizeof *a);
+  a->files = calloc((size_t)argc, sizeof *a->files);
+  a->set = calloc((size_t)argc, sizeof *a->set);
+  if (!a->files || !a->set) return CLI_EXIT_INTERNAL;
+  int only_files = 0;
+  for (int i = 1; i < argc; i++) {
+    const char *arg = argv[i];
+    if (only_files || arg[0] != '-' || !strcmp(arg, "-")) {
+      a->files[a->n_files++] = arg;
+    } else if (!strcmp(arg, "--")) {
+      only_files = 1;
+    } else if (!strcmp(arg, "--help") || !strcmp(arg, "-h")) {
+      a->help = 1;
+    } else if (!strcmp(arg, "--set") || !strcmp(arg, "-s")) {
+      if (i + 1 >= argc) {
+        fprintf(stderr, "hfdea %s: --set needs KEY=VALUE\n", cmd);
+        return CLI_EXIT_BAD_INPUT;
+      }
+      int rc = add_set(a, cmd, argv[++i]);
+      if (rc) return rc;
+    } else if (!strncmp(arg, "--set=", 6)) {
+      int rc = add_set(a, cmd, arg + 6);
+      if (rc) return rc;
+    } else if (with_run && (!strcmp(arg, "-o") || !strcmp(arg, "--output"))) {
+      if (i + 1 >= argc || !argv[i + 1][0]) {
+        fprintf(stderr, "hfdea %s: %s needs a directory\n", cmd, arg);
+        return CLI_EXIT_BAD_INPUT;
+      }
+      a->output = argv[++i];
+    } else if (with_run && !strncmp(arg, "--output=", 9) && arg[9]) {
+      a->output = arg + 9;
+    } else if (with_run && (!strcmp(arg, "--quiet") || !strcmp(arg, "-q"))) {
+      a->quiet = 1;
+    } else {
+      return cli_unknown_option(cmd, arg, with_run ? run_opts : validate_opts);
+    }
+  }
+  return CLI_EXIT_OK;
+}
+
+void cli_help_run(FILE *out) {
+  fprintf(out,
+          "hfdea run -- validate a scenario, run its study and write the outputs\n"
+          "\n"
+          "Usage:\n"
+          "  hfdea run FILE [-o DIR] [--set KEY=VALUE]... [--quiet]\n"
+          "\n"
+          "The whole scenario (with every override) is checked before anything is written:\n"
+          "a bad input leaves the output directory untouched. The study named by `study:`\n"
+          "(transient, static, frequency-response or sweep) then runs and writes\n"
+          "history.csv, steady.csv, bode.csv or sweep.csv, summary.json, fields/ and\n"
+          "plots/ into the output directory (default: output.directory of the file).\n"
+          "\n"
+          "Options:\n"
+          "  -o, --output DIR     write the outputs into DIR instead of output.directory\n"
+          "  --set KEY=VALUE      override one key as if written in the file, e.g.\n"
+          "                       --set material.relative_permittivity=3.2\n"
+          "                       --set geometry.inner_radius=\"150 um\"\n"
+          "                       --set electrodes.outer_coverage=\"[0.1, 0.9]\"\n"
+          "                       (repeatable; the same checks as the file)\n"
+          "  -q, --quiet          print nothing but errors (no progress bar)\n"
+          "  -h, --help           this help\n"
+          "\n"
+          "Examples:\n"
+          "  hfdea run scenarios/fiber1-staircase.yaml\n"
+          "  hfdea run scenarios/fiber1-staircase.yaml -o out/f1 --set load.prestretch=1.2\n"
+          "\n"
+          "Exit codes:\n"
+          "  0  the study finished\n"
+          "  2  bad input: the messages say file:line:column, the key, what was found\n"
+          "     and what was expected (nothing was written)\n"
+          "  3  the simulation stopped (physical event such as breakdown, or the solver\n"
+          "     failed); the outputs so far are kept and summary.json says what happened\n"
+          "  4  internal error\n");
+}
+
+void cli_help_validate(FILE *out) {
+  fprintf(out,
+          "hfdea validate -- check scenario files and print them fully resolved\n"
+          "\n"
+          "Usage:\n"
+          "  hfdea validate FILE... [--set KEY=VALUE]...\n"
+          "\n"
+          "Each FILE is parsed and checked like `hfdea run` would (units, unknown keys,\n"
+          "ranges, cross-field rules); every error of every file is printed to stderr as\n"
+          "file:line:column: key.path: what (found ...; expected ...).\n"
+          "Each valid file is printed to stdout as YAML with every default filled in and\n"
+          "every value in SI units -- a scenario file that loads back to the same thing.\n"
+          "\n"
+          "Options:\n"
+          "  --set KEY=VALUE   override a key in every FILE (repeatable)\n"
+          "  -h, --help        this help\n"
+          "\n"
+          "Examples:\n"
+          "  hfdea validate scenarios/*.yaml\n"
+          "  hfdea validate fiber.yaml --set protocol.max=\"3 kV\" > resolved.yaml\n"
+          "\n"
+          "Exit codes:\n"
+          "  0  every file is valid\n"
+          "  2  at least one file is invalid or unreadable\n"
+          "  4  internal error\n");
+}
+
+/* Load one file; print its diagnostics.  Returns an exit code. */
+static int load_one(const char *file, const cli_args *a, hfdea_scenario **s) {
+  hfdea_diagnostics *d = hfdea_diagnostics_create();
+  if (!d) return CLI_EXIT_INTERNAL;
+  int rc = hfdea_scenario_load(file, a->set, a->n_set, s, d);
+  if (rc != HFDEA_OK) {
+    hfdea_diagnostics_print(d, stderr);
+    if (hfdea_diagnostics_count(d) == 0 || rc == HFDEA_ERR_MEMORY || rc == HFDEA_ERR_INTERNAL)
+      hfdea_error_print(stderr);
+    else
+      hfdea_error_clear();
+    int n = hfdea_diagnostics_count(d);
+    if (rc == HFDEA_ERR_INPUT)
+      fprintf(stderr, "%s: %d error%s\n", file, n, n == 1 ? "" : "s");
+  }
+  hfdea_diagnostics_free(&d);
+  return rc == HFDEA_OK ? CLI_EXIT_OK : hfdea_status_exit_code(rc);
+}
+
+int cli_validate(int argc, char **argv) {
+  cli_args a;
+  int rc = parse_args(argc, argv, 0, &a);
+  if (rc == CLI_EXIT_OK && a.help) {
+    cli_help_validate(stdout);
+  } else if (rc == CLI_EXIT_OK && a.n_files == 0) {
+    fprintf(stderr, "hfdea validate: no scenario file given\nTry 'hfdea validate --help'.\n");
+    rc = CLI_EXIT_BAD_INPUT;
+  } else if (rc == CLI_EXIT_OK) {
+    for (int i = 0; i < a.n_files; i++) {
+      hfdea_scenario *s = NULL;
+      int one = load_one(a.files[i], &a, &s);
+      if (one == CLI_EXIT_OK) {
+        if (a.n_files > 1) printf("%s# %s\n", i ? "---\n" : "", a.files[i]);
+        if (hfdea_scenario_write_yaml(s, stdout) != HFDEA_OK) {
+          hfdea_error_print(stderr);
+          one = CLI_EXIT_INTERNAL;
+        }
+      }
+      hfdea_scenario_free(&s);
+      if (one > rc) rc = one;
+    }
+    fflush(stdout);
+  }
+  args_free(&a);
+  return rc;
+}
+
+int cli_run(int argc, char **argv) {
+  cli_args a;
+  int rc = parse_args(argc, argv, 1, &a);
+  if (rc == CLI_EXIT_OK && a.help) {
+    cli_help_run(stdout);
+  } else if (rc == CLI_EXIT_OK && a.n_files != 1) {
+    fprintf(stderr, "hfdea run: %s (found %d files; expected exactly one)\nTry 'hfdea run "
+            "--help'.\n", a.n_files ? "one scenario at a time" : "no scenario file given",
+            a.n_files);
+    rc = CLI_EXIT_BAD_INPUT;
+  } else if (rc == CLI_EXIT_OK) {
+    hfdea_scenario *s = NULL;
+    rc = load_one(a.files[0], &a, &s);
+    if (rc == CLI_EXIT_OK) {
+      hfdea_run_options opt;
+      memset(&opt, 0, sizeof opt);
+      opt.output_directory = a.output;
+      opt.quiet = a.quiet;
+      opt.progress = isatty(fileno(stderr)) && !a.quiet;
+      int st = hfdea_study_run(s, &opt);
+      if (st != HFDEA_OK) {
+        hfdea_error_print(stderr);
+        rc = hfdea_status_exit_code(st);
+      }
+    }
+    hfdea_scenario_free(&s);
+  }
+  args_free(&a);
+  return rc;
+}

@@ -1,0 +1,98 @@
+/* hfdea -- the command-line entry point: subcommand dispatch, help, version. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "hfdea/study.h"
+#include "scenario/scenario_impl.h"
+
+typedef struct command {
+  const char *name;
+  int (*run)(int argc, char **argv);
+  void (*help)(FILE *out);
+} command;
+
+static const command commands_[] = {
+    {"run", cli_run, cli_help_run},
+    {"validate", cli_validate, cli_help_validate},
+};
+enum { N_COMMANDS = (int)(sizeof commands_ / sizeof commands_[0]) };
+
+void cli_help_main(FILE *out) {
+  fprintf(out,
+          "hfdea %s -- simulate hollow-fiber dielectric elastomer actuators\n"
+          "\n"
+          "A scenario file (YAML) describes one fiber: geometry, material, load, the\n"
+          "voltage protocol and the study to run. hfdea validates it, runs the study and\n"
+          "writes CSV histories, steady-state curves, summary.json, VTK fields and plots.\n"
+          "\n"
+          "Usage:\n"
+          "  hfdea run FILE [-o DIR] [--set KEY=VALUE]... [--quiet]\n"
+          "  hfdea validate FILE... [--set KEY=VALUE]...\n"
+          "  hfdea COMMAND --help\n"
+          "  hfdea --help | --version\n"
+          "\n"
+          "Commands:\n"
+          "  run        validate a scenario, then run its study and write the outputs\n"
+          "  validate   check scenario files and print each one fully resolved (YAML)\n"
+          "\n"
+          "Examples:\n"
+          "  hfdea validate scenarios/fiber1-staircase.yaml\n"
+          "  hfdea run scenarios/fiber1-staircase.yaml -o out/fiber1\n"
+          "  hfdea run fiber.yaml --set geometry.inner_radius=\"150 um\" --set load.prestretch=1.2\n"
+          "\n"
+          "Exit codes:\n"
+          "  0  ok\n"
+          "  1  checks failed\n"
+          "  2  bad input (scenario file, arguments, data)\n"
+          "  3  the simulation stopped on a physical event or a solver failure\n"
+          "     (outputs so far are kept and valid)\n"
+          "  4  internal error\n",
+          hfdea_version());
+}
+
+int cli_unknown_option(const char *cmd, const char *option, const char *const *known) {
+  int n = 0;
+  while (known[n]) n++;
+  const char *best = hfdea_closest_word(option, known, n);
+  fprintf(stderr, "hfdea %s: unknown option '%s'", cmd, option);
+  if (best) fprintf(stderr, "; did you mean '%s'?", best);
+  fprintf(stderr, "\nTry 'hfdea %s --help'.\n", cmd);
+  return CLI_EXIT_BAD_INPUT;
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2) {
+    cli_help_main(stderr);
+    return CLI_EXIT_BAD_INPUT;
+  }
+  const char *cmd = argv[1];
+  if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+    if (!strcmp(cmd, "help") && argc > 2) {
+      for (int i = 0; i < N_COMMANDS; i++)
+        if (!strcmp(argv[2], commands_[i].name)) {
+          commands_[i].help(stdout);
+          return CLI_EXIT_OK;
+        }
+    }
+    cli_help_main(stdout);
+    return CLI_EXIT_OK;
+  }
+  if (!strcmp(cmd, "--version") || !strcmp(cmd, "-V")) {
+    printf("hfdea %s\n", hfdea_version());
+    return CLI_EXIT_OK;
+  }
+  for (int i = 0; i < N_COMMANDS; i++)
+    if (!strcmp(cmd, commands_[i].name)) return commands_[i].run(argc - 1, argv + 1);
+  const char *names[N_COMMANDS + 3];
+  int n = 0;
+  for (int i = 0; i < N_COMMANDS; i++) names[n++] = commands_[i].name;
+  names[n++] = "--help";
+  names[n++] = "--version";
+  names[n] = NULL;
+  const char *best = hfdea_closest_word(cmd, names, n);
+  fprintf(stderr, "hfdea: unknown %s '%s'", cmd[0] == '-' ? "option" : "command", cmd);
+  if (best) fprintf(stderr, "; did you mean '%s'?", best);
+  fprintf(stderr, "\nCommands: run, validate. Try 'hfdea --help'.\n");
+  return CLI_EXIT_BAD_INPUT;
+}

@@ -1,0 +1,40 @@
+#include "fem/visco_qp.h"
+
+#include "hfdea/status.h"
+
+int hfdea_visco_qp(double G, double tau, const double x[HFDEA_PT_NVAR],
+                   const double A[HFDEA_SYM4_N], const hfdea_bcol *B, int nloc, double weight,
+                   double *r_u, double g_A[HFDEA_SYM4_N], double *K_uu, double *K_uA,
+                   double *K_Au) {
+  hfdea_maxwell_eval ev;
+  double cinv[HFDEA_SYM4_N], dcinv[HFDEA_SYM4_N][HFDEA_PT_NVAR];
+  int rc = hfdea_maxwell_point(G, x, A, K_uu != NULL, &ev);
+  if (rc != HFDEA_OK) return rc;
+  rc = hfdea_cbar_inverse(x, cinv, K_uu ? dcinv : NULL);
+  if (rc != HFDEA_OK) return rc;
+  for (int m = 0; m < HFDEA_SYM4_N; m++) g_A[m] = (A[m] - cinv[m]) / tau;
+  for (int i = 0; i < nloc; i++) {
+    double s = 0;
+    for (int a = 0; a < B[i].n; a++) s += B[i].coef[a] * ev.dpsi[B[i].var[a]];
+    r_u[i] += weight * s;
+  }
+  if (!K_uu) return HFDEA_OK;
+  for (int i = 0; i < nloc; i++) {
+    for (int j = 0; j < nloc; j++) {
+      double h = 0;
+      for (int a = 0; a < B[i].n; a++)
+        for (int b = 0; b < B[j].n; b++)
+          h += B[i].coef[a] * ev.d2psi[B[i].var[a]][B[j].var[b]] * B[j].coef[b];
+      K_uu[i * nloc + j] += weight * h;
+    }
+    for (int m = 0; m < HFDEA_SYM4_N; m++) {
+      double h = 0;
+      for (int a = 0; a < B[i].n; a++) h += B[i].coef[a] * ev.d2psi_dA[B[i].var[a]][m];
+      K_uA[i * HFDEA_SYM4_N + m] = weight * h;
+      double d = 0;
+      for (int a = 0; a < B[i].n; a++) d += dcinv[m][B[i].var[a]] * B[i].coef[a];
+      K_Au[m * nloc + i] = -d / tau;
+    }
+  }
+  return HFDEA_OK;
+}

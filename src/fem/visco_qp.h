@@ -1,0 +1,27 @@
+/* Viscoelastic (Maxwell-branch) contributions of one quadrature point to the
+ * element equations, for any element whose displacement dofs map to the
+ * point variables through sparse B columns. */
+#ifndef HFDEA_FEM_VISCO_QP_H
+#define HFDEA_FEM_VISCO_QP_H
+
+#include "fem/bmatrix.h"
+#include "material/material.h"
+
+/* Blocks of one branch at one point, accumulated (+=) into caller arrays.
+ *   G, tau   in   branch modulus (scaled) and relaxation time (s)
+ *   x        in   point variables (F, E0)
+ *   A        in   the branch's internal variable at this point
+ *   B        in   nloc sparse columns (the element's displacement dofs)
+ *   weight   in   quadrature weight (incl. R and the Jacobian determinant)
+ *   r_u      i/o  nloc: + weight Bᵀ ∂Ψv/∂F
+ *   g_A      out  4: (A - C̄⁻¹)/τ, the evolution residual without dA/dt
+ *   K_uu     i/o  nloc x nloc row-major, + weight Bᵀ ∂²Ψv/∂F² B   (NULL: skip all K)
+ *   K_uA     out  nloc x 4: weight Bᵀ ∂²Ψv/∂F∂A
+ *   K_Au     out  4 x nloc: -(1/τ) ∂C̄⁻¹/∂F B  (the A-A block is I/τ)
+ * Returns HFDEA_OK or HFDEA_RECOVERABLE_INVERTED. */
+int hfdea_visco_qp(double G, double tau, const double x[HFDEA_PT_NVAR],
+                   const double A[HFDEA_SYM4_N], const hfdea_bcol *B, int nloc, double weight,
+                   double *r_u, double g_A[HFDEA_SYM4_N], double *K_uu, double *K_uA,
+                   double *K_Au);
+
+#endif

@@ -1,0 +1,76 @@
+/* Test helper: run a program with arguments, capture its stdout and stderr.
+ * Header-only (static functions) so tests in several folders can share it. */
+#ifndef HFDEA_TEST_SPAWN_H
+#define HFDEA_TEST_SPAWN_H
+
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+typedef struct spawn_result {
+  int exit_code; /* -1 if the program did not exit normally (crash, signal) */
+  char *out;     /* captured stdout (NUL-terminated, malloc'ed)          */
+  char *err;     /* captured stderr                                     */
+} spawn_result;
+
+/* Read a whole file into a new NUL-terminated string ("" if unreadable). */
+static char *spawn_slurp(const char *path) {
+  FILE *f = fopen(path, "rb");
+  size_t cap = 4096, n = 0;
+  char *buf = malloc(cap);
+  if (!buf) return NULL;
+  if (f) {
+    size_t m;
+    while ((m = fread(buf + n, 1, cap - n - 1, f)) > 0) {
+      n += m;
+      if (cap - n - 1 == 0) {
+        cap *= 2;
+        char *b = realloc(buf, cap);
+        if (!b) break;
+        buf = b;
+      }
+    }
+    fclose(f);
+  }
+  buf[n] = '\0';
+  return buf;
+}
+
+/* Run argv[0] with argv (NULL-terminated); `scratch` is a path prefix for the
+ * capture files.  Returns the exit code (also in r->exit_code). */
+static int spawn_run(char *const argv[], const char *scratch, spawn_result *r) {
+  char out_path[4096 + 16], err_path[4096 + 16];
+  snprintf(out_path, sizeof out_path, "%s.stdout", scratch);
+  snprintf(err_path, sizeof err_path, "%s.stderr", scratch);
+  fflush(NULL);
+  pid_t pid = fork();
+  if (pid == 0) {
+    int fo = open(out_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int fe = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fo < 0 || fe < 0) _exit(127);
+    dup2(fo, 1);
+    dup2(fe, 2);
+    execv(argv[0], argv);
+    _exit(127);
+  }
+  int status = 0;
+  r->exit_code = -1;
+  if (pid > 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status))
+    r->exit_code = WEXITSTATUS(status);
+  r->out = spawn_slurp(out_path);
+  r->err = spawn_slurp(err_path);
+  remove(out_path);
+  remove(err_path);
+  return r->exit_code;
+}
+
+static void spawn_free(spawn_result *r) {
+  free(r->out);
+  free(r->err);
+  r->out = r->err = NULL;
+}
+
+#endif /* HFDEA_TEST_SPAWN_H */

@@ -1,0 +1,11 @@
+# expect: 8:1 material.relative_permittivity
+hfdea: 1
+name: m
+geometry:
+  inner_radius: 142 um
+  outer_radius: 235 um
+  length: 20 mm
+material:
+  hyperelastic: {model: mooney-rivlin, C10: 64.5 kPa, C01: 17.3 kPa}
+load:
+  hanging_mass: 0.6 g

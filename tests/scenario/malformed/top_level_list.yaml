@@ -1,0 +1,3 @@
+# expect: 2:1 file
+- hfdea: 1
+- name: m

@@ -1,0 +1,129 @@
+/* Unit conversion: every unit of the contract gives the exact SI value (the
+ * correctly rounded decimal, i.e. what the C literal gives); wrong dimensions
+ * are errors naming the expected dimension; NaN, infinities, overflow, empty
+ * strings and trailing junk are rejected. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "hfdea/scenario.h"
+#include "hfdea/status.h"
+#include "scenario/scenario_impl.h"
+
+static int failures_ = 0;
+
+#define CHECK(cond, ...)                      \
+  do {                                        \
+    if (!(cond)) {                            \
+      printf("FAIL %s:%d: ", __FILE__, __LINE__); \
+      printf(__VA_ARGS__);                    \
+      printf("\n");                           \
+      failures_++;                            \
+    }                                         \
+  } while (0)
+
+typedef struct { const char *text; hfdea_dimension dim; double si; } unit_case;
+
+static const unit_case ok_[] = {
+    {"1 m", HFDEA_DIM_LENGTH, 1.0},        {"20 mm", HFDEA_DIM_LENGTH, 20e-3},
+    {"142 um", HFDEA_DIM_LENGTH, 142e-6},  {"235 \xc2\xb5m", HFDEA_DIM_LENGTH, 235e-6},
+    {"235 \xce\xbcm", HFDEA_DIM_LENGTH, 235e-6}, {"50 nm", HFDEA_DIM_LENGTH, 50e-9},
+    {"3 cm", HFDEA_DIM_LENGTH, 3e-2},
+    {"2 kg", HFDEA_DIM_MASS, 2.0},         {"0.6 g", HFDEA_DIM_MASS, 0.6e-3},
+    {"7 mg", HFDEA_DIM_MASS, 7e-6},
+    {"5 s", HFDEA_DIM_TIME, 5.0},          {"1 ms", HFDEA_DIM_TIME, 1e-3},
+    {"3 us", HFDEA_DIM_TIME, 3e-6},        {"3 \xc2\xb5s", HFDEA_DIM_TIME, 3e-6},
+    {"0.5 Hz", HFDEA_DIM_FREQUENCY, 0.5},  {"2 kHz", HFDEA_DIM_FREQUENCY, 2e3},
+    {"250 V", HFDEA_DIM_VOLTAGE, 250.0},   {"2 kV", HFDEA_DIM_VOLTAGE, 2e3},
+    {"2.5 kV", HFDEA_DIM_VOLTAGE, 2.5e3},
+    {"10 Pa", HFDEA_DIM_PRESSURE, 10.0},   {"64.5 kPa", HFDEA_DIM_PRESSURE, 64.5e3},
+    {"17.3 kPa", HFDEA_DIM_PRESSURE, 17.3e3}, {"100 MPa", HFDEA_DIM_PRESSURE, 100e6},
+    {"1.2 GPa", HFDEA_DIM_PRESSURE, 1.2e9},
+    {"3 ohm", HFDEA_DIM_RESISTANCE, 3.0},  {"4 kohm", HFDEA_DIM_RESISTANCE, 4e3},
+    {"10 Mohm", HFDEA_DIM_RESISTANCE, 10e6}, {"2 Gohm", HFDEA_DIM_RESISTANCE, 2e9},
+    {"1e-12 S/m", HFDEA_DIM_CONDUCTIVITY, 1e-12},
+    {"5 V/m", HFDEA_DIM_FIELD, 5.0},       {"80 V/um", HFDEA_DIM_FIELD, 80e6},
+    {"80 V/\xc2\xb5m", HFDEA_DIM_FIELD, 80e6}, {"30 kV/mm", HFDEA_DIM_FIELD, 30e6},
+    {"2 N", HFDEA_DIM_FORCE, 2.0},         {"5.9 mN", HFDEA_DIM_FORCE, 5.9e-3},
+    {"1 C", HFDEA_DIM_CHARGE, 1.0},        {"50 nC", HFDEA_DIM_CHARGE, 50e-9},
+    {"3 pC", HFDEA_DIM_CHARGE, 3e-12},
+    {"0.01 N s/m", HFDEA_DIM_DAMPING, 0.01},
+    {"970 kg/m^3", HFDEA_DIM_DENSITY, 970.0}, {"0.97 g/cm^3", HFDEA_DIM_DENSITY, 970.0},
+    {"9.81 m/s^2", HFDEA_DIM_ACCELERATION, 9.81},
+    {"100 V/s", HFDEA_DIM_RATE, 100.0},    {"2 kV/s", HFDEA_DIM_RATE, 2e3},
+    /* plain numbers are SI; exponents combine with the unit's */
+    {"1.5e-4", HFDEA_DIM_LENGTH, 1.5e-4},  {"1.5e2 um", HFDEA_DIM_LENGTH, 1.5e-4},
+    {"-20 mm", HFDEA_DIM_LENGTH, -20e-3},  {"+3", HFDEA_DIM_NONE, 3.0},
+    {".5", HFDEA_DIM_NONE, 0.5},           {"142um", HFDEA_DIM_LENGTH, 142e-6},
+    {"0e-999", HFDEA_DIM_NONE, 0.0},
+};
+
+typedef struct { const char *text; hfdea_dimension dim; const char *why_has; } bad_case;
+
+static const bad_case bad_[] = {
+    {"142 kg", HFDEA_DIM_LENGTH, "expected a length"},
+    {"2 kV", HFDEA_DIM_PRESSURE, "expected a pressure"},
+    {"5 ms", HFDEA_DIM_VOLTAGE, "expected a voltage"},
+    {"1 Hz", HFDEA_DIM_TIME, "expected a time"},
+    {"3 mm", HFDEA_DIM_NONE, "dimensionless"},
+    {"50 nC", HFDEA_DIM_VOLTAGE, "a charge"},
+    {"nan", HFDEA_DIM_NONE, "finite"},        {".nan", HFDEA_DIM_NONE, "finite"},
+    {"NaN um", HFDEA_DIM_LENGTH, "finite"},   {"inf", HFDEA_DIM_NONE, "finite"},
+    {"-.inf", HFDEA_DIM_NONE, "finite"},      {"Infinity", HFDEA_DIM_NONE, "finite"},
+    {"1e999", HFDEA_DIM_NONE, "out of range"}, {"1e-999", HFDEA_DIM_NONE, "out of range"},
+    {"1e400 um", HFDEA_DIM_LENGTH, "out of range"},
+    {"", HFDEA_DIM_NONE, "empty"},            {"   ", HFDEA_DIM_LENGTH, "empty"},
+    {"abc", HFDEA_DIM_NONE, "not a number"},  {"1.2.3", HFDEA_DIM_NONE, "trailing"},
+    {"20 mm abc", HFDEA_DIM_LENGTH, "trailing"}, {"20 furlong", HFDEA_DIM_LENGTH, "unknown unit"},
+    {"0x10", HFDEA_DIM_NONE, "trailing"},     {"1_000", HFDEA_DIM_NONE, "trailing"},
+    {"12e", HFDEA_DIM_NONE, "trailing"},
+};
+
+int main(void) {
+  char why[512];
+  for (size_t i = 0; i < sizeof ok_ / sizeof ok_[0]; i++) {
+    double v = -1;
+    int rc = hfdea_parse_quantity(ok_[i].text, ok_[i].dim, &v, why, sizeof why);
+    CHECK(rc == HFDEA_OK, "'%s': %s", ok_[i].text, why);
+    CHECK(rc != HFDEA_OK || v == ok_[i].si, "'%s' -> %.17g, expected exactly %.17g",
+          ok_[i].text, v, ok_[i].si);
+  }
+  for (size_t i = 0; i < sizeof bad_ / sizeof bad_[0]; i++) {
+    double v = 12345;
+    why[0] = '\0';
+    int rc = hfdea_parse_quantity(bad_[i].text, bad_[i].dim, &v, why, sizeof why);
+    CHECK(rc == HFDEA_ERR_INPUT, "'%s' was accepted (%g)", bad_[i].text, v);
+    CHECK(v == 12345, "'%s' wrote the output on error", bad_[i].text);
+    CHECK(strstr(why, bad_[i].why_has) != NULL, "'%s': message '%s' lacks '%s'",
+          bad_[i].text, why, bad_[i].why_has);
+    CHECK(strstr(why, "found") && strstr(why, "expected"), "'%s': '%s' lacks found/expected",
+          bad_[i].text, why);
+  }
+  /* every dimension has a name and an SI unit, and every unit's SI unit parses */
+  for (int d = HFDEA_DIM_LENGTH; d <= HFDEA_DIM_RATE; d++) {
+    char text[64];
+    double v = 0;
+    snprintf(text, sizeof text, "7 %s", hfdea_dimension_si_unit((hfdea_dimension)d));
+    CHECK(hfdea_parse_quantity(text, (hfdea_dimension)d, &v, why, sizeof why) == HFDEA_OK &&
+              v == 7.0, "'%s' as %s: %s", text, hfdea_dimension_name((hfdea_dimension)d), why);
+  }
+  /* parse_quantity_any reports the dimension written */
+  {
+    double v;
+    hfdea_dimension d;
+    CHECK(hfdea_parse_quantity_any("2 kV", &v, &d, why, sizeof why) == HFDEA_OK &&
+              d == HFDEA_DIM_VOLTAGE && v == 2000.0, "any: 2 kV");
+    CHECK(hfdea_parse_quantity_any("5", &v, &d, why, sizeof why) == HFDEA_OK &&
+              d == HFDEA_DIM_NONE, "any: 5");
+  }
+  /* integers */
+  {
+    long v;
+    CHECK(hfdea_parse_int("40", 1, 100, &v, why, sizeof why) == HFDEA_OK && v == 40, "int 40");
+    CHECK(hfdea_parse_int("4.5", 1, 100, &v, why, sizeof why) != HFDEA_OK, "int 4.5");
+    CHECK(hfdea_parse_int("1e3", 1, 10000, &v, why, sizeof why) != HFDEA_OK, "int 1e3");
+    CHECK(hfdea_parse_int("99999999999", 1, 100, &v, why, sizeof why) != HFDEA_OK, "int big");
+  }
+  printf("%d failures\n", failures_);
+  return failures_ ? 1 : 0;
+}
