@@ -85,4 +85,59 @@ typedef struct hfdea_point_eval {
 int hfdea_point_enthalpy(const hfdea_point_params *prm, const double x[HFDEA_PT_NVAR], double p,
                          int want_hessian, hfdea_point_eval *out);
 
+/* ==== viscoelasticity: generalized-Maxwell branch at a point (physics.md §4) ====
+ *
+ * A branch has shear modulus G, relaxation time τ and a symmetric internal
+ * variable A, a reference-configuration tensor like C⁻¹, stored as 4 components
+ * in the order (A_RR, A_ZZ, A_RZ, A_θθ) (A_RZ once).  With C̄ = J^(-2/3) C the
+ * overstress derives from the pseudo-energy at fixed A
+ *   Ψ_v(F; A) = (G/2) (A : C̄ - 3),
+ *   A : C̄ = J^(-2/3) (A_RR C_RR + A_ZZ C_ZZ + 2 A_RZ C_RZ + A_θθ C_θθ),
+ * so P_v = ∂Ψ_v/∂F and the Cauchy overstress is
+ *   T_v = P_v Fᵀ / J = J⁻¹ G (F̄ A F̄ᵀ - (1/3)(A : C̄) I),
+ * which vanishes in the relaxed state A = C̄⁻¹.  The evolution
+ *   dA/dt = (C̄⁻¹ - A)/τ
+ * is linear in A; its Jacobian is -I/τ in A and (∂C̄⁻¹/∂x)/τ in x.
+ */
+enum {
+  HFDEA_SYM4_RR = 0, HFDEA_SYM4_ZZ, HFDEA_SYM4_RZ, HFDEA_SYM4_TT,
+  HFDEA_SYM4_N /* 4 */
+};
+
+typedef struct hfdea_maxwell_eval {
+  double psi;                                   /* Ψ_v                           */
+  double J;                                     /* det F                         */
+  double dpsi[HFDEA_PT_NVAR];                   /* ∂Ψ_v/∂x (E0 entries are 0)    */
+  double d2psi[HFDEA_PT_NVAR][HFDEA_PT_NVAR];   /* ∂²Ψ_v/∂x² (symmetric)         */
+  double d2psi_dA[HFDEA_PT_NVAR][HFDEA_SYM4_N]; /* ∂²Ψ_v/∂x_i∂A_m, m a stored
+                                                   component (A_RZ counted once) */
+} hfdea_maxwell_eval;
+
+/* Pseudo-energy of one Maxwell branch at fixed A, with its derivatives.
+ *   G       in   branch shear modulus (consistent units)
+ *   x       in   the 7 point variables (only F is used)
+ *   A       in   internal variable (A_RR, A_ZZ, A_RZ, A_θθ)
+ *   want_hessian in  0: skip d2psi and d2psi_dA (residual only)
+ *   out     out  the evaluation (E0 rows and columns are zero)
+ * Returns HFDEA_OK, or HFDEA_RECOVERABLE_INVERTED when J <= 0 or F_θθ <= 0
+ * (out is then left unchanged). */
+int hfdea_maxwell_point(double G, const double x[HFDEA_PT_NVAR], const double A[HFDEA_SYM4_N],
+                        int want_hessian, hfdea_maxwell_eval *out);
+
+/* C̄⁻¹ = J^(2/3) C⁻¹ in the (RR, ZZ, RZ, θθ) order, and its exact derivative.
+ *   x       in   the 7 point variables (only F is used)
+ *   cinv    out  C̄⁻¹
+ *   dcinv   out  ∂C̄⁻¹_m/∂x_i as dcinv[m][i] (E0 columns zero); may be NULL
+ * Returns HFDEA_OK, or HFDEA_RECOVERABLE_INVERTED when J <= 0 or F_θθ <= 0
+ * (outputs then left unchanged). */
+int hfdea_cbar_inverse(const double x[HFDEA_PT_NVAR], double cinv[HFDEA_SYM4_N],
+                       double dcinv[HFDEA_SYM4_N][HFDEA_PT_NVAR]);
+
+/* Relaxed internal variable A = C̄⁻¹ (the static problem's state, T_v = 0).
+ *   x       in   the 7 point variables
+ *   A       out  C̄⁻¹
+ * Returns HFDEA_OK or HFDEA_RECOVERABLE_INVERTED as hfdea_cbar_inverse. */
+int hfdea_maxwell_relaxed(const double x[HFDEA_PT_NVAR], double A[HFDEA_SYM4_N]);
+/* ==== end viscoelasticity ==== */
+
 #endif /* HFDEA_MATERIAL_H */
