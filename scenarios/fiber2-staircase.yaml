@@ -38,7 +38,7 @@ electrodes:
 load:
   # paper: "pre-strained by 20% using a 0.6 g weight".  Note: with mu0 = 163.6 kPa
   # and fiber II's section pi (303^2 - 222^2) um^2 = 0.133 mm^2, the 0.6 g
-  # weight (5.9 mN) gives a nominal stress of ~44 kPa, i.e. only ~9 % stretch
+  # weight (5.9 mN) gives a nominal stress of ~44 kPa, i.e. only ~10 % stretch
   # in this model, not the 20 % the paper reports.  To reproduce the paper's
   # condition instead, use `--set load.prestretch=1.2` (hfdea then solves for
   # the mass that gives it).

@@ -128,8 +128,11 @@ int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
   double fnorm = 0.0;
   KINGetFuncNorm(s->kin, &fnorm);
   s->stats.final_residual = fnorm;
-  /* KIN_STEP_LT_STPTOL: stalled at round-off; accept only if the residual is small. */
+  /* A stalled Newton (step below tolerance, or a line search that cannot
+   * improve on a residual already at round-off) has converged if the residual
+   * meets the tolerance; KINSOL tests its initial guess 100x tighter. */
   const int converged = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
+                        fnorm <= STATIC_FNORM_TOL ||
                         (flag == KIN_STEP_LT_STPTOL && fnorm < STATIC_STALL_ACCEPT);
   if (!converged)
     HFDEA_ERROR(HFDEA_ERR_SOLVER, "static equilibrium not found: %s (KINSOL flag %d, %ld iterations, residual %.3g)",

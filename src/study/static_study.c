@@ -16,6 +16,8 @@ enum {
   MAX_STEP_CUTS = 12,   /* halvings of a continuation step before giving up */
   MAX_LEVELS = 100000
 };
+enum { EVENT_NONE, EVENT_PULL_IN, EVENT_SOLVER_FAILURE };
+
 /* Charge/voltage probe for the capacitance at 0 V, relative to V_ref (1). */
 #define CAPACITANCE_PROBE 1e-6
 
@@ -47,7 +49,7 @@ static hfdea_control path_at(const path *p, double s) {
  *   s_bad  out  smallest failed parameter beyond s_good (on failure)
  * Returns HFDEA_OK or HFDEA_ERR_SOLVER. */
 static int follow(hfdea_equilibrium *eq, const path *p, hfdea_observables *obs, double *s_good,
-                  double *s_bad) {
+                  double *s_bad, char *why, size_t why_size) {
   double s = 0.0, ds = 1.0;
   int cuts = 0;
   *s_good = 0.0;
@@ -64,6 +66,7 @@ static int follow(hfdea_equilibrium *eq, const path *p, hfdea_observables *obs, 
     }
     if (rc != HFDEA_ERR_SOLVER) return rc;
     *s_bad = trial;
+    if (why) snprintf(why, why_size, "%s", hfdea_error_message());
     if (++cuts > MAX_STEP_CUTS) return HFDEA_ERR_SOLVER;
     hfdea_error_clear();
     ds *= 0.5;
@@ -80,8 +83,9 @@ typedef struct static_run {
   double hold_force_ref;       /* N  hold force at 0 V              */
   int n_levels, n_done;
   int *newton_per_level;
-  int event;                   /* 1: pull-in                        */
-  char event_message[512];
+  int event;                   /* EVENT_*                           */
+  char event_message[1024];
+  char solver_message[512];   /* why the last failed solve failed */
   double bracket[2];
   double wall_seconds;
   int status;
@@ -239,7 +243,8 @@ static int write_summary(FILE *f, void *ctx) {
   if (r->event) {
     hfdea_json_object(&j);
     hfdea_json_key(&j, "type");
-    hfdea_json_string(&j, "electromechanical_instability");
+    hfdea_json_string(&j, r->event == EVENT_PULL_IN ? "electromechanical_instability"
+                                                    : "solver_failure");
     hfdea_json_key(&j, "quantity");
     hfdea_json_string(&j, r->s->protocol.type == HFDEA_PROTOCOL_CHARGE ? "charge_C" : "voltage_V");
     hfdea_json_key(&j, "last_converged");
@@ -278,7 +283,7 @@ static int run_levels(static_run *r, hfdea_csv *csv) {
     path p = {.from = c0, .to = c0};
     p.from.length_control = p.to.length_control = 1;
     p.to.length = s->load.prestretch * s->geometry.length;
-    int rc = follow(r->eq, &p, &obs, &s_good, &s_bad);
+    int rc = follow(r->eq, &p, &obs, &s_good, &s_bad, r->solver_message, sizeof r->solver_message);
     if (rc != HFDEA_OK)
       HFDEA_ERROR(rc, "could not stretch the fiber to the prestretch %g", s->load.prestretch);
     r->hanging_mass = obs.hold_force / s->load.gravity;
@@ -288,7 +293,7 @@ static int run_levels(static_run *r, hfdea_csv *csv) {
   p.from.hanging_mass = s->load.prestretch_given ? r->hanging_mass : 0.0;
   p.to.hanging_mass = r->hanging_mass;
   if (s->load.prestretch_given) p.from.length_control = 0;
-  int rc = follow(r->eq, &p, &obs, &s_good, &s_bad);
+  int rc = follow(r->eq, &p, &obs, &s_good, &s_bad, r->solver_message, sizeof r->solver_message);
   if (rc != HFDEA_OK)
     HFDEA_ERROR(rc, "no equilibrium under the hanging mass %g kg at 0 V", r->hanging_mass);
   r->ref = obs;
@@ -314,19 +319,31 @@ static int run_levels(static_run *r, hfdea_csv *csv) {
     path lp = {.from = cur, .to = cur};
     if (charge) lp.to.charge = levels[k];
     else lp.to.voltage = levels[k];
-    rc = follow(r->eq, &lp, &obs, &s_good, &s_bad);
+    rc = follow(r->eq, &lp, &obs, &s_good, &s_bad, r->solver_message, sizeof r->solver_message);
+    if (rc == HFDEA_ERR_SOLVER && levels[k] == last) {
+      /* nothing changed since the last converged state: not an instability */
+      r->event = EVENT_SOLVER_FAILURE;
+      r->bracket[0] = r->bracket[1] = last;
+      snprintf(r->event_message, sizeof r->event_message,
+               "the solver failed to re-converge level %d (%.6g %s): %s", k + 1, levels[k],
+               charge ? "C" : "V", r->solver_message);
+      free(levels);
+      hfdea_error_clear();
+      HFDEA_ERROR(HFDEA_ERR_SOLVER, "%s", r->event_message);
+    }
     if (rc == HFDEA_ERR_SOLVER) {
       const double lo = last + s_good * (levels[k] - last);
       const double hi = last + s_bad * (levels[k] - last);
-      r->event = 1;
+      r->event = EVENT_PULL_IN;
       r->bracket[0] = lo;
       r->bracket[1] = hi;
       snprintf(r->event_message, sizeof r->event_message,
                "electromechanical instability (pull-in): no static equilibrium beyond %.6g %s "
                "(last converged %.6g %s, first failed %.6g %s) on the way to level %d of %d "
-               "(%.6g %s). Try protocol type 'charge' to trace the curve past its peak.",
+               "(%.6g %s). Try protocol type 'charge' to trace the curve past its peak. "
+               "Last solver message: %s",
                lo, charge ? "C" : "V", lo, charge ? "C" : "V", hi, charge ? "C" : "V", k + 1,
-               r->n_levels, levels[k], charge ? "C" : "V");
+               r->n_levels, levels[k], charge ? "C" : "V", r->solver_message);
       free(levels);
       hfdea_error_clear();
       HFDEA_ERROR(HFDEA_ERR_PHYSICS, "%s", r->event_message);

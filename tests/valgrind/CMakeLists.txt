@@ -1,0 +1,24 @@
+# Memcheck on the command line tool: both paper scenarios validated, and a
+# small static run through KINSOL/KLU.  Any error or leak fails the test.
+# Skipped under the sanitizer build (ASan and valgrind do not mix).
+find_program(VALGRIND_EXECUTABLE valgrind)
+if(HFDEA_SANITIZE)
+  return()
+endif()
+if(NOT VALGRIND_EXECUTABLE)
+  message(WARNING "valgrind not found: the memcheck tests are not registered")
+  return()
+endif()
+set(HFDEA_MEMCHECK ${VALGRIND_EXECUTABLE} --error-exitcode=99 --leak-check=full
+    --errors-for-leak-kinds=definite,indirect,possible --show-leak-kinds=definite,indirect,possible
+    --quiet)
+add_test(NAME valgrind_validate_paper
+  COMMAND ${HFDEA_MEMCHECK} $<TARGET_FILE:hfdea_cli> validate
+          ${PROJECT_SOURCE_DIR}/scenarios/fiber1-staircase.yaml
+          ${PROJECT_SOURCE_DIR}/scenarios/fiber2-staircase.yaml)
+add_test(NAME valgrind_static_run
+  COMMAND ${HFDEA_MEMCHECK} $<TARGET_FILE:hfdea_cli> run
+          ${PROJECT_SOURCE_DIR}/scenarios/fiber1-staircase.yaml --quiet
+          --set study=static --set mesh.axial_elements=4 --set mesh.radial_elements=2
+          -o ${CMAKE_CURRENT_BINARY_DIR}/static-run)
+set_tests_properties(valgrind_validate_paper valgrind_static_run PROPERTIES LABELS valgrind)
