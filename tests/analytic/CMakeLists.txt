@@ -1,0 +1,5 @@
+hfdea_add_test(analytic_uniaxial SOURCES test_uniaxial.c LABELS analytic)
+hfdea_add_test(analytic_lame SOURCES test_lame.c LABELS analytic)
+hfdea_add_test(analytic_consistency SOURCES test_consistency.c LABELS analytic)
+hfdea_add_test(analytic_paper SOURCES test_paper.c LABELS analytic)
+hfdea_add_test(analytic_instability SOURCES test_instability.c LABELS analytic)
