@@ -12,6 +12,7 @@
 #include "core/constants.h"
 #include "fem/csc_pattern.h"
 #include "fem/radial_element.h"
+#include "fem/visco_qp.h"
 #include "hfdea/status.h"
 #include "material/material.h"
 #include "model/model_impl.h"
@@ -40,6 +41,14 @@ typedef struct lf_model {
   hfdea_control control;
   double mass_force, w_target, ve_target, charge_load;
   double *work_residual;
+  /* dynamics */
+  double mass_density, hanging_mass_scale, damping, wall_mass;
+  int n_branches;
+  double branch_G[HFDEA_MAX_BRANCHES], branch_tau[HFDEA_MAX_BRANCHES];
+  unsigned char *is_disp;
+  hfdea_index n_mass, *mass_row, *mass_col;
+  double *mass_val;
+  hfdea_index n_int, n_int_pairs, *int_row, *int_col;
   double ue[RAD_NLOC], re[RAD_NLOC], Ke[RAD_NLOC * RAD_NLOC];
 } lf_model;
 
@@ -201,10 +210,21 @@ static void lf_destroy(hfdea_model *m) {
   free(lm->w_row_slots);
   free(lm->ve_row_slots);
   free(lm->work_residual);
+  free(lm->is_disp);
+  free(lm->mass_row);
+  free(lm->mass_col);
+  free(lm->mass_val);
+  free(lm->int_row);
+  free(lm->int_col);
   free(m->unknown_scale);
   hfdea_csc_pattern_release(&lm->pattern);
   free(lm);
 }
+
+static int lf_dynamics(hfdea_model *m, hfdea_dynamics *d);
+static int lf_internal_relaxed(hfdea_model *m, const double *x, double *A);
+static int lf_internal_eval(hfdea_model *m, const double *x, const double *A, double *r,
+                            double *gA, double *jac);
 
 static const hfdea_model_ops lf_ops = {
     .name = "long-fiber",
@@ -213,6 +233,9 @@ static const hfdea_model_ops lf_ops = {
     .residual = lf_residual,
     .jacobian = lf_jacobian,
     .observe = lf_observe,
+    .dynamics = lf_dynamics,
+    .internal_relaxed = lf_internal_relaxed,
+    .internal_eval = lf_internal_eval,
     .destroy = lf_destroy,
 };
 
@@ -336,11 +359,168 @@ int hfdea_model_long_fiber_create(const hfdea_scenario *s, hfdea_model **out) {
              g->inner_radius * g->length;
   }
   lm->extra_weight = extra / (HFDEA_TWO_PI * mu0 * H * H);
+  lm->mass_density = s->material.density * H * H / mu0;
+  lm->hanging_mass_scale = 1.0 / (HFDEA_TWO_PI * mu0 * H);
+  lm->damping = s->load.mass_damping / (HFDEA_TWO_PI * mu0 * H);
+  lm->wall_mass = s->material.density * HFDEA_PI *
+                  (g->outer_radius * g->outer_radius - g->inner_radius * g->inner_radius) *
+                  g->length;
+  lm->n_branches = s->material.n_branches;
+  for (int k = 0; k < s->material.n_branches; k++) {
+    lm->branch_G[k] = s->material.branch[k].shear_modulus / mu0;
+    lm->branch_tau[k] = s->material.branch[k].relaxation_time;
+  }
   if (rc == HFDEA_OK) rc = lf_build(lm);
   if (rc != HFDEA_OK) {
     lf_destroy(&lm->base);
     HFDEA_CALL(rc);
   }
   *out = &lm->base;
+  return HFDEA_OK;
+}
+
+/* ---- dynamics ------------------------------------------------------------ */
+
+enum { LF_NU = 4 }; /* displacement dofs of an element: u_r(3), w */
+
+static int lf_udof(int k) { return k < 3 ? RAD_UR + k : RAD_W; }
+
+static void lf_ucols(const hfdea_radial_qp *q, double L0, hfdea_bcol B[LF_NU]) {
+  for (int k = 0; k < 3; k++)
+    B[k] = (hfdea_bcol){2, {HFDEA_PT_FRR, HFDEA_PT_FTT, 0}, {q->dNdR[k], q->N[k] / q->R, 0}};
+  B[3] = (hfdea_bcol){1, {HFDEA_PT_FZZ, 0, 0}, {-1.0 / L0, 0, 0}};
+}
+
+static hfdea_index lf_aidx(const lf_model *lm, int e, int g, int k, int c) {
+  return (((hfdea_index)e * HFDEA_GAUSS_1D + g) * lm->n_branches + k) * HFDEA_SYM4_N + c;
+}
+
+static hfdea_index lf_pairs_per_element(const lf_model *lm) {
+  return LF_NU * LF_NU +
+         (hfdea_index)HFDEA_GAUSS_1D * lm->n_branches * (2 * LF_NU * HFDEA_SYM4_N + HFDEA_SYM4_N);
+}
+
+static int lf_build_dynamics(lf_model *lm) {
+  const hfdea_index n = lm->base.n;
+  lm->is_disp = calloc((size_t)n, 1);
+  const size_t nm = (size_t)lm->nr * 9 + 1;
+  lm->mass_row = malloc(sizeof(hfdea_index) * nm);
+  lm->mass_col = malloc(sizeof(hfdea_index) * nm);
+  lm->mass_val = malloc(sizeof(double) * nm);
+  if (!lm->is_disp || !lm->mass_row || !lm->mass_col || !lm->mass_val)
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "mass matrix");
+  for (int i = 0; i < lm->n_nodes; i++) lm->is_disp[lm->node_dof[i][0]] = 1;
+  lm->is_disp[lm->base.w_index] = 1;
+  hfdea_index c = 0;
+  for (int e = 0; e < lm->nr; e++)
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) {
+        double v = 0;
+        for (int g = 0; g < HFDEA_GAUSS_1D; g++)
+          v += lm->qp[e][g].weight * lm->qp[e][g].N[a] * lm->qp[e][g].N[b];
+        lm->mass_row[c] = lm->ldof[e][RAD_UR + a];
+        lm->mass_col[c] = lm->ldof[e][RAD_UR + b];
+        lm->mass_val[c++] = lm->mass_density * lm->L0 * v;
+      }
+  /* last: the hanging mass and a third of the wall (u_z linear in Z) on w */
+  lm->mass_row[c] = lm->mass_col[c] = lm->base.w_index;
+  lm->mass_val[c++] = 0.0;
+  lm->n_mass = c;
+  lm->n_int = lm->n_branches ? lf_aidx(lm, lm->nr, 0, 0, 0) : 0;
+  if (!lm->n_branches) return HFDEA_OK;
+  const hfdea_index per = lf_pairs_per_element(lm);
+  lm->n_int_pairs = per * lm->nr;
+  lm->int_row = malloc(sizeof(hfdea_index) * (size_t)lm->n_int_pairs);
+  lm->int_col = malloc(sizeof(hfdea_index) * (size_t)lm->n_int_pairs);
+  if (!lm->int_row || !lm->int_col) HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal pattern");
+  for (int e = 0; e < lm->nr; e++) {
+    hfdea_index *row = lm->int_row + per * e, *col = lm->int_col + per * e, p = 0;
+    for (int i = 0; i < LF_NU; i++)
+      for (int j = 0; j < LF_NU; j++, p++) {
+        row[p] = lm->ldof[e][lf_udof(i)];
+        col[p] = lm->ldof[e][lf_udof(j)];
+      }
+    for (int g = 0; g < HFDEA_GAUSS_1D; g++)
+      for (int k = 0; k < lm->n_branches; k++) {
+        const hfdea_index a0 = n + lf_aidx(lm, e, g, k, 0);
+        for (int i = 0; i < LF_NU; i++)
+          for (int mm = 0; mm < HFDEA_SYM4_N; mm++, p++) {
+            row[p] = lm->ldof[e][lf_udof(i)];
+            col[p] = a0 + mm;
+          }
+        for (int mm = 0; mm < HFDEA_SYM4_N; mm++)
+          for (int i = 0; i < LF_NU; i++, p++) {
+            row[p] = a0 + mm;
+            col[p] = lm->ldof[e][lf_udof(i)];
+          }
+        for (int mm = 0; mm < HFDEA_SYM4_N; mm++, p++) row[p] = col[p] = a0 + mm;
+      }
+  }
+  return HFDEA_OK;
+}
+
+static int lf_dynamics(hfdea_model *m, hfdea_dynamics *d) {
+  lf_model *lm = (lf_model *)m;
+  if (!lm->is_disp) HFDEA_CALL(lf_build_dynamics(lm));
+  lm->mass_val[lm->n_mass - 1] =
+      (lm->control.hanging_mass + lm->wall_mass / 3.0) * lm->hanging_mass_scale;
+  *d = (hfdea_dynamics){.is_displacement = lm->is_disp, .n_mass = lm->n_mass,
+                        .mass_row = lm->mass_row, .mass_col = lm->mass_col,
+                        .mass_val = lm->mass_val, .w_damping = lm->damping,
+                        .n_internal = lm->n_int, .n_internal_pairs = lm->n_int_pairs,
+                        .internal_row = lm->int_row, .internal_col = lm->int_col};
+  return HFDEA_OK;
+}
+
+static int lf_internal_relaxed(hfdea_model *m, const double *x, double *A) {
+  lf_model *lm = (lf_model *)m;
+  for (int e = 0; e < lm->nr; e++) {
+    gather(lm->ldof[e], x, lm->ue);
+    for (int g = 0; g < HFDEA_GAUSS_1D; g++) {
+      double pt[HFDEA_PT_NVAR], cinv[HFDEA_SYM4_N];
+      hfdea_radial_point_state(&lm->qp[e][g], lm->L0, lm->ue, pt, NULL);
+      if (hfdea_maxwell_relaxed(pt, cinv) != HFDEA_OK)
+        HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element %d in the initial state", e);
+      for (int k = 0; k < lm->n_branches; k++)
+        for (int c = 0; c < HFDEA_SYM4_N; c++) A[lf_aidx(lm, e, g, k, c)] = cinv[c];
+    }
+  }
+  return HFDEA_OK;
+}
+
+static int lf_internal_eval(hfdea_model *m, const double *x, const double *A, double *r,
+                            double *gA, double *jac) {
+  lf_model *lm = (lf_model *)m;
+  const hfdea_index per = lf_pairs_per_element(lm);
+  for (int e = 0; e < lm->nr; e++) {
+    gather(lm->ldof[e], x, lm->ue);
+    double r_u[LF_NU] = {0};
+    double *J = jac ? jac + per * e : NULL;
+    double *K_uu = J, *blocks = J ? J + LF_NU * LF_NU : NULL;
+    if (J) memset(K_uu, 0, sizeof(double) * LF_NU * LF_NU);
+    for (int g = 0; g < HFDEA_GAUSS_1D; g++) {
+      const hfdea_radial_qp *q = &lm->qp[e][g];
+      double pt[HFDEA_PT_NVAR];
+      hfdea_radial_point_state(q, lm->L0, lm->ue, pt, NULL);
+      hfdea_bcol B[LF_NU];
+      lf_ucols(q, lm->L0, B);
+      for (int k = 0; k < lm->n_branches; k++) {
+        const hfdea_index a0 = lf_aidx(lm, e, g, k, 0);
+        double *K_uA = blocks, *K_Au = blocks ? blocks + LF_NU * HFDEA_SYM4_N : NULL;
+        int rc = hfdea_visco_qp(lm->branch_G[k], lm->branch_tau[k], pt, A + a0, B, LF_NU,
+                                q->weight * lm->L0, r_u, gA + a0, K_uu, K_uA, K_Au);
+        if (rc != HFDEA_OK) return rc;
+        if (blocks) {
+          double *K_AA = K_Au + HFDEA_SYM4_N * LF_NU;
+          for (int c = 0; c < HFDEA_SYM4_N; c++) K_AA[c] = 1.0 / lm->branch_tau[k];
+          blocks = K_AA + HFDEA_SYM4_N;
+        }
+      }
+    }
+    for (int i = 0; i < LF_NU; i++) {
+      const hfdea_index gi = lm->ldof[e][lf_udof(i)];
+      if (gi >= 0) r[gi] += r_u[i];
+    }
+  }
   return HFDEA_OK;
 }

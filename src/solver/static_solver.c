@@ -8,8 +8,8 @@
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
-#include <time.h>
 
+#include "core/clock.h"
 #include "hfdea/status.h"
 
 /* Convergence: max-norm of the (non-dimensional) residual, and the scaled
@@ -30,17 +30,11 @@ struct hfdea_static_solver {
   hfdea_static_stats stats;
 };
 
-static double now_seconds(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static int kin_residual(N_Vector x, N_Vector r, void *user) {
   hfdea_static_solver *s = user;
-  const double t0 = now_seconds();
+  const double t0 = hfdea_wall_clock();
   int rc = s->model->ops->residual(s->model, N_VGetArrayPointer(x), N_VGetArrayPointer(r));
-  s->stats.residual_seconds += now_seconds() - t0;
+  s->stats.residual_seconds += hfdea_wall_clock() - t0;
   s->stats.residual_evals++;
   if (rc > 0) return 1;  /* inverted element: KINSOL backtracks */
   return rc < 0 ? -1 : 0;
@@ -50,10 +44,10 @@ static int kin_jacobian(N_Vector x, N_Vector r, SUNMatrix J, void *user, N_Vecto
                         N_Vector t2) {
   (void)r; (void)t1; (void)t2;
   hfdea_static_solver *s = user;
-  const double t0 = now_seconds();
+  const double t0 = hfdea_wall_clock();
   int rc = s->model->ops->jacobian(s->model, N_VGetArrayPointer(x), SUNSparseMatrix_IndexPointers(J),
                                    SUNSparseMatrix_IndexValues(J), SUNSparseMatrix_Data(J));
-  s->stats.jacobian_seconds += now_seconds() - t0;
+  s->stats.jacobian_seconds += hfdea_wall_clock() - t0;
   s->stats.jacobian_evals++;
   if (rc > 0) return 1;
   return rc < 0 ? -1 : 0;
@@ -118,9 +112,9 @@ int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
   const hfdea_index n = s->model->n;
   double *xv = N_VGetArrayPointer(s->x);
   memcpy(xv, x, sizeof(double) * (size_t)n);
-  const double t0 = now_seconds();
+  const double t0 = hfdea_wall_clock();
   int flag = KINSol(s->kin, s->x, KIN_LINESEARCH, s->scale, s->scale);
-  s->stats.solve_seconds += now_seconds() - t0;
+  s->stats.solve_seconds += hfdea_wall_clock() - t0;
   long iters = 0;
   KINGetNumNonlinSolvIters(s->kin, &iters);
   s->stats.newton_iterations = iters;

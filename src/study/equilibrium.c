@@ -155,3 +155,7 @@ void hfdea_equilibrium_free(hfdea_equilibrium **pe) {
   free(e);
   *pe = NULL;
 }
+
+hfdea_model *hfdea_equilibrium_model(hfdea_equilibrium *e) { return e->model; }
+
+const double *hfdea_equilibrium_state(const hfdea_equilibrium *e) { return e->x; }

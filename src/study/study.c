@@ -22,11 +22,14 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
       HFDEA_CALL(hfdea_study_static(s, dir, opt));
       return HFDEA_OK;
     case HFDEA_STUDY_TRANSIENT:
+      HFDEA_CALL(hfdea_output_mkdir(dir));
+      HFDEA_CALL(hfdea_study_transient(s, dir, opt));
+      return HFDEA_OK;
     case HFDEA_STUDY_FREQUENCY_RESPONSE:
     case HFDEA_STUDY_SWEEP:
       break;
   }
   HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
-              "study '%s' is not available in hfdea %s yet (available: static)",
+              "study '%s' is not available in hfdea %s yet (available: static, transient)",
               hfdea_study_name(s->study), hfdea_version());
 }

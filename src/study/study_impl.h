@@ -34,7 +34,66 @@ void hfdea_equilibrium_get_stats(const hfdea_equilibrium *e, hfdea_equilibrium_s
 
 void hfdea_equilibrium_free(hfdea_equilibrium **e);
 
+/* ---- shared pieces (common.c) ------------------------------------------- */
+
+/* A one-parameter family of controls: s = 0 is `from`, s = 1 is `to`. */
+typedef struct hfdea_path {
+  hfdea_control from, to;
+} hfdea_path;
+
+hfdea_control hfdea_path_at(const hfdea_path *p, double s);
+
+/* Follow the path from s = 0 to 1, doubling the step after a success and
+ * halving it after a failure (at most 12 halvings in a row).
+ *   obs     out  observables of the last converged state
+ *   s_good  out  last converged parameter (1 on success)
+ *   s_bad   out  the failed parameter closest beyond s_good (on failure)
+ *   why     out  message of the last failed solve (may be NULL)
+ * Returns HFDEA_OK, HFDEA_ERR_SOLVER (the bracket says where), or another error. */
+int hfdea_follow(hfdea_equilibrium *eq, const hfdea_path *p, hfdea_observables *obs,
+                 double *s_good, double *s_bad, char *why, size_t why_size);
+
+/* The loaded equilibrium at 0 V: the reference of every strain. */
+typedef struct hfdea_reference {
+  double hanging_mass;     /* kg: given, or solved for from load.prestretch */
+  hfdea_observables obs;   /* the loaded 0 V state                           */
+  hfdea_control control;   /* its control (length-controlled if fixed_length) */
+  double capacitance;      /* F at 0 V                                       */
+} hfdea_reference;
+
+/* Solve the reference state of scenario s (the equilibrium ends there). */
+int hfdea_loaded_reference(hfdea_equilibrium *eq, const hfdea_scenario *s,
+                           hfdea_reference *ref);
+
+/* Capacitance q/V of a converged state; at 0 V from a tiny-voltage probe
+ * (the equilibrium is returned to control c). */
+int hfdea_capacitance(hfdea_equilibrium *eq, const hfdea_control *c, const hfdea_observables *o,
+                      double *C);
+
+/* Axial, inner radial, outer radial and thickness strain relative to ref. */
+void hfdea_strains(const hfdea_observables *ref, const hfdea_observables *o, double strain[4]);
+
+enum { HFDEA_STEADY_COLUMNS = 16 };
+extern const char *const hfdea_steady_columns[HFDEA_STEADY_COLUMNS];
+
+/* One steady.csv row. */
+void hfdea_steady_row(const hfdea_reference *ref, const hfdea_observables *o, double C,
+                      int fixed_length, int newton, double row[HFDEA_STEADY_COLUMNS]);
+
+/* summary.json: the members every study writes first, and the scenario. */
+struct hfdea_json;
+void hfdea_summary_common(struct hfdea_json *j, const hfdea_scenario *s,
+                          const hfdea_reference *ref, int exit_status);
+int hfdea_summary_scenario(struct hfdea_json *j, const hfdea_scenario *s);
+
+/* The FEM model and its current static state (NULL for the analytic model). */
+hfdea_model *hfdea_equilibrium_model(hfdea_equilibrium *e);
+const double *hfdea_equilibrium_state(const hfdea_equilibrium *e);
+
 /* Static study: every protocol level, steady.csv and summary.json in `dir`. */
 int hfdea_study_static(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt);
+
+/* Transient study: history.csv, steady.csv (end of each dwell), summary.json. */
+int hfdea_study_transient(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt);
 
 #endif

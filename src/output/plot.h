@@ -1,0 +1,214 @@
+/* PNG plots for the plots/ directory (output.plots: true), rendered in-process by
+ * PLplot's pngcairo device.
+ *
+ * One generic function, hfdea_plot_lines (and hfdea_plot_panels, several
+ * such panels stacked on one page), draws x-y series with a legend and an
+ * optional right-hand axis; the hfdea_plot_* helpers below it build the
+ * figures of the paper (strain vs voltage, charge density vs voltage, sweep,
+ * Bode, strain history) from plain arrays.  hfdea_plot_section draws the
+ * deformed r-z cross-section coloured by a nodal field.
+ *
+ * Units: the generic functions plot the numbers they are given (the caller
+ * chooses units and writes them into the labels).  Every helper takes SI
+ * input (s, V, Hz, m, C/m^2, strain as a fraction: 0.01 = 1 %) and converts
+ * to the displayed unit itself (kV, %, µC/m^2, µm or mm, ...).  Labels are
+ * UTF-8 and may use PLplot's text escapes ("#u" superscript, "#d"
+ * subscript, "##" for a literal '#').
+ *
+ * Non-finite values (NaN, inf) break a line instead of being drawn; on a
+ * logarithmic axis values <= 0 are skipped the same way.  A point left alone
+ * between two breaks (or a one-point line) is drawn as a marker.
+ *
+ * Errors: HFDEA_OK; HFDEA_ERR_INPUT for a bad spec (NULL arrays, n < 1,
+ * unknown enum); HFDEA_ERR_IO if `png_path` cannot be written or no complete
+ * PNG came out; HFDEA_ERR_MEMORY; HFDEA_ERR_UNSUPPORTED if this PLplot has
+ * no pngcairo device.  Every error carries a message (HFDEA_ERROR).
+ *
+ * Thread safety: NONE.  PLplot keeps global state (its stream table, the
+ * current stream, the loaded drivers); call these functions from one thread
+ * at a time.  Each call uses a stream of its own, created and ended inside
+ * the call, and restores the caller's current PLplot stream.
+ *
+ * Fonts: text goes through pango/fontconfig; without any installed font the
+ * PNG is still written but every glyph is an empty box.  Debian package
+ * fonts-dejavu-core provides the fonts (DejaVu Sans has µ, ², °, ×, σ). */
+#ifndef HFDEA_OUTPUT_PLOT_H
+#define HFDEA_OUTPUT_PLOT_H
+
+enum {
+  HFDEA_PLOT_DEFAULT_WIDTH = 1200,  /* pixels, used when width  <= 0 */
+  HFDEA_PLOT_DEFAULT_HEIGHT = 800,  /* pixels, used when height <= 0 */
+  HFDEA_PLOT_MAX_SIDE = 8000,       /* larger sizes are an input error */
+  HFDEA_PLOT_MAX_SERIES = 32        /* series per plot box              */
+};
+
+typedef enum hfdea_plot_style {
+  HFDEA_PLOT_LINE = 0,        /* solid line                         */
+  HFDEA_PLOT_POINTS,          /* markers only (e.g. measured data)  */
+  HFDEA_PLOT_LINE_POINTS      /* line with a marker at every point  */
+} hfdea_plot_style;
+
+typedef enum hfdea_plot_axis {
+  HFDEA_PLOT_AXIS_LEFT = 0,   /* the y axis                          */
+  HFDEA_PLOT_AXIS_RIGHT       /* the right-hand y2 axis (y2_label)   */
+} hfdea_plot_axis;
+
+/* Named colours of the palette (colour-blind-friendly "tab10" order). */
+typedef enum hfdea_plot_color {
+  HFDEA_PLOT_COLOR_AUTO = 0,  /* the next palette colour not yet used */
+  HFDEA_PLOT_COLOR_BLUE,
+  HFDEA_PLOT_COLOR_ORANGE,
+  HFDEA_PLOT_COLOR_GREEN,
+  HFDEA_PLOT_COLOR_RED,
+  HFDEA_PLOT_COLOR_PURPLE,
+  HFDEA_PLOT_COLOR_BROWN,
+  HFDEA_PLOT_COLOR_PINK,
+  HFDEA_PLOT_COLOR_OLIVE,
+  HFDEA_PLOT_COLOR_CYAN,
+  HFDEA_PLOT_COLOR_GREY,
+  HFDEA_PLOT_COLOR_BLACK,
+  HFDEA_PLOT_COLOR_COUNT
+} hfdea_plot_color;
+
+typedef enum hfdea_plot_legend {
+  HFDEA_PLOT_LEGEND_AUTO = 0,      /* the inside corner covering the least data */
+  HFDEA_PLOT_LEGEND_TOP_LEFT,      /* inside the plot box */
+  HFDEA_PLOT_LEGEND_TOP_RIGHT,
+  HFDEA_PLOT_LEGEND_BOTTOM_LEFT,
+  HFDEA_PLOT_LEGEND_BOTTOM_RIGHT,
+  HFDEA_PLOT_LEGEND_NONE
+} hfdea_plot_legend;
+
+typedef struct hfdea_plot_series {
+  int n;                      /* number of points (>= 1)                       */
+  const double *x, *y;        /* n values each, in displayed units             */
+  const char *label;          /* legend text; NULL or "" = not in the legend   */
+  hfdea_plot_style style;
+  hfdea_plot_axis axis;
+  hfdea_plot_color color;     /* AUTO = next unused palette colour             */
+  int dashed;                 /* nonzero: dashed line                          */
+  int marker;                 /* marker shape 0..3 (circle, square, triangle,
+                                 diamond) for POINTS / LINE_POINTS             */
+} hfdea_plot_series;
+
+/* One plot box.  Zero-initialise and fill what you need: a range with
+ * min < max is used as given, otherwise it is fitted to the data (the x range
+ * exactly, the y ranges with a small margin). */
+typedef struct hfdea_plot_spec {
+  const char *title;          /* NULL = none                                   */
+  const char *x_label, *y_label;
+  const char *y2_label;       /* right-hand axis; drawn only if a series uses it */
+  int log_x, log_y, log_y2;   /* nonzero: logarithmic axis                      */
+  const hfdea_plot_series *series;
+  int n_series;               /* 1 .. HFDEA_PLOT_MAX_SERIES                    */
+  hfdea_plot_legend legend;
+  int width, height;          /* pixels; <= 0 = HFDEA_PLOT_DEFAULT_*           */
+  double x_min, x_max, y_min, y_max, y2_min, y2_max;
+} hfdea_plot_spec;
+
+/* Draw one plot box into `png_path` (created or truncated). */
+int hfdea_plot_lines(const hfdea_plot_spec *spec, const char *png_path);
+
+/* Draw `n_panels` plot boxes stacked top to bottom on one page of
+ * width x height pixels (<= 0 = default width, and 450 px per panel).  The
+ * panels' own width/height fields are ignored. */
+int hfdea_plot_panels(const hfdea_plot_spec *panels, int n_panels, int width, int height,
+                      const char *png_path);
+
+/* ---- the figures --------------------------------------------------------- */
+
+/* Strains against one abscissa (SI).  Any strain array may be NULL (not drawn);
+ * at least one must be given.  Colours are fixed per quantity on every plot:
+ * axial blue, inner radial orange, outer radial green, thickness red. */
+typedef struct hfdea_plot_strains {
+  int n;
+  const double *x;            /* time (s), voltage (V) or the swept parameter (SI) */
+  const double *axial;        /* fractions: 0.01 = 1 %                          */
+  const double *inner_radial;
+  const double *outer_radial;
+  const double *thickness;
+} hfdea_plot_strains;
+
+typedef enum hfdea_plot_quantity {
+  HFDEA_PLOT_AXIAL = 0,
+  HFDEA_PLOT_INNER_RADIAL,
+  HFDEA_PLOT_OUTER_RADIAL,
+  HFDEA_PLOT_THICKNESS
+} hfdea_plot_quantity;
+
+/* Measured points to overlay (drawn as markers in the quantity's colour). */
+typedef struct hfdea_plot_measured {
+  int n;
+  const double *voltage_V;
+  const double *strain;       /* fraction                                       */
+  const char *label;          /* legend text, e.g. "measured, fiber I"          */
+  hfdea_plot_quantity quantity;
+} hfdea_plot_measured;
+
+/* Strain history: time (s, shown in ms when the run is shorter than 1 s)
+ * against the strains (%), with `voltage_V` (n values, may be NULL) on the
+ * right-hand axis in kV. */
+int hfdea_plot_strain_history(const char *title, const hfdea_plot_strains *s,
+                              const double *voltage_V, const char *png_path);
+
+/* Steady strains (%) against voltage (kV), as the paper's Fig. 4/5, with
+ * `n_measured` measured sets (may be 0 / NULL) overlaid as points. */
+int hfdea_plot_strain_voltage(const char *title, const hfdea_plot_strains *s,
+                              const hfdea_plot_measured *measured, int n_measured,
+                              const char *png_path);
+
+/* Surface charge density on the inner and outer electrode (C/m^2 in, shown in
+ * nC/m², µC/m² or mC/m², whichever keeps the largest value in [1, 1000)) against
+ * voltage (kV), as Fig. 7.  Either density array may be NULL, not both.
+ * The sign is plotted as given. */
+int hfdea_plot_charge_density(const char *title, int n, const double *voltage_V,
+                              const double *inner_C_m2, const double *outer_C_m2,
+                              const char *png_path);
+
+/* Steady strains (%) against a swept parameter, as Fig. 8.  s->x is SI; it is
+ * shown as x * param_scale in `param_unit`: e.g. the inner radius swept and
+ * the inner diameter shown is ("inner diameter", "µm", 2e6).
+ * param_scale <= 0 means 1. */
+int hfdea_plot_sweep(const char *title, const char *param_name, const char *param_unit,
+                     double param_scale, const hfdea_plot_strains *s, const char *png_path);
+
+/* One method's frequency response of the axial strain. */
+typedef struct hfdea_plot_bode_series {
+  int n;
+  const double *frequency_Hz;
+  const double *amplitude;    /* axial strain amplitude, fraction (> 0)         */
+  const double *phase_deg;    /* phase of the strain relative to the voltage    */
+  const char *label;          /* "small-signal", "time-domain", ...             */
+  hfdea_plot_style style;     /* e.g. LINE for small-signal, POINTS for time-domain */
+} hfdea_plot_bode_series;
+
+/* Two panels on one 1200 x 1000 page: amplitude (%) log-log on top, phase (°)
+ * lin-log below, against frequency (Hz). */
+int hfdea_plot_bode(const char *title, const hfdea_plot_bode_series *s, int n_series,
+                    const char *png_path);
+
+/* Deformed r-z cross-section coloured by a nodal scalar.  The page shows z
+ * (axial position) horizontally and r vertically, in µm when the shown window
+ * (each axis) is below 1 mm and mm otherwise.  The two axes are drawn
+ * to the same scale, in one unit, when the window's aspect ratio allows it (within a
+ * factor 4 of the plot box); otherwise the box is filled and the subtitle says
+ * "r and z not to scale". */
+typedef struct hfdea_plot_section_spec {
+  const char *title;
+  int nodes_r, nodes_z;       /* structured grid, >= 2 each                     */
+  const double *r, *z;        /* displayed (deformed, already exaggerated) node
+                                 positions, m; node (i, j) at i + nodes_r * j,
+                                 i radial (inner to outer), j axial            */
+  const double *value;        /* nodal scalar, SI (e.g. potential, V)           */
+  const double *r_ref, *z_ref;/* undeformed positions for the dashed outline;
+                                 NULL = no outline                             */
+  const char *value_label;    /* colour-bar label with unit; NULL = "potential (kV)" */
+  double value_scale;         /* SI -> displayed; <= 0 = 1e-3 (V -> kV)         */
+  double z_min, z_max;        /* shown z window (m); z_min >= z_max = all       */
+  double exaggeration;        /* > 0: named in the subtitle ("deformation ×5")  */
+  int width, height;          /* pixels; <= 0 = HFDEA_PLOT_DEFAULT_*            */
+} hfdea_plot_section_spec;
+
+int hfdea_plot_section(const hfdea_plot_section_spec *spec, const char *png_path);
+
+#endif

@@ -1,0 +1,88 @@
+/* Transient DAE of a model, integrated by SUNDIALS IDA with KLU.
+ *
+ * State y = [x | v | A | q]: the static unknowns x (displacements, pressure,
+ * potential, w, V_e, P), the velocities v of the displacement unknowns, the
+ * viscoelastic internal variables A, and (with a series resistance) the
+ * electrode charge q.  Rows:
+ *   displacement i:  ẋ_i - v_i = 0
+ *   momentum i:      Σ_j M_ij v̇_j + r_i(x) + f_visc,i(x, A) (+ c v_w) = 0
+ *   p, φ, V_e, P:    r_i(x) = 0                            (algebraic)
+ *   A:               Ȧ + (A - C̄⁻¹(x))/τ = 0
+ *   q:               R_s q̇ - (V_s - V_e) + R_s (σ/ε) q = 0  (R_s > 0)
+ * r is the model's static residual, so the static (KINSOL) state is exactly
+ * the long-time limit of every dwell. */
+#ifndef HFDEA_TRANSIENT_H
+#define HFDEA_TRANSIENT_H
+
+#include "model/model.h"
+
+typedef struct hfdea_transient_params {
+  hfdea_control control;          /* mass or length mode (voltage/charge set here)  */
+  double rtol, atol;              /* IDA tolerances (atol per unit natural scale)   */
+  double max_step;                /* s, 0 = none                                     */
+  double series_resistance;       /* ohm                                             */
+  double leakage_rate;            /* σ/ε, 1/s                                        */
+  double breakdown_field;         /* V/m, 0 = no breakdown event                     */
+  double (*source)(void *ctx, double t); /* V_s(t), V                              */
+  void *source_ctx;
+} hfdea_transient_params;
+
+typedef struct hfdea_transient_stats {
+  long steps, residual_evals, jacobian_evals, nonlinear_iterations;
+  long nonlinear_failures, error_test_failures;
+  double residual_seconds, jacobian_seconds, wall_seconds;
+  long n_state, nnz;
+} hfdea_transient_stats;
+
+/* Quantities of the state at the current time, SI. */
+typedef struct hfdea_transient_observables {
+  hfdea_observables o;     /* static observables of x                       */
+  double time;             /* s                                              */
+  double source_voltage;   /* V                                              */
+  double mass_velocity;    /* m/s, rate of elongation (> 0: the mass descends) */
+  double current;          /* A, into the inner electrode incl. leakage      */
+} hfdea_transient_observables;
+
+typedef struct hfdea_transient hfdea_transient;
+
+/* Create the integrator at t0 from a static equilibrium x0 of `m` under the
+ * control that the source gives at t0 (model borrowed).
+ *   m       in   model whose control (mass, length mode) is already set
+ *   x0      in   static state (m->n)
+ *   prm     in   parameters (copied)
+ *   out     out  integrator (hfdea_transient_free) */
+int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
+                           const hfdea_transient_params *prm, hfdea_transient **out);
+
+/* Stop exactly at `t_stop` (a breakpoint of the source). */
+int hfdea_transient_set_stop(hfdea_transient *tr, double t_stop);
+
+/* Advance to t_out (<= the stop time); *t_reached is where it stopped.
+ * Returns HFDEA_OK; HFDEA_ERR_PHYSICS when the breakdown field was reached
+ * (at *t_reached) or an element inverted for good; HFDEA_ERR_SOLVER on an
+ * IDA failure (message recorded). */
+int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached);
+
+/* Re-initialize after a jump of the source at the current time: algebraic
+ * unknowns and all derivatives are recomputed (IDAReInit + IDACalcIC). */
+int hfdea_transient_reinit_jump(hfdea_transient *tr);
+
+/* Observables at the current time. */
+int hfdea_transient_observe(hfdea_transient *tr, hfdea_transient_observables *out);
+
+/* The static part x of the current state (m->n values, borrowed). */
+const double *hfdea_transient_static_state(const hfdea_transient *tr);
+
+void hfdea_transient_get_stats(const hfdea_transient *tr, hfdea_transient_stats *st);
+
+void hfdea_transient_free(hfdea_transient **tr);
+
+/* Size of the DAE state y. */
+hfdea_index hfdea_transient_size(const hfdea_transient *tr);
+
+/* Verification: max |J - J_fd| / max |J| of the DAE iteration matrix
+ * ∂F/∂y + cj ∂F/∂ẏ at (t, y, ẏ) against central differences. */
+int hfdea_transient_check_jacobian(hfdea_transient *tr, double t, double cj, const double *y,
+                                   const double *yp, double *rel_err);
+
+#endif

@@ -1,0 +1,206 @@
+#include "study/source.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/constants.h"
+#include "hfdea/status.h"
+
+enum { TABLE_MAX_ROWS = 1000000, TABLE_LINE = 4096 };
+
+struct hfdea_source {
+  hfdea_protocol_type type;
+  /* piecewise linear: (t_k, V_k); a jump is two rows at the same t */
+  int n;
+  double *t, *v;
+  /* sine */
+  double dc, amplitude, omega, end;
+  int n_bp;
+  hfdea_breakpoint *bp;
+};
+
+static int push_point(hfdea_source *s, int *cap, double t, double v) {
+  if (s->n == *cap) {
+    int c = *cap ? 2 * *cap : 64;
+    double *nt = realloc(s->t, sizeof(double) * (size_t)c);
+    if (!nt) HFDEA_ERROR(HFDEA_ERR_MEMORY, "protocol points");
+    s->t = nt;
+    double *nv = realloc(s->v, sizeof(double) * (size_t)c);
+    if (!nv) HFDEA_ERROR(HFDEA_ERR_MEMORY, "protocol points");
+    s->v = nv;
+    *cap = c;
+  }
+  s->t[s->n] = t;
+  s->v[s->n] = v;
+  s->n++;
+  return HFDEA_OK;
+}
+
+/* staircase: level 0 holds for one dwell; each next level rises in rise_time
+ * and holds for a dwell; optionally the same way back down. */
+static int build_staircase(hfdea_source *s, const hfdea_protocol *p, int *cap) {
+  const int up = (int)floor((p->max - p->start) / p->step + 0.5);
+  const int n_levels = up + 1 + (p->down ? up : 0);
+  double t = 0.0;
+  HFDEA_CALL(push_point(s, cap, 0.0, p->start));
+  for (int k = 0; k < n_levels; k++) {
+    const int idx = k <= up ? k : 2 * up - k;
+    const double level = idx == up ? p->max : p->start + idx * p->step;
+    if (k > 0) {
+      t += p->rise_time;
+      HFDEA_CALL(push_point(s, cap, t, level));
+    }
+    t += p->dwell;
+    HFDEA_CALL(push_point(s, cap, t, level));
+  }
+  return HFDEA_OK;
+}
+
+static int build_table(hfdea_source *s, const hfdea_protocol *p, int *cap) {
+  FILE *f = fopen(p->table_file, "r");
+  if (!f) HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: cannot read the protocol table: %s", p->table_file,
+                      strerror(errno));
+  char line[TABLE_LINE];
+  int lineno = 0, rc = HFDEA_OK;
+  while (rc == HFDEA_OK && fgets(line, sizeof line, f)) {
+    lineno++;
+    char *c = line;
+    while (*c == ' ' || *c == '\t') c++;
+    if (*c == '\0' || *c == '\n' || *c == '\r' || *c == '#') continue;
+    char *end;
+    errno = 0;
+    const double t = strtod(c, &end);
+    if (end == c) {
+      if (s->n == 0 && lineno == 1) continue; /* a header row */
+      rc = hfdea_error_push(HFDEA_ERR_INPUT, __FILE__, __LINE__, __func__,
+                            "%s:%d: expected 't_s,V' numbers, found '%.40s'", p->table_file,
+                            lineno, c);
+      break;
+    }
+    c = end;
+    while (*c == ' ' || *c == '\t') c++;
+    if (*c != ',') {
+      rc = hfdea_error_push(HFDEA_ERR_INPUT, __FILE__, __LINE__, __func__,
+                            "%s:%d: expected a comma after the time", p->table_file, lineno);
+      break;
+    }
+    c++;
+    const double v = strtod(c, &end);
+    while (*end == ' ' || *end == '\t' || *end == '\r' || *end == '\n') end++;
+    if (end == c || *end != '\0' || errno == ERANGE || !isfinite(t) || !isfinite(v)) {
+      rc = hfdea_error_push(HFDEA_ERR_INPUT, __FILE__, __LINE__, __func__,
+                            "%s:%d: expected two finite numbers t_s,V", p->table_file, lineno);
+      break;
+    }
+    if ((s->n == 0 && t != 0.0) || (s->n > 0 && t < s->t[s->n - 1])) {
+      rc = hfdea_error_push(HFDEA_ERR_INPUT, __FILE__, __LINE__, __func__,
+                            "%s:%d: times must start at 0 and never decrease (found %g s)",
+                            p->table_file, lineno, t);
+      break;
+    }
+    if (s->n >= TABLE_MAX_ROWS) {
+      rc = hfdea_error_push(HFDEA_ERR_INPUT, __FILE__, __LINE__, __func__,
+                            "%s: more than %d rows", p->table_file, TABLE_MAX_ROWS);
+      break;
+    }
+    rc = push_point(s, cap, t, v);
+  }
+  fclose(f);
+  if (rc != HFDEA_OK) return rc;
+  if (s->n < 2 || s->t[s->n - 1] <= 0.0)
+    HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: a protocol table needs rows spanning a positive time",
+                p->table_file);
+  return HFDEA_OK;
+}
+
+static int build_breakpoints(hfdea_source *s, const hfdea_protocol *p) {
+  s->bp = calloc((size_t)(s->n > 0 ? s->n : 1), sizeof *s->bp);
+  if (!s->bp) HFDEA_ERROR(HFDEA_ERR_MEMORY, "breakpoints");
+  s->n_bp = 0;
+  for (int k = 1; k < s->n; k++) {
+    if (s->t[k] == s->t[k - 1]) { /* the second row of a jump */
+      s->bp[s->n_bp - 1].jump = 1;
+      continue;
+    }
+    hfdea_breakpoint *b = &s->bp[s->n_bp++];
+    b->t = s->t[k];
+    /* a dwell ends where a constant segment ends (staircase levels) */
+    b->dwell_end = p->type == HFDEA_PROTOCOL_STAIRCASE && s->v[k] == s->v[k - 1];
+    b->level = s->v[k];
+  }
+  return HFDEA_OK;
+}
+
+int hfdea_source_create(const hfdea_protocol *p, hfdea_source **out) {
+  *out = NULL;
+  hfdea_source *s = calloc(1, sizeof *s);
+  if (!s) HFDEA_ERROR(HFDEA_ERR_MEMORY, "source");
+  s->type = p->type;
+  int cap = 0, rc = HFDEA_OK;
+  switch (p->type) {
+    case HFDEA_PROTOCOL_STAIRCASE:
+      /* a true jump (rise_time 0) is two points at the same time */
+      rc = build_staircase(s, p, &cap);
+      break;
+    case HFDEA_PROTOCOL_RAMP:
+      rc = push_point(s, &cap, 0.0, p->start);
+      if (rc == HFDEA_OK) rc = push_point(s, &cap, (p->max - p->start) / p->rate, p->max);
+      break;
+    case HFDEA_PROTOCOL_SINE:
+      s->dc = p->dc;
+      s->amplitude = p->amplitude;
+      s->omega = HFDEA_TWO_PI * p->frequency;
+      s->end = p->cycles / p->frequency;
+      rc = push_point(s, &cap, 0.0, p->dc);
+      if (rc == HFDEA_OK) rc = push_point(s, &cap, s->end, p->dc);
+      break;
+    case HFDEA_PROTOCOL_TABLE: rc = build_table(s, p, &cap); break;
+    case HFDEA_PROTOCOL_CHARGE:
+      rc = hfdea_error_push(HFDEA_ERR_UNSUPPORTED, __FILE__, __LINE__, __func__,
+                            "a charge protocol prescribes static levels: use study 'static'");
+      break;
+  }
+  if (rc == HFDEA_OK) rc = build_breakpoints(s, p);
+  if (rc != HFDEA_OK) {
+    hfdea_source_free(&s);
+    return rc;
+  }
+  *out = s;
+  return HFDEA_OK;
+}
+
+double hfdea_source_voltage(const hfdea_source *s, double t) {
+  if (s->type == HFDEA_PROTOCOL_SINE) return s->dc + s->amplitude * sin(s->omega * t);
+  if (t <= s->t[0]) return s->v[0];
+  /* last point with t_k <= t: right-continuous at jumps */
+  int lo = 0, hi = s->n - 1;
+  if (t >= s->t[hi]) return s->v[hi];
+  while (hi - lo > 1) {
+    const int mid = (lo + hi) / 2;
+    if (s->t[mid] <= t) lo = mid;
+    else hi = mid;
+  }
+  while (lo + 1 < s->n && s->t[lo + 1] <= t) lo++;
+  const double dt = s->t[lo + 1] - s->t[lo];
+  const double a = dt > 0 ? (t - s->t[lo]) / dt : 1.0;
+  return s->v[lo] + a * (s->v[lo + 1] - s->v[lo]);
+}
+
+double hfdea_source_end(const hfdea_source *s) { return s->t[s->n - 1]; }
+
+int hfdea_source_breakpoints(const hfdea_source *s, const hfdea_breakpoint **bp) {
+  *bp = s->bp;
+  return s->n_bp;
+}
+
+void hfdea_source_free(hfdea_source **ps) {
+  if (!ps || !*ps) return;
+  free((*ps)->t);
+  free((*ps)->v);
+  free((*ps)->bp);
+  free(*ps);
+  *ps = NULL;
+}

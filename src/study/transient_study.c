@@ -1,0 +1,262 @@
+/* Transient study: the relaxed loaded equilibrium at V_s(0) from KINSOL, then
+ * IDA through the protocol, breakpoint by breakpoint.  history.csv is written
+ * and flushed row by row at history_interval; steady.csv gets the state at
+ * the end of each dwell; summary.json the statistics and any event. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/clock.h"
+#include "core/constants.h"
+#include "hfdea/status.h"
+#include "output/output.h"
+#include "solver/transient.h"
+#include "study/source.h"
+#include "study/study_impl.h"
+
+/* A time within this fraction of an output interval counts as on it (1). */
+#define OUTPUT_TIME_TOL 1e-9
+/* Progress bar: redraw at most this often (s of wall time), this wide. */
+#define PROGRESS_PERIOD 0.2
+enum { PROGRESS_WIDTH = 30 };
+
+static const char *const history_columns[] = {
+    "time_s", "voltage_source_V", "voltage_electrode_V", "axial_strain",
+    "inner_radial_strain", "outer_radial_strain", "thickness_strain", "length_m",
+    "mass_velocity_m_s", "charge_C", "current_A", "capacitance_F", "max_field_V_m",
+    "clamp_force_N", "hold_force_N", "lumen_pressure_Pa"};
+enum { N_HISTORY = sizeof history_columns / sizeof history_columns[0] };
+
+typedef struct transient_run {
+  const hfdea_scenario *s;
+  const hfdea_run_options *opt;
+  hfdea_equilibrium *eq;
+  hfdea_source *source;
+  hfdea_transient *tr;
+  hfdea_reference ref;
+  hfdea_csv *history, *steady;
+  long history_rows, steady_rows;
+  int event;                 /* 0 none, else the failing status */
+  double event_time;
+  char event_message[1024];
+  double wall_start, last_progress;
+  int status;
+} transient_run;
+
+static double source_voltage(void *ctx, double t) {
+  return hfdea_source_voltage((const hfdea_source *)ctx, t);
+}
+
+static double capacitance_of(const transient_run *r, const hfdea_observables *o) {
+  return fabs(o->voltage) > 0.0 ? o->charge / o->voltage : r->ref.capacitance;
+}
+
+static int write_history(transient_run *r) {
+  hfdea_transient_observables t;
+  HFDEA_CALL(hfdea_transient_observe(r->tr, &t));
+  double e[4];
+  hfdea_strains(&r->ref.obs, &t.o, e);
+  const double row[N_HISTORY] = {t.time, t.source_voltage, t.o.voltage, e[0], e[1], e[2], e[3],
+                                 t.o.length, t.mass_velocity, t.o.charge, t.current,
+                                 capacitance_of(r, &t.o), t.o.max_field, t.o.clamp_force,
+                                 t.o.hold_force, t.o.lumen_pressure};
+  HFDEA_CALL(hfdea_csv_row(r->history, row));
+  r->history_rows++;
+  return HFDEA_OK;
+}
+
+static int write_steady(transient_run *r, double level) {
+  hfdea_transient_observables t;
+  HFDEA_CALL(hfdea_transient_observe(r->tr, &t));
+  double row[HFDEA_STEADY_COLUMNS];
+  hfdea_steady_row(&r->ref, &t.o, capacitance_of(r, &t.o), r->s->load.fixed_length, 0, row);
+  row[0] = level; /* the source level of the dwell */
+  HFDEA_CALL(hfdea_csv_row(r->steady, row));
+  r->steady_rows++;
+  return HFDEA_OK;
+}
+
+static void progress(transient_run *r, double t, double t_end, int final) {
+  if (!r->opt->progress) return;
+  const double now = hfdea_wall_clock();
+  if (!final && now - r->last_progress < PROGRESS_PERIOD) return;
+  r->last_progress = now;
+  hfdea_transient_stats st;
+  hfdea_transient_get_stats(r->tr, &st);
+  const int filled = (int)(PROGRESS_WIDTH * fmin(1.0, t / t_end));
+  char bar[PROGRESS_WIDTH + 1];
+  for (int i = 0; i < PROGRESS_WIDTH; i++) bar[i] = i < filled ? '#' : '.';
+  bar[PROGRESS_WIDTH] = '\0';
+  fprintf(stderr, "\r[%s] t = %.4g / %.4g s  wall %.1f s  steps %ld%s", bar, t, t_end,
+          now - r->wall_start, st.steps, final ? "\n" : "");
+  fflush(stderr);
+}
+
+/* The static state at V_s(0): the loaded reference, then the voltage. */
+static int initial_state(transient_run *r) {
+  HFDEA_CALL(hfdea_loaded_reference(r->eq, r->s, &r->ref));
+  const double V0 = hfdea_source_voltage(r->source, 0.0);
+  if (V0 == 0.0) return HFDEA_OK;
+  hfdea_path p = {.from = r->ref.control, .to = r->ref.control};
+  p.to.voltage = V0;
+  hfdea_observables o;
+  double s_good, s_bad;
+  char why[512] = "";
+  int rc = hfdea_follow(r->eq, &p, &o, &s_good, &s_bad, why, sizeof why);
+  if (rc != HFDEA_OK)
+    HFDEA_ERROR(rc, "no static equilibrium at the initial voltage %g V (last converged %g V): %s",
+                V0, s_good * V0, why);
+  return HFDEA_OK;
+}
+
+static int integrate(transient_run *r) {
+  const hfdea_scenario *s = r->s;
+  const hfdea_breakpoint *bp;
+  const int nbp = hfdea_source_breakpoints(r->source, &bp);
+  const double dt = s->output.history_interval, t_end = hfdea_source_end(r->source);
+  long k_out = 1;
+  double t = 0.0;
+  HFDEA_CALL(write_history(r));
+  for (int b = 0; b < nbp; b++) {
+    HFDEA_CALL(hfdea_transient_set_stop(r->tr, bp[b].t));
+    while (t < bp[b].t) {
+      const double next = k_out * dt;
+      const double tout = fmin(next, bp[b].t);
+      int rc = hfdea_transient_advance(r->tr, tout, &t);
+      if (rc != HFDEA_OK) {
+        r->event = rc;
+        r->event_time = t;
+        snprintf(r->event_message, sizeof r->event_message, "%s", hfdea_error_message());
+        write_history(r); /* the state where it stopped */
+        return rc;
+      }
+      if (t >= next - OUTPUT_TIME_TOL * dt) {
+        HFDEA_CALL(write_history(r));
+        k_out++;
+      }
+      progress(r, t, t_end, 0);
+    }
+    if (bp[b].dwell_end) HFDEA_CALL(write_steady(r, bp[b].level));
+    if (bp[b].jump) HFDEA_CALL(hfdea_transient_reinit_jump(r->tr));
+  }
+  progress(r, t, t_end, 1);
+  return HFDEA_OK;
+}
+
+static int write_summary(FILE *f, void *ctx) {
+  transient_run *r = ctx;
+  hfdea_json j;
+  hfdea_json_begin(&j, f);
+  hfdea_summary_common(&j, r->s, &r->ref, r->status);
+  hfdea_json_key(&j, "rows");
+  hfdea_json_object(&j);
+  hfdea_json_key(&j, "history");
+  hfdea_json_integer(&j, r->history_rows);
+  hfdea_json_key(&j, "steady");
+  hfdea_json_integer(&j, r->steady_rows);
+  hfdea_json_close_object(&j);
+  hfdea_json_key(&j, "solver");
+  hfdea_json_object(&j);
+  if (r->tr) {
+    hfdea_transient_stats st;
+    hfdea_transient_get_stats(r->tr, &st);
+    hfdea_json_key(&j, "integrator");
+    hfdea_json_string(&j, "IDA (variable-order BDF) with KLU");
+    hfdea_json_key(&j, "state_size");
+    hfdea_json_integer(&j, st.n_state);
+    hfdea_json_key(&j, "jacobian_nonzeros");
+    hfdea_json_integer(&j, st.nnz);
+    hfdea_json_key(&j, "steps");
+    hfdea_json_integer(&j, st.steps);
+    hfdea_json_key(&j, "residual_evaluations");
+    hfdea_json_integer(&j, st.residual_evals);
+    hfdea_json_key(&j, "jacobian_evaluations");
+    hfdea_json_integer(&j, st.jacobian_evals);
+    hfdea_json_key(&j, "nonlinear_iterations");
+    hfdea_json_integer(&j, st.nonlinear_iterations);
+    hfdea_json_key(&j, "nonlinear_failures");
+    hfdea_json_integer(&j, st.nonlinear_failures);
+    hfdea_json_key(&j, "error_test_failures");
+    hfdea_json_integer(&j, st.error_test_failures);
+    hfdea_json_key(&j, "residual_seconds");
+    hfdea_json_number(&j, st.residual_seconds);
+    hfdea_json_key(&j, "jacobian_seconds");
+    hfdea_json_number(&j, st.jacobian_seconds);
+    hfdea_json_key(&j, "integration_seconds");
+    hfdea_json_number(&j, st.wall_seconds);
+  }
+  hfdea_json_key(&j, "wall_seconds");
+  hfdea_json_number(&j, hfdea_wall_clock() - r->wall_start);
+  hfdea_json_close_object(&j);
+  hfdea_json_key(&j, "events");
+  hfdea_json_array(&j);
+  if (r->event) {
+    hfdea_json_object(&j);
+    hfdea_json_key(&j, "type");
+    const int breakdown = strstr(r->event_message, "breakdown") != NULL;
+    hfdea_json_string(&j, breakdown ? "dielectric_breakdown"
+                          : r->event == HFDEA_ERR_PHYSICS ? "physical_event"
+                                                          : "solver_failure");
+    hfdea_json_key(&j, "time_s");
+    hfdea_json_number(&j, r->event_time);
+    hfdea_json_key(&j, "message");
+    hfdea_json_string(&j, r->event_message);
+    hfdea_json_close_object(&j);
+  }
+  hfdea_json_close_array(&j);
+  int rc = hfdea_summary_scenario(&j, r->s);
+  hfdea_json_end(&j);
+  return rc == HFDEA_OK && !ferror(f) ? HFDEA_OK : HFDEA_ERR_IO;
+}
+
+static int run(transient_run *r, const char *dir) {
+  const hfdea_scenario *s = r->s;
+  char path[HFDEA_PATH_LEN + 32];
+  if (s->model == HFDEA_MODEL_ANALYTIC)
+    HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
+                "model 'analytic' is quasi-static: a transient study needs model "
+                "'axisymmetric' or 'long-fiber' (or use study 'static')");
+  HFDEA_CALL(hfdea_source_create(&s->protocol, &r->source));
+  HFDEA_CALL(hfdea_equilibrium_create(s, &r->eq));
+  HFDEA_CALL(initial_state(r));
+  hfdea_model *m = hfdea_equilibrium_model(r->eq);
+  const hfdea_transient_params prm = {
+      .control = r->ref.control,
+      .rtol = s->solver.rtol,
+      .atol = s->solver.atol,
+      .max_step = s->solver.max_step,
+      .series_resistance = s->electrodes.series_resistance,
+      .leakage_rate = s->electrodes.leakage_conductivity /
+                      (HFDEA_EPSILON0 * s->material.relative_permittivity),
+      .breakdown_field = s->material.breakdown_field,
+      .source = source_voltage,
+      .source_ctx = r->source};
+  HFDEA_CALL(hfdea_transient_create(m, hfdea_equilibrium_state(r->eq), 0.0, &prm, &r->tr));
+  HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "history.csv"));
+  HFDEA_CALL(hfdea_csv_open(path, history_columns, N_HISTORY, &r->history));
+  HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "steady.csv"));
+  HFDEA_CALL(hfdea_csv_open(path, hfdea_steady_columns, HFDEA_STEADY_COLUMNS, &r->steady));
+  HFDEA_CALL(integrate(r));
+  return HFDEA_OK;
+}
+
+int hfdea_study_transient(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt) {
+  transient_run r = {.s = s, .opt = opt};
+  r.wall_start = hfdea_wall_clock();
+  int rc = run(&r, dir);
+  int crc = hfdea_csv_close(&r.history);
+  if (crc == HFDEA_OK) crc = hfdea_csv_close(&r.steady);
+  else hfdea_csv_close(&r.steady);
+  if (rc == HFDEA_OK) rc = crc;
+  r.status = hfdea_status_exit_code(rc);
+  char path[HFDEA_PATH_LEN + 32];
+  int src = hfdea_output_path(path, sizeof path, dir, "summary.json");
+  if (src == HFDEA_OK && r.eq) src = hfdea_output_write_atomic(path, write_summary, &r);
+  hfdea_transient_free(&r.tr);
+  hfdea_equilibrium_free(&r.eq);
+  hfdea_source_free(&r.source);
+  if (rc != HFDEA_OK) return rc;
+  HFDEA_CALL(src);
+  return HFDEA_OK;
+}

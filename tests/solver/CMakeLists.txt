@@ -1,0 +1,1 @@
+hfdea_add_test(solver_dae_jacobian SOURCES test_dae_jacobian.c LABELS solver verification)

@@ -1,0 +1,76 @@
+/* The transient DAE's iteration matrix ∂F/∂y + cj ∂F/∂ẏ equals central
+ * differences of its residual, for both FEM models, elastic and with two
+ * Maxwell branches, with and without the RC circuit, open and sealed core,
+ * at a perturbed non-equilibrium state. */
+#include <stdlib.h>
+
+#include "check.h"
+#include "fixtures.h"
+#include "hfdea/status.h"
+#include "model/model_impl.h"
+#include "solver/transient.h"
+
+static double constant_source(void *ctx, double t) {
+  (void)ctx;
+  return 300.0 + 1e4 * t;
+}
+
+int main(void) {
+  for (int model = 0; model < 2; model++)
+    for (int visco = 0; visco < 2; visco++)
+      for (int rc_circuit = 0; rc_circuit < 2; rc_circuit++)
+        for (int sealed = 0; sealed < 2; sealed++) {
+          hfdea_scenario s;
+          fixture_fiber1(&s);
+          s.model = model ? HFDEA_MODEL_LONG_FIBER : HFDEA_MODEL_AXISYMMETRIC;
+          s.geometry.length = 0.5e-3;
+          s.mesh.radial_elements = 2;
+          s.mesh.axial_elements = 2;
+          s.load.mass_damping = 0.01;
+          if (visco) {
+            s.material.n_branches = 2;
+            s.material.branch[0] = (hfdea_maxwell_branch){20e3, 0.5};
+            s.material.branch[1] = (hfdea_maxwell_branch){50e3, 0.01};
+          }
+          if (sealed) {
+            s.core.type = HFDEA_CORE_SEALED;
+            s.core.liquid_density = 1500;
+            s.core.liquid_bulk_modulus = 2e9;
+          }
+          hfdea_model *m = NULL;
+          CHECK(hfdea_model_create(&s, &m) == HFDEA_OK);
+          double *x0 = calloc((size_t)m->n, sizeof(double));
+          hfdea_transient_params prm = {.control = {.hanging_mass = 0.6e-3},
+                                        .rtol = 1e-6, .atol = 1e-10,
+                                        .series_resistance = rc_circuit ? 1e9 : 0.0,
+                                        .leakage_rate = rc_circuit ? 0.3 : 0.0,
+                                        .source = constant_source};
+          hfdea_transient *tr = NULL;
+          CHECK(hfdea_transient_create(m, x0, 0.0, &prm, &tr) == HFDEA_OK);
+          if (!tr) {
+            hfdea_error_print(stderr);
+            return 1;
+          }
+          const hfdea_index N = hfdea_transient_size(tr);
+          double *y = malloc(sizeof(double) * (size_t)N), *yp = malloc(sizeof(double) * (size_t)N);
+          const double *y0 = hfdea_transient_static_state(tr);
+          srand(777u + (unsigned)(model * 8 + visco * 4 + rc_circuit * 2 + sealed));
+          for (hfdea_index i = 0; i < N; i++) {
+            y[i] = y0[i] + 0.02 * ((double)rand() / RAND_MAX - 0.5);
+            yp[i] = 0.5 * ((double)rand() / RAND_MAX - 0.5);
+          }
+          y[m->w_index] = -0.2;
+          y[m->ve_index] = 0.05;
+          double err = 1.0;
+          CHECK(hfdea_transient_check_jacobian(tr, 0.001, 350.0, y, yp, &err) == HFDEA_OK);
+          printf("%-12s visco %d  RC %d  sealed %d: N = %lld, relative error %.2e\n", m->ops->name,
+                 visco, rc_circuit, sealed, (long long)N, err);
+          CHECK(err < 1e-6);
+          free(y);
+          free(yp);
+          free(x0);
+          hfdea_transient_free(&tr);
+          hfdea_model_free(&m);
+        }
+  CHECK_DONE();
+}
