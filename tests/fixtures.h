@@ -21,6 +21,7 @@ static inline void fixture_fiber1(hfdea_scenario *s) {
   s->material.bulk_modulus = 1000.0 * 2.0 * (64.5e3 + 17.3e3);
   s->material.density = 1000.0;
   s->material.relative_permittivity = 2.8;
+  s->material.wall_damping = 1;
   s->core.type = HFDEA_CORE_OPEN;
   s->ends.top = s->ends.bottom = HFDEA_END_SLIDING;
   s->electrodes.outer_coverage[0] = 0.0;

@@ -69,6 +69,7 @@ typedef struct hfdea_material {
   int n_branches;
   hfdea_maxwell_branch branch[HFDEA_MAX_BRANCHES];
   double breakdown_field;        /* V/m; 0 = no breakdown event           */
+  int wall_damping;              /* 1: damp the wall's own vibration modes  */
 } hfdea_material;
 
 typedef struct hfdea_geometry {

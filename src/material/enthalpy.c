@@ -167,3 +167,66 @@ int hfdea_point_enthalpy(const hfdea_point_params *prm, const double x[HFDEA_PT_
     for (int j = i + 1; j < NV; j++) (*H)[i][j] = (*H)[j][i] = 0.5 * ((*H)[i][j] + (*H)[j][i]);
   return HFDEA_OK;
 }
+
+void hfdea_point_jdot(const double x[HFDEA_PT_NVAR], const double xdot[HFDEA_PT_NVAR],
+                      double *Jdot, double dJ[HFDEA_PT_NVAR], double dJdot[HFDEA_PT_NVAR]) {
+  const double a = x[A_], b = x[B_], c = x[C_], d = x[D_], t = x[T_];
+  const double ad = xdot[A_], bd = xdot[B_], cd = xdot[C_], dd = xdot[D_], td = xdot[T_];
+  for (int i = 0; i < NV; i++) dJ[i] = dJdot[i] = 0.0;
+  dJ[A_] = t * d;
+  dJ[B_] = -t * c;
+  dJ[C_] = -t * b;
+  dJ[D_] = t * a;
+  dJ[T_] = a * d - b * c;
+  *Jdot = dJ[A_] * ad + dJ[B_] * bd + dJ[C_] * cd + dJ[D_] * dd + dJ[T_] * td;
+  dJdot[A_] = t * dd + d * td;
+  dJdot[B_] = -t * cd - c * td;
+  dJdot[C_] = -t * bd - b * td;
+  dJdot[D_] = t * ad + a * td;
+  dJdot[T_] = d * ad + a * dd - c * bd - b * cd;
+}
+
+/* Row and column in the 3x3 (r, z, θ) basis of each F entry of x. */
+static const int kv_row[5] = {0, 0, 1, 1, 2}, kv_col[5] = {0, 1, 0, 1, 2};
+
+void hfdea_point_kelvin_voigt(double eta, const double x[HFDEA_PT_NVAR],
+                              const double xdot[HFDEA_PT_NVAR], double P[HFDEA_PT_NVAR],
+                              double dPdx[HFDEA_PT_NVAR][HFDEA_PT_NVAR],
+                              double dPdxdot[HFDEA_PT_NVAR][HFDEA_PT_NVAR]) {
+  double F[3][3] = {{0}}, Fd[3][3] = {{0}}, Cd[3][3], FFt[3][3], FFdt[3][3];
+  for (int c = 0; c < 5; c++) {
+    F[kv_row[c]][kv_col[c]] = x[c];
+    Fd[kv_row[c]][kv_col[c]] = xdot[c];
+  }
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      double cd = 0, fft = 0, ffdt = 0;
+      for (int k = 0; k < 3; k++) {
+        cd += Fd[k][i] * F[k][j] + F[k][i] * Fd[k][j];
+        fft += F[i][k] * F[j][k];
+        ffdt += F[i][k] * Fd[j][k];
+      }
+      Cd[i][j] = cd;
+      FFt[i][j] = fft;
+      FFdt[i][j] = ffdt;
+    }
+  for (int c = 0; c < HFDEA_PT_NVAR; c++) P[c] = 0.0;
+  for (int c = 0; c < 5; c++) {
+    const int i = kv_row[c], J = kv_col[c];
+    double s = 0;
+    for (int K = 0; K < 3; K++) s += F[i][K] * Cd[K][J];
+    P[c] = eta * s;
+  }
+  if (!dPdx) return;
+  for (int a = 0; a < HFDEA_PT_NVAR; a++)
+    for (int b = 0; b < HFDEA_PT_NVAR; b++) dPdx[a][b] = dPdxdot[a][b] = 0.0;
+  for (int c1 = 0; c1 < 5; c1++) {
+    const int i = kv_row[c1], J = kv_col[c1];
+    for (int c2 = 0; c2 < 5; c2++) {
+      const int k = kv_row[c2], l = kv_col[c2];
+      const double dlJ = l == J ? 1.0 : 0.0, dik = i == k ? 1.0 : 0.0;
+      dPdxdot[c1][c2] = eta * (F[i][l] * F[k][J] + FFt[i][k] * dlJ);
+      dPdx[c1][c2] = eta * (dik * Cd[l][J] + FFdt[i][k] * dlJ + F[i][l] * Fd[k][J]);
+    }
+  }
+}

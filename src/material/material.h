@@ -140,4 +140,25 @@ int hfdea_cbar_inverse(const double x[HFDEA_PT_NVAR], double cinv[HFDEA_SYM4_N],
 int hfdea_maxwell_relaxed(const double x[HFDEA_PT_NVAR], double A[HFDEA_SYM4_N]);
 /* ==== end viscoelasticity ==== */
 
+/* Kelvin-Voigt viscous stress of the wall, P_v = η F Ċ with Ċ = ḞᵀF + FᵀḞ
+ * (objective; dissipation P_v : Ḟ = (η/2) Ċ : Ċ >= 0).
+ *   eta      in   viscosity (consistent units)
+ *   x, xdot  in   point variables and their rates (E0 parts ignored)
+ *   P        out  P_v on the F entries (7; E0 entries 0)
+ *   dPdx     out  ∂P_v/∂x (7x7), or NULL with dPdxdot
+ *   dPdxdot  out  ∂P_v/∂ẋ (7x7) */
+void hfdea_point_kelvin_voigt(double eta, const double x[HFDEA_PT_NVAR],
+                              const double xdot[HFDEA_PT_NVAR], double P[HFDEA_PT_NVAR],
+                              double dPdx[HFDEA_PT_NVAR][HFDEA_PT_NVAR],
+                              double dPdxdot[HFDEA_PT_NVAR][HFDEA_PT_NVAR]);
+
+/* Rate of the volume ratio, for the bulk viscosity of the wall:
+ *   x      in   point variables (F, E0)
+ *   xdot   in   their rates (Ḟ; E0 rates ignored)
+ *   Jdot   out  J̇ = ∂J/∂F : Ḟ
+ *   dJ     out  ∂J/∂x (7; E0 entries 0)
+ *   dJdot  out  ∂J̇/∂x = (∂²J/∂x²) ẋ (7; E0 entries 0) */
+void hfdea_point_jdot(const double x[HFDEA_PT_NVAR], const double xdot[HFDEA_PT_NVAR],
+                      double *Jdot, double dJ[HFDEA_PT_NVAR], double dJdot[HFDEA_PT_NVAR]);
+
 #endif /* HFDEA_MATERIAL_H */

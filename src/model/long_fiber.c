@@ -225,6 +225,8 @@ static int lf_dynamics(hfdea_model *m, hfdea_dynamics *d);
 static int lf_internal_relaxed(hfdea_model *m, const double *x, double *A);
 static int lf_internal_eval(hfdea_model *m, const double *x, const double *A, double *r,
                             double *gA, double *jac);
+static int lf_rate_eval(hfdea_model *m, const double *x, const double *xdot, double *r,
+                         double *Jx, double *Jxdot);
 
 static const hfdea_model_ops lf_ops = {
     .name = "long-fiber",
@@ -236,6 +238,7 @@ static const hfdea_model_ops lf_ops = {
     .dynamics = lf_dynamics,
     .internal_relaxed = lf_internal_relaxed,
     .internal_eval = lf_internal_eval,
+    .rate_eval = lf_rate_eval,
     .destroy = lf_destroy,
 };
 
@@ -520,6 +523,78 @@ static int lf_internal_eval(hfdea_model *m, const double *x, const double *A, do
     for (int i = 0; i < LF_NU; i++) {
       const hfdea_index gi = lm->ldof[e][lf_udof(i)];
       if (gi >= 0) r[gi] += r_u[i];
+    }
+  }
+  return HFDEA_OK;
+}
+
+/* ---- bulk viscosity: p rows gain τ_b J̇ ------------------------------------ */
+
+static int lf_rate_eval(hfdea_model *m, const double *x, const double *xdot, double *r,
+                         double *Jx, double *Jxdot) {
+  lf_model *mm = (lf_model *)m;
+  const double tau_b = m->bulk_damping_time, tau_v = m->wall_damping_time;
+  if (!(tau_b > 0.0) && !(tau_v > 0.0)) return HFDEA_OK;
+  const size_t per = (size_t)RAD_NLOC * RAD_NLOC;
+  double ue_dot[RAD_NLOC];
+  for (int e = 0; e < mm->nr; e++) {
+    gather(mm->ldof[e], x, mm->ue);
+    gather(mm->ldof[e], xdot, ue_dot);
+    const hfdea_index *slot = mm->slot + (size_t)e * per;
+    for (int g = 0; g < HFDEA_GAUSS_1D; g++) {
+      const hfdea_radial_qp *q = &mm->qp[e][g];
+      double pt[HFDEA_PT_NVAR], rate[HFDEA_PT_NVAR];
+      hfdea_radial_point_state(q, mm->L0, mm->ue, pt, NULL);
+      hfdea_radial_point_state(q, mm->L0, ue_dot, rate, NULL);
+      rate[HFDEA_PT_FRR] -= 1.0; /* Ḟ has no identity part */
+      rate[HFDEA_PT_FZZ] -= 1.0;
+      rate[HFDEA_PT_FTT] -= 1.0;
+      hfdea_bcol B[LF_NU];
+      lf_ucols(q, mm->L0, B);
+      const double w = q->weight * mm->L0;
+      /* bulk viscosity in the pressure rows: p = κ (J - 1 + τ_b J̇) */
+      double Jdot, dJ[HFDEA_PT_NVAR], dJdot[HFDEA_PT_NVAR];
+      hfdea_point_jdot(pt, rate, &Jdot, dJ, dJdot);
+      for (int k = 0; k < 2; k++) {
+        const hfdea_index row = mm->ldof[e][RAD_P + k];
+        if (row >= 0) r[row] += w * tau_b * q->Np[k] * Jdot;
+      }
+      /* Kelvin-Voigt viscosity in the momentum rows */
+      double P[HFDEA_PT_NVAR], dPdx[HFDEA_PT_NVAR][HFDEA_PT_NVAR], dPdxd[HFDEA_PT_NVAR][HFDEA_PT_NVAR];
+      hfdea_point_kelvin_voigt(tau_v, pt, rate, P, Jx ? dPdx : NULL, dPdxd);
+      for (int i = 0; i < LF_NU; i++) {
+        const hfdea_index gi = mm->ldof[e][lf_udof(i)];
+        double s = 0;
+        for (int a = 0; a < B[i].n; a++) s += B[i].coef[a] * P[B[i].var[a]];
+        if (gi >= 0) r[gi] += w * s;
+      }
+      if (!Jx) continue;
+      for (int j = 0; j < LF_NU; j++) {
+        double cx = 0, cxd = 0;
+        for (int a = 0; a < B[j].n; a++) {
+          cx += dJdot[B[j].var[a]] * B[j].coef[a];
+          cxd += dJ[B[j].var[a]] * B[j].coef[a];
+        }
+        for (int k = 0; k < 2; k++) {
+          const hfdea_index sl = slot[(size_t)(RAD_P + k) * RAD_NLOC + lf_udof(j)];
+          if (sl < 0) continue;
+          Jx[sl] += w * tau_b * q->Np[k] * cx;
+          Jxdot[sl] += w * tau_b * q->Np[k] * cxd;
+        }
+        for (int i = 0; i < LF_NU; i++) {
+          const hfdea_index sl = slot[(size_t)lf_udof(i) * RAD_NLOC + lf_udof(j)];
+          if (sl < 0) continue;
+          double hx = 0, hxd = 0;
+          for (int a = 0; a < B[i].n; a++)
+            for (int b = 0; b < B[j].n; b++) {
+              const double cc = B[i].coef[a] * B[j].coef[b];
+              hx += cc * dPdx[B[i].var[a]][B[j].var[b]];
+              hxd += cc * dPdxd[B[i].var[a]][B[j].var[b]];
+            }
+          Jx[sl] += w * hx;
+          Jxdot[sl] += w * hxd;
+        }
+      }
     }
   }
   return HFDEA_OK;

@@ -14,6 +14,18 @@ int hfdea_model_scales(const hfdea_scenario *s, hfdea_model *m) {
   m->length_scale = H;
   m->stress_scale = mu0;
   m->voltage_scale = H * sqrt(mu0 / eps);
+  /* Wall damping (physics.md §4, hfdea's addition): a Kelvin-Voigt viscosity
+   * η = μ0 τ_v on the deformation rate and a bulk viscosity κ τ_b on J̇.
+   * Without them the wall's own undamped vibration modes (microseconds to a
+   * tenth of a millisecond for these fibers) hold the integrator's steps at
+   * nanoseconds for the whole run.  τ_v = B sqrt(ρ/μ0) damps the slowest
+   * breathing mode of the tube to about half critical, τ_b = (2/π) H sqrt(ρ/κ)
+   * the thickness (dilatational) mode; the hanging-mass mode (~10 Hz) sees
+   * a damping ratio of order 1e-3, real silicones have ~100 times more. */
+  const double kappa = s->material.bulk_modulus, rho = s->material.density;
+  const int damp = s->material.wall_damping && rho > 0.0;
+  m->bulk_damping_time = damp && kappa > 0.0 ? 2.0 * H * sqrt(rho / kappa) / HFDEA_PI : 0.0;
+  m->wall_damping_time = damp ? s->geometry.outer_radius * sqrt(rho / mu0) : 0.0;
   return HFDEA_OK;
 }
 

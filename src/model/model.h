@@ -87,6 +87,11 @@ typedef struct hfdea_model_ops {
    * (∂(r_static, gA)/∂(x, A)), or NULL. > 0 return: inverted element. */
   int (*internal_eval)(hfdea_model *m, const double *x, const double *A, double *r_static,
                        double *gA, double *jac);
+  /* Rate terms (the wall's bulk viscosity, in the pressure rows) at (x, ẋ):
+   * r += their residual (n); Jx, Jxdot += their derivatives by x and ẋ as
+   * values on the static Jacobian pattern (nnz; NULL: skip). */
+  int (*rate_eval)(hfdea_model *m, const double *x, const double *xdot, double *r, double *Jx,
+                   double *Jxdot);
   void (*destroy)(hfdea_model *m);
 } hfdea_model_ops;
 
@@ -98,6 +103,8 @@ struct hfdea_model {
   double length_scale;      /* m   H = B - A                            */
   double stress_scale;      /* Pa  mu0                                  */
   double voltage_scale;     /* V   H sqrt(mu0 / ε)                      */
+  double bulk_damping_time; /* s   η_bulk / κ of the wall (0: none)      */
+  double wall_damping_time; /* s   Kelvin-Voigt η / μ0 of the wall (0: none) */
   double *unknown_scale;    /* n: typical magnitude of each unknown (KINSOL uscale) */
   hfdea_index w_index;      /* row/column of w                          */
   hfdea_index ve_index;     /* row/column of V_e                        */

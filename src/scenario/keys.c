@@ -26,6 +26,7 @@
  *   material.relative_permittivity        (required)         1 <= eps_r <= 1e5
  *   material.viscoelastic                 [] (elastic)       <= 8 branches, G > 0, tau > 0
  *   material.breakdown_field              0 (no breakdown)   0 <= E <= 1e12 V/m
+ *   material.wall_damping                 true               damp the wall's vibration modes
  *   core.type                             open               open|sealed
  *   core.liquid_density                   1000 kg/m^3        sealed: 0 < rho <= 1e5
  *   core.liquid_bulk_modulus              0 (incompressible) sealed: 0 <= K <= 1e12 Pa
@@ -226,6 +227,7 @@ static const key_info keys_[] = {
             "[{shear_modulus: 20 kPa, relaxation_time: 0.5 s}]", ""),
     NUM("material.breakdown_field", material.breakdown_field, HFDEA_DIM_FIELD, 0, 0,
         MAX_FIELD, 0, A, 0, "80 V/um", ""),
+    BOOL("material.wall_damping", material.wall_damping, 1, A, 0, "false", ""),
 
     ENUM("core.type", core.type, HFDEA_CORE_OPEN, core_names_, 0, A, 0, "sealed", ""),
     NUM("core.liquid_density", core.liquid_density, HFDEA_DIM_DENSITY, DEF_DENSITY, 0,

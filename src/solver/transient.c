@@ -35,6 +35,7 @@ struct hfdea_transient {
   hfdea_csc_pattern pattern;
   hfdea_index s_nnz, *s_colptr, *s_rowval;  /* static Jacobian scratch        */
   double *s_val;
+  double *rate_x, *rate_xdot;   /* s_nnz: bulk-viscosity derivatives        */
   hfdea_index *static_slot;     /* s_nnz -> slot                               */
   hfdea_index *internal_slot;   /* n_internal_pairs -> slot                    */
   double *internal_val;
@@ -90,6 +91,7 @@ static int dae_residual(double t, N_Vector yy, N_Vector ypv, N_Vector rr, void *
   int rc = m->ops->residual(m, y, tr->r_static);
   if (rc == HFDEA_OK && tr->na)
     rc = m->ops->internal_eval(m, y, y + tr->n + tr->nv, tr->r_static, tr->gA, NULL);
+  if (rc == HFDEA_OK) rc = m->ops->rate_eval(m, y, yp, tr->r_static, NULL, NULL);
   if (rc != HFDEA_OK) {
     tr->residual_seconds += hfdea_wall_clock() - t0;
     return rc > 0 ? 1 : -1;
@@ -124,7 +126,7 @@ static int dae_residual(double t, N_Vector yy, N_Vector ypv, N_Vector rr, void *
 
 static int dae_jacobian(double t, double cj, N_Vector yy, N_Vector ypv, N_Vector rr, SUNMatrix Jm,
                         void *user, N_Vector t1, N_Vector t2, N_Vector t3) {
-  (void)ypv; (void)rr; (void)t1; (void)t2; (void)t3;
+  (void)rr; (void)t1; (void)t2; (void)t3;
   hfdea_transient *tr = user;
   const double t0 = hfdea_wall_clock();
   const double *y = N_VGetArrayPointer(yy);
@@ -140,11 +142,18 @@ static int dae_jacobian(double t, double cj, N_Vector yy, N_Vector ypv, N_Vector
   int rc = m->ops->jacobian(m, y, tr->s_colptr, tr->s_rowval, tr->s_val);
   if (rc == HFDEA_OK && tr->na)
     rc = m->ops->internal_eval(m, y, y + tr->n + tr->nv, tr->r_static, tr->gA, tr->internal_val);
+  if (rc == HFDEA_OK) {
+    memset(tr->rate_x, 0, sizeof(double) * (size_t)tr->s_nnz);
+    memset(tr->rate_xdot, 0, sizeof(double) * (size_t)tr->s_nnz);
+    rc = m->ops->rate_eval(m, y, N_VGetArrayPointer(ypv), tr->r_static, tr->rate_x,
+                           tr->rate_xdot);
+  }
   if (rc != HFDEA_OK) {
     tr->jacobian_seconds += hfdea_wall_clock() - t0;
     return rc > 0 ? 1 : -1;
   }
-  for (hfdea_index k = 0; k < tr->s_nnz; k++) val[tr->static_slot[k]] += tr->s_val[k];
+  for (hfdea_index k = 0; k < tr->s_nnz; k++)
+    val[tr->static_slot[k]] += tr->s_val[k] + tr->rate_x[k] + cj * tr->rate_xdot[k];
   for (hfdea_index k = 0; k < tr->dyn.n_internal_pairs; k++)
     if (tr->internal_slot[k] >= 0) val[tr->internal_slot[k]] += tr->internal_val[k];
   for (hfdea_index k = 0; k < tr->nv; k++) {
@@ -325,11 +334,13 @@ int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
     tr->s_colptr = malloc(sizeof(hfdea_index) * (size_t)(m->n + 1));
     tr->s_rowval = malloc(sizeof(hfdea_index) * (size_t)m->nnz);
     tr->s_val = malloc(sizeof(double) * (size_t)m->nnz);
+    tr->rate_x = malloc(sizeof(double) * (size_t)m->nnz);
+    tr->rate_xdot = malloc(sizeof(double) * (size_t)m->nnz);
     tr->internal_val = malloc(sizeof(double) * (size_t)(tr->dyn.n_internal_pairs + 1));
     tr->r_static = malloc(sizeof(double) * (size_t)m->n);
     tr->gA = malloc(sizeof(double) * (size_t)(tr->na + 1));
     tr->x_work = malloc(sizeof(double) * (size_t)tr->N);
-    if (!tr->s_colptr || !tr->s_rowval || !tr->s_val || !tr->internal_val || !tr->r_static ||
+    if (!tr->s_colptr || !tr->s_rowval || !tr->s_val || !tr->rate_x || !tr->rate_xdot || !tr->internal_val || !tr->r_static ||
         !tr->gA || !tr->x_work)
       rc = hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "work arrays");
   }
@@ -473,6 +484,8 @@ void hfdea_transient_get_stats(const hfdea_transient *tr, hfdea_transient_stats 
     IDAGetNumNonlinSolvIters(tr->ida, &st->nonlinear_iterations);
     IDAGetNumNonlinSolvConvFails(tr->ida, &st->nonlinear_failures);
     IDAGetNumErrTestFails(tr->ida, &st->error_test_failures);
+    IDAGetLastStep(tr->ida, &st->last_step);
+    IDAGetLastOrder(tr->ida, &st->last_order);
   }
   st->residual_seconds = tr->residual_seconds;
   st->jacobian_seconds = tr->jacobian_seconds;
@@ -498,6 +511,8 @@ void hfdea_transient_free(hfdea_transient **ptr) {
   free(tr->s_colptr);
   free(tr->s_rowval);
   free(tr->s_val);
+  free(tr->rate_x);
+  free(tr->rate_xdot);
   free(tr->static_slot);
   free(tr->internal_slot);
   free(tr->internal_val);
@@ -564,3 +579,4 @@ int hfdea_transient_check_jacobian(hfdea_transient *tr, double t, double cj, con
 }
 
 hfdea_index hfdea_transient_size(const hfdea_transient *tr) { return tr->N; }
+

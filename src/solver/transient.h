@@ -31,6 +31,8 @@ typedef struct hfdea_transient_stats {
   long steps, residual_evals, jacobian_evals, nonlinear_iterations;
   long nonlinear_failures, error_test_failures;
   double residual_seconds, jacobian_seconds, wall_seconds;
+  double last_step;        /* s                                            */
+  int last_order;
   long n_state, nnz;
 } hfdea_transient_stats;
 

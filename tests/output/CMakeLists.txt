@@ -1,0 +1,14 @@
+hfdea_add_test(output_plot SOURCES test_plot.c LABELS output)
+
+# The same test under memcheck, with the flags of tests/valgrind; the font
+# caches of fontconfig/pango are suppressed (see valgrind.supp).
+find_program(VALGRIND_EXECUTABLE valgrind)
+if(VALGRIND_EXECUTABLE AND NOT HFDEA_SANITIZE)
+  add_test(NAME valgrind_output_plot
+    COMMAND ${VALGRIND_EXECUTABLE} --error-exitcode=99 --leak-check=full
+            --errors-for-leak-kinds=definite,indirect,possible
+            --show-leak-kinds=definite,indirect,possible --quiet
+            --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp $<TARGET_FILE:output_plot>
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(valgrind_output_plot PROPERTIES LABELS "output;valgrind")
+endif()
