@@ -20,6 +20,7 @@ find_package(SUNDIALS 6.4 REQUIRED
              COMPONENTS ida kinsol nvecserial sunmatrixsparse sunlinsolklu)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
 find_library(AMD_LIBRARY amd REQUIRED)
@@ -60,7 +61,7 @@ target_include_directories(hfdea
 target_compile_definitions(hfdea PRIVATE HFDEA_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(hfdea PRIVATE
   SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse
-  SUNDIALS::sunlinsolklu PkgConfig::YAML
+  SUNDIALS::sunlinsolklu PkgConfig::YAML PkgConfig::PLPLOT
   ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${BTF_LIBRARY}
   ${SUITESPARSECONFIG_LIBRARY}
   PUBLIC ${MATH_LIBRARY})

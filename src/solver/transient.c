@@ -270,12 +270,20 @@ static int setup_layout(hfdea_transient *tr) {
   if (!tr->vel_of || !tr->disp_of) HFDEA_ERROR(HFDEA_ERR_MEMORY, "transient layout");
   tr->nv = 0;
   tr->w_vel = -1;
+  /* a displacement without mass (a massless wall, density 0) stays
+   * quasi-static: no velocity, its momentum row is algebraic */
+  unsigned char *has_mass = calloc((size_t)n, 1);
+  if (!has_mass) HFDEA_ERROR(HFDEA_ERR_MEMORY, "transient layout");
+  for (hfdea_index k = 0; k < tr->dyn.n_mass; k++)
+    if (tr->dyn.mass_row[k] == tr->dyn.mass_col[k] && tr->dyn.mass_val[k] > 0.0)
+      has_mass[tr->dyn.mass_row[k]] = 1;
   for (hfdea_index i = 0; i < n; i++) {
-    const int moving = tr->dyn.is_displacement[i] &&
+    const int moving = tr->dyn.is_displacement[i] && has_mass[i] &&
                        !(i == m->w_index && tr->prm.control.length_control);
     tr->vel_of[i] = moving ? tr->nv : -1;
     if (moving) tr->disp_of[tr->nv++] = i;
   }
+  free(has_mass);
   if (tr->vel_of[m->w_index] >= 0) tr->w_vel = tr->vel_of[m->w_index];
   tr->na = tr->dyn.n_internal;
   tr->nq = tr->prm.series_resistance > 0.0 ? 1 : 0;

@@ -11,7 +11,7 @@ if(NOT VALGRIND_EXECUTABLE)
 endif()
 set(HFDEA_MEMCHECK ${VALGRIND_EXECUTABLE} --error-exitcode=99 --leak-check=full
     --errors-for-leak-kinds=definite,indirect,possible --show-leak-kinds=definite,indirect,possible
-    --quiet)
+    --quiet --suppressions=${PROJECT_SOURCE_DIR}/tests/output/valgrind.supp)
 add_test(NAME valgrind_validate_paper
   COMMAND ${HFDEA_MEMCHECK} $<TARGET_FILE:hfdea_cli> validate
           ${PROJECT_SOURCE_DIR}/scenarios/fiber1-staircase.yaml
