@@ -29,6 +29,21 @@ int hfdea_csv_row_text(hfdea_csv *c, const double *values, int text_column, cons
 /* Close and free `*c` (may be NULL); sets it to NULL. HFDEA_ERR_IO if the close fails. */
 int hfdea_csv_close(hfdea_csv **c);
 
+/* ---- reading tables back ---------------------------------------------- */
+typedef struct hfdea_table {
+  int n_columns, n_rows;
+  char **names;   /* n_columns header names                   */
+  double *data;   /* n_rows x n_columns, row-major; NaN if not a number */
+} hfdea_table;
+
+/* Read a CSV file with a header row.  HFDEA_ERR_IO if unreadable. */
+int hfdea_table_read(const char *path, hfdea_table *t);
+/* Index of the named column or -1. */
+int hfdea_table_column(const hfdea_table *t, const char *name);
+/* New array (free()) with a column times `scale`, or NULL if absent. */
+double *hfdea_table_copy_column(const hfdea_table *t, const char *name, double scale);
+void hfdea_table_free(hfdea_table *t);
+
 /* ---- JSON -------------------------------------------------------------- */
 enum { HFDEA_JSON_MAX_DEPTH = 32 };
 typedef struct hfdea_json {

@@ -28,6 +28,8 @@ typedef struct static_run {
   double bracket[2];
   double wall_seconds;
   int status;
+  double *x_ref;               /* FEM state of the reference (plots)  */
+  double last_voltage;         /* V of the last converged level        */
 } static_run;
 
 static int write_level(static_run *r, hfdea_csv *csv, const hfdea_control *c,
@@ -145,6 +147,12 @@ static int run_levels(static_run *r, hfdea_csv *csv) {
   double s_good, s_bad;
   int rc;
   HFDEA_CALL(hfdea_loaded_reference(r->eq, s, &r->ref));
+  hfdea_model *m = hfdea_equilibrium_model(r->eq);
+  if (m) {
+    r->x_ref = malloc(sizeof(double) * (size_t)m->n);
+    if (!r->x_ref) HFDEA_ERROR(HFDEA_ERR_MEMORY, "reference state");
+    memcpy(r->x_ref, hfdea_equilibrium_state(r->eq), sizeof(double) * (size_t)m->n);
+  }
   hfdea_control cur = r->ref.control;
   cur.charge_control = charge;
   /* 3. the levels */
@@ -205,6 +213,7 @@ static int run_levels(static_run *r, hfdea_csv *csv) {
       HFDEA_CALL(rc);
     }
     r->n_done = k + 1;
+    r->last_voltage = obs.voltage;
   }
   free(levels);
   return HFDEA_OK;
@@ -223,10 +232,19 @@ int hfdea_study_static(const hfdea_scenario *s, const char *dir, const hfdea_run
   int close_rc = hfdea_csv_close(&csv);
   if (rc == HFDEA_OK) rc = close_rc;
   r.status = hfdea_status_exit_code(rc);
+  if (s->output.plots && r.n_done > 0) {
+    hfdea_study_plot_warn(hfdea_study_plot_steady(s, dir));
+    hfdea_model *m = hfdea_equilibrium_model(r.eq);
+    if (m && r.x_ref)
+      hfdea_study_plot_warn(hfdea_study_plot_section(s, dir, m, r.x_ref,
+                                                     hfdea_equilibrium_state(r.eq),
+                                                     r.last_voltage));
+  }
   r.wall_seconds = hfdea_wall_clock() - t0;
   int srk = hfdea_output_path(path_buf, sizeof path_buf, dir, "summary.json");
   if (srk == HFDEA_OK) srk = hfdea_output_write_atomic(path_buf, write_summary, &r);
   free(r.newton_per_level);
+  free(r.x_ref);
   hfdea_equilibrium_free(&r.eq);
   if (rc != HFDEA_OK) return rc; /* trace already recorded */
   HFDEA_CALL(srk);

@@ -90,6 +90,16 @@ int hfdea_summary_scenario(struct hfdea_json *j, const hfdea_scenario *s);
 hfdea_model *hfdea_equilibrium_model(hfdea_equilibrium *e);
 const double *hfdea_equilibrium_state(const hfdea_equilibrium *e);
 
+/* ---- plots (plots.c): drawn from the run's own tables into <dir>/plots ---- */
+int hfdea_study_plot_steady(const hfdea_scenario *s, const char *dir);
+int hfdea_study_plot_history(const hfdea_scenario *s, const char *dir);
+/* Deformed section (axisymmetric only) at state x, the change from x_ref
+ * exaggerated. */
+int hfdea_study_plot_section(const hfdea_scenario *s, const char *dir, hfdea_model *m,
+                             const double *x_ref, const double *x, double voltage);
+/* A plot failure does not fail the run: print it as a warning. */
+void hfdea_study_plot_warn(int rc);
+
 /* Static study: every protocol level, steady.csv and summary.json in `dir`. */
 int hfdea_study_static(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt);
 

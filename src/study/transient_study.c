@@ -42,6 +42,7 @@ typedef struct transient_run {
   char event_message[1024];
   double wall_start, last_progress;
   int status;
+  double *x_ref;             /* static state at t = 0 (plots) */
 } transient_run;
 
 static double source_voltage(void *ctx, double t) {
@@ -232,7 +233,10 @@ static int run(transient_run *r, const char *dir) {
       .breakdown_field = s->material.breakdown_field,
       .source = source_voltage,
       .source_ctx = r->source};
-  HFDEA_CALL(hfdea_transient_create(m, hfdea_equilibrium_state(r->eq), 0.0, &prm, &r->tr));
+  r->x_ref = malloc(sizeof(double) * (size_t)m->n);
+  if (!r->x_ref) HFDEA_ERROR(HFDEA_ERR_MEMORY, "initial state");
+  memcpy(r->x_ref, hfdea_equilibrium_state(r->eq), sizeof(double) * (size_t)m->n);
+  HFDEA_CALL(hfdea_transient_create(m, r->x_ref, 0.0, &prm, &r->tr));
   HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "history.csv"));
   HFDEA_CALL(hfdea_csv_open(path, history_columns, N_HISTORY, &r->history));
   HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "steady.csv"));
@@ -250,10 +254,22 @@ int hfdea_study_transient(const hfdea_scenario *s, const char *dir, const hfdea_
   else hfdea_csv_close(&r.steady);
   if (rc == HFDEA_OK) rc = crc;
   r.status = hfdea_status_exit_code(rc);
+  if (s->output.plots && r.history_rows > 1) {
+    hfdea_study_plot_warn(hfdea_study_plot_history(s, dir));
+    if (r.steady_rows > 0) hfdea_study_plot_warn(hfdea_study_plot_steady(s, dir));
+    if (r.tr && r.x_ref) {
+      hfdea_transient_observables o;
+      if (hfdea_transient_observe(r.tr, &o) == HFDEA_OK)
+        hfdea_study_plot_warn(hfdea_study_plot_section(
+            s, dir, hfdea_equilibrium_model(r.eq), r.x_ref, hfdea_transient_static_state(r.tr),
+            o.o.voltage));
+    }
+  }
   char path[HFDEA_PATH_LEN + 32];
   int src = hfdea_output_path(path, sizeof path, dir, "summary.json");
   if (src == HFDEA_OK && r.eq) src = hfdea_output_write_atomic(path, write_summary, &r);
   hfdea_transient_free(&r.tr);
+  free(r.x_ref);
   hfdea_equilibrium_free(&r.eq);
   hfdea_source_free(&r.source);
   if (rc != HFDEA_OK) return rc;
