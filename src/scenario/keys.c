@@ -22,7 +22,8 @@
  *   material.hyperelastic.C20, C30        0 Pa               yeoh: |C| <= 10 GPa
  *   material.hyperelastic.Jm              (required)         gent: 0 < Jm <= 1e6
  *   material.bulk_modulus                 1000 mu0           0 < K <= 1e12 Pa (mu0 = 2(C10+C01))
- *   material.density                      1000 kg/m^3        0 < rho <= 1e5 kg/m^3
+ *   material.density                      1000 kg/m^3        0 <= rho <= 1e5 kg/m^3 (0: a
+ *                                                              weightless, massless wall)
  *   material.relative_permittivity        (required)         1 <= eps_r <= 1e5
  *   material.viscoelastic                 [] (elastic)       <= 8 branches, G > 0, tau > 0
  *   material.breakdown_field              0 (no breakdown)   0 <= E <= 1e12 V/m
@@ -220,7 +221,7 @@ static const key_info keys_[] = {
     NUM("material.bulk_modulus", material.bulk_modulus, HFDEA_DIM_PRESSURE, 0, 0, MAX_BULK,
         LO_OPEN | CUSTOM, A, 0, "200 MPa", ""),
     NUM("material.density", material.density, HFDEA_DIM_DENSITY, DEF_DENSITY, 0, MAX_DENSITY,
-        LO_OPEN, A, 0, "970 kg/m^3", ""),
+        0, A, 0, "970 kg/m^3", ""),
     NUM("material.relative_permittivity", material.relative_permittivity, HFDEA_DIM_NONE, 0,
         1, MAX_PERMITTIVITY, REQ, A, 0, "3.2", ""),
     SPECIAL("material.viscoelastic", KEY_BRANCHES, A,

@@ -1,0 +1,4 @@
+# Studies through the real command: pull-in with exit 3 and the charge-controlled peak.
+hfdea_add_test(study_pullin SOURCES test_pullin.c LABELS study verification
+  ARGS $<TARGET_FILE:hfdea_cli> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(study_pullin hfdea_cli)
