@@ -1,5 +1,6 @@
 /* The plots of a run, drawn from its own output tables (so they show exactly
  * what the CSV files hold) into <dir>/plots/. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -122,7 +123,10 @@ int hfdea_study_plot_section(const hfdea_scenario *s, const char *dir, hfdea_mod
   snprintf(title, sizeof title, "%s: potential over the deformed section at %.4g V", s->name,
            voltage);
   /* a window around mid-length: the wall is thin and long */
-  double zmid = 0.5 * (z0[0] + z0[n - 1]), half = 3.0 * (s->geometry.outer_radius);
+  /* a window around mid-length of a few radii, and at least two elements */
+  const double zmid = 0.5 * (z0[0] + z0[n - 1]);
+  const double element = fabs(z0[2 * nodes_r] - z0[0]);
+  const double half = fmax(3.0 * s->geometry.outer_radius, 2.0 * element);
   hfdea_plot_section_spec spec = {.title = title, .nodes_r = nodes_r, .nodes_z = nodes_z,
                                   .r = r, .z = z, .value = phi, .r_ref = r0, .z_ref = z0,
                                   .z_min = zmid - half, .z_max = zmid + half,

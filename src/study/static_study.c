@@ -207,6 +207,7 @@ static int run_levels(static_run *r, hfdea_csv *csv) {
     last = levels[k];
     hfdea_equilibrium_get_stats(r->eq, &after);
     r->newton_per_level[k] = (int)(after.newton_iterations - before.newton_iterations);
+    if (!charge) obs.voltage = levels[k]; /* the level exactly, not V_ref x its round-off */
     rc = write_level(r, csv, &cur, &obs, r->newton_per_level[k]);
     if (rc != HFDEA_OK) {
       free(levels);

@@ -25,11 +25,14 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
       HFDEA_CALL(hfdea_output_mkdir(dir));
       HFDEA_CALL(hfdea_study_transient(s, dir, opt));
       return HFDEA_OK;
-    case HFDEA_STUDY_FREQUENCY_RESPONSE:
     case HFDEA_STUDY_SWEEP:
+      HFDEA_CALL(hfdea_output_mkdir(dir));
+      HFDEA_CALL(hfdea_study_sweep(s, dir, opt));
+      return HFDEA_OK;
+    case HFDEA_STUDY_FREQUENCY_RESPONSE:
       break;
   }
   HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
-              "study '%s' is not available in hfdea %s yet (available: static, transient)",
+              "study '%s' is not available in hfdea %s yet (available: static, transient, sweep)",
               hfdea_study_name(s->study), hfdea_version());
 }

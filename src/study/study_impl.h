@@ -103,6 +103,9 @@ void hfdea_study_plot_warn(int rc);
 /* Static study: every protocol level, steady.csv and summary.json in `dir`. */
 int hfdea_study_static(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt);
 
+/* Sweep study: the inner study at every value, sweep.csv, sweep plot. */
+int hfdea_study_sweep(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt);
+
 /* Transient study: history.csv, steady.csv (end of each dwell), summary.json. */
 int hfdea_study_transient(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt);
 

@@ -21,7 +21,7 @@ int main(int argc, char **argv) {
   if (argc < 4) return 2;
   char *hfdea = argv[1];
   const char *dir = argv[3];
-  char voltage_yaml[4096], charge_yaml[4096], out_v[4096], out_q[4096], path[4200];
+  char voltage_yaml[2048], charge_yaml[2048], out_v[2048], out_q[2048], path[2100];
   snprintf(voltage_yaml, sizeof voltage_yaml, "%s/pullin-voltage.yaml", argv[2]);
   snprintf(charge_yaml, sizeof charge_yaml, "%s/pullin-charge.yaml", argv[2]);
   snprintf(out_v, sizeof out_v, "%s/pullin-voltage", dir);
