@@ -91,6 +91,8 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/hfdeaConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/hfdeaConfig.cmake
               ${PROJECT_BINARY_DIR}/hfdeaConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hfdea)
+file(RELATIVE_PATH HFDEA_PC_TO_PREFIX
+     /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
 configure_file(cmake/hfdea.pc.in ${PROJECT_BINARY_DIR}/hfdea.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/hfdea.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 

@@ -60,11 +60,15 @@ protocol:
 study: transient
 model: axisymmetric
 # Not in the paper (COMSOL mesh unknown): 4 quadratic elements through the
-# 93 um wall and 40 along the 20 mm resolve the uniform state and the end zones.
-mesh: {radial_elements: 4, axial_elements: 40, order: 2}
+# 93 um wall give the radii to ~1e-6 (tests/model: the Q2 error falls as h^3.9).
+# With sliding ends and full electrodes the section is uniform along the
+# length, so 8 elements along the 20 mm carry the axial waves of the wall;
+# refine (e.g. --set mesh.axial_elements=40) for partial electrodes or
+# clamped ends, where end zones form.
+mesh: {radial_elements: 4, axial_elements: 8, order: 2}
 solver: {rtol: 1.0e-6, atol: 1.0e-10, max_step: 0 s}
 output:
   directory: out/fiber1-staircase
-  history_interval: 1 ms
+  history_interval: 2 ms      # 22500 rows over the 45 s staircase
   fields: [steps]             # one snapshot at the end of each level
   plots: true

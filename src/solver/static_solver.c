@@ -12,6 +12,9 @@
 #include "core/clock.h"
 #include "hfdea/status.h"
 
+/* KLU ordering choice 0 of SUNLinSol_KLUSetOrdering: AMD (1 COLAMD, 2 natural). */
+#define HFDEA_KLU_ORDERING_AMD 0
+
 /* Convergence: max-norm of the (non-dimensional) residual, and the scaled
  * step below which Newton has stalled at round-off. */
 #define STATIC_FNORM_TOL 1e-10
@@ -69,6 +72,8 @@ int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out) {
   if (ok) ok = (s->scale = N_VNew_Serial(m->n, s->ctx)) != NULL;
   if (ok) ok = (s->J = SUNSparseMatrix(m->n, m->n, m->nnz, CSC_MAT, s->ctx)) != NULL;
   if (ok) ok = (s->LS = SUNLinSol_KLU(s->x, s->J, s->ctx)) != NULL;
+  /* AMD on A + Aᵀ: the FEM matrix is structurally symmetric */
+  if (ok) ok = SUNLinSol_KLUSetOrdering(s->LS, HFDEA_KLU_ORDERING_AMD) == SUNLS_SUCCESS;
   if (ok) ok = (s->kin = KINCreate(s->ctx)) != NULL;
   if (ok) ok = KINInit(s->kin, kin_residual, s->x) == KIN_SUCCESS;
   if (ok) ok = KINSetUserData(s->kin, s) == KIN_SUCCESS;

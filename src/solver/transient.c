@@ -14,6 +14,9 @@
 #include "core/clock.h"
 #include "hfdea/status.h"
 
+/* KLU ordering choice 0 of SUNLinSol_KLUSetOrdering: AMD (1 COLAMD, 2 natural). */
+#define HFDEA_KLU_ORDERING_AMD 0
+
 /* Velocity tolerances: a displacement tolerance per this time (s). */
 #define VELOCITY_TIME_SCALE 1e-3
 /* Relative step of the directional derivative that gives the current (1). */
@@ -365,6 +368,9 @@ int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
   if (ok) ok = initial_state(tr, x0) == HFDEA_OK;
   if (ok) ok = (tr->J = SUNSparseMatrix(tr->N, tr->N, tr->pattern.nnz, CSC_MAT, tr->ctx)) != NULL;
   if (ok) ok = (tr->LS = SUNLinSol_KLU(tr->y, tr->J, tr->ctx)) != NULL;
+  /* AMD on A + Aᵀ suits the structurally symmetric FEM matrix far better
+   * than SUNDIALS' default COLAMD: much less fill, faster refactorizations */
+  if (ok) ok = SUNLinSol_KLUSetOrdering(tr->LS, HFDEA_KLU_ORDERING_AMD) == SUNLS_SUCCESS;
   if (ok) ok = (tr->ida = IDACreate(tr->ctx)) != NULL;
   if (ok) ok = IDAInit(tr->ida, dae_residual, t0, tr->y, tr->yp) == IDA_SUCCESS;
   if (ok) ok = IDASVtolerances(tr->ida, prm->rtol, tr->atol) == IDA_SUCCESS;
