@@ -44,7 +44,12 @@ load:
   # the mass that gives it).
   hanging_mass: 0.6 g
   gravity: 9.81 m/s^2
-  mass_damping: 0 N s/m       # not in the paper: no drag on the weight
+  # Not in the paper: the measured strains are settled values, so the weight
+  # does settle within a level.  Viscoelastic and air losses are lumped into a
+  # linear drag on the weight: 0.015 N s/m gives a damping ratio of ~0.2 for the
+  # ~9 Hz mass-spring mode (k ~ 2 N/m, m = 0.6 g); it settles in ~0.1 s, far
+  # inside the 5 s dwell, and does not change any steady value.
+  mass_damping: 0.015 N s/m
 protocol:
   type: staircase             # paper: increments of 250 V up to 2 kV
   start: 0 V
