@@ -358,6 +358,8 @@ static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, d
 static int axi_rate_eval(hfdea_model *m, const double *x, const double *xdot, double *r,
                          double *Jx, double *Jxdot);
 
+static int axi_energy(hfdea_model *m, const double *x, double *potential);
+
 static const hfdea_model_ops axi_ops = {
     .name = "axisymmetric",
     .set_control = axi_set_control,
@@ -369,6 +371,7 @@ static const hfdea_model_ops axi_ops = {
     .internal_relaxed = axi_internal_relaxed,
     .internal_eval = axi_internal_eval,
     .rate_eval = axi_rate_eval,
+    .energy = axi_energy,
     .destroy = axi_destroy,
 };
 
@@ -819,5 +822,38 @@ static int axi_rate_eval(hfdea_model *m, const double *x, const double *xdot, do
       }
     }
   }
+  return HFDEA_OK;
+}
+
+/* ---- the potential whose gradient is the residual ------------------------- */
+
+static int axi_energy(hfdea_model *m, const double *x, double *potential) {
+  axi_model *am = (axi_model *)m;
+  double pi = 0.0;
+  for (int e = 0; e < am->mesh->n_elements; e++) {
+    gather(am->ldof[e], WALL_NLOC, x, am->ue);
+    for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
+      const hfdea_wall_qp *q = &am->qp[e][g];
+      double pt[HFDEA_PT_NVAR], p, uz = 0.0;
+      hfdea_wall_point_state(q, am->ue, pt, &p);
+      hfdea_point_eval ev;
+      if (hfdea_point_enthalpy(&am->prm, pt, p, 0, &ev) != HFDEA_OK)
+        HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element %d", e);
+      for (int k = 0; k < 9; k++) uz += q->N[k] * am->ue[WALL_UZ + k];
+      pi += q->weight * (ev.psi + am->body_force * uz);
+    }
+  }
+  pi += (am->mass_force + am->liquid_weight) * x[m->w_index];
+  if (am->sealed) {
+    double G = 0.0, ue[EDGE_NLOC], re[EDGE_NLOC];
+    for (int k = 0; k < am->mesh->nz; k++) {
+      gather(am->edof[k], EDGE_NLOC, x, ue);
+      G += bore_edge(am->A, am->edge_Z[k], ue, re, NULL);
+    }
+    const double P = x[am->p_index];
+    pi += P * (am->G0 - G) - 0.5 * P * P * am->G0_over_K;
+  }
+  const double H = m->length_scale;
+  *potential = HFDEA_TWO_PI * m->stress_scale * H * H * H * pi;
   return HFDEA_OK;
 }

@@ -228,6 +228,8 @@ static int lf_internal_eval(hfdea_model *m, const double *x, const double *A, do
 static int lf_rate_eval(hfdea_model *m, const double *x, const double *xdot, double *r,
                          double *Jx, double *Jxdot);
 
+static int lf_energy(hfdea_model *m, const double *x, double *potential);
+
 static const hfdea_model_ops lf_ops = {
     .name = "long-fiber",
     .set_control = lf_set_control,
@@ -239,6 +241,7 @@ static const hfdea_model_ops lf_ops = {
     .internal_relaxed = lf_internal_relaxed,
     .internal_eval = lf_internal_eval,
     .rate_eval = lf_rate_eval,
+    .energy = lf_energy,
     .destroy = lf_destroy,
 };
 
@@ -597,5 +600,31 @@ static int lf_rate_eval(hfdea_model *m, const double *x, const double *xdot, dou
       }
     }
   }
+  return HFDEA_OK;
+}
+
+/* ---- the potential whose gradient is the residual ------------------------- */
+
+static int lf_energy(hfdea_model *m, const double *x, double *potential) {
+  lf_model *lm = (lf_model *)m;
+  double pi = 0.0;
+  for (int e = 0; e < lm->nr; e++) {
+    gather(lm->ldof[e], x, lm->ue);
+    for (int g = 0; g < HFDEA_GAUSS_1D; g++) {
+      double pt[HFDEA_PT_NVAR], p;
+      hfdea_radial_point_state(&lm->qp[e][g], lm->L0, lm->ue, pt, &p);
+      hfdea_point_eval ev;
+      if (hfdea_point_enthalpy(&lm->prm, pt, p, 0, &ev) != HFDEA_OK)
+        HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element %d", e);
+      pi += lm->qp[e][g].weight * lm->L0 * ev.psi;
+    }
+  }
+  pi += (lm->mass_force + lm->extra_weight) * x[m->w_index];
+  if (lm->sealed) {
+    const double P = x[lm->p_index];
+    pi += P * (lm->G0 - bore_G(lm, x, NULL, NULL)) - 0.5 * P * P * lm->G0_over_K;
+  }
+  const double H = m->length_scale;
+  *potential = HFDEA_TWO_PI * m->stress_scale * H * H * H * pi;
   return HFDEA_OK;
 }

@@ -92,6 +92,9 @@ typedef struct hfdea_model_ops {
    * values on the static Jacobian pattern (nnz; NULL: skip). */
   int (*rate_eval)(hfdea_model *m, const double *x, const double *xdot, double *r, double *Jx,
                    double *Jxdot);
+  /* The potential Π(x) whose gradient is the static residual (mass and
+   * voltage control): strain energy, -(ε/2)|E|² enthalpy, weights; in J. */
+  int (*energy)(hfdea_model *m, const double *x, double *potential);
   void (*destroy)(hfdea_model *m);
 } hfdea_model_ops;
 

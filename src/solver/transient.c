@@ -594,3 +594,19 @@ int hfdea_transient_check_jacobian(hfdea_transient *tr, double t, double cj, con
 
 hfdea_index hfdea_transient_size(const hfdea_transient *tr) { return tr->N; }
 
+
+int hfdea_transient_energy(hfdea_transient *tr, double *kinetic, double *potential) {
+  hfdea_model *m = tr->model;
+  const double *y = N_VGetArrayPointer(tr->y), *v = y + tr->n;
+  const double H = m->length_scale;
+  double ke = 0.0;
+  for (hfdea_index k = 0; k < tr->dyn.n_mass; k++) {
+    const hfdea_index ki = tr->vel_of[tr->dyn.mass_row[k]], kj = tr->vel_of[tr->dyn.mass_col[k]];
+    if (ki >= 0 && kj >= 0) ke += 0.5 * tr->dyn.mass_val[k] * v[ki] * v[kj];
+  }
+  *kinetic = HFDEA_TWO_PI * m->stress_scale * H * H * H * ke;
+  const hfdea_control c = control_at(tr, tr->t, y);
+  HFDEA_CALL(m->ops->set_control(m, &c));
+  HFDEA_CALL(m->ops->energy(m, y, potential));
+  return HFDEA_OK;
+}

@@ -72,6 +72,11 @@ int hfdea_transient_reinit_jump(hfdea_transient *tr);
 /* Observables at the current time. */
 int hfdea_transient_observe(hfdea_transient *tr, hfdea_transient_observables *out);
 
+/* Energies at the current time (J): kinetic ½ vᵀ M v and the model's
+ * potential Π(x) (strain energy, field enthalpy, weights).  Without
+ * dissipation, at a constant source voltage, their sum is conserved. */
+int hfdea_transient_energy(hfdea_transient *tr, double *kinetic, double *potential);
+
 /* The static part x of the current state (m->n values, borrowed). */
 const double *hfdea_transient_static_state(const hfdea_transient *tr);
 
