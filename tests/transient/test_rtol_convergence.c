@@ -1,0 +1,85 @@
+/* Tolerance convergence of the IDA integration: the free oscillation of the
+ * hanging mass after a voltage jump (long-fiber, elastic, no drag: the phase
+ * error accumulates, the hardest case for the error control) is integrated
+ * with rtol = 1e-4 .. 1e-8 (atol = 1e-3 rtol per unit natural scale) and
+ * compared with a reference at rtol = 1e-10 (atol 1e-12: an atol near
+ * 1e-13 or below asks for more than the residual's round-off allows and IDA
+ * stalls with tiny steps).  Errors are of the length, relative to the static
+ * change, sampled every T/20 over four periods T.  The error at the fixed
+ * time t* = 3.3 T must fall at least 10x from rtol 1e-4 to 1e-6; the rms and
+ * the max over the window at least 10x per 100x in rtol (1e-4 -> 1e-6 ->
+ * 1e-8; at a single time the phase of the error makes the ratio erratic,
+ * 13x..250x here), the rms monotonically, and the run at 1e-4 must already be
+ * a fair answer (error < 5 % of the step). */
+#include "check.h"
+#include "fixtures.h"
+#include "tr_common.h"
+
+int main(void) {
+  const double w0 = hfdea_wall_clock();
+  hfdea_scenario s;
+  fixture_fiber1(&s);
+  s.model = HFDEA_MODEL_LONG_FIBER;
+  s.mesh.radial_elements = 4;
+  s.load.hanging_mass = 1.0e-5;
+  const double V1 = 200.0;
+  hfdea_equilibrium *eq = NULL, *eq1 = NULL;
+  hfdea_reference ref, ref1;
+  hfdea_observables o, o1;
+  CHECK(tr_static(&s, V1, &eq1, &ref1, &o1) == HFDEA_OK);
+  double k = 0.0;
+  CHECK(tr_axial_stiffness(eq1, ref1.hanging_mass, V1, o1.length, 1e-5, &k) == HFDEA_OK);
+  const double T = 2.0 * TR_PI * sqrt((ref1.hanging_mass + tr_wall_mass(&s) / 3.0) / k);
+  const double dl = o1.length - ref1.obs.length;
+  hfdea_equilibrium_free(&eq1);
+  CHECK(tr_static(&s, 0.0, &eq, &ref, &o) == HFDEA_OK);
+
+  const double t_star = 3.3 * T, t_end = 4.0 * T, dt = 0.05 * T;
+  const int i_star = 66 + 1; /* samples: pre-jump row, then k dt, k = 0.. */
+  const tr_step st = {.V0 = 0.0, .V1 = V1, .rise = 0.0};
+  tr_history href;
+  CHECK(tr_run_step(eq, &ref.control, &st, 1e-10, 1e-12, 0.0, t_end, dt, &href) == HFDEA_OK);
+  CHECK(fabs(href.t[i_star] - t_star) < 1e-9 * T);
+  printf("period %.6e s, static change %.4e m; reference rtol 1e-10: %ld steps\n", T, dl,
+         href.stats.steps);
+  const double rtols[] = {1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
+  enum { NR = sizeof rtols / sizeof rtols[0] };
+  double err[NR], err_max[NR], err_rms[NR];
+  for (int r = 0; r < NR; r++) {
+    tr_history h;
+    CHECK(tr_run_step(eq, &ref.control, &st, rtols[r], 1e-3 * rtols[r], 0.0, t_end, dt, &h) ==
+          HFDEA_OK);
+    CHECK(h.n == href.n);
+    err[r] = fabs(h.length[i_star] - href.length[i_star]) / fabs(dl);
+    err_max[r] = 0.0;
+    double ss = 0.0;
+    for (int i = 0; i < h.n && i < href.n; i++) {
+      const double e = fabs(h.length[i] - href.length[i]) / fabs(dl);
+      err_max[r] = fmax(err_max[r], e);
+      ss += e * e;
+    }
+    err_rms[r] = sqrt(ss / href.n);
+    if (getenv("TR_VERBOSE"))
+      for (int i = 0; i < h.n && i < href.n; i++)
+        printf("    t/T %.2f err %.3e\n", h.t[i] / T, (h.length[i] - href.length[i]) / fabs(dl));
+    printf("rtol %.0e: error at t* %.3e, max over [0, 4T] %.3e, rms %.3e (of the static "
+           "change); %ld steps, %.3f s\n",
+           rtols[r], err[r], err_max[r], err_rms[r], h.stats.steps, h.wall_seconds);
+    tr_history_free(&h);
+  }
+  printf("error ratio 1e-4/1e-6: %.1f at t*, %.1f max, %.1f rms; 1e-6/1e-8: %.1f at t*, "
+         "%.1f max, %.1f rms\n",
+         err[0] / err[2], err_max[0] / err_max[2], err_rms[0] / err_rms[2], err[2] / err[4],
+         err_max[2] / err_max[4], err_rms[2] / err_rms[4]);
+  CHECK(err[0] < 5e-2);
+  CHECK(err[0] >= 10.0 * err[2]);         /* at the fixed time t* */
+  CHECK(err_rms[0] >= 10.0 * err_rms[2]); /* over the window */
+  CHECK(err_rms[2] >= 10.0 * err_rms[4]);
+  CHECK(err_max[0] >= 10.0 * err_max[2]);
+  CHECK(err_max[2] >= 10.0 * err_max[4]);
+  for (int r = 1; r < NR; r++) CHECK(err_rms[r] < err_rms[r - 1]);
+  tr_history_free(&href);
+  hfdea_equilibrium_free(&eq);
+  printf("total %.2f s\n", hfdea_wall_clock() - w0);
+  CHECK_DONE();
+}
