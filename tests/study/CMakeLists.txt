@@ -5,3 +5,6 @@ add_dependencies(study_pullin hfdea_cli)
 hfdea_add_test(study_inner_diameter SOURCES test_inner_diameter.c LABELS study paper
   ARGS $<TARGET_FILE:hfdea_cli> ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(study_inner_diameter hfdea_cli)
+hfdea_add_test(study_transient_cli SOURCES test_transient_cli.c LABELS study transient
+  ARGS $<TARGET_FILE:hfdea_cli> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(study_transient_cli hfdea_cli)
