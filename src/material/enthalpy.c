@@ -14,35 +14,11 @@
 
 #include "hfdea/status.h"
 #include "material/material.h"
+#include "material/point_algebra_impl.h"
 
 enum { NV = HFDEA_PT_NVAR, A_ = HFDEA_PT_FRR, B_ = HFDEA_PT_FRZ, C_ = HFDEA_PT_FZR,
        D_ = HFDEA_PT_FZZ, T_ = HFDEA_PT_FTT, ER_ = HFDEA_PT_ER, EZ_ = HFDEA_PT_EZ };
 
-typedef double vec7[NV];
-typedef double mat7[NV][NV];
-
-/* H += s (u vᵀ + v uᵀ) */
-static void add_sym_outer(mat7 H, double s, const vec7 u, const vec7 v) {
-  for (int i = 0; i < NV; i++)
-    for (int j = 0; j < NV; j++) H[i][j] += s * (u[i] * v[j] + v[i] * u[j]);
-}
-
-/* H += s u uᵀ */
-static void add_outer(mat7 H, double s, const vec7 u) {
-  for (int i = 0; i < NV; i++)
-    for (int j = 0; j < NV; j++) H[i][j] += s * u[i] * u[j];
-}
-
-static void add_scaled(mat7 H, double s, const mat7 G) {
-  for (int i = 0; i < NV; i++)
-    for (int j = 0; j < NV; j++) H[i][j] += s * G[i][j];
-}
-
-/* Set a symmetric pair of entries. */
-static void set_pair(mat7 H, int i, int j, double v) {
-  H[i][j] = v;
-  H[j][i] = v;
-}
 
 /* f = J^alpha * I: gradient and Hessian from those of J and I. */
 static void power_product(double alpha, double J, const vec7 dJ, const mat7 HJ, double I,

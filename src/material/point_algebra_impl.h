@@ -1,0 +1,36 @@
+/* Private to src/material: 7-vectors and symmetric 7x7 matrices of the point
+ * variables x = (F_rr, F_rz, F_zr, F_zz, F_θθ, E0_R, E0_Z), and the small
+ * rank-one updates the chain rules are built from. */
+#ifndef HFDEA_POINT_ALGEBRA_IMPL_H
+#define HFDEA_POINT_ALGEBRA_IMPL_H
+
+#include "material/material.h"
+
+typedef double vec7[HFDEA_PT_NVAR];
+typedef double mat7[HFDEA_PT_NVAR][HFDEA_PT_NVAR];
+
+/* H += s (u vᵀ + v uᵀ) */
+static inline void add_sym_outer(mat7 H, double s, const vec7 u, const vec7 v) {
+  for (int i = 0; i < HFDEA_PT_NVAR; i++)
+    for (int j = 0; j < HFDEA_PT_NVAR; j++) H[i][j] += s * (u[i] * v[j] + v[i] * u[j]);
+}
+
+/* H += s u uᵀ */
+static inline void add_outer(mat7 H, double s, const vec7 u) {
+  for (int i = 0; i < HFDEA_PT_NVAR; i++)
+    for (int j = 0; j < HFDEA_PT_NVAR; j++) H[i][j] += s * u[i] * u[j];
+}
+
+/* H += s G */
+static inline void add_scaled(mat7 H, double s, const mat7 G) {
+  for (int i = 0; i < HFDEA_PT_NVAR; i++)
+    for (int j = 0; j < HFDEA_PT_NVAR; j++) H[i][j] += s * G[i][j];
+}
+
+/* Set a symmetric pair of entries. */
+static inline void set_pair(mat7 H, int i, int j, double v) {
+  H[i][j] = v;
+  H[j][i] = v;
+}
+
+#endif
