@@ -134,12 +134,23 @@ static void gather(const hfdea_index *ld, int nloc, const double *x, double *ue)
 
 /* Free residual: element and edge sums without the rows' load or
  * replacement terms.  Also returns the clamp reaction (scaled). */
+/* Elements on the boundary of the wall: only they touch the inner electrode,
+ * the end caps and the surfaces where the field peaks. */
+static int boundary_element(const hfdea_mesh *mesh, int e) {
+  const int er = e % mesh->nr, ez = e / mesh->nr;
+  return er == 0 || er == mesh->nr - 1 || ez == 0 || ez == mesh->nz - 1;
+}
+
+/* `boundary_only`: skip interior elements, for observables that read only
+ * the rows of w and V_e and the clamp reaction (the other rows are then
+ * incomplete). */
 static int assemble_free_residual(axi_model *am, const double *x, double *r, double *clamp,
-                                  double *bore_G) {
+                                  double *bore_G, int boundary_only) {
   const hfdea_mesh *mesh = am->mesh;
   memset(r, 0, sizeof(double) * (size_t)am->base.n);
   double reaction = 0.0;
   for (int e = 0; e < mesh->n_elements; e++) {
+    if (boundary_only && !boundary_element(mesh, e)) continue;
     const hfdea_index *ld = am->ldof[e];
     gather(ld, WALL_NLOC, x, am->ue);
     int rc = hfdea_wall_element(&am->prm, am->qp[e], am->body_force, am->ue, am->re, NULL);
@@ -167,7 +178,7 @@ static int assemble_free_residual(axi_model *am, const double *x, double *r, dou
 static int axi_residual(hfdea_model *m, const double *x, double *r) {
   axi_model *am = (axi_model *)m;
   double G;
-  int rc = assemble_free_residual(am, x, r, NULL, &G);
+  int rc = assemble_free_residual(am, x, r, NULL, &G, 0);
   if (rc != HFDEA_OK) return rc;
   const hfdea_index w = m->w_index, ve = m->ve_index;
   r[w] = am->control.length_control ? x[w] - am->w_target
@@ -288,7 +299,7 @@ static int axi_observe(hfdea_model *m, const double *x, hfdea_observables *o) {
   const double eps = am->permittivity;
   double *r = am->work_residual;
   double clamp, G;
-  HFDEA_CALL(assemble_free_residual(am, x, r, &clamp, &G));
+  HFDEA_CALL(assemble_free_residual(am, x, r, &clamp, &G, 1));
   memset(o, 0, sizeof *o);
   o->voltage = x[m->ve_index] * Vr;
   o->length = (am->L0 - x[m->w_index]) * H;
@@ -314,10 +325,11 @@ static int axi_observe(hfdea_model *m, const double *x, hfdea_observables *o) {
   locate_node(mesh, mesh->nodes_r - 1, am->mid_row, &e, &xi, &eta);
   HFDEA_CALL(eval_at(am, x, e, xi, eta, pt, &ev));
   o->outer_charge_density = surface_charge(pt, &ev) * sigma_scale;
-  /* max true field over the element nodes (the maximum sits on the surfaces) */
+  /* max true field over the nodes of the boundary elements: |grad φ| of the
+   * (nearly harmonic) potential peaks on the surfaces */
   double emax = 0.0;
   for (int el = 0; el < mesh->n_elements; el++)
-    for (int kz = 0; kz < 3; kz++)
+    for (int kz = 0; kz < 3 && boundary_element(mesh, el); kz++)
       for (int kr = 0; kr < 3; kr++) {
         HFDEA_CALL(eval_at(am, x, el, kr - 1.0, kz - 1.0, pt, &ev));
         const double f = true_field(pt);
