@@ -37,7 +37,7 @@ typedef struct bench_case {
   int nr, nz;            /* mesh (nz unused by long-fiber, both by analytic) */
   /* results */
   int ok;
-  char error[256];
+  char error[1280]; /* room for a full error message and the solver's reason */
   long n, nnz;
   int newton_ref;
   int n_levels;
