@@ -49,7 +49,9 @@ file(GLOB HFDEA_LIB_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/analytic/*.c
      ${PROJECT_SOURCE_DIR}/src/solver/*.c
      ${PROJECT_SOURCE_DIR}/src/study/*.c
-     ${PROJECT_SOURCE_DIR}/src/output/*.c)
+     ${PROJECT_SOURCE_DIR}/src/output/*.c
+     ${PROJECT_SOURCE_DIR}/src/fit/*.c
+     ${PROJECT_SOURCE_DIR}/src/check/*.c)
 add_library(hfdea ${HFDEA_LIB_SOURCES})
 add_library(hfdea::hfdea ALIAS hfdea)
 set_target_properties(hfdea PROPERTIES VERSION ${PROJECT_VERSION}
