@@ -2,7 +2,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cli/check_command.h"
 #include "cli/cli.h"
+#include "cli/fit_command.h"
 #include "hfdea/study.h"
 #include "scenario/scenario_impl.h"
 
@@ -15,6 +17,8 @@ typedef struct command {
 static const command commands_[] = {
     {"run", cli_run, cli_help_run},
     {"validate", cli_validate, cli_help_validate},
+    {"check", cli_check, cli_help_check},
+    {"fit", cli_fit, cli_help_fit},
 };
 enum { N_COMMANDS = (int)(sizeof commands_ / sizeof commands_[0]) };
 
@@ -29,12 +33,16 @@ void cli_help_main(FILE *out) {
           "Usage:\n"
           "  hfdea run FILE [-o DIR] [--set KEY=VALUE]... [--quiet]\n"
           "  hfdea validate FILE... [--set KEY=VALUE]...\n"
+          "  hfdea check FILE|DIR... [--work DIR] [--keep]\n"
+          "  hfdea fit DATA.csv [--model NAME|all]... [-o DIR] [--plot PNG]\n"
           "  hfdea COMMAND --help\n"
           "  hfdea --help | --version\n"
           "\n"
           "Commands:\n"
           "  run        validate a scenario, then run its study and write the outputs\n"
           "  validate   check scenario files and print each one fully resolved (YAML)\n"
+          "  check      run the scenarios that have expect: and report PASS/FAIL per value\n"
+          "  fit        fit hyperelastic constants to uniaxial tension data (R²)\n"
           "\n"
           "Examples:\n"
           "  hfdea validate scenarios/fiber1-staircase.yaml\n"
@@ -93,6 +101,6 @@ int main(int argc, char **argv) {
   const char *best = hfdea_closest_word(cmd, names, n);
   fprintf(stderr, "hfdea: unknown %s '%s'", cmd[0] == '-' ? "option" : "command", cmd);
   if (best) fprintf(stderr, "; did you mean '%s'?", best);
-  fprintf(stderr, "\nCommands: run, validate. Try 'hfdea --help'.\n");
+  fprintf(stderr, "\nCommands: run, validate, check, fit. Try 'hfdea --help'.\n");
   return CLI_EXIT_BAD_INPUT;
 }

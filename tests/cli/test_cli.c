@@ -56,7 +56,8 @@ int main(int argc, char **argv) {
             strstr(r.out, "hfdea validate FILE") && strstr(r.out, "Exit codes:") &&
             strstr(r.out, "Examples:") && strstr(r.out, "--version"),
         "--help text:\n%s", r.out);
-  CHECK(!strstr(r.out, "hfdea check") && !strstr(r.out, "hfdea fit"), "no check/fit yet");
+  CHECK(strstr(r.out, "hfdea check FILE|DIR") && strstr(r.out, "hfdea fit DATA.csv"),
+        "check and fit are listed");
   for (int code = 0; code <= 4; code++) {
     char line[16];
     snprintf(line, sizeof line, "  %d  ", code);

@@ -1,0 +1,119 @@
+/* Hyperelastic constants from incompressible uniaxial tension data
+ * (the paper's §3.4: Mooney-Rivlin fitted to a stress-stretch curve, with R²).
+ *
+ * Uniaxial tension of an incompressible isotropic solid has the principal
+ * stretches λ1 = λ, λ2 = λ3 = λ^(-1/2), hence
+ *   I1 = λ² + 2/λ,   I2 = 2λ + 1/λ²,
+ * and the nominal (engineering: force per undeformed area) stress is
+ *   P(λ) = 2 (λ - λ⁻²) (W1 + W2/λ),   W1 = ∂W/∂I1, W2 = ∂W/∂I2,
+ * with W(I1, I2) the energies of material/material.h (hfdea_wiso_eval).
+ *
+ * Three models are linear in their constants, P = Σ_k c_k φ_k(λ) with
+ * g = λ - λ⁻² and x = I1 - 3:
+ *   neo-hookean    {mu}             φ = g
+ *   mooney-rivlin  {C10, C01}       φ = 2g, 2g/λ
+ *   yeoh           {C10, C20, C30}  φ = 2g, 4g x, 6g x²
+ * and are solved exactly in the least-squares sense: the n x k design matrix
+ * (stresses scaled by their RMS, columns scaled to unit norm) is factorized
+ * by Householder QR -- no normal equations, so the error grows with the
+ * condition number, not its square.
+ *
+ * Gent {mu, Jm}: P = mu g / (1 - x/Jm) is linear in mu for a fixed
+ * t = 1/Jm.  The best mu(t) is eliminated (variable projection) and the
+ * reduced sum of squares SS(t) is scanned over the admissible interval
+ * 0 <= t < 1/max(x) (the chains must not lock at any data point; t = 0 is
+ * neo-Hookean); the stationary point dSS/dt = 0 inside the best bracket is
+ * then bisected to machine precision.  Data without strain stiffening (best
+ * fit at Jm -> infinity) or whose best fit locks at the largest stretch are
+ * reported as errors that say so.
+ *
+ * Units: stretch is dimensionless, stresses and moduli are in Pa, Jm is
+ * dimensionless.  Errors: every failure returns a negative hfdea_status with a
+ * message (HFDEA_ERROR) naming the data file and line when known.
+ * Thread safety: reentrant (no shared state besides the error trace).
+ */
+#ifndef HFDEA_FIT_H
+#define HFDEA_FIT_H
+
+#include "hfdea/scenario.h"
+
+enum {
+  HFDEA_FIT_MAX_PARAMS = 3,    /* constants of the largest model (Yeoh)   */
+  HFDEA_FIT_COLUMN_LEN = 64    /* stored header names                     */
+};
+
+/* Uniaxial data points.  Filled by hfdea_uniaxial_read (which owns the
+ * arrays: release them with hfdea_uniaxial_free), or by the caller with its
+ * own arrays (then `line` and `source` may be NULL and nothing is freed). */
+typedef struct hfdea_uniaxial_data {
+  int n;              /* number of points                                  */
+  double *stretch;    /* λ (> 0)                                           */
+  double *stress;     /* nominal stress P, Pa                              */
+  int *line;          /* 1-based line of each point in `source`, or NULL   */
+  int header_line;    /* line of the header row (0: not from a file)       */
+  char *source;       /* file name for messages, or NULL                   */
+  char stretch_column[HFDEA_FIT_COLUMN_LEN]; /* header names that were used */
+  char stress_column[HFDEA_FIT_COLUMN_LEN];
+} hfdea_uniaxial_data;
+
+/* One fit. */
+typedef struct hfdea_fit_result {
+  hfdea_hyperelastic h;  /* model and fitted constants (the others 0)      */
+  int n_params;          /* constants fitted                               */
+  int n_points;          /* points used                                    */
+  double r_squared;      /* 1 - SS_res / SS_tot                            */
+  double rms_residual;   /* sqrt(SS_res / n), Pa                           */
+  double max_residual;   /* max |P_i - P(λ_i)|, Pa                         */
+} hfdea_fit_result;
+
+/* Read uniaxial data from a CSV file.
+ *   path  in   file name
+ *   d     out  the points (hfdea_uniaxial_free); zeroed on error
+ * Format: comma-separated, C locale numbers.  Lines whose first non-blank
+ * character is '#' and blank lines are skipped anywhere.  The first other
+ * line is the header; other columns are ignored.  Accepted columns:
+ *   stretch                      λ
+ *   strain                       λ - 1 (engineering strain, a fraction)
+ *   nominal_stress_Pa | nominal_stress_kPa | nominal_stress_MPa
+ *   stress_Pa | stress_kPa | stress_MPa          (= nominal stress)
+ *   true_stress_Pa | true_stress_kPa | true_stress_MPa
+ *                                (Cauchy stress σ; P = σ/λ, incompressible)
+ * (the first present, in this order).  Names are case-sensitive (mPa vs MPa).
+ * Returns HFDEA_OK; HFDEA_ERR_IO if unreadable; HFDEA_ERR_INPUT, with
+ * "file:line[:column]: ..." in the message, for a missing column, a missing
+ * or non-numeric cell, or a stretch <= 0; HFDEA_ERR_MEMORY. */
+int hfdea_uniaxial_read(const char *path, hfdea_uniaxial_data *d);
+
+/* Free what hfdea_uniaxial_read allocated and zero `d` (NULL-safe). */
+void hfdea_uniaxial_free(hfdea_uniaxial_data *d);
+
+/* Fit one model to the data.
+ *   d      in   points (n >= number of constants; stretches > 0)
+ *   model  in   which W
+ *   out    out  constants and statistics; zeroed on error
+ * Returns HFDEA_OK; HFDEA_ERR_INPUT when the data cannot determine the model
+ * (too few points, too few distinct stretches away from λ = 1, equal
+ * stresses everywhere, a stretch <= 0, Gent data without strain stiffening
+ * or locking at the largest stretch, a Gent mu <= 0); HFDEA_ERR_SOLVER if
+ * the Gent search cannot bracket its optimum; HFDEA_ERR_MEMORY.
+ * Constants of the linear models are not constrained in sign: a negative
+ * C01 or C30 is reported as fitted. */
+int hfdea_fit_uniaxial(const hfdea_uniaxial_data *d, hfdea_hyper_model model,
+                       hfdea_fit_result *out);
+
+/* Nominal uniaxial stress of a model, through hfdea_wiso_eval.
+ *   h        in   model and constants (Pa)
+ *   stretch  in   λ > 0
+ *   P        out  nominal stress, Pa
+ * Returns HFDEA_OK; HFDEA_ERR_INPUT for λ <= 0; HFDEA_RECOVERABLE_INVERTED
+ * (> 0) when a Gent material is locked at λ. */
+int hfdea_uniaxial_stress(const hfdea_hyperelastic *h, double stretch, double *P);
+
+/* Number of constants of `model` (1, 2, 3 or 2). */
+int hfdea_fit_n_params(hfdea_hyper_model model);
+
+/* Model from its scenario name ("neo-hookean", "mooney-rivlin", "yeoh",
+ * "gent").  Returns HFDEA_OK or HFDEA_ERR_INPUT (no message recorded). */
+int hfdea_fit_model_parse(const char *name, hfdea_hyper_model *model);
+
+#endif /* HFDEA_FIT_H */

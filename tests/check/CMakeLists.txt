@@ -1,0 +1,43 @@
+# hfdea check: the regression suite in tests/scenarios through the command, and
+# the checker itself (lookups, interpolation, tolerances, verdicts, exit codes).
+#
+# The command runs as `hfdea check` once src/cli/main.c lists it; until then a
+# stand-in driver (check_driver.c + src/cli/check_command.c) runs the very same
+# cli_check().  main.c is re-read whenever it changes.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/src/cli/main.c)
+file(READ ${PROJECT_SOURCE_DIR}/src/cli/main.c HFDEA_CLI_MAIN_TEXT)
+string(FIND "${HFDEA_CLI_MAIN_TEXT}" "cli_check" HFDEA_CLI_HAS_CHECK)
+if(HFDEA_CLI_HAS_CHECK GREATER -1)
+  set(HFDEA_CHECK_COMMAND $<TARGET_FILE:hfdea_cli>)
+  set(HFDEA_CHECK_TARGET hfdea_cli)
+else()
+  add_executable(hfdea_check_driver check_driver.c ${PROJECT_SOURCE_DIR}/src/cli/check_command.c)
+  target_include_directories(hfdea_check_driver PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(hfdea_check_driver PRIVATE hfdea)
+  set(HFDEA_CHECK_COMMAND $<TARGET_FILE:hfdea_check_driver>)
+  set(HFDEA_CHECK_TARGET hfdea_check_driver)
+endif()
+
+# The project's regression suite must pass through the real command.
+add_test(NAME check_regression_suite
+         COMMAND ${HFDEA_CHECK_COMMAND} check ${PROJECT_SOURCE_DIR}/tests/scenarios
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/suite-runs
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(check_regression_suite PROPERTIES LABELS "check;regression")
+
+# Lookups, interpolation and tolerance rules on hand-written output files.
+hfdea_add_test(check_lookup SOURCES test_lookup.c LABELS check
+  ARGS ${CMAKE_CURRENT_BINARY_DIR})
+
+# Verdicts, lines, counts and exit codes of the command on small scenarios.
+hfdea_add_test(check_command SOURCES test_command.c LABELS check
+  ARGS ${HFDEA_CHECK_COMMAND} ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(check_command ${HFDEA_CHECK_TARGET})
+if(HFDEA_SANITIZE)
+  set(HFDEA_CHECK_SANITIZER_ENV
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0"
+      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  set_tests_properties(check_regression_suite PROPERTIES ENVIRONMENT
+                       "${HFDEA_CHECK_SANITIZER_ENV}")
+endif()

@@ -1,0 +1,207 @@
+/* `hfdea fit`: cli_fit() (src/cli/fit_command.c, linked into this program)
+ * run in a child process with stdout and stderr captured: the table, the
+ * YAML block (pasted into a real scenario, it loads), the output files, and
+ * exit code 2 with file:line for bad data and arguments.
+ * argv[1]: scenarios/data/uniaxial-sample.csv, argv[2]: scenarios/fiber1-staircase.yaml. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "check.h"
+#include "cli/fit_command.h"
+#include "cli/spawn.h"
+#include "hfdea/scenario.h"
+#include "hfdea/status.h"
+
+enum { MAX_ARGS = 16 };
+
+/* cli_fit(argv) in a child; returns the exit code, output in r. */
+static int run_fit(const char *const *args, spawn_result *r) {
+  char *argv[MAX_ARGS + 1];
+  int argc = 0;
+  argv[argc++] = "fit";
+  for (; args[argc - 1] && argc < MAX_ARGS; argc++) argv[argc] = (char *)args[argc - 1];
+  argv[argc] = NULL;
+  fflush(NULL);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!freopen("cli.stdout", "w", stdout) || !freopen("cli.stderr", "w", stderr)) _exit(127);
+    const int rc = cli_fit(argc, argv);
+    fflush(NULL);
+    _exit(rc);
+  }
+  int status = 0;
+  r->exit_code = -1;
+  if (pid > 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status))
+    r->exit_code = WEXITSTATUS(status);
+  r->out = spawn_slurp("cli.stdout");
+  r->err = spawn_slurp("cli.stderr");
+  return r->exit_code;
+}
+
+static void expect(const char *const *args, int code, const char *in_out, const char *in_err) {
+  spawn_result r;
+  run_fit(args, &r);
+  CHECK(r.exit_code == code);
+  if (in_out) CHECK(strstr(r.out, in_out) != NULL);
+  if (in_err) CHECK(strstr(r.err, in_err) != NULL);
+  if (r.exit_code != code || (in_out && !strstr(r.out, in_out)) ||
+      (in_err && !strstr(r.err, in_err)))
+    fprintf(stderr, "args[0] %s: exit %d\n--- stdout\n%s--- stderr\n%s---\n", args[0],
+            r.exit_code, r.out, r.err);
+  spawn_free(&r);
+}
+
+static void write_text(const char *path, const char *text) {
+  FILE *f = fopen(path, "w");
+  CHECK(f != NULL);
+  if (f) {
+    fputs(text, f);
+    fclose(f);
+  }
+}
+
+static long file_size(const char *path) {
+  struct stat st;
+  return stat(path, &st) == 0 ? (long)st.st_size : -1;
+}
+
+static int is_png(const char *path) {
+  unsigned char sig[8] = {0};
+  FILE *f = fopen(path, "rb");
+  if (!f) return 0;
+  const size_t n = fread(sig, 1, sizeof sig, f);
+  fclose(f);
+  return n == sizeof sig && sig[0] == 0x89 && sig[1] == 'P' && sig[2] == 'N' && sig[3] == 'G';
+}
+
+/* The printed hyperelastic line, pasted into a real scenario, loads to the fit. */
+static void test_yaml_pastes(const char *sample, const char *scenario) {
+  spawn_result r;
+  const char *args[] = {sample, "--model", "mooney-rivlin", NULL};
+  CHECK(run_fit(args, &r) == 0);
+  const char *line = strstr(r.out, "  hyperelastic: {model: mooney-rivlin, C10: ");
+  CHECK(line != NULL);
+  char *text = spawn_slurp(scenario);
+  const char *old = text ? strstr(text, "  hyperelastic:") : NULL;
+  CHECK(old != NULL);
+  if (line && old) {
+    const size_t new_len = (size_t)(strchr(line, '\n') - line);
+    const char *old_end = strchr(old, '\n');
+    const size_t n = strlen(text) + new_len + 1;
+    char *edited = malloc(n);
+    snprintf(edited, n, "%.*s%.*s%s", (int)(old - text), text, (int)new_len, line, old_end);
+    hfdea_scenario *s = NULL;
+    CHECK(hfdea_scenario_load_string(edited, strlen(edited), "pasted.yaml", NULL, 0, &s, NULL) ==
+          HFDEA_OK);
+    if (s) {
+      const hfdea_hyperelastic *h = &s->material.hyperelastic;
+      double c10 = 0, c01 = 0;
+      CHECK(sscanf(line, "  hyperelastic: {model: mooney-rivlin, C10: %lf kPa, C01: %lf kPa}",
+                   &c10, &c01) == 2);
+      CHECK(h->model == HFDEA_HYPER_MOONEY_RIVLIN);
+      CHECK_REL(h->C10, c10 * 1e3, 1e-12, 1.0);
+      CHECK_REL(h->C01, c01 * 1e3, 1e-12, 1.0);
+      CHECK(fabs(h->C10 - 64.5e3) < 0.05 * 64.5e3);
+      printf("pasted: %.*s -> C10 %.6g Pa, C01 %.6g Pa\n", (int)new_len, line, h->C10, h->C01);
+    } else {
+      hfdea_error_print(stderr);
+    }
+    hfdea_scenario_free(&s);
+    free(edited);
+  }
+  free(text);
+  spawn_free(&r);
+}
+
+int main(int argc, char **argv) {
+  if (argc < 3) {
+    fprintf(stderr, "usage: %s uniaxial-sample.csv fiber1-staircase.yaml\n", argv[0]);
+    return 2;
+  }
+  (void)spawn_run; /* spawn.h: only spawn_slurp is used here */
+  const char *sample = argv[1];
+
+  /* default: every model, the table and a YAML block each */
+  {
+    spawn_result r;
+    const char *args[] = {sample, NULL};
+    CHECK(run_fit(args, &r) == 0);
+    printf("%s", r.out);
+    CHECK(strstr(r.out, "21 points") != NULL);
+    const char *names[] = {"neo-hookean ", "mooney-rivlin ", "yeoh ", "gent "};
+    for (int k = 0; k < 4; k++) CHECK(strstr(r.out, names[k]) != NULL);
+    CHECK(strstr(r.out, "material:\n  hyperelastic: {model: mooney-rivlin, C10: ") != NULL);
+    CHECK(strstr(r.out, "  hyperelastic: {model: neo-hookean, mu: ") != NULL);
+    CHECK(strstr(r.out, " kPa") != NULL);
+    spawn_free(&r);
+  }
+  test_yaml_pastes(sample, argv[2]);
+
+  /* output files */
+  {
+    remove("out/fit.csv");
+    remove("out/fit.json");
+    remove("out/fit.png");
+    remove("alone.png");
+    const char *args[] = {sample, "-m", "mooney-rivlin", "--model=neo-hookean", "-o", "out", NULL};
+    expect(args, 0, "R²", NULL);
+    char *csv = spawn_slurp("out/fit.csv");
+    CHECK(!strncmp(csv, "stretch,nominal_stress_Pa,neo_hookean_Pa,mooney_rivlin_Pa\n", 57));
+    free(csv);
+    char *json = spawn_slurp("out/fit.json");
+    CHECK(strstr(json, "\"C10_Pa\"") && strstr(json, "\"r_squared\"") && !strstr(json, "yeoh"));
+    free(json);
+    CHECK(is_png("out/fit.png") && file_size("out/fit.png") > 1000);
+    const char *args2[] = {sample, "--plot", "alone.png", NULL};
+    expect(args2, 0, NULL, NULL);
+    CHECK(is_png("alone.png"));
+  }
+
+  /* help and arguments */
+  {
+    const char *help[] = {"--help", NULL};
+    expect(help, 0, "stress_kPa", NULL);
+    const char *none[] = {NULL};
+    expect(none, 2, NULL, "no data file given");
+    const char *two[] = {sample, sample, NULL};
+    expect(two, 2, NULL, "one data file at a time");
+    const char *model[] = {sample, "--model", "mooney", NULL};
+    expect(model, 2, NULL, "did you mean 'mooney-rivlin'");
+    const char *opt[] = {sample, "--modle", "yeoh", NULL};
+    expect(opt, 2, NULL, "did you mean '--model'");
+    const char *val[] = {sample, "--plot", NULL};
+    expect(val, 2, NULL, "--plot needs a value");
+    const char *missing[] = {"/nonexistent/x.csv", NULL};
+    expect(missing, 2, NULL, "cannot read /nonexistent/x.csv");
+  }
+
+  /* bad data: exit 2 and file:line */
+  {
+    write_text("bad.csv", "# header next\nstretch,stress_Pa\n1.1,100\n1.2,abc\n");
+    const char *a1[] = {"bad.csv", NULL};
+    expect(a1, 2, NULL, "hfdea fit: bad.csv:4:5: column 'stress_Pa': 'abc' is not a number");
+    write_text("bad.csv", "stretch,stress\n1.1,100\n");
+    expect(a1, 2, NULL, "bad.csv:1: no stress column");
+    write_text("bad.csv", "stretch,stress_Pa\n1.1,100\n-1,3\n");
+    expect(a1, 2, NULL, "bad.csv:3:1: stretch -1 must be > 0");
+    write_text("bad.csv", "stretch,stress_Pa\n");
+    expect(a1, 2, NULL, "bad.csv:1: no data rows");
+    write_text("bad.csv", "stretch,stress_Pa\n1.1,100\n");
+    const char *a2[] = {"bad.csv", "--model", "yeoh", NULL};
+    expect(a2, 2, NULL, "bad.csv:2: 1 data point");
+    /* all models: those that cannot be fitted say why, the others still fit */
+    write_text("bad.csv", "stretch,stress_Pa\n1.1,100\n1.3,400\n");
+    const char *a3[] = {"bad.csv", NULL};
+    expect(a3, 0, "yeoh           no fit: bad.csv:3: 2 data points (lines 2-3)", NULL);
+    /* Gent alone on softening (Mooney-Rivlin-like) data */
+    write_text("soft.csv", "stretch,stress_Pa\n1.2,80900\n1.5,147800\n2.0,210000\n");
+    const char *a4[] = {"soft.csv", "--model", "gent", NULL};
+    expect(a4, 2, NULL, "no strain stiffening");
+  }
+  CHECK_DONE();
+}
