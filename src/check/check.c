@@ -607,7 +607,8 @@ static int add_directory(file_list *l, const char *dir) {
   }
   closedir(d);
   if (rc != HFDEA_OK) return rc;
-  qsort(l->name + first, (size_t)(l->n - first), sizeof *l->name, compare_names);
+  if (l->n > first) /* an empty directory may leave the list unallocated */
+    qsort(l->name + first, (size_t)(l->n - first), sizeof *l->name, compare_names);
   return l->n - first;
 }
 
