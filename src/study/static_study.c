@@ -29,6 +29,7 @@ typedef struct static_run {
   double wall_seconds;
   int status;
   double *x_ref;               /* FEM state of the reference (plots)  */
+  hfdea_fields fields;         /* VTK snapshots                        */
   double last_voltage;         /* V of the last converged level        */
 } static_run;
 
@@ -215,6 +216,14 @@ static int run_levels(static_run *r, hfdea_csv *csv) {
     }
     r->n_done = k + 1;
     r->last_voltage = obs.voltage;
+    if (s->output.fields == HFDEA_FIELDS_STEPS && m) {
+      rc = hfdea_fields_snapshot(&r->fields, s, r->dir, m, hfdea_equilibrium_state(r->eq),
+                                 obs.voltage);
+      if (rc != HFDEA_OK) {
+        free(levels);
+        HFDEA_CALL(rc);
+      }
+    }
   }
   free(levels);
   return HFDEA_OK;
@@ -232,6 +241,13 @@ int hfdea_study_static(const hfdea_scenario *s, const char *dir, const hfdea_run
   if (rc == HFDEA_OK) rc = run_levels(&r, csv);
   int close_rc = hfdea_csv_close(&csv);
   if (rc == HFDEA_OK) rc = close_rc;
+  /* the last converged state, also after a pull-in */
+  if ((s->output.fields == HFDEA_FIELDS_END || s->output.fields == HFDEA_FIELDS_TIMES) &&
+      r.n_done > 0 && hfdea_equilibrium_model(r.eq)) {
+    int frc = hfdea_fields_snapshot(&r.fields, s, dir, hfdea_equilibrium_model(r.eq),
+                                    hfdea_equilibrium_state(r.eq), r.last_voltage);
+    if (rc == HFDEA_OK) rc = frc;
+  }
   r.status = hfdea_status_exit_code(rc);
   if (s->output.plots && r.n_done > 0) {
     hfdea_study_plot_warn(hfdea_study_plot_steady(s, dir));
@@ -246,6 +262,7 @@ int hfdea_study_static(const hfdea_scenario *s, const char *dir, const hfdea_run
   if (srk == HFDEA_OK) srk = hfdea_output_write_atomic(path_buf, write_summary, &r);
   free(r.newton_per_level);
   free(r.x_ref);
+  hfdea_fields_release(&r.fields);
   hfdea_equilibrium_free(&r.eq);
   if (rc != HFDEA_OK) return rc; /* trace already recorded */
   HFDEA_CALL(srk);

@@ -100,6 +100,19 @@ int hfdea_study_plot_section(const hfdea_scenario *s, const char *dir, hfdea_mod
 /* A plot failure does not fail the run: print it as a warning. */
 void hfdea_study_plot_warn(int rc);
 
+/* ---- VTK snapshots (fields.c) ------------------------------------------- */
+typedef struct hfdea_fields {
+  int n, cap;
+  double *stamps;  /* time (s) or voltage level (V) of each snapshot */
+  char **files;    /* their paths relative to the output directory  */
+} hfdea_fields;
+
+/* Write one snapshot of state x (axisymmetric model; a no-op otherwise or
+ * when output.fields is none) and rewrite fields.pvd. */
+int hfdea_fields_snapshot(hfdea_fields *f, const hfdea_scenario *s, const char *dir,
+                          hfdea_model *m, const double *x, double stamp);
+void hfdea_fields_release(hfdea_fields *f);
+
 /* Static study: every protocol level, steady.csv and summary.json in `dir`. */
 int hfdea_study_static(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt);
 

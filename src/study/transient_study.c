@@ -43,6 +43,8 @@ typedef struct transient_run {
   double wall_start, last_progress;
   int status;
   double *x_ref;             /* static state at t = 0 (plots) */
+  hfdea_fields fields;       /* VTK snapshots                 */
+  const char *dir;
 } transient_run;
 
 static double source_voltage(void *ctx, double t) {
@@ -111,19 +113,29 @@ static int initial_state(transient_run *r) {
   return HFDEA_OK;
 }
 
+static int snapshot(transient_run *r, double t) {
+  return hfdea_fields_snapshot(&r->fields, r->s, r->dir, hfdea_equilibrium_model(r->eq),
+                               hfdea_transient_static_state(r->tr), t);
+}
+
 static int integrate(transient_run *r) {
   const hfdea_scenario *s = r->s;
   const hfdea_breakpoint *bp;
   const int nbp = hfdea_source_breakpoints(r->source, &bp);
   const double dt = s->output.history_interval, t_end = hfdea_source_end(r->source);
+  const int timed = s->output.fields == HFDEA_FIELDS_TIMES;
   long k_out = 1;
+  int k_field = 0;
   double t = 0.0;
   HFDEA_CALL(write_history(r));
   for (int b = 0; b < nbp; b++) {
     HFDEA_CALL(hfdea_transient_set_stop(r->tr, bp[b].t));
     while (t < bp[b].t) {
       const double next = k_out * dt;
-      const double tout = fmin(next, bp[b].t);
+      double tout = fmin(next, bp[b].t);
+      const int field_due = timed && k_field < s->output.n_field_times &&
+                            s->output.field_times[k_field] <= tout;
+      if (field_due) tout = s->output.field_times[k_field];
       int rc = hfdea_transient_advance(r->tr, tout, &t);
       if (rc != HFDEA_OK) {
         r->event = rc;
@@ -132,16 +144,25 @@ static int integrate(transient_run *r) {
         write_history(r); /* the state where it stopped */
         return rc;
       }
+      if (field_due && t >= tout) {
+        HFDEA_CALL(snapshot(r, t));
+        k_field++;
+      }
       if (t >= next - OUTPUT_TIME_TOL * dt) {
         HFDEA_CALL(write_history(r));
         k_out++;
       }
       progress(r, t, t_end, 0);
     }
-    if (bp[b].dwell_end) HFDEA_CALL(write_steady(r, bp[b].level));
+    if (bp[b].dwell_end) {
+      HFDEA_CALL(write_steady(r, bp[b].level));
+      if (s->output.fields == HFDEA_FIELDS_STEPS) HFDEA_CALL(snapshot(r, t));
+    }
     if (bp[b].jump) HFDEA_CALL(hfdea_transient_reinit_jump(r->tr));
   }
   progress(r, t, t_end, 1);
+  if (s->output.fields == HFDEA_FIELDS_END || (timed && s->output.fields_end))
+    HFDEA_CALL(snapshot(r, t));
   return HFDEA_OK;
 }
 
@@ -246,7 +267,7 @@ static int run(transient_run *r, const char *dir) {
 }
 
 int hfdea_study_transient(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt) {
-  transient_run r = {.s = s, .opt = opt};
+  transient_run r = {.s = s, .opt = opt, .dir = dir};
   r.wall_start = hfdea_wall_clock();
   int rc = run(&r, dir);
   int crc = hfdea_csv_close(&r.history);
@@ -270,6 +291,7 @@ int hfdea_study_transient(const hfdea_scenario *s, const char *dir, const hfdea_
   if (src == HFDEA_OK && r.eq) src = hfdea_output_write_atomic(path, write_summary, &r);
   hfdea_transient_free(&r.tr);
   free(r.x_ref);
+  hfdea_fields_release(&r.fields);
   hfdea_equilibrium_free(&r.eq);
   hfdea_source_free(&r.source);
   if (rc != HFDEA_OK) return rc;

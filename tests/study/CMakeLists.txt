@@ -8,3 +8,6 @@ add_dependencies(study_inner_diameter hfdea_cli)
 hfdea_add_test(study_transient_cli SOURCES test_transient_cli.c LABELS study transient
   ARGS $<TARGET_FILE:hfdea_cli> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(study_transient_cli hfdea_cli)
+hfdea_add_test(study_fields SOURCES test_fields.c LABELS study output
+  ARGS $<TARGET_FILE:hfdea_cli> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(study_fields hfdea_cli)

@@ -1,0 +1,51 @@
+/* VTK snapshots of a run: fields/NNNN.vtu for ParaView, with fields.pvd
+ * rewritten after every snapshot so an interrupted run leaves a valid
+ * collection.  The static study stamps each snapshot with its voltage level,
+ * the transient study with its time. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hfdea/status.h"
+#include "output/output.h"
+#include "output/vtk.h"
+#include "study/study_impl.h"
+
+enum { FIELD_NAME_LEN = 32 };
+
+int hfdea_fields_snapshot(hfdea_fields *f, const hfdea_scenario *s, const char *dir,
+                          hfdea_model *m, const double *x, double stamp) {
+  if (s->output.fields == HFDEA_FIELDS_NONE || !m || s->model != HFDEA_MODEL_AXISYMMETRIC)
+    return HFDEA_OK;
+  char sub[HFDEA_PATH_LEN + 16], path[HFDEA_PATH_LEN + 64], name[FIELD_NAME_LEN];
+  HFDEA_CALL(hfdea_output_path(sub, sizeof sub, dir, "fields"));
+  HFDEA_CALL(hfdea_output_mkdir(sub));
+  if (f->n == f->cap) {
+    const int cap = f->cap ? 2 * f->cap : 16;
+    double *t = realloc(f->stamps, sizeof(double) * (size_t)cap);
+    if (!t) HFDEA_ERROR(HFDEA_ERR_MEMORY, "field list");
+    f->stamps = t;
+    char **nm = realloc(f->files, sizeof(char *) * (size_t)cap);
+    if (!nm) HFDEA_ERROR(HFDEA_ERR_MEMORY, "field list");
+    f->files = nm;
+    f->cap = cap;
+  }
+  snprintf(name, sizeof name, "%04d.vtu", f->n);
+  HFDEA_CALL(hfdea_output_path(path, sizeof path, sub, name));
+  HFDEA_CALL(hfdea_vtk_write_section(path, s, m, x, stamp));
+  char rel[FIELD_NAME_LEN + 8];
+  snprintf(rel, sizeof rel, "fields/%s", name);
+  f->files[f->n] = strdup(rel);
+  if (!f->files[f->n]) HFDEA_ERROR(HFDEA_ERR_MEMORY, "field list");
+  f->stamps[f->n++] = stamp;
+  HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "fields.pvd"));
+  HFDEA_CALL(hfdea_pvd_write(path, f->stamps, (const char *const *)f->files, f->n));
+  return HFDEA_OK;
+}
+
+void hfdea_fields_release(hfdea_fields *f) {
+  for (int k = 0; k < f->n; k++) free(f->files[k]);
+  free(f->files);
+  free(f->stamps);
+  memset(f, 0, sizeof *f);
+}
