@@ -13,7 +13,7 @@
 #include "study/study_impl.h"
 
 enum { MAX_LEVELS = 100000 };
-enum { EVENT_NONE, EVENT_PULL_IN, EVENT_SOLVER_FAILURE };
+enum { EVENT_NONE, EVENT_PULL_IN, EVENT_SOLVER_FAILURE, EVENT_BREAKDOWN };
 
 typedef struct static_run {
   const hfdea_scenario *s;
@@ -121,8 +121,9 @@ static int write_summary(FILE *f, void *ctx) {
   if (r->event) {
     hfdea_json_object(&j);
     hfdea_json_key(&j, "type");
-    hfdea_json_string(&j, r->event == EVENT_PULL_IN ? "electromechanical_instability"
-                                                    : "solver_failure");
+    hfdea_json_string(&j, r->event == EVENT_PULL_IN     ? "electromechanical_instability"
+                          : r->event == EVENT_BREAKDOWN ? "dielectric_breakdown"
+                                                        : "solver_failure");
     hfdea_json_key(&j, "quantity");
     hfdea_json_string(&j, r->s->protocol.type == HFDEA_PROTOCOL_CHARGE ? "charge_C" : "voltage_V");
     hfdea_json_key(&j, "last_converged");
@@ -223,6 +224,18 @@ static int run_levels(static_run *r, hfdea_csv *csv) {
         free(levels);
         HFDEA_CALL(rc);
       }
+    }
+    /* the level is kept (it is an equilibrium), but the wall has broken down */
+    if (s->material.breakdown_field > 0.0 && obs.max_field >= s->material.breakdown_field) {
+      r->event = EVENT_BREAKDOWN;
+      r->bracket[0] = k ? levels[k - 1] : levels[k];
+      r->bracket[1] = levels[k];
+      snprintf(r->event_message, sizeof r->event_message,
+               "dielectric breakdown at level %d (%.6g %s): the true field %.4g V/m reaches "
+               "the breakdown field %.4g V/m", k + 1, levels[k], charge ? "C" : "V",
+               obs.max_field, s->material.breakdown_field);
+      free(levels);
+      HFDEA_ERROR(HFDEA_ERR_PHYSICS, "%s", r->event_message);
     }
   }
   free(levels);

@@ -16,23 +16,26 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
   static const hfdea_run_options defaults = {0};
   if (!opt) opt = &defaults;
   const char *dir = opt->output_directory ? opt->output_directory : s->output.directory;
+  /* valid requests this version cannot honour: refused before anything is
+   * written, never silently ignored */
+  if (s->study == HFDEA_STUDY_FREQUENCY_RESPONSE)
+    HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
+                "study 'frequency-response' is not available in hfdea %s yet (available: "
+                "static, transient, sweep)", hfdea_version());
+  if (s->has_compare)
+    HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
+                "compare: (measured points to overlay and score) is not available in hfdea %s "
+                "yet; remove it from the scenario", hfdea_version());
+  if (s->output.checkpoint_interval > 0.0)
+    HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
+                "output.checkpoint_interval: checkpoints are not available in hfdea %s yet; "
+                "set it to 0", hfdea_version());
+  HFDEA_CALL(hfdea_output_mkdir(dir));
   switch (s->study) {
-    case HFDEA_STUDY_STATIC:
-      HFDEA_CALL(hfdea_output_mkdir(dir));
-      HFDEA_CALL(hfdea_study_static(s, dir, opt));
-      return HFDEA_OK;
-    case HFDEA_STUDY_TRANSIENT:
-      HFDEA_CALL(hfdea_output_mkdir(dir));
-      HFDEA_CALL(hfdea_study_transient(s, dir, opt));
-      return HFDEA_OK;
-    case HFDEA_STUDY_SWEEP:
-      HFDEA_CALL(hfdea_output_mkdir(dir));
-      HFDEA_CALL(hfdea_study_sweep(s, dir, opt));
-      return HFDEA_OK;
-    case HFDEA_STUDY_FREQUENCY_RESPONSE:
-      break;
+    case HFDEA_STUDY_STATIC: HFDEA_CALL(hfdea_study_static(s, dir, opt)); break;
+    case HFDEA_STUDY_TRANSIENT: HFDEA_CALL(hfdea_study_transient(s, dir, opt)); break;
+    case HFDEA_STUDY_SWEEP: HFDEA_CALL(hfdea_study_sweep(s, dir, opt)); break;
+    case HFDEA_STUDY_FREQUENCY_RESPONSE: break;
   }
-  HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
-              "study '%s' is not available in hfdea %s yet (available: static, transient, sweep)",
-              hfdea_study_name(s->study), hfdea_version());
+  return HFDEA_OK;
 }

@@ -90,5 +90,39 @@ int main(int argc, char **argv) {
     CHECK(vpeak <= hi * (1.0 + 1e-4));
   }
   hfdea_table_free(&t);
+
+  /* breakdown in a static study: the level that reaches the field is kept,
+   * the run stops there with exit 3 and a dielectric_breakdown event */
+  char out_b[2048];
+  snprintf(out_b, sizeof out_b, "%s/breakdown-static", dir);
+  char *ab[] = {hfdea, "run", voltage_yaml, "-o", out_b, "--quiet",
+                "--set", "material.breakdown_field=30 V/um", NULL};
+  snprintf(path, sizeof path, "%s/spawn-b", dir);
+  CHECK(spawn_run(ab, path, &r) == 3);
+  CHECK(strstr(r.err, "dielectric breakdown at level 5 (2000 V)") != NULL);
+  spawn_free(&r);
+  snprintf(path, sizeof path, "%s/summary.json", out_b);
+  summary = spawn_slurp(path);
+  CHECK(strstr(summary, "\"dielectric_breakdown\"") != NULL);
+  free(summary);
+  snprintf(path, sizeof path, "%s/steady.csv", out_b);
+  CHECK(hfdea_table_read(path, &t) == 0);
+  CHECK(t.n_rows == 5);
+  const int cf = hfdea_table_column(&t, "max_field_V_m");
+  CHECK(cf > 0 && t.data[4 * t.n_columns + cf] >= 30e6 && t.data[3 * t.n_columns + cf] < 30e6);
+  hfdea_table_free(&t);
+
+  /* compare: is not implemented yet: refused before anything is written */
+  char out_c[2048], compare_set[2200];
+  snprintf(out_c, sizeof out_c, "%s/compare-refused", dir);
+  snprintf(compare_set, sizeof compare_set, "compare.file=%s", charge_yaml);
+  char *ac[] = {hfdea, "run", voltage_yaml, "-o", out_c, "--quiet", "--set", compare_set, NULL};
+  snprintf(path, sizeof path, "%s/spawn-c", dir);
+  CHECK(spawn_run(ac, path, &r) == 2);
+  CHECK(strstr(r.err, "not available") != NULL);
+  spawn_free(&r);
+  FILE *probe = fopen(out_c, "r");
+  CHECK(probe == NULL); /* no output directory */
+  if (probe) fclose(probe);
   CHECK_DONE();
 }
