@@ -12,3 +12,9 @@ if(VALGRIND_EXECUTABLE AND NOT HFDEA_SANITIZE)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(valgrind_output_plot PROPERTIES LABELS "output;valgrind")
 endif()
+
+# Both runs write the same PNG files in this folder: never at the same time.
+set_tests_properties(output_plot PROPERTIES RESOURCE_LOCK output_plot_files)
+if(TARGET output_plot AND VALGRIND_EXECUTABLE AND NOT HFDEA_SANITIZE)
+  set_tests_properties(valgrind_output_plot PROPERTIES RESOURCE_LOCK output_plot_files)
+endif()
