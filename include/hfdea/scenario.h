@@ -157,7 +157,9 @@ typedef struct hfdea_frequency_response {
   double f_from, f_to;/* Hz, 0 < from < to                            */
   int points;
   hfdea_spacing spacing;
-  int cycles;
+  int cycles;         /* time-domain: at most this many cycles per frequency */
+  double tolerance;   /* time-domain: periodic when the remaining change of the
+                         response, relative, is below this (1)              */
 } hfdea_frequency_response;
 
 typedef struct hfdea_sweep {

@@ -76,6 +76,7 @@
  *   frequency_response.frequencies.points 40                 1..10000
  *   frequency_response.frequencies.spacing log               log|linear
  *   frequency_response.cycles             20                 1..1e6
+ *   frequency_response.tolerance          1e-4               (0, 0.1]
  *   sweep.parameter                       (required)         a numeric key (if sweep: given)
  *   sweep.values                          (required)         1..256 values in its dimension
  *   sweep.hold                            ""                 a numeric key other than parameter
@@ -154,6 +155,8 @@ static const char *const spacing_names_[] = {"log", "linear", NULL};
 #define DEF_FR_TO 200.0
 #define DEF_FR_POINTS 40
 #define DEF_FR_CYCLES 20
+#define DEF_FR_TOLERANCE 1e-4
+#define MAX_FR_TOLERANCE 0.1
 
 enum {
   H_NH = 1u << HFDEA_HYPER_NEO_HOOKEAN, H_MR = 1u << HFDEA_HYPER_MOONEY_RIVLIN,
@@ -326,6 +329,8 @@ static const key_info keys_[] = {
          HFDEA_SPACING_LOG, spacing_names_, 0, A, 0, "linear", ""),
     INT("frequency_response.cycles", frequency_response.cycles, DEF_FR_CYCLES, 1, MAX_CYCLES,
         0, A, 0, "10", ""),
+    NUM("frequency_response.tolerance", frequency_response.tolerance, HFDEA_DIM_NONE,
+        DEF_FR_TOLERANCE, 0, MAX_FR_TOLERANCE, LO_OPEN, A, 0, "1e-3", ""),
 
     STR("sweep.parameter", KEY_KEYNAME, sweep.parameter, REQ, WHEN_SWEEP, 0,
         "geometry.outer_radius", "sweep.values=[250 um, 300 um]"),

@@ -592,6 +592,129 @@ int hfdea_transient_check_jacobian(hfdea_transient *tr, double t, double cj, con
   return HFDEA_OK;
 }
 
+/* A source that holds V_s at one value (the linearization's operating point). */
+static double held_voltage(void *ctx, double t) {
+  (void)t;
+  return *(const double *)ctx;
+}
+
+/* Run `body` with the source held at V; the protocol's source is restored. */
+typedef struct held_source {
+  double (*source)(void *ctx, double t);
+  void *ctx;
+  double V;
+} held_source;
+
+static void hold_source(hfdea_transient *tr, held_source *h, double V) {
+  h->source = tr->prm.source;
+  h->ctx = tr->prm.source_ctx;
+  h->V = V;
+  tr->prm.source = held_voltage;
+  tr->prm.source_ctx = &h->V;
+}
+
+static void release_source(hfdea_transient *tr, const held_source *h) {
+  tr->prm.source = h->source;
+  tr->prm.source_ctx = h->ctx;
+}
+
+/* Wrap caller arrays as serial N_Vectors without copying. */
+static int wrap_vectors(hfdea_transient *tr, const double *y, const double *yp, double *F,
+                        N_Vector *Y, N_Vector *YP, N_Vector *R) {
+  *Y = N_VMake_Serial(tr->N, (double *)y, tr->ctx);
+  *YP = N_VMake_Serial(tr->N, (double *)yp, tr->ctx);
+  *R = F ? N_VMake_Serial(tr->N, F, tr->ctx) : N_VNew_Serial(tr->N, tr->ctx);
+  if (!*Y || !*YP || !*R) HFDEA_ERROR(HFDEA_ERR_MEMORY, "linearization vectors");
+  return HFDEA_OK;
+}
+
+static void unwrap_vectors(N_Vector *Y, N_Vector *YP, N_Vector *R) {
+  if (*Y) N_VDestroy(*Y);
+  if (*YP) N_VDestroy(*YP);
+  if (*R) N_VDestroy(*R);
+  *Y = *YP = *R = NULL;
+}
+
+int hfdea_transient_residual_at(hfdea_transient *tr, double V, const double *y,
+                                const double *yp, double *F) {
+  N_Vector Y = NULL, YP = NULL, R = NULL;
+  int rc = wrap_vectors(tr, y, yp, F, &Y, &YP, &R);
+  if (rc == HFDEA_OK) {
+    held_source h;
+    hold_source(tr, &h, V);
+    rc = dae_residual(tr->t, Y, YP, R, tr);
+    release_source(tr, &h);
+  }
+  unwrap_vectors(&Y, &YP, &R);
+  return rc;
+}
+
+/* Relative step of the V_s difference quotient (F is affine in V_s: only
+ * round-off matters), against the model's voltage scale. */
+#define SOURCE_FD_STEP 1e-3
+
+int hfdea_transient_linearize(hfdea_transient *tr, double V, const double *y, const double *yp,
+                              const hfdea_index **colptr, const hfdea_index **rowval,
+                              hfdea_index *nnz, double *J0, double *J1, double *dF_dV) {
+  const hfdea_csc_pattern *P = &tr->pattern;
+  *colptr = P->colptr;
+  *rowval = P->rowval;
+  *nnz = P->nnz;
+  if (!J0 && !J1 && !dF_dV) return HFDEA_OK;
+  N_Vector Y = NULL, YP = NULL, R = NULL;
+  SUNMatrix J = NULL;
+  held_source h;
+  hold_source(tr, &h, V);
+  int rc = wrap_vectors(tr, y, yp, NULL, &Y, &YP, &R);
+  if (rc == HFDEA_OK && (J0 || J1)) {
+    J = SUNSparseMatrix(tr->N, tr->N, P->nnz, CSC_MAT, tr->ctx);
+    if (!J) rc = hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "Jacobian");
+    /* the iteration matrix is affine in cj: J0 at cj = 0, J1 from cj = 1 */
+    const double *val = J ? SUNSparseMatrix_Data(J) : NULL;
+    if (rc == HFDEA_OK && dae_jacobian(tr->t, 0.0, Y, YP, R, J, tr, NULL, NULL, NULL) != 0)
+      rc = hfdea_error_push(HFDEA_ERR_PHYSICS, __FILE__, __LINE__, __func__,
+                            "the linearization state has an inverted element");
+    if (rc == HFDEA_OK) {
+      if (J0) memcpy(J0, val, sizeof(double) * (size_t)P->nnz);
+      if (J1) memcpy(J1, val, sizeof(double) * (size_t)P->nnz);
+    }
+    if (rc == HFDEA_OK && J1 && dae_jacobian(tr->t, 1.0, Y, YP, R, J, tr, NULL, NULL, NULL) != 0)
+      rc = hfdea_error_push(HFDEA_ERR_PHYSICS, __FILE__, __LINE__, __func__,
+                            "the linearization state has an inverted element");
+    if (rc == HFDEA_OK && J1)
+      for (hfdea_index k = 0; k < P->nnz; k++) J1[k] = val[k] - J1[k];
+  }
+  if (rc == HFDEA_OK && dF_dV) {
+    const double dV = SOURCE_FD_STEP * tr->model->voltage_scale;
+    double *Fm = N_VGetArrayPointer(R);
+    h.V = V + dV;
+    if (dae_residual(tr->t, Y, YP, R, tr) != 0) rc = HFDEA_ERR_PHYSICS;
+    if (rc == HFDEA_OK) memcpy(dF_dV, Fm, sizeof(double) * (size_t)tr->N);
+    h.V = V - dV;
+    if (rc == HFDEA_OK && dae_residual(tr->t, Y, YP, R, tr) != 0) rc = HFDEA_ERR_PHYSICS;
+    if (rc == HFDEA_OK)
+      for (hfdea_index i = 0; i < tr->N; i++) dF_dV[i] = (dF_dV[i] - Fm[i]) / (2.0 * dV);
+    if (rc != HFDEA_OK)
+      rc = hfdea_error_push(HFDEA_ERR_PHYSICS, __FILE__, __LINE__, __func__,
+                            "the residual failed near the linearization state");
+  }
+  release_source(tr, &h);
+  if (J) SUNMatDestroy(J);
+  unwrap_vectors(&Y, &YP, &R);
+  return rc;
+}
+
+int hfdea_transient_observe_state(hfdea_transient *tr, double V, const double *y,
+                                  hfdea_observables *out) {
+  held_source h;
+  hold_source(tr, &h, V);
+  const hfdea_control c = control_at(tr, tr->t, y);
+  release_source(tr, &h);
+  HFDEA_CALL(tr->model->ops->set_control(tr->model, &c));
+  HFDEA_CALL(tr->model->ops->observe(tr->model, y, out));
+  return HFDEA_OK;
+}
+
 hfdea_index hfdea_transient_size(const hfdea_transient *tr) { return tr->N; }
 
 

@@ -92,4 +92,32 @@ hfdea_index hfdea_transient_size(const hfdea_transient *tr);
 int hfdea_transient_check_jacobian(hfdea_transient *tr, double t, double cj, const double *y,
                                    const double *yp, double *rel_err);
 
+/* ---- linearization (small-signal frequency response) --------------------- */
+
+/* The DAE residual F(y, ẏ; V_s) at the source voltage V_s (V), whatever the
+ * protocol says: for the small-signal analysis, which perturbs V_s itself.
+ *   V     in   source voltage (V)
+ *   y, yp in   state and its time derivative (hfdea_transient_size values)
+ *   F     out  residual (hfdea_transient_size values)
+ * Returns HFDEA_OK, or > 0 / < 0 when the model refuses the state (inverted). */
+int hfdea_transient_residual_at(hfdea_transient *tr, double V, const double *y,
+                                const double *yp, double *F);
+
+/* The DAE linearized at (y, ẏ) under the source voltage V: the values of
+ * J0 = ∂F/∂y and J1 = ∂F/∂ẏ on the iteration matrix's pattern, and
+ * dF_dV = ∂F/∂V_s (per volt, by a central difference: F is affine in V_s).
+ *   colptr, rowval out  the CSC pattern (hfdea_transient_size + 1 and nnz
+ *                       entries; borrowed, valid until hfdea_transient_free)
+ *   nnz            out  number of entries
+ *   J0, J1         out  nnz values each (caller's arrays; NULL: only the pattern)
+ *   dF_dV          out  hfdea_transient_size values (may be NULL) */
+int hfdea_transient_linearize(hfdea_transient *tr, double V, const double *y, const double *yp,
+                              const hfdea_index **colptr, const hfdea_index **rowval,
+                              hfdea_index *nnz, double *J0, double *J1, double *dF_dV);
+
+/* Observables of an arbitrary state y at source voltage V (for directional
+ * derivatives of the outputs).  out: SI observables of y's static part. */
+int hfdea_transient_observe_state(hfdea_transient *tr, double V, const double *y,
+                                  hfdea_observables *out);
+
 #endif

@@ -18,10 +18,6 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
   const char *dir = opt->output_directory ? opt->output_directory : s->output.directory;
   /* valid requests this version cannot honour: refused before anything is
    * written, never silently ignored */
-  if (s->study == HFDEA_STUDY_FREQUENCY_RESPONSE)
-    HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
-                "study 'frequency-response' is not available in hfdea %s yet (available: "
-                "static, transient, sweep)", hfdea_version());
   if (s->has_compare)
     HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
                 "compare: (measured points to overlay and score) is not available in hfdea %s "
@@ -35,7 +31,7 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
     case HFDEA_STUDY_STATIC: HFDEA_CALL(hfdea_study_static(s, dir, opt)); break;
     case HFDEA_STUDY_TRANSIENT: HFDEA_CALL(hfdea_study_transient(s, dir, opt)); break;
     case HFDEA_STUDY_SWEEP: HFDEA_CALL(hfdea_study_sweep(s, dir, opt)); break;
-    case HFDEA_STUDY_FREQUENCY_RESPONSE: break;
+    case HFDEA_STUDY_FREQUENCY_RESPONSE: HFDEA_CALL(hfdea_study_frequency(s, dir, opt)); break;
   }
   return HFDEA_OK;
 }

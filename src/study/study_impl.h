@@ -119,6 +119,9 @@ int hfdea_study_static(const hfdea_scenario *s, const char *dir, const hfdea_run
 /* Sweep study: the inner study at every value, sweep.csv, sweep plot. */
 int hfdea_study_sweep(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt);
 
+/* Frequency-response study: bode.csv, summary.json, plots/bode.png. */
+int hfdea_study_frequency(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt);
+
 /* Transient study: history.csv, steady.csv (end of each dwell), summary.json. */
 int hfdea_study_transient(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt);
 

@@ -1,0 +1,72 @@
+# Fiber I of the paper (hfdea-paper.md, Table 1 and Table 2), hung with its
+# 0.6 g weight, biased at 1 kV and driven by a 50 V sine: the frequency
+# response of the axial strain (resonance of the hanging mass, bandwidth,
+# phase lag).  The fiber, load and damping are those of fiber1-staircase.yaml.
+#
+# Values marked "paper" come from the paper; every other value is our choice
+# and its comment says why.
+hfdea: 1
+name: fiber1-frequency
+description: Fiber I of Table 1, 0.6 g load, 1 kV bias with a 50 V sine from 0.5 to 200 Hz
+geometry:
+  outer_radius: 235 um        # paper, Table 1
+  inner_radius: 142 um        # paper, Table 1 (wall 93 um follows)
+  # Not in the paper.  The fibers are microscale in section but were hung in
+  # front of a camera and tracked by video (Tracker), which needs a length of
+  # centimetres; 20 mm is a typical free length for such a rig.  Strains do not
+  # depend on it for full-length electrodes (the long-tube limit).
+  length: 20 mm
+material:
+  # paper, Table 2: two-parameter Mooney-Rivlin fit, mu0 = 2 (C10 + C01) = 163.6 kPa
+  hyperelastic: {model: mooney-rivlin, C10: 64.5 kPa, C01: 17.3 kPa}
+  # Not in the paper: ~1000 mu0 makes the silicone nearly incompressible
+  # (Poisson's ratio 0.4995), as rubber is, while keeping the mixed u-p problem
+  # well conditioned.
+  bulk_modulus: 163.6 MPa
+  # Not in the paper: PDMS is about 970 kg/m^3; 1000 is within 3 % and gravity
+  # on the wall is tiny next to the 0.6 g weight anyway.
+  density: 1000 kg/m^3
+  # Measured by DRS in the paper but the number is not given.  Thiol-ene
+  # cross-linked PDMS/silicone elastomers are typically 2.7-3.0 at low
+  # frequency (Sylgard 184: 2.7-2.8); we take 2.8.
+  relative_permittivity: 2.8
+core: {type: open}            # the paper's COMSOL model: traction-free bore
+ends: {top: sliding, bottom: sliding}
+electrodes:
+  outer_coverage: [0.0, 1.0]  # carbon grease over the whole length
+  series_resistance: 0 ohm    # not in the paper: an ideal source
+  leakage_conductivity: 0 S/m # not in the paper: an ideal dielectric
+load:
+  # paper: "pre-strained by 20% using a 0.6 g weight".  Note: with mu0 = 163.6 kPa
+  # and fiber I's section pi (235^2 - 142^2) um^2 = 0.110 mm^2, the 0.6 g
+  # weight (5.9 mN) gives a nominal stress of ~53 kPa, i.e. only ~12.5 % stretch
+  # in this model, not the 20 % the paper reports.  To reproduce the paper's
+  # condition instead, use `--set load.prestretch=1.2` (hfdea then solves for
+  # the mass that gives it).
+  hanging_mass: 0.6 g
+  gravity: 9.81 m/s^2
+  # Not in the paper: the measured strains are settled values, so the weight
+  # does settle within a level.  Viscoelastic and air losses are lumped into a
+  # linear drag on the weight: 0.015 N s/m gives a damping ratio of ~0.2 for the
+  # ~9 Hz mass-spring mode (k ~ 2 N/m, m = 0.6 g); it settles in ~0.1 s, far
+  # inside the 5 s dwell, and does not change any steady value.
+  mass_damping: 0.015 N s/m
+protocol:
+  type: staircase             # unused by a frequency response (the sine is below)
+study: frequency-response
+model: axisymmetric
+# Not in the paper: as fiber1-staircase.yaml (4 x 8 Q2 elements).
+mesh: {radial_elements: 4, axial_elements: 8, order: 2}
+solver: {rtol: 1.0e-6, atol: 1.0e-10, max_step: 0 s}
+frequency_response:
+  method: small-signal        # exact linearization, one complex KLU solve per point;
+                              # `both` adds the time-domain check (minutes)
+  dc: 1 kV
+  amplitude: 50 V
+  frequencies: {from: 0.5 Hz, to: 200 Hz, points: 40, spacing: log}
+  cycles: 60                  # time-domain: at most 60 cycles per frequency
+  tolerance: 1.0e-4           # time-domain: periodic to 1e-4
+output:
+  directory: out/fiber1-frequency
+  fields: none
+  plots: true

@@ -1,0 +1,1014 @@
+/* Frequency-response study: V_s(t) = dc + amplitude sin(2πft).
+ *
+ * The operating point is the loaded static equilibrium at dc (KINSOL).  Two
+ * methods, which check each other:
+ *
+ *  small-signal  The DAE F(y, ẏ; V_s) = 0 is expanded about the operating
+ *                point y0 (ẏ0 = 0).  With phasors in the sine convention,
+ *                z(t) = Im(Z e^{iωt}) = |Z| sin(ωt + arg Z):
+ *                  first order   (J0 + iω J1) Y1 = -a ∂F/∂V
+ *                  second order  (J0 + 2iω J1) Y2 = (i/4) D²F[Z, Z],
+ *                                Z = (Y1, iω Y1, a)
+ *                J0 = ∂F/∂y and J1 = ∂F/∂ẏ come from the transient's exact
+ *                Jacobian; every frequency is a complex KLU factorization
+ *                that reuses one symbolic analysis.  The second-order forcing
+ *                (the quadratic part of F along Z, by second differences of
+ *                the residual) is the V² forcing that makes a fiber with no
+ *                bias respond at 2f only.  Outputs o(y) (strains, charge)
+ *                follow the same expansion: O1 = Do·Y1,
+ *                O2 = Do·Y2 - (i/4) D²o[Y1, Y1].
+ *  time-domain   The transient solver from the operating point, cycle by
+ *                cycle, until the cycle-to-cycle change of the response is
+ *                below frequency_response.tolerance (or `cycles` cycles); the
+ *                harmonics 1, 2, 3 of the last cycle by Fourier projection.
+ *
+ * bode.csv gets one row per frequency, method and harmonic (phases unwrapped
+ * along frequency), summary.json the resonance (refined around the maximum),
+ * the -3 dB bandwidth and the solver statistics, plots/bode.png the Bode plot. */
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/clock.h"
+#include "core/constants.h"
+#include "hfdea/status.h"
+#include "output/output.h"
+#include "output/plot.h"
+#include "solver/harmonic.h"
+#include "solver/transient.h"
+#include "study/study_impl.h"
+
+/* Relative state step of the first-difference output derivatives (1). */
+#define OUTPUT_FD_STEP 1e-6
+/* State step of the second differences (F and outputs), in the model's
+ * scaled units: truncation ~ step², round-off ~ 1e-16 / step² (1). */
+#define SECOND_FD_STEP 1e-4
+/* Real work vectors of the small-signal solve (directions and quadratics). */
+enum { WORK_VECTORS = 10 };
+/* Fourier samples per cycle (the rectangle rule is exact for harmonics below
+ * half of this on a periodic signal). */
+enum { SAMPLES_PER_CYCLE = 64 };
+/* Cycles before the convergence test may stop a frequency. */
+enum { MIN_CYCLES = 3 };
+/* Largest contraction per cycle assumed when the remaining transient is
+ * extrapolated from the last two cycle-to-cycle changes (1). */
+#define MAX_CONTRACTION 0.99
+/* At most this fraction of a period per IDA step, so that a cycle is never
+ * stepped over at the start (1). */
+#define MAX_STEP_PER_PERIOD 0.1
+/* Golden-section and bisection: stop at this relative width in frequency. */
+#define REFINE_REL_TOL 1e-9
+enum { REFINE_MAX_ITER = 200 };
+#define HALF_POWER 0.70710678118654752440 /* 1/√2: the -3 dB ratio */
+#define DEG_PER_RAD (180.0 / HFDEA_PI)
+
+/* The outputs of a state, in the order of their bode.csv columns. */
+enum { OUT_AXIAL, OUT_INNER, OUT_OUTER, OUT_CHARGE, OUT_HOLD, N_STATE_OUT };
+enum { OUT_CURRENT = N_STATE_OUT, N_OUT };
+enum { MAX_HARMONIC = 3 };
+enum { METHOD_SMALL_SIGNAL, METHOD_TIME_DOMAIN, N_METHODS };
+static const char *const method_names[N_METHODS] = {"small-signal", "time-domain"};
+
+static const char *const bode_columns[] = {
+    "frequency_Hz", "method", "harmonic", "amplitude_axial_strain", "phase_deg",
+    "amplitude_inner_radial_strain", "phase_inner_radial_deg",
+    "amplitude_outer_radial_strain", "phase_outer_radial_deg", "amplitude_charge_C",
+    "phase_charge_deg", "amplitude_hold_force_N", "phase_hold_force_deg", "amplitude_current_A",
+    "phase_current_deg", "admittance_S", "distortion", "cycles", "converged"};
+enum { N_BODE = sizeof bode_columns / sizeof bode_columns[0], BODE_METHOD_COLUMN = 1 };
+
+/* One series of the study: a method and a harmonic over the frequencies. */
+typedef struct fr_series {
+  int n;
+  double complex *out[N_OUT]; /* phasors per frequency                     */
+  double *phase_prev;         /* unwrapped phase of the last row (deg)      */
+  int has_prev;
+} fr_series;
+
+typedef struct fr_run {
+  const hfdea_scenario *s;
+  const hfdea_run_options *opt;
+  const char *dir;
+  double dc, a;                 /* V                                         */
+  double leak;                  /* σ/ε (1/s)                                 */
+  int nf;
+  double *freq;                 /* Hz                                        */
+  hfdea_equilibrium *eq;
+  hfdea_reference ref;
+  hfdea_observables op;         /* the operating point                       */
+  hfdea_model *m;
+  double *x0;                   /* static state at dc (m->n)                  */
+  hfdea_transient_params prm;   /* shared by both methods                     */
+  /* small-signal */
+  hfdea_transient *lin;         /* a transient used only for its residual     */
+  hfdea_index N;
+  double *y0, *yp0, *dFdV, *F0, *Fw, *yw, *ypw;
+  double *work;                 /* WORK_VECTORS x N                           */
+  double complex *rhs, *Y1;
+  hfdea_harmonic *hs;
+  double out0[N_STATE_OUT];
+  double ss_wall;
+  /* time-domain */
+  long td_steps, td_res, td_jac, td_cycles, td_unconverged;
+  double td_wall;
+  /* results: series[method][harmonic - 1] */
+  fr_series series[N_METHODS][MAX_HARMONIC];
+  int done[N_METHODS];          /* frequencies finished per method            */
+  double *distortion, *td_cycles_of;
+  int *td_converged;
+  hfdea_csv *bode;
+  long bode_rows;
+  int event, status;
+  double event_frequency;
+  char event_message[1024];
+  double wall_start;
+} fr_run;
+
+/* ---- outputs of a state ------------------------------------------------- */
+
+static int state_outputs(fr_run *r, const double *y, double out[N_STATE_OUT]) {
+  hfdea_observables o;
+  HFDEA_CALL(hfdea_transient_observe_state(r->lin, r->dc, y, &o));
+  double e[4];
+  hfdea_strains(&r->ref.obs, &o, e);
+  out[OUT_AXIAL] = e[0];
+  out[OUT_INNER] = e[1];
+  out[OUT_OUTER] = e[2];
+  out[OUT_CHARGE] = o.charge;
+  out[OUT_HOLD] = o.hold_force;
+  return HFDEA_OK;
+}
+
+static double max_abs(const double *v, hfdea_index n) {
+  double m = 0.0;
+  for (hfdea_index i = 0; i < n; i++) m = fmax(m, fabs(v[i]));
+  return m;
+}
+
+/* Do·u for a real direction u (central difference). */
+static int output_derivative(fr_run *r, const double *u, double d[N_STATE_OUT]) {
+  const double un = max_abs(u, r->N);
+  if (un == 0.0) {
+    for (int k = 0; k < N_STATE_OUT; k++) d[k] = 0.0;
+    return HFDEA_OK;
+  }
+  const double h = OUTPUT_FD_STEP * fmax(1.0, max_abs(r->y0, r->N)) / un;
+  double op[N_STATE_OUT], om[N_STATE_OUT];
+  for (hfdea_index i = 0; i < r->N; i++) r->yw[i] = r->y0[i] + h * u[i];
+  HFDEA_CALL(state_outputs(r, r->yw, op));
+  for (hfdea_index i = 0; i < r->N; i++) r->yw[i] = r->y0[i] - h * u[i];
+  HFDEA_CALL(state_outputs(r, r->yw, om));
+  for (int k = 0; k < N_STATE_OUT; k++) d[k] = (op[k] - om[k]) / (2.0 * h);
+  return HFDEA_OK;
+}
+
+/* D²o[u, u] for a real direction u (second difference). */
+static int output_quadratic(fr_run *r, const double *u, double q[N_STATE_OUT]) {
+  const double un = max_abs(u, r->N);
+  if (un == 0.0) {
+    for (int k = 0; k < N_STATE_OUT; k++) q[k] = 0.0;
+    return HFDEA_OK;
+  }
+  const double h = SECOND_FD_STEP / un;
+  double op[N_STATE_OUT], om[N_STATE_OUT];
+  for (hfdea_index i = 0; i < r->N; i++) r->yw[i] = r->y0[i] + h * u[i];
+  HFDEA_CALL(state_outputs(r, r->yw, op));
+  for (hfdea_index i = 0; i < r->N; i++) r->yw[i] = r->y0[i] - h * u[i];
+  HFDEA_CALL(state_outputs(r, r->yw, om));
+  for (int k = 0; k < N_STATE_OUT; k++) q[k] = (op[k] - 2.0 * r->out0[k] + om[k]) / (h * h);
+  return HFDEA_OK;
+}
+
+/* D²F[u, u] along the real direction (uy, uyp, uV) (second difference),
+ * into `q` (N values). */
+static int residual_quadratic(fr_run *r, const double *uy, const double *uyp, double uV,
+                              double *q) {
+  const double un = fmax(max_abs(uy, r->N), fabs(uV) / r->m->voltage_scale);
+  if (un == 0.0) {
+    memset(q, 0, sizeof(double) * (size_t)r->N);
+    return HFDEA_OK;
+  }
+  const double h = SECOND_FD_STEP / un;
+  for (int sgn = -1; sgn <= 1; sgn += 2) {
+    for (hfdea_index i = 0; i < r->N; i++) {
+      r->yw[i] = r->y0[i] + sgn * h * uy[i];
+      r->ypw[i] = r->yp0[i] + sgn * h * uyp[i];
+    }
+    if (hfdea_transient_residual_at(r->lin, r->dc + sgn * h * uV, r->yw, r->ypw, r->Fw) != 0)
+      HFDEA_ERROR(HFDEA_ERR_PHYSICS, "the residual failed near the operating point");
+    if (sgn < 0) memcpy(q, r->Fw, sizeof(double) * (size_t)r->N);
+    else
+      for (hfdea_index i = 0; i < r->N; i++) q[i] = (q[i] - 2.0 * r->F0[i] + r->Fw[i]) / (h * h);
+  }
+  return HFDEA_OK;
+}
+
+/* Complex bilinear form of a real quadratic form Q: Q[Z, Z] from Q(Re Z),
+ * Q(Im Z) and Q(Re Z + Im Z). */
+static double complex complex_square(double qr, double qi, double qs) {
+  return (qr - qi) + I * (qs - qr - qi);
+}
+
+/* ---- small-signal ------------------------------------------------------- */
+
+static int small_signal_setup(fr_run *r) {
+  const double t0 = hfdea_wall_clock();
+  hfdea_transient_params prm = r->prm;
+  HFDEA_CALL(hfdea_transient_create(r->m, r->x0, 0.0, &prm, &r->lin));
+  r->N = hfdea_transient_size(r->lin);
+  const size_t N = (size_t)r->N;
+  double **reals[] = {&r->y0, &r->yp0, &r->dFdV, &r->F0, &r->Fw, &r->yw, &r->ypw};
+  for (size_t k = 0; k < sizeof reals / sizeof reals[0]; k++)
+    if (!(*reals[k] = calloc(N, sizeof(double)))) HFDEA_ERROR(HFDEA_ERR_MEMORY, "small-signal");
+  if (!(r->work = malloc(sizeof(double) * WORK_VECTORS * N)))
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "small-signal work (%d x %ld)", WORK_VECTORS, (long)N);
+  r->rhs = calloc(N, sizeof(double complex));
+  r->Y1 = calloc(N, sizeof(double complex));
+  if (!r->rhs || !r->Y1) HFDEA_ERROR(HFDEA_ERR_MEMORY, "small-signal");
+  /* the transient's own initial state: velocities 0, branches relaxed */
+  memcpy(r->y0, hfdea_transient_static_state(r->lin), sizeof(double) * N);
+  const hfdea_index *colptr, *rowval;
+  hfdea_index nnz;
+  HFDEA_CALL(hfdea_transient_linearize(r->lin, r->dc, r->y0, r->yp0, &colptr, &rowval, &nnz,
+                                       NULL, NULL, NULL));
+  double *J0 = malloc(sizeof(double) * (size_t)nnz), *J1 = malloc(sizeof(double) * (size_t)nnz);
+  int rc = J0 && J1 ? HFDEA_OK
+                    : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__,
+                                       "linearization (%ld entries)", (long)nnz);
+  if (rc == HFDEA_OK)
+    rc = hfdea_transient_linearize(r->lin, r->dc, r->y0, r->yp0, &colptr, &rowval, &nnz, J0, J1,
+                                   r->dFdV);
+  if (rc == HFDEA_OK) rc = hfdea_harmonic_create(r->N, colptr, rowval, J0, J1, &r->hs);
+  free(J0);
+  free(J1);
+  HFDEA_CALL(rc);
+  if (hfdea_transient_residual_at(r->lin, r->dc, r->y0, r->yp0, r->F0) != 0)
+    HFDEA_ERROR(HFDEA_ERR_PHYSICS, "the residual failed at the operating point");
+  HFDEA_CALL(state_outputs(r, r->y0, r->out0));
+  r->ss_wall += hfdea_wall_clock() - t0;
+  return HFDEA_OK;
+}
+
+/* Harmonic 1 (and 2 when o2 != NULL) at ω (rad/s): output phasors. */
+static int small_signal_at(fr_run *r, double omega, double complex o1[N_OUT],
+                           double complex o2[N_OUT]) {
+  const double t0 = hfdea_wall_clock();
+  const hfdea_index N = r->N;
+  double *ur = r->work, *ui = ur + N, *us = ui + N, *pr = us + N, *pi_ = pr + N,
+         *ps = pi_ + N, *qr = ps + N, *qi = qr + N, *qs = qi + N, *v = qs + N;
+  HFDEA_CALL(hfdea_harmonic_factor(r->hs, omega));
+  for (hfdea_index i = 0; i < N; i++) r->Y1[i] = -r->a * r->dFdV[i];
+  HFDEA_CALL(hfdea_harmonic_solve(r->hs, r->Y1));
+  for (hfdea_index i = 0; i < N; i++) {
+    ur[i] = creal(r->Y1[i]);
+    ui[i] = cimag(r->Y1[i]);
+    us[i] = ur[i] + ui[i];
+  }
+  /* O1 = Do·Y1, the real and imaginary parts separately */
+  double dr[N_STATE_OUT], di[N_STATE_OUT];
+  HFDEA_CALL(output_derivative(r, ur, dr));
+  HFDEA_CALL(output_derivative(r, ui, di));
+  for (int k = 0; k < N_STATE_OUT; k++) o1[k] = dr[k] + I * di[k];
+  o1[OUT_CURRENT] = (I * omega + r->leak) * o1[OUT_CHARGE];
+  if (o2) {
+    /* forcing (i/4) D²F[Z, Z], Z = (Y1, iω Y1, a): real direction
+     * (Re Y1, -ω Im Y1, a), imaginary direction (Im Y1, ω Re Y1, 0) */
+    for (hfdea_index i = 0; i < N; i++) {
+      pr[i] = -omega * ui[i];
+      pi_[i] = omega * ur[i];
+      ps[i] = pr[i] + pi_[i];
+    }
+    HFDEA_CALL(residual_quadratic(r, ur, pr, r->a, qr));
+    HFDEA_CALL(residual_quadratic(r, ui, pi_, 0.0, qi));
+    HFDEA_CALL(residual_quadratic(r, us, ps, r->a, qs));
+    for (hfdea_index i = 0; i < N; i++)
+      r->rhs[i] = 0.25 * I * complex_square(qr[i], qi[i], qs[i]);
+    HFDEA_CALL(hfdea_harmonic_factor(r->hs, 2.0 * omega));
+    HFDEA_CALL(hfdea_harmonic_solve(r->hs, r->rhs));
+    /* O2 = Do·Y2 - (i/4) D²o[Y1, Y1] */
+    double d2r[N_STATE_OUT], d2i[N_STATE_OUT], q1r[N_STATE_OUT], q1i[N_STATE_OUT],
+        q1s[N_STATE_OUT];
+    for (hfdea_index i = 0; i < N; i++) v[i] = creal(r->rhs[i]);
+    HFDEA_CALL(output_derivative(r, v, d2r));
+    for (hfdea_index i = 0; i < N; i++) v[i] = cimag(r->rhs[i]);
+    HFDEA_CALL(output_derivative(r, v, d2i));
+    HFDEA_CALL(output_quadratic(r, ur, q1r));
+    HFDEA_CALL(output_quadratic(r, ui, q1i));
+    HFDEA_CALL(output_quadratic(r, us, q1s));
+    for (int k = 0; k < N_STATE_OUT; k++)
+      o2[k] = d2r[k] + I * d2i[k] - 0.25 * I * complex_square(q1r[k], q1i[k], q1s[k]);
+    o2[OUT_CURRENT] = (2.0 * I * omega + r->leak) * o2[OUT_CHARGE];
+  }
+  r->ss_wall += hfdea_wall_clock() - t0;
+  return HFDEA_OK;
+}
+
+/* |axial strain| of harmonic 1 at frequency f (Hz): the refined searches. */
+static int small_signal_gain(fr_run *r, double f, double *gain) {
+  double complex o1[N_OUT];
+  HFDEA_CALL(small_signal_at(r, HFDEA_TWO_PI * f, o1, NULL));
+  *gain = cabs(o1[OUT_AXIAL]);
+  return HFDEA_OK;
+}
+
+/* ---- time-domain -------------------------------------------------------- */
+
+/* V_s at the operating point, for the linearization's transient object. */
+static double constant_voltage(void *ctx, double t) {
+  (void)t;
+  return *(const double *)ctx;
+}
+
+typedef struct sine_source {
+  double dc, a, omega;
+} sine_source;
+
+static double sine_voltage(void *ctx, double t) {
+  const sine_source *s = ctx;
+  return s->dc + s->a * sin(s->omega * t);
+}
+
+static int time_outputs(hfdea_transient *tr, const hfdea_reference *ref, double out[N_OUT]) {
+  hfdea_transient_observables o;
+  HFDEA_CALL(hfdea_transient_observe(tr, &o));
+  double e[4];
+  hfdea_strains(&ref->obs, &o.o, e);
+  out[OUT_AXIAL] = e[0];
+  out[OUT_INNER] = e[1];
+  out[OUT_OUTER] = e[2];
+  out[OUT_CHARGE] = o.o.charge;
+  out[OUT_HOLD] = o.o.hold_force;
+  out[OUT_CURRENT] = o.current;
+  return HFDEA_OK;
+}
+
+/* Run frequency f until the response is periodic; harmonics of the last
+ * cycle in h[k][out] (k = 0..MAX_HARMONIC-1 for harmonics 1..3). */
+static int time_domain_at(fr_run *r, double f, double complex h[MAX_HARMONIC][N_OUT],
+                          int *cycles_run, int *converged) {
+  const double t_wall = hfdea_wall_clock();
+  sine_source src = {.dc = r->dc, .a = r->a, .omega = HFDEA_TWO_PI * f};
+  hfdea_transient_params prm = r->prm;
+  prm.source = sine_voltage;
+  prm.source_ctx = &src;
+  const double T = 1.0 / f;
+  const double cap = MAX_STEP_PER_PERIOD * T;
+  prm.max_step = prm.max_step > 0.0 ? fmin(prm.max_step, cap) : cap;
+  hfdea_transient *tr = NULL;
+  HFDEA_CALL(hfdea_transient_create(r->m, r->x0, 0.0, &prm, &tr));
+  const double tol = r->s->frequency_response.tolerance;
+  const int max_cycles = r->s->frequency_response.cycles;
+  double complex prev[2] = {0}, cur[2];
+  double change_prev = -1.0;
+  int rc = HFDEA_OK;
+  *converged = 0;
+  int c = 0;
+  for (; c < max_cycles && rc == HFDEA_OK && !*converged; c++) {
+    double complex acc[MAX_HARMONIC][N_OUT] = {{0}};
+    for (int j = 1; j <= SAMPLES_PER_CYCLE && rc == HFDEA_OK; j++) {
+      const double phase = HFDEA_TWO_PI * j / SAMPLES_PER_CYCLE;
+      double t_reached, out[N_OUT] = {0};
+      rc = hfdea_transient_advance(tr, (c + (double)j / SAMPLES_PER_CYCLE) * T, &t_reached);
+      if (rc == HFDEA_OK) rc = time_outputs(tr, &r->ref, out);
+      /* z = Σ Im(X_k e^{ikωt}): X_k = (2/M) Σ z (sin kθ + i cos kθ) */
+      for (int k = 0; k < MAX_HARMONIC && rc == HFDEA_OK; k++)
+        for (int q = 0; q < N_OUT; q++)
+          acc[k][q] += out[q] * (sin((k + 1) * phase) + I * cos((k + 1) * phase));
+    }
+    if (rc != HFDEA_OK) break;
+    for (int k = 0; k < MAX_HARMONIC; k++)
+      for (int q = 0; q < N_OUT; q++) h[k][q] = acc[k][q] * (2.0 / SAMPLES_PER_CYCLE);
+    /* converged when the transient left in the (harmonic 1, 2) axial
+     * response, extrapolated from the last two changes, is below tol */
+    cur[0] = h[0][OUT_AXIAL];
+    cur[1] = h[1][OUT_AXIAL];
+    const double size = sqrt(pow(cabs(cur[0]), 2) + pow(cabs(cur[1]), 2));
+    const double change = sqrt(pow(cabs(cur[0] - prev[0]), 2) + pow(cabs(cur[1] - prev[1]), 2));
+    if (c > 0 && change_prev > 0.0 && c + 1 >= MIN_CYCLES) {
+      const double rho = fmin(change / change_prev, MAX_CONTRACTION);
+      const double remaining = change * rho / (1.0 - rho);
+      if (remaining <= tol * size) *converged = 1;
+    }
+    if (c > 0) change_prev = change;
+    prev[0] = cur[0];
+    prev[1] = cur[1];
+  }
+  *cycles_run = c;
+  hfdea_transient_stats st;
+  hfdea_transient_get_stats(tr, &st);
+  r->td_steps += st.steps;
+  r->td_res += st.residual_evals;
+  r->td_jac += st.jacobian_evals;
+  r->td_cycles += c;
+  hfdea_transient_free(&tr);
+  r->td_wall += hfdea_wall_clock() - t_wall;
+  return rc;
+}
+
+/* ---- bode.csv rows ------------------------------------------------------ */
+
+/* Phase in degrees, unwrapped against the previous row of the series. */
+static double unwrapped_phase(double complex z, double *prev, int has_prev) {
+  double p = carg(z) * DEG_PER_RAD;
+  if (has_prev) p += 360.0 * round((*prev - p) / 360.0);
+  *prev = p;
+  return p;
+}
+
+static int bode_row(fr_run *r, int method, int harmonic, int i, double distortion, int cycles,
+                    int converged) {
+  fr_series *se = &r->series[method][harmonic - 1];
+  double row[N_BODE];
+  row[0] = r->freq[i];
+  row[1] = 0.0;
+  row[2] = harmonic;
+  static const int order[N_OUT] = {OUT_AXIAL, OUT_INNER, OUT_OUTER, OUT_CHARGE, OUT_HOLD,
+                                   OUT_CURRENT};
+  for (int k = 0; k < N_OUT; k++) {
+    const double complex z = se->out[order[k]][i];
+    row[3 + 2 * k] = cabs(z);
+    row[4 + 2 * k] = unwrapped_phase(z, &se->phase_prev[order[k]], se->has_prev);
+  }
+  se->has_prev = 1;
+  row[15] = cabs(se->out[OUT_CURRENT][i]) / r->a;
+  row[16] = distortion;
+  row[17] = cycles;
+  row[18] = converged;
+  HFDEA_CALL(hfdea_csv_row_text(r->bode, row, BODE_METHOD_COLUMN, method_names[method]));
+  r->bode_rows++;
+  return HFDEA_OK;
+}
+
+static void progress(fr_run *r, int method, int i, int cycles) {
+  if (!r->opt->progress) return;
+  if (cycles > 0)
+    fprintf(stderr, "\r%s: %d / %d frequencies (%.4g Hz, %d cycles)%s", method_names[method],
+            i + 1, r->nf, r->freq[i], cycles, i + 1 == r->nf ? "\n" : "      ");
+  else
+    fprintf(stderr, "\r%s: %d / %d frequencies (%.4g Hz)%s", method_names[method], i + 1,
+            r->nf, r->freq[i], i + 1 == r->nf ? "\n" : "      ");
+  fflush(stderr);
+}
+
+static int run_small_signal(fr_run *r) {
+  HFDEA_CALL(small_signal_setup(r));
+  for (int i = 0; i < r->nf; i++) {
+    double complex o1[N_OUT], o2[N_OUT];
+    const int rc = small_signal_at(r, HFDEA_TWO_PI * r->freq[i], o1, o2);
+    if (rc != HFDEA_OK) {
+      r->event_frequency = r->freq[i];
+      return rc;
+    }
+    for (int k = 0; k < N_OUT; k++) {
+      r->series[METHOD_SMALL_SIGNAL][0].out[k][i] = o1[k];
+      r->series[METHOD_SMALL_SIGNAL][1].out[k][i] = o2[k];
+    }
+    r->done[METHOD_SMALL_SIGNAL] = i + 1;
+    HFDEA_CALL(bode_row(r, METHOD_SMALL_SIGNAL, 1, i, cabs(o2[OUT_AXIAL]) / cabs(o1[OUT_AXIAL]),
+                        0, 1));
+    HFDEA_CALL(bode_row(r, METHOD_SMALL_SIGNAL, 2, i, NAN, 0, 1));
+    progress(r, METHOD_SMALL_SIGNAL, i, 0);
+  }
+  return HFDEA_OK;
+}
+
+static int run_time_domain(fr_run *r) {
+  for (int i = 0; i < r->nf; i++) {
+    double complex h[MAX_HARMONIC][N_OUT] = {{0}};
+    int cycles = 0, converged = 0;
+    const int rc = time_domain_at(r, r->freq[i], h, &cycles, &converged);
+    if (rc != HFDEA_OK) {
+      r->event_frequency = r->freq[i];
+      return rc;
+    }
+    for (int k = 0; k < MAX_HARMONIC; k++)
+      for (int q = 0; q < N_OUT; q++) r->series[METHOD_TIME_DOMAIN][k].out[q][i] = h[k][q];
+    const double a1 = cabs(h[0][OUT_AXIAL]);
+    r->distortion[i] =
+        a1 > 0.0 ? hypot(cabs(h[1][OUT_AXIAL]), cabs(h[2][OUT_AXIAL])) / a1 : INFINITY;
+    r->td_cycles_of[i] = cycles;
+    r->td_converged[i] = converged;
+    if (!converged) r->td_unconverged++;
+    r->done[METHOD_TIME_DOMAIN] = i + 1;
+    for (int k = 1; k <= MAX_HARMONIC; k++)
+      HFDEA_CALL(bode_row(r, METHOD_TIME_DOMAIN, k, i, k == 1 ? r->distortion[i] : NAN, cycles,
+                          converged));
+    progress(r, METHOD_TIME_DOMAIN, i, cycles);
+  }
+  return HFDEA_OK;
+}
+
+/* ---- resonance and bandwidth -------------------------------------------- */
+
+typedef struct fr_features {
+  int has_peak;            /* an interior maximum of the axial gain        */
+  double f_peak, gain_peak, phase_peak_deg;
+  double gain_static;      /* the quasi-static gain (ω = 0; time-domain: lowest f) */
+  int has_bandwidth;
+  double bandwidth;        /* Hz: where the gain falls to gain_static/√2   */
+  int has_width;
+  double f_half_lo, f_half_hi; /* Hz: the peak's half-power points        */
+  const char *refinement;
+} fr_features;
+
+/* Bisection in log f on [lo, hi] for gain(f) = level, gain(lo) - level and
+ * gain(hi) - level of opposite signs. */
+static int bisect_level(fr_run *r, double lo, double hi, double level, double *f) {
+  double g_lo = 0.0;
+  HFDEA_CALL(small_signal_gain(r, lo, &g_lo));
+  const int lo_above = g_lo > level;
+  for (int it = 0; it < REFINE_MAX_ITER && hi - lo > REFINE_REL_TOL * hi; it++) {
+    const double mid = sqrt(lo * hi);
+    double gm = 0.0;
+    HFDEA_CALL(small_signal_gain(r, mid, &gm));
+    if ((gm > level) == lo_above) lo = mid;
+    else hi = mid;
+  }
+  *f = sqrt(lo * hi);
+  return HFDEA_OK;
+}
+
+/* First grid index i > 0 where g crosses `level` downward, from above, at or
+ * after index `from`; -1 if none. */
+static int first_drop(const double *g, int n, int from, double level) {
+  for (int i = from + 1; i < n; i++)
+    if (g[i - 1] >= level && g[i] < level) return i;
+  return -1;
+}
+
+/* Log-linear interpolation of the crossing of `level` between grid i-1, i. */
+static double interpolate_crossing(const double *f, const double *g, int i, double level) {
+  const double t = (log(level) - log(g[i - 1])) / (log(g[i]) - log(g[i - 1]));
+  return exp(log(f[i - 1]) + t * (log(f[i]) - log(f[i - 1])));
+}
+
+static int features(fr_run *r, int method, fr_features *ft) {
+  memset(ft, 0, sizeof *ft);
+  const int n = r->done[method];
+  if (n == 0) return HFDEA_OK;
+  const fr_series *se = &r->series[method][0];
+  double *g = malloc(sizeof(double) * (size_t)n);
+  if (!g) HFDEA_ERROR(HFDEA_ERR_MEMORY, "features");
+  int imax = 0;
+  for (int i = 0; i < n; i++) {
+    g[i] = cabs(se->out[OUT_AXIAL][i]);
+    if (g[i] > g[imax]) imax = i;
+  }
+  const int ss = method == METHOD_SMALL_SIGNAL;
+  int rc = HFDEA_OK;
+  if (ss) rc = small_signal_gain(r, 0.0, &ft->gain_static);
+  else ft->gain_static = g[0];
+  ft->refinement = ss ? "golden-section search of the small-signal gain"
+                      : "parabola through the three grid points around the maximum (log f, "
+                        "log gain)";
+  if (rc == HFDEA_OK && imax > 0 && imax < n - 1 && g[imax] > ft->gain_static) {
+    ft->has_peak = 1;
+    double lo = log(r->freq[imax - 1]), hi = log(r->freq[imax + 1]);
+    if (ss) {
+      /* golden section on log f: the bracket holds the grid maximum */
+      const double gr = 0.5 * (sqrt(5.0) - 1.0);
+      double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo), g1 = 0.0, g2 = 0.0;
+      rc = small_signal_gain(r, exp(x1), &g1);
+      if (rc == HFDEA_OK) rc = small_signal_gain(r, exp(x2), &g2);
+      for (int it = 0; it < REFINE_MAX_ITER && rc == HFDEA_OK && hi - lo > REFINE_REL_TOL; it++) {
+        if (g1 > g2) {
+          hi = x2;
+          x2 = x1;
+          g2 = g1;
+          x1 = hi - gr * (hi - lo);
+          rc = small_signal_gain(r, exp(x1), &g1);
+        } else {
+          lo = x1;
+          x1 = x2;
+          g1 = g2;
+          x2 = lo + gr * (hi - lo);
+          rc = small_signal_gain(r, exp(x2), &g2);
+        }
+      }
+      ft->f_peak = exp(0.5 * (lo + hi));
+      double complex o1[N_OUT];
+      if (rc == HFDEA_OK) rc = small_signal_at(r, HFDEA_TWO_PI * ft->f_peak, o1, NULL);
+      if (rc == HFDEA_OK) {
+        ft->gain_peak = cabs(o1[OUT_AXIAL]);
+        ft->phase_peak_deg = carg(o1[OUT_AXIAL]) * DEG_PER_RAD;
+      }
+    } else {
+      const double x0 = lo, x1 = log(r->freq[imax]), x2 = hi;
+      const double y0 = log(g[imax - 1]), y1 = log(g[imax]), y2 = log(g[imax + 1]);
+      const double d01 = (y1 - y0) / (x1 - x0), d12 = (y2 - y1) / (x2 - x1);
+      const double curv = (d12 - d01) / (x2 - x0); /* y = y1 + d (x-x1) + curv (x-x0)(x-x1) */
+      const double xp = 0.5 * (x0 + x1) - d01 / (2.0 * curv);
+      const double yp = y0 + d01 * (xp - x0) + curv * (xp - x0) * (xp - x1);
+      ft->f_peak = exp(xp);
+      ft->gain_peak = exp(yp);
+      ft->phase_peak_deg = carg(se->out[OUT_AXIAL][imax]) * DEG_PER_RAD;
+    }
+  }
+  /* -3 dB bandwidth against the quasi-static gain */
+  const double level = HALF_POWER * ft->gain_static;
+  const int i3 = rc == HFDEA_OK ? first_drop(g, n, ft->has_peak ? imax : 0, level) : -1;
+  if (i3 > 0) {
+    ft->has_bandwidth = 1;
+    if (ss) rc = bisect_level(r, r->freq[i3 - 1], r->freq[i3], level, &ft->bandwidth);
+    else ft->bandwidth = interpolate_crossing(r->freq, g, i3, level);
+  }
+  /* half-power points of the resonance peak (small-signal only) */
+  if (rc == HFDEA_OK && ss && ft->has_peak) {
+    const double half = HALF_POWER * ft->gain_peak;
+    int lo_i = -1, hi_i = -1;
+    for (int i = imax; i > 0 && lo_i < 0; i--)
+      if (g[i - 1] < half) lo_i = i;
+    for (int i = imax; i < n - 1 && hi_i < 0; i++)
+      if (g[i + 1] < half) hi_i = i;
+    if (lo_i > 0 && hi_i >= 0) {
+      ft->has_width = 1;
+      rc = bisect_level(r, r->freq[lo_i - 1], fmin(r->freq[lo_i], ft->f_peak), half,
+                        &ft->f_half_lo);
+      if (rc == HFDEA_OK)
+        rc = bisect_level(r, fmax(r->freq[hi_i], ft->f_peak), r->freq[hi_i + 1], half,
+                          &ft->f_half_hi);
+    }
+  }
+  free(g);
+  return rc;
+}
+
+/* ---- summary.json --------------------------------------------------------- */
+
+static void json_maybe(hfdea_json *j, const char *key, int has, double v) {
+  hfdea_json_key(j, key);
+  if (has) hfdea_json_number(j, v);
+  else hfdea_json_raw(j, "null");
+}
+
+static void write_features(hfdea_json *j, const fr_features *ft) {
+  json_maybe(j, "static_amplitude_axial_strain", 1, ft->gain_static);
+  json_maybe(j, "resonance_frequency_Hz", ft->has_peak, ft->f_peak);
+  json_maybe(j, "resonance_amplitude_axial_strain", ft->has_peak, ft->gain_peak);
+  json_maybe(j, "resonance_phase_deg", ft->has_peak, ft->phase_peak_deg);
+  json_maybe(j, "resonance_gain", ft->has_peak,
+             ft->gain_static > 0.0 ? ft->gain_peak / ft->gain_static : NAN);
+  hfdea_json_key(j, "resonance_refinement");
+  hfdea_json_string(j, ft->refinement ? ft->refinement : "");
+  json_maybe(j, "bandwidth_3dB_Hz", ft->has_bandwidth, ft->bandwidth);
+}
+
+typedef struct fr_summary {
+  fr_run *r;
+  fr_features ft[N_METHODS];
+} fr_summary;
+
+static void write_agreement(hfdea_json *j, const fr_run *r) {
+  const int n = r->done[METHOD_TIME_DOMAIN] < r->done[METHOD_SMALL_SIGNAL]
+                    ? r->done[METHOD_TIME_DOMAIN] : r->done[METHOD_SMALL_SIGNAL];
+  double amp = 0.0, ph = 0.0, f_amp = 0.0, f_ph = 0.0;
+  for (int i = 0; i < n; i++) {
+    const double complex zs = r->series[METHOD_SMALL_SIGNAL][0].out[OUT_AXIAL][i];
+    const double complex zt = r->series[METHOD_TIME_DOMAIN][0].out[OUT_AXIAL][i];
+    const double da = fabs(cabs(zt) / cabs(zs) - 1.0), dp = fabs(carg(zt / zs)) * DEG_PER_RAD;
+    if (da > amp) {
+      amp = da;
+      f_amp = r->freq[i];
+    }
+    if (dp > ph) {
+      ph = dp;
+      f_ph = r->freq[i];
+    }
+  }
+  hfdea_json_key(j, "agreement");
+  hfdea_json_object(j);
+  hfdea_json_key(j, "frequencies");
+  hfdea_json_integer(j, n);
+  hfdea_json_key(j, "max_amplitude_rel_diff");
+  hfdea_json_number(j, amp);
+  hfdea_json_key(j, "at_Hz");
+  hfdea_json_number(j, f_amp);
+  hfdea_json_key(j, "max_phase_diff_deg");
+  hfdea_json_number(j, ph);
+  hfdea_json_key(j, "phase_at_Hz");
+  hfdea_json_number(j, f_ph);
+  hfdea_json_close_object(j);
+}
+
+static int write_summary(FILE *f, void *ctx) {
+  fr_summary *sm = ctx;
+  fr_run *r = sm->r;
+  const hfdea_frequency_response *fr = &r->s->frequency_response;
+  hfdea_json j;
+  hfdea_json_begin(&j, f);
+  hfdea_summary_common(&j, r->s, &r->ref, r->status);
+  hfdea_json_key(&j, "frequency_response");
+  hfdea_json_object(&j);
+  hfdea_json_key(&j, "dc_V");
+  hfdea_json_number(&j, r->dc);
+  hfdea_json_key(&j, "amplitude_V");
+  hfdea_json_number(&j, r->a);
+  hfdea_json_key(&j, "operating_point");
+  hfdea_json_object(&j);
+  double e[4];
+  hfdea_strains(&r->ref.obs, &r->op, e);
+  static const char *const strain_names[4] = {"axial_strain", "inner_radial_strain",
+                                              "outer_radial_strain", "thickness_strain"};
+  for (int k = 0; k < 4; k++) {
+    hfdea_json_key(&j, strain_names[k]);
+    hfdea_json_number(&j, e[k]);
+  }
+  hfdea_json_key(&j, "charge_C");
+  hfdea_json_number(&j, r->op.charge);
+  hfdea_json_key(&j, "max_field_V_m");
+  hfdea_json_number(&j, r->op.max_field);
+  hfdea_json_close_object(&j);
+  hfdea_json_key(&j, "frequencies");
+  hfdea_json_integer(&j, r->nf);
+  for (int method = 0; method < N_METHODS; method++) {
+    if (!(fr->method == HFDEA_FR_BOTH ||
+          (method == METHOD_SMALL_SIGNAL) == (fr->method == HFDEA_FR_SMALL_SIGNAL)))
+      continue;
+    hfdea_json_key(&j, method == METHOD_SMALL_SIGNAL ? "small_signal" : "time_domain");
+    hfdea_json_object(&j);
+    hfdea_json_key(&j, "frequencies_done");
+    hfdea_json_integer(&j, r->done[method]);
+    write_features(&j, &sm->ft[method]);
+    if (method == METHOD_SMALL_SIGNAL) {
+      const fr_features *ft = &sm->ft[method];
+      json_maybe(&j, "half_power_low_Hz", ft->has_width, ft->f_half_lo);
+      json_maybe(&j, "half_power_high_Hz", ft->has_width, ft->f_half_hi);
+      json_maybe(&j, "quality_factor", ft->has_width,
+                 ft->f_peak / (ft->f_half_hi - ft->f_half_lo));
+      hfdea_json_key(&j, "solver");
+      hfdea_json_object(&j);
+      hfdea_json_key(&j, "linear_solver");
+      hfdea_json_string(&j, "KLU complex (klu_zl), one symbolic analysis");
+      if (r->hs) {
+        hfdea_harmonic_stats st;
+        hfdea_harmonic_get_stats(r->hs, &st);
+        hfdea_json_key(&j, "state_size");
+        hfdea_json_integer(&j, st.n);
+        hfdea_json_key(&j, "jacobian_nonzeros");
+        hfdea_json_integer(&j, st.nnz);
+        hfdea_json_key(&j, "symbolic_analyses");
+        hfdea_json_integer(&j, st.analyses);
+        hfdea_json_key(&j, "factorizations");
+        hfdea_json_integer(&j, st.factorizations);
+        hfdea_json_key(&j, "solves");
+        hfdea_json_integer(&j, st.solves);
+        hfdea_json_key(&j, "factor_nonzeros");
+        hfdea_json_integer(&j, st.factor_nnz);
+        hfdea_json_key(&j, "btf_blocks");
+        hfdea_json_integer(&j, st.blocks);
+        hfdea_json_key(&j, "last_rcond");
+        hfdea_json_number(&j, st.rcond);
+        hfdea_json_key(&j, "factor_seconds");
+        hfdea_json_number(&j, st.factor_seconds);
+        hfdea_json_key(&j, "solve_seconds");
+        hfdea_json_number(&j, st.solve_seconds);
+      }
+      hfdea_json_key(&j, "wall_seconds");
+      hfdea_json_number(&j, r->ss_wall);
+      hfdea_json_close_object(&j);
+    } else {
+      hfdea_json_key(&j, "tolerance");
+      hfdea_json_number(&j, fr->tolerance);
+      hfdea_json_key(&j, "max_cycles");
+      hfdea_json_integer(&j, fr->cycles);
+      hfdea_json_key(&j, "cycles_total");
+      hfdea_json_integer(&j, r->td_cycles);
+      hfdea_json_key(&j, "frequencies_not_periodic");
+      hfdea_json_integer(&j, r->td_unconverged);
+      double thd = 0.0;
+      for (int i = 0; i < r->done[method]; i++) thd = fmax(thd, r->distortion[i]);
+      hfdea_json_key(&j, "max_distortion");
+      hfdea_json_number(&j, thd);
+      hfdea_json_key(&j, "solver");
+      hfdea_json_object(&j);
+      hfdea_json_key(&j, "integrator");
+      hfdea_json_string(&j, "IDA (variable-order BDF) with KLU");
+      hfdea_json_key(&j, "steps");
+      hfdea_json_integer(&j, r->td_steps);
+      hfdea_json_key(&j, "residual_evaluations");
+      hfdea_json_integer(&j, r->td_res);
+      hfdea_json_key(&j, "jacobian_evaluations");
+      hfdea_json_integer(&j, r->td_jac);
+      hfdea_json_key(&j, "wall_seconds");
+      hfdea_json_number(&j, r->td_wall);
+      hfdea_json_close_object(&j);
+    }
+    hfdea_json_close_object(&j);
+  }
+  if (fr->method == HFDEA_FR_BOTH) write_agreement(&j, r);
+  hfdea_json_close_object(&j);
+  hfdea_json_key(&j, "rows");
+  hfdea_json_object(&j);
+  hfdea_json_key(&j, "bode");
+  hfdea_json_integer(&j, r->bode_rows);
+  hfdea_json_close_object(&j);
+  hfdea_json_key(&j, "wall_seconds");
+  hfdea_json_number(&j, hfdea_wall_clock() - r->wall_start);
+  hfdea_json_key(&j, "events");
+  hfdea_json_array(&j);
+  if (r->event) {
+    hfdea_json_object(&j);
+    hfdea_json_key(&j, "type");
+    hfdea_json_string(&j, r->event == HFDEA_ERR_PHYSICS ? "physical_event" : "solver_failure");
+    hfdea_json_key(&j, "frequency_Hz");
+    hfdea_json_number(&j, r->event_frequency);
+    hfdea_json_key(&j, "message");
+    hfdea_json_string(&j, r->event_message);
+    hfdea_json_close_object(&j);
+  }
+  hfdea_json_close_array(&j);
+  int rc = hfdea_summary_scenario(&j, r->s);
+  hfdea_json_end(&j);
+  return rc == HFDEA_OK && !ferror(f) ? HFDEA_OK : HFDEA_ERR_IO;
+}
+
+/* ---- Bode plot ------------------------------------------------------------ */
+
+static int plot_bode(fr_run *r) {
+  hfdea_plot_bode_series ser[2 * N_METHODS];
+  double *buf = malloc(sizeof(double) * 2 * 2 * N_METHODS * (size_t)r->nf);
+  if (!buf) HFDEA_ERROR(HFDEA_ERR_MEMORY, "Bode plot");
+  static const char *const labels[N_METHODS][2] = {
+      {"small-signal, f", "small-signal, 2f"}, {"time-domain, f", "time-domain, 2f"}};
+  int ns = 0;
+  for (int method = 0; method < N_METHODS; method++)
+    for (int hk = 0; hk < 2; hk++) {
+      const int n = r->done[method];
+      if (n == 0) continue;
+      double *amp = buf + (size_t)ns * 2 * r->nf, *ph = amp + r->nf;
+      int m = 0;
+      double prev = 0.0;
+      for (int i = 0; i < n; i++) {
+        const double complex z = r->series[method][hk].out[OUT_AXIAL][i];
+        if (!(cabs(z) > 0.0)) continue; /* a log axis cannot show 0 */
+        amp[m] = cabs(z);
+        ph[m] = unwrapped_phase(z, &prev, m > 0);
+        m++;
+      }
+      if (m == 0) continue;
+      ser[ns] = (hfdea_plot_bode_series){.n = m, .frequency_Hz = NULL, .amplitude = amp,
+                                         .phase_deg = ph, .label = labels[method][hk],
+                                         .style = method == METHOD_SMALL_SIGNAL
+                                                      ? HFDEA_PLOT_LINE
+                                                      : HFDEA_PLOT_POINTS};
+      ns++;
+    }
+  /* frequencies of the kept points of each series */
+  double *fq = malloc(sizeof(double) * (size_t)(ns ? ns : 1) * (size_t)r->nf);
+  int rc = fq ? HFDEA_OK : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "plot");
+  if (rc == HFDEA_OK) {
+    int s_i = 0;
+    for (int method = 0; method < N_METHODS; method++)
+      for (int hk = 0; hk < 2; hk++) {
+        const int n = r->done[method];
+        if (n == 0) continue;
+        int m = 0;
+        for (int i = 0; i < n; i++)
+          if (cabs(r->series[method][hk].out[OUT_AXIAL][i]) > 0.0)
+            fq[(size_t)s_i * r->nf + m++] = r->freq[i];
+        if (m == 0) continue;
+        ser[s_i].frequency_Hz = fq + (size_t)s_i * r->nf;
+        s_i++;
+      }
+    char path[HFDEA_PATH_LEN + 32], pdir[HFDEA_PATH_LEN + 16];
+    rc = hfdea_output_path(pdir, sizeof pdir, r->dir, "plots");
+    if (rc == HFDEA_OK) rc = hfdea_output_mkdir(pdir);
+    if (rc == HFDEA_OK) rc = hfdea_output_path(path, sizeof path, pdir, "bode.png");
+    char title[256];
+    snprintf(title, sizeof title, "Axial strain response: %g V dc + %g V ac", r->dc, r->a);
+    if (rc == HFDEA_OK && ns > 0) rc = hfdea_plot_bode(title, ser, ns, path);
+  }
+  free(fq);
+  free(buf);
+  return rc;
+}
+
+/* ---- the study ------------------------------------------------------------ */
+
+static int operating_point(fr_run *r) {
+  HFDEA_CALL(hfdea_equilibrium_create(r->s, &r->eq));
+  HFDEA_CALL(hfdea_loaded_reference(r->eq, r->s, &r->ref));
+  r->op = r->ref.obs;
+  if (r->dc != 0.0) {
+    hfdea_path p = {.from = r->ref.control, .to = r->ref.control};
+    p.to.voltage = r->dc;
+    double s_good, s_bad;
+    char why[512] = "";
+    int rc = hfdea_follow(r->eq, &p, &r->op, &s_good, &s_bad, why, sizeof why);
+    if (rc != HFDEA_OK)
+      HFDEA_ERROR(rc, "no static equilibrium at the dc bias %g V (last converged %g V): %s",
+                  r->dc, s_good * r->dc, why);
+  }
+  r->m = hfdea_equilibrium_model(r->eq);
+  r->x0 = malloc(sizeof(double) * (size_t)r->m->n);
+  if (!r->x0) HFDEA_ERROR(HFDEA_ERR_MEMORY, "operating point");
+  memcpy(r->x0, hfdea_equilibrium_state(r->eq), sizeof(double) * (size_t)r->m->n);
+  return HFDEA_OK;
+}
+
+static int allocate(fr_run *r) {
+  const hfdea_frequency_response *fr = &r->s->frequency_response;
+  r->nf = fr->points;
+  r->freq = malloc(sizeof(double) * (size_t)r->nf);
+  r->distortion = calloc((size_t)r->nf, sizeof(double));
+  r->td_cycles_of = calloc((size_t)r->nf, sizeof(double));
+  r->td_converged = calloc((size_t)r->nf, sizeof(int));
+  if (!r->freq || !r->distortion || !r->td_cycles_of || !r->td_converged)
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "frequency grid");
+  for (int i = 0; i < r->nf; i++) {
+    const double t = r->nf > 1 ? (double)i / (r->nf - 1) : 0.0;
+    r->freq[i] = fr->spacing == HFDEA_SPACING_LOG
+                     ? fr->f_from * pow(fr->f_to / fr->f_from, t)
+                     : fr->f_from + (fr->f_to - fr->f_from) * t;
+  }
+  for (int method = 0; method < N_METHODS; method++)
+    for (int k = 0; k < MAX_HARMONIC; k++) {
+      fr_series *se = &r->series[method][k];
+      se->phase_prev = calloc(N_OUT, sizeof(double));
+      if (!se->phase_prev) HFDEA_ERROR(HFDEA_ERR_MEMORY, "frequency series");
+      for (int q = 0; q < N_OUT; q++)
+        if (!(se->out[q] = calloc((size_t)r->nf, sizeof(double complex))))
+          HFDEA_ERROR(HFDEA_ERR_MEMORY, "frequency series");
+      se->n = r->nf;
+    }
+  return HFDEA_OK;
+}
+
+static void release(fr_run *r) {
+  hfdea_harmonic_free(&r->hs);
+  hfdea_transient_free(&r->lin);
+  double *reals[] = {r->y0, r->yp0, r->dFdV, r->F0, r->Fw, r->yw, r->ypw, r->work, r->x0,
+                     r->freq, r->distortion, r->td_cycles_of};
+  for (size_t k = 0; k < sizeof reals / sizeof reals[0]; k++) free(reals[k]);
+  free(r->td_converged);
+  free(r->rhs);
+  free(r->Y1);
+  for (int method = 0; method < N_METHODS; method++)
+    for (int k = 0; k < MAX_HARMONIC; k++) {
+      free(r->series[method][k].phase_prev);
+      for (int q = 0; q < N_OUT; q++) free(r->series[method][k].out[q]);
+    }
+  hfdea_equilibrium_free(&r->eq);
+}
+
+static int run(fr_run *r) {
+  const hfdea_scenario *s = r->s;
+  const hfdea_frequency_response *fr = &s->frequency_response;
+  if (s->model == HFDEA_MODEL_ANALYTIC)
+    HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
+                "model 'analytic' is quasi-static: a frequency response needs model "
+                "'axisymmetric' or 'long-fiber'");
+  HFDEA_CALL(allocate(r));
+  HFDEA_CALL(operating_point(r));
+  r->prm = (hfdea_transient_params){
+      .control = r->ref.control,
+      .rtol = s->solver.rtol,
+      .atol = s->solver.atol,
+      .max_step = s->solver.max_step,
+      .series_resistance = s->electrodes.series_resistance,
+      .leakage_rate = r->leak,
+      .breakdown_field = s->material.breakdown_field,
+      .source = constant_voltage,
+      .source_ctx = &r->dc};
+  r->prm.control.voltage = r->dc;
+  char path[HFDEA_PATH_LEN + 32];
+  HFDEA_CALL(hfdea_output_path(path, sizeof path, r->dir, "bode.csv"));
+  HFDEA_CALL(hfdea_csv_open(path, bode_columns, N_BODE, &r->bode));
+  if (fr->method != HFDEA_FR_TIME_DOMAIN) HFDEA_CALL(run_small_signal(r));
+  if (fr->method != HFDEA_FR_SMALL_SIGNAL) HFDEA_CALL(run_time_domain(r));
+  return HFDEA_OK;
+}
+
+int hfdea_study_frequency(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt) {
+  fr_run r = {.s = s, .opt = opt, .dir = dir};
+  r.wall_start = hfdea_wall_clock();
+  r.dc = s->frequency_response.dc;
+  r.a = s->frequency_response.amplitude;
+  r.leak = s->electrodes.leakage_conductivity /
+           (HFDEA_EPSILON0 * s->material.relative_permittivity);
+  int rc = run(&r);
+  if (rc != HFDEA_OK && r.bode) {
+    /* a physical event or solver failure: keep the rows so far */
+    r.event = rc;
+    snprintf(r.event_message, sizeof r.event_message, "%s", hfdea_error_message());
+  }
+  const int crc = hfdea_csv_close(&r.bode);
+  if (rc == HFDEA_OK) rc = crc;
+  r.status = hfdea_status_exit_code(rc);
+  fr_summary sm = {.r = &r};
+  int frc = HFDEA_OK;
+  for (int method = 0; method < N_METHODS && r.eq && frc == HFDEA_OK; method++)
+    if (r.done[method] > 0 && (method == METHOD_TIME_DOMAIN || r.hs))
+      frc = features(&r, method, &sm.ft[method]);
+  if (frc != HFDEA_OK) hfdea_error_clear(); /* features are optional: reported as null */
+  if (s->output.plots && (r.done[0] > 0 || r.done[1] > 0)) hfdea_study_plot_warn(plot_bode(&r));
+  char path[HFDEA_PATH_LEN + 32];
+  int src = hfdea_output_path(path, sizeof path, dir, "summary.json");
+  if (src == HFDEA_OK && r.eq) src = hfdea_output_write_atomic(path, write_summary, &sm);
+  release(&r);
+  if (rc != HFDEA_OK) return rc;
+  HFDEA_CALL(src);
+  return HFDEA_OK;
+}
