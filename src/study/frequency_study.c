@@ -42,11 +42,13 @@
 
 /* Relative state step of the first-difference output derivatives (1). */
 #define OUTPUT_FD_STEP 1e-6
-/* State step of the second differences (F and outputs), in the model's
- * scaled units: truncation ~ step², round-off ~ 1e-16 / step² (1). */
-#define SECOND_FD_STEP 1e-4
+/* Relative state step of the Jacobian differences (1). */
+#define JACOBIAN_FD_STEP 1e-6
+/* State step of the outputs' second differences, in the model's scaled
+ * units: truncation ~ step², round-off ~ 1e-16 / step² (1). */
+#define SECOND_FD_STEP 1e-3
 /* Real work vectors of the small-signal solve (directions and quadratics). */
-enum { WORK_VECTORS = 10 };
+enum { WORK_VECTORS = 9 };
 /* Fourier samples per cycle (the rectangle rule is exact for harmonics below
  * half of this on a periodic signal). */
 enum { SAMPLES_PER_CYCLE = 64 };
@@ -54,7 +56,7 @@ enum { SAMPLES_PER_CYCLE = 64 };
 enum { MIN_CYCLES = 3 };
 /* Largest contraction per cycle assumed when the remaining transient is
  * extrapolated from the last two cycle-to-cycle changes (1). */
-#define MAX_CONTRACTION 0.99
+#define MAX_CONTRACTION 0.9
 /* At most this fraction of a period per IDA step, so that a cycle is never
  * stepped over at the start (1). */
 #define MAX_STEP_PER_PERIOD 0.1
@@ -106,6 +108,8 @@ typedef struct fr_run {
   hfdea_index N;
   double *y0, *yp0, *dFdV, *F0, *Fw, *yw, *ypw;
   double *work;                 /* WORK_VECTORS x N                           */
+  const hfdea_index *colptr, *rowval; /* the DAE Jacobian's pattern (borrowed) */
+  double *J0w, *J1w;            /* Jacobian values at a perturbed state       */
   double complex *rhs, *Y1;
   hfdea_harmonic *hs;
   double out0[N_STATE_OUT];
@@ -181,32 +185,49 @@ static int output_quadratic(fr_run *r, const double *u, double q[N_STATE_OUT]) {
   return HFDEA_OK;
 }
 
-/* D²F[u, u] along the real direction (uy, uyp, uV) (second difference),
- * into `q` (N values). */
-static int residual_quadratic(fr_run *r, const double *uy, const double *uyp, double uV,
-                              double *q) {
-  const double un = fmax(max_abs(uy, r->N), fabs(uV) / r->m->voltage_scale);
+/* y ← J(y0 + h u) w = J0 w_y + J1 w_yp on the linearization pattern. */
+static void jacobian_times(const fr_run *r, const double *J0, const double *J1, const double *wy,
+                           const double *wyp, double *out) {
+  memset(out, 0, sizeof(double) * (size_t)r->N);
+  for (hfdea_index j = 0; j < r->N; j++)
+    for (hfdea_index k = r->colptr[j]; k < r->colptr[j + 1]; k++)
+      out[r->rowval[k]] += J0[k] * wy[j] + J1[k] * wyp[j];
+}
+
+/* D²F[u, w_k] for n_w directions w_k, by a central difference of the exact
+ * DAE Jacobian along u = (u_y, u_yp): round-off ~ ε/h, not the ε/h² of a
+ * second difference of the residual (which the residual's large cancelling
+ * terms, e.g. weight against tension, make unusable).  V_s enters F
+ * affinely with a constant coefficient, so it has no second derivatives. */
+static int residual_bilinear(fr_run *r, const double *uy, const double *uyp, int n_w,
+                             const double *const *wy, const double *const *wyp, double **out) {
+  const double un = fmax(max_abs(uy, r->N), max_abs(uyp, r->N));
   if (un == 0.0) {
-    memset(q, 0, sizeof(double) * (size_t)r->N);
+    for (int k = 0; k < n_w; k++) memset(out[k], 0, sizeof(double) * (size_t)r->N);
     return HFDEA_OK;
   }
-  const double h = SECOND_FD_STEP / un;
-  for (int sgn = -1; sgn <= 1; sgn += 2) {
+  const double h = JACOBIAN_FD_STEP * fmax(1.0, max_abs(r->y0, r->N)) / un;
+  for (int sgn = 1; sgn >= -1; sgn -= 2) {
     for (hfdea_index i = 0; i < r->N; i++) {
       r->yw[i] = r->y0[i] + sgn * h * uy[i];
       r->ypw[i] = r->yp0[i] + sgn * h * uyp[i];
     }
-    if (hfdea_transient_residual_at(r->lin, r->dc + sgn * h * uV, r->yw, r->ypw, r->Fw) != 0)
-      HFDEA_ERROR(HFDEA_ERR_PHYSICS, "the residual failed near the operating point");
-    if (sgn < 0) memcpy(q, r->Fw, sizeof(double) * (size_t)r->N);
-    else
-      for (hfdea_index i = 0; i < r->N; i++) q[i] = (q[i] - 2.0 * r->F0[i] + r->Fw[i]) / (h * h);
+    const hfdea_index *cp, *rv;
+    hfdea_index nnz;
+    HFDEA_CALL(hfdea_transient_linearize(r->lin, r->dc, r->yw, r->ypw, &cp, &rv, &nnz, r->J0w,
+                                         r->J1w, NULL));
+    for (int k = 0; k < n_w; k++) {
+      jacobian_times(r, r->J0w, r->J1w, wy[k], wyp[k], r->Fw);
+      if (sgn > 0) memcpy(out[k], r->Fw, sizeof(double) * (size_t)r->N);
+      else
+        for (hfdea_index i = 0; i < r->N; i++) out[k][i] = (out[k][i] - r->Fw[i]) / (2.0 * h);
+    }
   }
   return HFDEA_OK;
 }
 
-/* Complex bilinear form of a real quadratic form Q: Q[Z, Z] from Q(Re Z),
- * Q(Im Z) and Q(Re Z + Im Z). */
+/* Q[Z, Z] of a real symmetric bilinear form Q for complex Z, from Q(Re Z),
+ * Q(Im Z) and Q(Re Z + Im Z) on the diagonal. */
 static double complex complex_square(double qr, double qi, double qs) {
   return (qr - qi) + I * (qs - qr - qi);
 }
@@ -241,8 +262,11 @@ static int small_signal_setup(fr_run *r) {
     rc = hfdea_transient_linearize(r->lin, r->dc, r->y0, r->yp0, &colptr, &rowval, &nnz, J0, J1,
                                    r->dFdV);
   if (rc == HFDEA_OK) rc = hfdea_harmonic_create(r->N, colptr, rowval, J0, J1, &r->hs);
-  free(J0);
-  free(J1);
+  r->colptr = colptr;
+  r->rowval = rowval;
+  /* the arrays stay as the perturbed-state Jacobians of the 2f forcing */
+  r->J0w = J0;
+  r->J1w = J1;
   HFDEA_CALL(rc);
   if (hfdea_transient_residual_at(r->lin, r->dc, r->y0, r->yp0, r->F0) != 0)
     HFDEA_ERROR(HFDEA_ERR_PHYSICS, "the residual failed at the operating point");
@@ -257,7 +281,7 @@ static int small_signal_at(fr_run *r, double omega, double complex o1[N_OUT],
   const double t0 = hfdea_wall_clock();
   const hfdea_index N = r->N;
   double *ur = r->work, *ui = ur + N, *us = ui + N, *pr = us + N, *pi_ = pr + N,
-         *ps = pi_ + N, *qr = ps + N, *qi = qr + N, *qs = qi + N, *v = qs + N;
+         *qr = pi_ + N, *qi = qr + N, *qs = qi + N, *v = qs + N;
   HFDEA_CALL(hfdea_harmonic_factor(r->hs, omega));
   for (hfdea_index i = 0; i < N; i++) r->Y1[i] = -r->a * r->dFdV[i];
   HFDEA_CALL(hfdea_harmonic_solve(r->hs, r->Y1));
@@ -273,18 +297,19 @@ static int small_signal_at(fr_run *r, double omega, double complex o1[N_OUT],
   for (int k = 0; k < N_STATE_OUT; k++) o1[k] = dr[k] + I * di[k];
   o1[OUT_CURRENT] = (I * omega + r->leak) * o1[OUT_CHARGE];
   if (o2) {
-    /* forcing (i/4) D²F[Z, Z], Z = (Y1, iω Y1, a): real direction
-     * (Re Y1, -ω Im Y1, a), imaginary direction (Im Y1, ω Re Y1, 0) */
+    /* forcing (i/4) D²F[Z, Z], Z = (Y1, iω Y1): real part
+     * Zr = (Re Y1, -ω Im Y1), imaginary part Zi = (Im Y1, ω Re Y1) */
     for (hfdea_index i = 0; i < N; i++) {
       pr[i] = -omega * ui[i];
       pi_[i] = omega * ur[i];
-      ps[i] = pr[i] + pi_[i];
     }
-    HFDEA_CALL(residual_quadratic(r, ur, pr, r->a, qr));
-    HFDEA_CALL(residual_quadratic(r, ui, pi_, 0.0, qi));
-    HFDEA_CALL(residual_quadratic(r, us, ps, r->a, qs));
+    /* B[Zr, Zr], B[Zr, Zi] along Zr, and B[Zi, Zi] along Zi */
+    const double *wy[2] = {ur, ui}, *wyp[2] = {pr, pi_};
+    double *along_r[2] = {qr, qs}, *along_i[1] = {qi};
+    HFDEA_CALL(residual_bilinear(r, ur, pr, 2, wy, wyp, along_r));
+    HFDEA_CALL(residual_bilinear(r, ui, pi_, 1, wy + 1, wyp + 1, along_i));
     for (hfdea_index i = 0; i < N; i++)
-      r->rhs[i] = 0.25 * I * complex_square(qr[i], qi[i], qs[i]);
+      r->rhs[i] = 0.25 * I * ((qr[i] - qi[i]) + 2.0 * I * qs[i]);
     HFDEA_CALL(hfdea_harmonic_factor(r->hs, 2.0 * omega));
     HFDEA_CALL(hfdea_harmonic_solve(r->hs, r->rhs));
     /* O2 = Do·Y2 - (i/4) D²o[Y1, Y1] */
@@ -943,6 +968,8 @@ static void release(fr_run *r) {
                      r->freq, r->distortion, r->td_cycles_of};
   for (size_t k = 0; k < sizeof reals / sizeof reals[0]; k++) free(reals[k]);
   free(r->td_converged);
+  free(r->J0w);
+  free(r->J1w);
   free(r->rhs);
   free(r->Y1);
   for (int method = 0; method < N_METHODS; method++)
