@@ -17,8 +17,14 @@
 /* KLU ordering choice 0 of SUNLinSol_KLUSetOrdering: AMD (1 COLAMD, 2 natural). */
 #define HFDEA_KLU_ORDERING_AMD 0
 
-/* Velocity tolerances: a displacement tolerance per this time (s). */
+/* Velocity tolerances: a displacement tolerance per this time (s).  The
+ * hanging mass moves on the time scale of its oscillation (> ms); the wall's
+ * own nodes follow it quasi-statically but carry the fast, critically damped
+ * wall modes (μs), whose velocity noise a millisecond scale would make the
+ * error test chase: IDA then failed the error test on nearly every step of a
+ * sine drive (40 Hz: 70 000 steps for 20 cycles instead of ~500). */
 #define VELOCITY_TIME_SCALE 1e-3
+#define WALL_VELOCITY_TIME_SCALE 1e-6
 /* Relative step of the directional derivative that gives the current (1). */
 #define CURRENT_FD_STEP 1e-6
 enum { IDA_MAX_STEPS = 1000000 };
@@ -322,7 +328,8 @@ static int initial_state(hfdea_transient *tr, const double *x0) {
   for (hfdea_index k = 0; k < tr->nv; k++) {
     id[tr->disp_of[k]] = 1.0;
     id[tr->n + k] = 1.0;
-    atol[tr->n + k] = tr->prm.atol / VELOCITY_TIME_SCALE;
+    atol[tr->n + k] = tr->prm.atol / (k == tr->w_vel ? VELOCITY_TIME_SCALE
+                                                     : WALL_VELOCITY_TIME_SCALE);
   }
   for (hfdea_index k = 0; k < tr->na; k++) id[tr->n + tr->nv + k] = 1.0;
   if (tr->nq) id[tr->q_index] = 1.0;

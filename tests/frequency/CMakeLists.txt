@@ -1,0 +1,6 @@
+# Frequency response: the complex KLU solver, small-signal against
+# time-domain, resonance of the hanging mass, V² forcing at 2f.
+hfdea_add_test(frequency_harmonic_solver SOURCES test_harmonic_solver.c
+  LABELS frequency verification)
+hfdea_add_test(frequency_methods_agree SOURCES test_methods_agree.c
+  LABELS frequency verification ARGS ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,0 +1,79 @@
+/* Small-signal against time-domain at small amplitude (1 kV bias, 10 V
+ * sine) on the long-fiber fiber I with a damped hanging mass (ζ ≈ 0.2), over
+ * a band across the resonance and at the resonance itself (the frequency the
+ * small-signal run refined): harmonic 1 of every output (axial, inner and
+ * outer radial strain, charge, current) within 1 % in amplitude and 1° in
+ * phase, and harmonic 2 (the small-signal second-order response) within 1 %
+ * and 1° too.  Also the summary's `agreement` block says the same. */
+#include "check.h"
+#include "frequency/fr_common.h"
+
+static const char *const names[FR_QUANTITIES] = {"axial", "inner", "outer", "charge", "hold",
+                                                 "current"};
+
+/* Compare both methods on every frequency of a run; returns the worst
+ * amplitude (relative) and phase (deg) differences of harmonic h. */
+static void compare(const fr_table *t, int harmonic, double *amp, double *phase) {
+  *amp = *phase = 0.0;
+  for (int i = 0;; i++) {
+    const fr_row *s = fr_find(t, 0, harmonic, i), *d = fr_find(t, 1, harmonic, i);
+    if (!s || !d) break;
+    CHECK(s->f == d->f);
+    CHECK(d->converged == 1);
+    for (int q = 0; q < FR_QUANTITIES; q++) {
+      if (q == FR_HOLD) continue; /* the mass hangs free: no held force */
+      const double da = fabs(d->amp[q] / s->amp[q] - 1.0);
+      const double dp = fabs(fr_phase_diff(d->phase[q], s->phase[q]));
+      printf("  f %8.4f Hz  h%d %-7s  amp %.6e vs %.6e (%.1e)  phase %9.3f vs %9.3f deg "
+             "(%.1e)  %d cycles\n",
+             s->f, harmonic, names[q], s->amp[q], d->amp[q], da, s->phase[q], d->phase[q], dp,
+             d->cycles);
+      *amp = fmax(*amp, da);
+      *phase = fmax(*phase, dp);
+    }
+  }
+}
+
+int main(int argc, char **argv) {
+  const char *dir = argc > 1 ? argv[1] : ".";
+  char band[4096], peak[4096];
+  snprintf(band, sizeof band, "%s/agree-band", dir);
+  snprintf(peak, sizeof peak, "%s/agree-peak", dir);
+  CHECK(fr_run(FR_BASE, NULL, 0, band, NULL) == HFDEA_OK);
+  static fr_table t;
+  CHECK(fr_read_bode(band, &t) == 0);
+  CHECK(t.n == 6 * (2 + 3)); /* 6 frequencies: 2 small-signal + 3 time-domain harmonics */
+  double a1, p1, a2, p2;
+  compare(&t, 1, &a1, &p1);
+  compare(&t, 2, &a2, &p2);
+  printf("band 2-30 Hz: harmonic 1 worst %.2e in amplitude, %.2e deg; harmonic 2 %.2e, %.2e "
+         "deg\n", a1, p1, a2, p2);
+  CHECK(a1 < 0.01 && p1 < 1.0);
+  CHECK(a2 < 0.01 && p2 < 1.0);
+  CHECK(fr_summary(band, "frequency_response.agreement.max_amplitude_rel_diff") < 0.01);
+  CHECK(fr_summary(band, "frequency_response.agreement.max_phase_diff_deg") < 1.0);
+
+  /* at the resonance the small-signal run found */
+  const double fr = fr_summary(band, "frequency_response.small_signal.resonance_frequency_Hz");
+  printf("small-signal resonance %.6f Hz (time-domain grid estimate %.6f Hz)\n", fr,
+         fr_summary(band, "frequency_response.time_domain.resonance_frequency_Hz"));
+  CHECK(fr > 5.0 && fr < 12.0);
+  char f_text[64], f2_text[64];
+  snprintf(f_text, sizeof f_text, "%.17g Hz", fr);
+  snprintf(f2_text, sizeof f2_text, "%.17g Hz", fr * (1.0 + 1e-9));
+  const hfdea_override at_peak[] = {{"frequency_response.frequencies.points", "1"},
+                                    {"frequency_response.frequencies.from", f_text},
+                                    {"frequency_response.frequencies.to", f2_text}};
+  CHECK(fr_run(FR_BASE, at_peak, 3, peak, NULL) == HFDEA_OK);
+  CHECK(fr_read_bode(peak, &t) == 0);
+  compare(&t, 1, &a1, &p1);
+  compare(&t, 2, &a2, &p2);
+  printf("at resonance: harmonic 1 %.2e in amplitude, %.2e deg; harmonic 2 %.2e, %.2e deg\n",
+         a1, p1, a2, p2);
+  CHECK(a1 < 0.01 && p1 < 1.0);
+  CHECK(a2 < 0.01 && p2 < 1.0);
+  /* the peak is a true maximum: the phase passes near -90° there */
+  const fr_row *s = fr_find(&t, 0, 1, 0);
+  CHECK(s && s->phase[FR_AXIAL] < -60.0 && s->phase[FR_AXIAL] > -90.0);
+  CHECK_DONE();
+}
