@@ -4,3 +4,7 @@ hfdea_add_test(frequency_harmonic_solver SOURCES test_harmonic_solver.c
   LABELS frequency verification)
 hfdea_add_test(frequency_methods_agree SOURCES test_methods_agree.c
   LABELS frequency verification ARGS ${CMAKE_CURRENT_BINARY_DIR})
+hfdea_add_test(frequency_resonance SOURCES test_resonance.c
+  LABELS frequency verification ARGS ${CMAKE_CURRENT_BINARY_DIR})
+hfdea_add_test(frequency_pure_ac SOURCES test_pure_ac.c
+  LABELS frequency verification ARGS ${CMAKE_CURRENT_BINARY_DIR})

@@ -4,7 +4,9 @@
  * small-signal run refined): harmonic 1 of every output (axial, inner and
  * outer radial strain, charge, current) within 1 % in amplitude and 1° in
  * phase, and harmonic 2 (the small-signal second-order response) within 1 %
- * and 1° too.  Also the summary's `agreement` block says the same. */
+ * and 1° too.  Also the summary's `agreement` block says the same.  Then
+ * the axisymmetric FEM model on a coarse mesh, below, near and above the
+ * resonance. */
 #include "check.h"
 #include "frequency/fr_common.h"
 
@@ -75,5 +77,26 @@ int main(int argc, char **argv) {
   /* the peak is a true maximum: the phase passes near -90° there */
   const fr_row *s = fr_find(&t, 0, 1, 0);
   CHECK(s && s->phase[FR_AXIAL] < -60.0 && s->phase[FR_AXIAL] > -90.0);
+
+  /* the axisymmetric FEM model (2 x 4 Q2 elements): below, at and above the
+   * resonance */
+  char fem[4096], f3[64];
+  snprintf(fem, sizeof fem, "%s/agree-fem", dir);
+  snprintf(f3, sizeof f3, "%.17g Hz", 3.0 * fr);
+  const hfdea_override axisym[] = {{"model", "axisymmetric"},
+                                   {"mesh.radial_elements", "2"},
+                                   {"mesh.axial_elements", "4"},
+                                   {"solver.rtol", "1e-7"},
+                                   {"frequency_response.frequencies.points", "3"},
+                                   {"frequency_response.frequencies.from", "3 Hz"},
+                                   {"frequency_response.frequencies.to", f3}};
+  CHECK(fr_run(FR_BASE, axisym, 7, fem, NULL) == HFDEA_OK);
+  CHECK(fr_read_bode(fem, &t) == 0);
+  compare(&t, 1, &a1, &p1);
+  compare(&t, 2, &a2, &p2);
+  printf("axisymmetric 3 Hz .. 3 f_r: harmonic 1 %.2e in amplitude, %.2e deg; harmonic 2 %.2e, "
+         "%.2e deg\n", a1, p1, a2, p2);
+  CHECK(a1 < 0.01 && p1 < 1.0);
+  CHECK(a2 < 0.01 && p2 < 1.0);
   CHECK_DONE();
 }
