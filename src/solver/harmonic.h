@@ -3,8 +3,11 @@
  * with SuiteSparse KLU's complex routines.  The sparsity pattern never
  * changes with ω, so the symbolic analysis (ordering, block triangular form)
  * is done once, at creation, and every frequency only refactors numerically
- * (with pivoting: the matrix changes character from stiffness-dominated to
- * inertia-dominated across a sweep, so the previous pivots are not reused). */
+ * with pivoting.  The previous pivots are not reused (klu_zl_refactor): the
+ * matrix changes from stiffness- to inertia-dominated across a sweep, and
+ * the pivots of a low frequency (where the kinematic rows' iω diagonal is
+ * small) fill the factors 8x more than a fresh factorization at a higher one
+ * — measured on fiber I, 2 x 20 mesh: refactoring made the sweep 10x slower. */
 #ifndef HFDEA_HARMONIC_H
 #define HFDEA_HARMONIC_H
 

@@ -42,8 +42,11 @@
 
 /* Relative state step of the first-difference output derivatives (1). */
 #define OUTPUT_FD_STEP 1e-6
-/* Relative state step of the Jacobian differences (1). */
-#define JACOBIAN_FD_STEP 1e-6
+/* Relative state step of the Jacobian's forward differences (1): truncation
+ * ~ step, round-off ~ 1e-16 |J| / step, and |J| carries the bulk modulus
+ * (~1e3 μ0) — measured on fiber I, 2 x 4 mesh: 1e-5 agrees with the
+ * time-domain harmonic 2 to 1e-3, 1e-6 is off by 6 %, 1e-7 by 100 %. */
+#define JACOBIAN_FD_STEP 1e-5
 /* State step of the outputs' second differences, in the model's scaled
  * units: truncation ~ step², round-off ~ 1e-16 / step² (1). */
 #define SECOND_FD_STEP 1e-3
@@ -109,7 +112,8 @@ typedef struct fr_run {
   double *y0, *yp0, *dFdV, *F0, *Fw, *yw, *ypw;
   double *work;                 /* WORK_VECTORS x N                           */
   const hfdea_index *colptr, *rowval; /* the DAE Jacobian's pattern (borrowed) */
-  double *J0w, *J1w;            /* Jacobian values at a perturbed state       */
+  double *J0, *J1;              /* ∂F/∂y, ∂F/∂ẏ at the operating point         */
+  double *J0w, *J1w;            /* the same at a perturbed state               */
   double complex *rhs, *Y1;
   hfdea_harmonic *hs;
   double out0[N_STATE_OUT];
@@ -194,34 +198,34 @@ static void jacobian_times(const fr_run *r, const double *J0, const double *J1, 
       out[r->rowval[k]] += J0[k] * wy[j] + J1[k] * wyp[j];
 }
 
-/* D²F[u, w_k] for n_w directions w_k, by a central difference of the exact
- * DAE Jacobian along u = (u_y, u_yp): round-off ~ ε/h, not the ε/h² of a
- * second difference of the residual (which the residual's large cancelling
- * terms, e.g. weight against tension, make unusable).  V_s enters F
+/* D²F[u, w_k] for n_w directions w_k, by a forward difference of the exact
+ * DAE Jacobian along u = (u_y, u_yp) from the operating point: round-off
+ * ~ ε/h and truncation ~ h, against the ε/h² round-off
+ * of a second difference of the residual, which the residual's large
+ * cancelling terms (weight against tension) make unusable.  V_s enters F
  * affinely with a constant coefficient, so it has no second derivatives. */
 static int residual_bilinear(fr_run *r, const double *uy, const double *uyp, int n_w,
                              const double *const *wy, const double *const *wyp, double **out) {
-  const double un = fmax(max_abs(uy, r->N), max_abs(uyp, r->N));
+  /* the step is set by the state part: J is affine in ẏ (rate terms), so
+   * the ẏ part of the step only has to ride along */
+  const double un = max_abs(uy, r->N);
   if (un == 0.0) {
     for (int k = 0; k < n_w; k++) memset(out[k], 0, sizeof(double) * (size_t)r->N);
     return HFDEA_OK;
   }
   const double h = JACOBIAN_FD_STEP * fmax(1.0, max_abs(r->y0, r->N)) / un;
-  for (int sgn = 1; sgn >= -1; sgn -= 2) {
-    for (hfdea_index i = 0; i < r->N; i++) {
-      r->yw[i] = r->y0[i] + sgn * h * uy[i];
-      r->ypw[i] = r->yp0[i] + sgn * h * uyp[i];
-    }
-    const hfdea_index *cp, *rv;
-    hfdea_index nnz;
-    HFDEA_CALL(hfdea_transient_linearize(r->lin, r->dc, r->yw, r->ypw, &cp, &rv, &nnz, r->J0w,
-                                         r->J1w, NULL));
-    for (int k = 0; k < n_w; k++) {
-      jacobian_times(r, r->J0w, r->J1w, wy[k], wyp[k], r->Fw);
-      if (sgn > 0) memcpy(out[k], r->Fw, sizeof(double) * (size_t)r->N);
-      else
-        for (hfdea_index i = 0; i < r->N; i++) out[k][i] = (out[k][i] - r->Fw[i]) / (2.0 * h);
-    }
+  for (hfdea_index i = 0; i < r->N; i++) {
+    r->yw[i] = r->y0[i] + h * uy[i];
+    r->ypw[i] = r->yp0[i] + h * uyp[i];
+  }
+  const hfdea_index *cp, *rv;
+  hfdea_index nnz;
+  HFDEA_CALL(hfdea_transient_linearize(r->lin, r->dc, r->yw, r->ypw, &cp, &rv, &nnz, r->J0w,
+                                       r->J1w, NULL));
+  for (int k = 0; k < n_w; k++) {
+    jacobian_times(r, r->J0w, r->J1w, wy[k], wyp[k], out[k]);
+    jacobian_times(r, r->J0, r->J1, wy[k], wyp[k], r->Fw);
+    for (hfdea_index i = 0; i < r->N; i++) out[k][i] = (out[k][i] - r->Fw[i]) / h;
   }
   return HFDEA_OK;
 }
@@ -264,10 +268,12 @@ static int small_signal_setup(fr_run *r) {
   if (rc == HFDEA_OK) rc = hfdea_harmonic_create(r->N, colptr, rowval, J0, J1, &r->hs);
   r->colptr = colptr;
   r->rowval = rowval;
-  /* the arrays stay as the perturbed-state Jacobians of the 2f forcing */
-  r->J0w = J0;
-  r->J1w = J1;
+  r->J0 = J0;
+  r->J1 = J1;
   HFDEA_CALL(rc);
+  r->J0w = malloc(sizeof(double) * (size_t)nnz);
+  r->J1w = malloc(sizeof(double) * (size_t)nnz);
+  if (!r->J0w || !r->J1w) HFDEA_ERROR(HFDEA_ERR_MEMORY, "linearization (%ld entries)", (long)nnz);
   if (hfdea_transient_residual_at(r->lin, r->dc, r->y0, r->yp0, r->F0) != 0)
     HFDEA_ERROR(HFDEA_ERR_PHYSICS, "the residual failed at the operating point");
   HFDEA_CALL(state_outputs(r, r->y0, r->out0));
@@ -968,6 +974,8 @@ static void release(fr_run *r) {
                      r->freq, r->distortion, r->td_cycles_of};
   for (size_t k = 0; k < sizeof reals / sizeof reals[0]; k++) free(reals[k]);
   free(r->td_converged);
+  free(r->J0);
+  free(r->J1);
   free(r->J0w);
   free(r->J1w);
   free(r->rhs);

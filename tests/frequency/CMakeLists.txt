@@ -8,3 +8,6 @@ hfdea_add_test(frequency_resonance SOURCES test_resonance.c
   LABELS frequency verification ARGS ${CMAKE_CURRENT_BINARY_DIR})
 hfdea_add_test(frequency_pure_ac SOURCES test_pure_ac.c
   LABELS frequency verification ARGS ${CMAKE_CURRENT_BINARY_DIR})
+hfdea_add_test(frequency_cli SOURCES test_frequency_cli.c LABELS frequency study
+  ARGS $<TARGET_FILE:hfdea_cli> ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(frequency_cli hfdea_cli)

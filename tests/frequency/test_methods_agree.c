@@ -6,7 +6,8 @@
  * phase, and harmonic 2 (the small-signal second-order response) within 1 %
  * and 1° too.  Also the summary's `agreement` block says the same.  Then
  * the axisymmetric FEM model on a coarse mesh, below, near and above the
- * resonance. */
+ * resonance (harmonic 1 within 1 % and 1°; harmonic 2 within 5 % and 5°,
+ * the time-domain run's accuracy at rtol 1e-7). */
 #include "check.h"
 #include "frequency/fr_common.h"
 
@@ -87,16 +88,19 @@ int main(int argc, char **argv) {
                                    {"mesh.radial_elements", "2"},
                                    {"mesh.axial_elements", "4"},
                                    {"solver.rtol", "1e-7"},
+                                   {"frequency_response.tolerance", "1e-5"},
                                    {"frequency_response.frequencies.points", "3"},
                                    {"frequency_response.frequencies.from", "3 Hz"},
                                    {"frequency_response.frequencies.to", f3}};
-  CHECK(fr_run(FR_BASE, axisym, 7, fem, NULL) == HFDEA_OK);
+  CHECK(fr_run(FR_BASE, axisym, 8, fem, NULL) == HFDEA_OK);
   CHECK(fr_read_bode(fem, &t) == 0);
   compare(&t, 1, &a1, &p1);
   compare(&t, 2, &a2, &p2);
   printf("axisymmetric 3 Hz .. 3 f_r: harmonic 1 %.2e in amplitude, %.2e deg; harmonic 2 %.2e, "
          "%.2e deg\n", a1, p1, a2, p2);
   CHECK(a1 < 0.01 && p1 < 1.0);
-  CHECK(a2 < 0.01 && p2 < 1.0);
+  /* harmonic 2 at 3 f_r is 6e-4 of harmonic 1 and 2e-6 of the static
+   * strain, about what IDA resolves at rtol 1e-7: a looser bound */
+  CHECK(a2 < 0.05 && p2 < 5.0);
   CHECK_DONE();
 }
