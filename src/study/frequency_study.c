@@ -64,7 +64,7 @@ enum { MIN_CYCLES = 3 };
  * stepped over at the start (1). */
 #define MAX_STEP_PER_PERIOD 0.1
 /* Golden-section and bisection: stop at this relative width in frequency. */
-#define REFINE_REL_TOL 1e-9
+#define REFINE_REL_TOL 1e-7
 enum { REFINE_MAX_ITER = 200 };
 #define HALF_POWER 0.70710678118654752440 /* 1/√2: the -3 dB ratio */
 #define DEG_PER_RAD (180.0 / HFDEA_PI)
