@@ -146,6 +146,8 @@ typedef struct hfdea_output {
   int n_field_times;
   double field_times[HFDEA_MAX_FIELD_TIMES]; /* s, increasing (HFDEA_FIELDS_TIMES) */
   int fields_end;                /* also write at the end (with TIMES) */
+  int revolve;                   /* 0: section only; >= 3: also the body revolved
+                                    in this many angular segments (3-D .vtu) */
   int plots;
   double checkpoint_interval;    /* s; 0 = none                         */
 } hfdea_output;

@@ -869,3 +869,40 @@ static int axi_energy(hfdea_model *m, const double *x, double *potential) {
   *potential = HFDEA_TWO_PI * m->stress_scale * H * H * H * pi;
   return HFDEA_OK;
 }
+
+/* ---- point values for the field output (VTK) ------------------------------ */
+
+int hfdea_model_axisymmetric_point(hfdea_model *m, const double *x, int element, int local,
+                                   hfdea_point_values *out) {
+  axi_model *am = (axi_model *)m;
+  const hfdea_mesh *mesh = am->mesh;
+  if (element < 0 || element >= mesh->n_elements || local < 0 || local >= HFDEA_Q2_NODES)
+    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "element %d, local node %d", element, local);
+  const int node = mesh->conn[element][local];
+  double pt[HFDEA_PT_NVAR];
+  hfdea_point_eval ev;
+  HFDEA_CALL(eval_at(am, x, element, local % 3 - 1.0, local / 3 - 1.0, pt, &ev));
+  const double H = m->length_scale, Vr = m->voltage_scale;
+  out->node = node;
+  out->F_rr = pt[HFDEA_PT_FRR];
+  out->F_rz = pt[HFDEA_PT_FRZ];
+  out->F_zr = pt[HFDEA_PT_FZR];
+  out->F_zz = pt[HFDEA_PT_FZZ];
+  out->F_tt = pt[HFDEA_PT_FTT];
+  /* true field e = F^-T E0 (current components) */
+  const double a = pt[HFDEA_PT_FRR], b = pt[HFDEA_PT_FRZ], c = pt[HFDEA_PT_FZR],
+               d = pt[HFDEA_PT_FZZ], j2 = a * d - b * c;
+  out->e_r = (d * pt[HFDEA_PT_ER] - c * pt[HFDEA_PT_EZ]) / j2 * Vr / H;
+  out->e_z = (-b * pt[HFDEA_PT_ER] + a * pt[HFDEA_PT_EZ]) / j2 * Vr / H;
+  /* electrode charge per current area: D0_R = -∂Ψ/∂E0_R through the surface
+   * R = const, whose area grows by λθ |F e_Z|; the normal into the wall is +e_R
+   * on the inner electrode and -e_R on the outer one */
+  const int i = node % mesh->nodes_r;
+  const int inner = i == 0;
+  const int outer = i == mesh->nodes_r - 1 && am->node_dof[node][2] == DOF_FIXED;
+  out->electrode = inner ? 1 : outer ? 2 : 0;
+  const double sigma = -ev.dpsi[HFDEA_PT_ER] / (pt[HFDEA_PT_FTT] * sqrt(b * b + d * d)) *
+                       am->permittivity * Vr / H;
+  out->charge_density = inner ? sigma : outer ? -sigma : 0.0;
+  return HFDEA_OK;
+}

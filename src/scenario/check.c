@@ -19,6 +19,7 @@ enum { PREFIX_LEN = HFDEA_PATH_LEN + 64, WHAT_LEN = 768, VALUE_LEN = 64 };
 
 #define WHOLE_STEP_TOL 1e-9 /* (max - start)/step must be this close to a whole number */
 #define MAX_CHARGE 1.0      /* C: upper bound of a charge protocol                      */
+#define MIN_REVOLVE_SEGMENTS 3 /* output.revolve: fewer cannot enclose the axis         */
 
 /* The location prefix of key k ("file:line:col: ", "--set KEY: " or ""). */
 static void location_prefix(const check_ctx *c, int k, char *buf, size_t size) {
@@ -304,6 +305,15 @@ static void check_misc(const hfdea_scenario *s, check_ctx *c) {
   }
   if (usable(c, ko) && !s->output.directory[0])
     hfdea_check_report(c, ko, "empty directory (found ''; expected a path such as out/run)");
+  /* a revolved body needs at least 3 segments to enclose the axis */
+  const int kr = K("output.revolve");
+  if (usable(c, kr) && s->output.revolve > 0 && s->output.revolve < MIN_REVOLVE_SEGMENTS)
+    hfdea_check_report(c, kr, "too few segments (found %d; expected 0 (off) or %d..360)",
+                       s->output.revolve, MIN_REVOLVE_SEGMENTS);
+  if (usable(c, kr) && s->output.revolve > 0 && s->output.fields == HFDEA_FIELDS_NONE)
+    hfdea_check_report(c, kr, "has nothing to revolve (found %d with output.fields none; "
+                       "expected output.fields end, steps or a list of times)",
+                       s->output.revolve);
 }
 
 int hfdea_check_scenario(const hfdea_scenario *s, check_ctx *c) {

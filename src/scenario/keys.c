@@ -65,6 +65,7 @@
  *   output.directory                      out/<name>         non-empty
  *   output.history_interval               1 ms               (0, 1e6] s
  *   output.fields                         [end]              end | steps | none | [t..., end]
+ *   output.revolve                        0 (section only)   0 or 3..360 segments; needs fields
  *   output.plots                          true
  *   output.checkpoint_interval            0 s (none)         [0, 1e6] s
  *   compare.file                          (required)         an existing file (if compare: given)
@@ -133,6 +134,7 @@ static const char *const spacing_names_[] = {"log", "linear", NULL};
 #define MAX_RADIAL 64
 #define MAX_AXIAL 4096
 #define MESH_ORDER 2
+#define HFDEA_MAX_REVOLVE 360   /* angular segments of a revolved VTK body   */
 
 /* Defaults (SI), see the table above. */
 #define DEF_DENSITY 1000.0
@@ -304,6 +306,7 @@ static const key_info keys_[] = {
     NUM("output.history_interval", output.history_interval, HFDEA_DIM_TIME, DEF_HISTORY, 0,
         MAX_TIME, LO_OPEN, A, 0, "10 ms", ""),
     SPECIAL("output.fields", KEY_FIELDS, A, "[0.5 s, 1 s, end]", ""),
+    INT("output.revolve", output.revolve, 0, 0, HFDEA_MAX_REVOLVE, 0, A, 0, "32", ""),
     BOOL("output.plots", output.plots, 1, A, 0, "false", ""),
     NUM("output.checkpoint_interval", output.checkpoint_interval, HFDEA_DIM_TIME, 0, 0,
         MAX_TIME, 0, A, 0, "1 s", ""),

@@ -1,7 +1,9 @@
 /* VTK snapshots of a run: fields/NNNN.vtu for ParaView, with fields.pvd
  * rewritten after every snapshot so an interrupted run leaves a valid
- * collection.  The static study stamps each snapshot with its voltage level,
- * the transient study with its time. */
+ * collection.  With output.revolve > 0 also fields/NNNN-3d.vtu, the body
+ * revolved about the axis, and its own collection fields-3d.pvd.  The static
+ * study stamps each snapshot with its voltage level, the transient study
+ * with its time. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,6 +14,24 @@
 #include "study/study_impl.h"
 
 enum { FIELD_NAME_LEN = 32 };
+
+/* Rewrite fields-3d.pvd: the revolved twins of the first n snapshots. */
+static int write_revolved_collection(const hfdea_fields *f, const char *dir) {
+  char path[HFDEA_PATH_LEN + 64];
+  char(*names)[FIELD_NAME_LEN + 8] = malloc(sizeof *names * (size_t)f->n);
+  const char **list = malloc(sizeof *list * (size_t)f->n);
+  int rc = names && list ? HFDEA_OK : HFDEA_ERR_MEMORY;
+  for (int k = 0; k < f->n && rc == HFDEA_OK; k++) {
+    snprintf(names[k], sizeof names[k], "fields/%04d-3d.vtu", k);
+    list[k] = names[k];
+  }
+  if (rc == HFDEA_OK) rc = hfdea_output_path(path, sizeof path, dir, "fields-3d.pvd");
+  if (rc == HFDEA_OK) rc = hfdea_pvd_write(path, f->stamps, list, f->n);
+  free(names);
+  free(list);
+  if (rc != HFDEA_OK) HFDEA_ERROR(rc, "revolved field collection");
+  return HFDEA_OK;
+}
 
 int hfdea_fields_snapshot(hfdea_fields *f, const hfdea_scenario *s, const char *dir,
                           hfdea_model *m, const double *x, double stamp) {
@@ -40,6 +60,12 @@ int hfdea_fields_snapshot(hfdea_fields *f, const hfdea_scenario *s, const char *
   f->stamps[f->n++] = stamp;
   HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "fields.pvd"));
   HFDEA_CALL(hfdea_pvd_write(path, f->stamps, (const char *const *)f->files, f->n));
+  if (s->output.revolve > 0) {
+    snprintf(name, sizeof name, "%04d-3d.vtu", f->n - 1);
+    HFDEA_CALL(hfdea_output_path(path, sizeof path, sub, name));
+    HFDEA_CALL(hfdea_vtk_write_revolved(path, s, m, x, stamp, s->output.revolve));
+    HFDEA_CALL(write_revolved_collection(f, dir));
+  }
   return HFDEA_OK;
 }
 

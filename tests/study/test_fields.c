@@ -1,6 +1,7 @@
 /* VTK snapshots through the real command: a static staircase with
  * output.fields [steps] writes one .vtu per level and a fields.pvd listing
- * them stamped with the voltage; a transient with explicit times writes one
+ * them stamped with the voltage (with output.revolve, also the revolved
+ * 3-D twins and fields-3d.pvd); a transient with explicit times writes one
  * at each requested time and one at the end, stamped with the time. */
 #include <stdlib.h>
 #include <string.h>
@@ -23,7 +24,8 @@ int main(int argc, char **argv) {
   snprintf(scratch, sizeof scratch, "%s/spawn-fs", argv[3]);
   char *as[] = {argv[1], "run", base, "-o", out, "--quiet", "--set", "study=static",
                 "--set", "model=axisymmetric", "--set", "mesh.axial_elements=2",
-                "--set", "protocol.step=500 V", "--set", "output.fields=[steps]", NULL};
+                "--set", "protocol.step=500 V", "--set", "output.fields=[steps]",
+                "--set", "output.revolve=6", NULL};
   CHECK(spawn_run(as, scratch, &r) == 0);
   spawn_free(&r);
   snprintf(path, sizeof path, "%s/fields.pvd", out);
@@ -36,8 +38,18 @@ int main(int argc, char **argv) {
     snprintf(path, sizeof path, "%s/fields/%04d.vtu", out, k);
     char *vtu = spawn_slurp(path);
     CHECK(strstr(vtu, "NumberOfCells=\"8\"") != NULL); /* 4 x 2 elements */
+    CHECK(strstr(vtu, "Name=\"surface_charge_density\"") != NULL);
+    free(vtu);
+    /* the revolved twin: 4 sub-quads x 8 elements x 6 segments, 9 x 5 x 6 points */
+    snprintf(path, sizeof path, "%s/fields/%04d-3d.vtu", out, k);
+    vtu = spawn_slurp(path);
+    CHECK(vtu && strstr(vtu, "NumberOfCells=\"192\"") && strstr(vtu, "NumberOfPoints=\"270\""));
     free(vtu);
   }
+  snprintf(path, sizeof path, "%s/fields-3d.pvd", out);
+  pvd = spawn_slurp(path);
+  CHECK(pvd && count(pvd, "<DataSet") == 5 && strstr(pvd, "file=\"fields/0004-3d.vtu\""));
+  free(pvd);
   snprintf(out, sizeof out, "%s/fields-transient", argv[3]);
   snprintf(scratch, sizeof scratch, "%s/spawn-ft", argv[3]);
   char *at[] = {argv[1], "run", base, "-o", out, "--quiet", "--set", "model=axisymmetric",

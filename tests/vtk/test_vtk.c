@@ -1,13 +1,19 @@
-/* VTK output of the axisymmetric section: fiber I (2 mm, 2 x 4 elements) at
- * 1 kV is written to section.vtu and fields.pvd in the working directory and
- * read back minimally (point and cell counts, a probe node).  The values of
- * the probe nodes go to section_probe.txt for the independent meshio reader
- * (check_vtu.py). */
+/* VTK output of the axisymmetric section: fiber I (2 mm, 4 x 4 elements,
+ * weightless wall so that the state is the uniform long tube) at 1 kV is
+ * written to section.vtu, revolved.vtu (8 segments) and fields.pvd in the
+ * working directory and read back minimally (point and cell counts, a probe
+ * node).  The gradient quantities at the mid-height surface nodes are
+ * recomputed here by averaging the element values around the node and
+ * compared with the analytic long tube (field V/(r ln(b/a)), stretches λz and
+ * b/B, charge ε E(a)); the values go to section_probe.txt for the
+ * independent meshio reader (check_vtu.py). */
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
+#include "analytic/longtube.h"
 #include "check.h"
+#include "core/constants.h"
 #include "fixtures.h"
 #include "hfdea/status.h"
 #include "model/model_impl.h"
@@ -15,7 +21,7 @@
 #include "output/vtk.h"
 #include "study/study_impl.h"
 
-enum { NR = 2, NZ = 4, N_SNAPSHOTS = 2 };
+enum { NR = 4, NZ = 4, N_SNAPSHOTS = 2 };
 static const double LENGTH = 2e-3;      /* m */
 static const double VOLTAGE = 1000.0;   /* V */
 static const double PHI_TOL = 1e-9;     /* V, electrode values are prescribed */
@@ -23,6 +29,45 @@ static const char *const VTU = "section.vtu";
 static const char *const VTU0 = "section0.vtu";
 static const char *const PVD = "fields.pvd";
 static const char *const PROBE = "section_probe.txt";
+static const char *const REVOLVED = "revolved.vtu";
+enum { SEGMENTS = 8 };
+/* FEM (4 Q2 elements across the wall, bulk modulus 1000 mu0) against the
+ * incompressible long tube: relative agreement of stretches and radii */
+static const double STRETCH_REL_TOL = 2e-3;
+/* the nodal field is the average of the two elements' Q2 gradients at the node */
+static const double FIELD_REL_TOL = 5e-3;
+
+/* Gradient values at `node`: the mean over the elements holding it. */
+typedef struct nodal_gradients {
+  double e_r, e_z, lam_r, lam_z, lam_t, sigma;
+  int electrode, n;
+} nodal_gradients;
+
+static void average_at(hfdea_model *m, const double *x, int node, nodal_gradients *g) {
+  memset(g, 0, sizeof *g);
+  for (int e = 0; e < NR * NZ; e++)
+    for (int k = 0; k < 9; k++) {
+      hfdea_point_values pv;
+      CHECK(hfdea_model_axisymmetric_point(m, x, e, k, &pv) == HFDEA_OK);
+      if (pv.node != node) continue;
+      g->e_r += pv.e_r;
+      g->e_z += pv.e_z;
+      g->lam_r += hypot(pv.F_rr, pv.F_zr);
+      g->lam_z += hypot(pv.F_rz, pv.F_zz);
+      g->lam_t += pv.F_tt;
+      g->sigma += pv.charge_density;
+      g->electrode = pv.electrode;
+      g->n++;
+    }
+  CHECK(g->n > 0);
+  const double n = g->n ? g->n : 1;
+  g->e_r /= n;
+  g->e_z /= n;
+  g->lam_r /= n;
+  g->lam_z /= n;
+  g->lam_t /= n;
+  g->sigma /= n;
+}
 
 /* The whole of a small text file (free()), or NULL. */
 static char *slurp(const char *path) {
@@ -61,6 +106,7 @@ int main(void) {
   s.geometry.length = LENGTH;
   s.mesh.radial_elements = NR;
   s.mesh.axial_elements = NZ;
+  s.material.density = 0.0; /* no weight of the wall: the state is uniform along Z */
   const int nodes_r = 2 * NR + 1, nodes_z = 2 * NZ + 1;
 
   hfdea_equilibrium *e = NULL;
@@ -92,6 +138,9 @@ int main(void) {
   CHECK(hfdea_vtk_write_section(VTU, &s, m, x, times[1]) == HFDEA_OK);
   CHECK(hfdea_pvd_write(PVD, times, files, N_SNAPSHOTS) == HFDEA_OK);
   CHECK(access("section.vtu.tmp", F_OK) != 0 && access("fields.pvd.tmp", F_OK) != 0);
+  CHECK(hfdea_vtk_write_revolved(REVOLVED, &s, m, x, times[1], SEGMENTS) == HFDEA_OK);
+  CHECK(hfdea_vtk_write_revolved("refused.vtu", &s, m, x, 0.0, 2) == HFDEA_ERR_INPUT);
+  hfdea_error_clear();
 
   /* read back: counts and structure */
   char *vtu = slurp(VTU);
@@ -107,8 +156,19 @@ int main(void) {
     CHECK(strstr(vtu, "Name=\"potential\"") != NULL);
     CHECK(strstr(vtu, "Name=\"pressure\"") != NULL);
     CHECK(strstr(vtu, "Name=\"reference_position\" NumberOfComponents=\"3\"") != NULL);
+    CHECK(strstr(vtu, "Name=\"electric_field\" NumberOfComponents=\"3\"") != NULL);
+    CHECK(strstr(vtu, "Name=\"hoop_stretch\"") && strstr(vtu, "Name=\"axial_stretch\"") &&
+          strstr(vtu, "Name=\"radial_stretch\"") &&
+          strstr(vtu, "Name=\"surface_charge_density\""));
     CHECK(strstr(vtu, "</VTKFile>") != NULL);
     free(vtu);
+  }
+  char *rev = slurp(REVOLVED);
+  CHECK(rev != NULL);
+  if (rev) {
+    CHECK(xml_int_attribute(rev, "NumberOfPoints") == nodes_r * nodes_z * SEGMENTS);
+    CHECK(xml_int_attribute(rev, "NumberOfCells") == 4 * NR * NZ * SEGMENTS);
+    free(rev);
   }
   char *pvd = slurp(PVD);
   CHECK(pvd != NULL);
@@ -143,6 +203,47 @@ int main(void) {
   printf("outer node %d: ur = %.6e m, uz = %.6e m, phi = %.6f V\n", outer, vo.ur, vo.uz, vo.phi);
   printf("element (0,0) centre node %d: interpolated pressure %.6e Pa\n", centre, p_centre);
 
+  /* gradient quantities at the mid-height surface nodes vs the long tube */
+  hfdea_longtube_params lt = {.hyper = s.material.hyperelastic,
+                              .A = s.geometry.inner_radius, .B = s.geometry.outer_radius,
+                              .permittivity = HFDEA_EPSILON0 * s.material.relative_permittivity};
+  hfdea_longtube_state an;
+  CHECK(hfdea_longtube_solve_force(&lt, VOLTAGE, s.load.hanging_mass * s.load.gravity, NULL,
+                                   &an) == HFDEA_OK);
+  nodal_gradients gi, go, gc;
+  average_at(m, x, inner, &gi);
+  average_at(m, x, outer, &go);
+  average_at(m, x, centre, &gc);
+  const double a = vi.R + vi.ur, b = vo.R + vo.ur;
+  const double e_a = VOLTAGE / (a * log(b / a)), e_b = VOLTAGE / (b * log(b / a));
+  const double eps = lt.permittivity;
+  printf("long tube at 1 kV: lambda_z %.6f, b/B %.6f, a/A %.6f, E(a) %.6e V/m, "
+         "sigma(a) %.6e C/m^2, sigma(b) %.6e C/m^2\n", an.lambda_z, an.b / lt.B, an.a / lt.A,
+         an.max_field, an.inner_charge_density, an.outer_charge_density);
+  printf("FEM inner node (%d elements): lambda_z %.6f, lambda_theta %.6f, lambda_r %.6f, "
+         "e = (%.6e, %.3e) V/m, sigma %.6e C/m^2\n", gi.n, gi.lam_z, gi.lam_t, gi.lam_r, gi.e_r,
+         gi.e_z, gi.sigma);
+  printf("FEM outer node: lambda_theta %.6f, e_r %.6e V/m, sigma %.6e C/m^2; "
+         "V/(r ln(b/a)) at the FEM radii: %.6e, %.6e V/m\n", go.lam_t, go.e_r, go.sigma, e_a,
+         e_b);
+  CHECK(gi.n == 2 && go.n == 2 && gc.n == 1); /* on an element boundary / inside one */
+  CHECK_REL(gi.lam_z, an.lambda_z, STRETCH_REL_TOL, 1.0);
+  CHECK_REL(go.lam_z, an.lambda_z, STRETCH_REL_TOL, 1.0);
+  CHECK_REL(go.lam_t, an.b / lt.B, STRETCH_REL_TOL, 1.0);
+  CHECK_REL(gi.lam_t, an.a / lt.A, STRETCH_REL_TOL, 1.0);
+  CHECK_REL(gi.lam_t, a / vi.R, 1e-12, 1.0); /* λθ = r/R exactly */
+  /* incompressible long tube: λr = 1/(λθ λz) */
+  CHECK_REL(gi.lam_r, 1.0 / (an.lambda_z * an.a / lt.A), 5 * STRETCH_REL_TOL, 1.0);
+  CHECK_REL(gi.e_r, e_a, FIELD_REL_TOL, 1.0);
+  CHECK_REL(go.e_r, e_b, FIELD_REL_TOL, 1.0);
+  CHECK(fabs(gi.e_z) <= 1e-6 * e_a && fabs(gc.e_z) <= 1e-6 * e_a); /* radial field */
+  CHECK_REL(gi.sigma, eps * e_a, FIELD_REL_TOL, 1.0);
+  CHECK_REL(go.sigma, -eps * e_b, FIELD_REL_TOL, 1.0);
+  CHECK_REL(gi.sigma, an.inner_charge_density, 2 * FIELD_REL_TOL, 1.0);
+  CHECK(gi.electrode == 1 && go.electrode == 2 && gc.electrode == 0 && gc.sigma == 0.0);
+  /* the inner electrode carries the larger density, by the radius ratio */
+  CHECK_REL(gi.sigma / -go.sigma, b / a, FIELD_REL_TOL, 1.0);
+
   FILE *f = fopen(PROBE, "w");
   CHECK(f != NULL);
   if (f) {
@@ -154,6 +255,14 @@ int main(void) {
     fprintf(f, "outer_node %d\nouter_ur %.17g\nouter_uz %.17g\nouter_phi %.17g\n", outer, vo.ur,
             vo.uz, vo.phi);
     fprintf(f, "centre_node %d\ncentre_pressure %.17g\n", centre, p_centre);
+    fprintf(f, "inner_e_r %.17g\ninner_lam_z %.17g\ninner_lam_t %.17g\ninner_lam_r %.17g\n"
+            "inner_sigma %.17g\n", gi.e_r, gi.lam_z, gi.lam_t, gi.lam_r, gi.sigma);
+    fprintf(f, "outer_e_r %.17g\nouter_lam_t %.17g\nouter_sigma %.17g\n", go.e_r, go.lam_t,
+            go.sigma);
+    fprintf(f, "analytic_e_a %.17g\nanalytic_e_b %.17g\nanalytic_lambda_z %.17g\n"
+            "analytic_b_over_B %.17g\npermittivity %.17g\n", e_a, e_b, an.lambda_z,
+            an.b / lt.B, eps);
+    fprintf(f, "segments %d\n", SEGMENTS);
     CHECK(fclose(f) == 0);
   }
 
