@@ -605,11 +605,53 @@ static int finish(int rc, const char *png_path, double *block) {
   return rc;
 }
 
+/* Append the measured sets to `series` (from index *m) as markers in their
+ * quantity's colour, x scaled by x_scale and the strain shown in %.  The
+ * points live in *block_out and the labels in `labels` (caller frees the block). */
+static int measured_series(const hfdea_plot_measured *measured, int n_measured, double x_scale,
+                           const char *png_path, hfdea_plot_series *series, int *m,
+                           double **block_out, char (*labels)[PLOT_LABEL_LEN]) {
+  *block_out = NULL;
+  if (n_measured < 0 || n_measured > PLOT_MAX_SERIES - N_STRAINS - 1 ||
+      (n_measured && !measured))
+    HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: %d measured sets", png_path ? png_path : "plot", n_measured);
+  size_t n_meas_pts = 0;
+  for (int k = 0; k < n_measured; k++) {
+    const hfdea_plot_measured *me = &measured[k];
+    if (me->n < 1 || !me->x || !me->strain || (unsigned)me->quantity >= N_STRAINS)
+      HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: measured set %d: no data or unknown quantity",
+                  png_path ? png_path : "plot", k);
+    n_meas_pts += (size_t)me->n;
+  }
+  if (!n_meas_pts) return HFDEA_OK;
+  double *mb = malloc(2 * n_meas_pts * sizeof *mb);
+  if (!mb) HFDEA_ERROR(HFDEA_ERR_MEMORY, "measured points");
+  size_t off = 0;
+  for (int k = 0; k < n_measured; k++) {
+    const hfdea_plot_measured *me = &measured[k];
+    double *x = mb + off, *y = mb + off + me->n;
+    off += 2 * (size_t)me->n;
+    scale_copy(x, me->x, me->n, x_scale);
+    scale_copy(y, me->strain, me->n, PERCENT);
+    if (me->label && me->label[0])
+      snprintf(labels[k], PLOT_LABEL_LEN, "%s", me->label);
+    else
+      snprintf(labels[k], PLOT_LABEL_LEN, "%s, measured", STRAIN_NAMES[me->quantity]);
+    series[(*m)++] = (hfdea_plot_series){.n = me->n, .x = x, .y = y, .label = labels[k],
+                                         .style = HFDEA_PLOT_POINTS,
+                                         .color = STRAIN_COLORS[me->quantity],
+                                         .marker = k % PLOT_N_MARKERS};
+  }
+  *block_out = mb;
+  return HFDEA_OK;
+}
+
 int hfdea_plot_strain_history(const char *title, const hfdea_plot_strains *s,
-                              const double *voltage_V, const char *png_path) {
-  hfdea_plot_series series[N_STRAINS + 1];
+                              const double *voltage_V, const hfdea_plot_measured *measured,
+                              int n_measured, const char *png_path) {
+  hfdea_plot_series series[PLOT_MAX_SERIES];
   int m = 0;
-  double *block = NULL, *volt = NULL;
+  double *block = NULL, *volt = NULL, *mb = NULL;
   double t_max = 0.0;
   if (s && s->x)
     for (int i = 0; i < s->n; i++)
@@ -623,54 +665,31 @@ int hfdea_plot_strain_history(const char *title, const hfdea_plot_strains *s,
                                       .axis = HFDEA_PLOT_AXIS_RIGHT, .dashed = 1,
                                       .color = HFDEA_PLOT_COLOR_GREY};
   }
+  char labels[PLOT_MAX_SERIES][PLOT_LABEL_LEN];
+  int rc = measured_series(measured, n_measured, ms ? MILLI : 1.0, png_path, series, &m, &mb,
+                           labels);
+  if (rc != HFDEA_OK) return finish(rc, png_path, block);
   hfdea_plot_spec sp = {.title = title, .x_label = ms ? "time (ms)" : "time (s)",
                         .y_label = "strain (%)", .y2_label = "source voltage (kV)",
                         .series = series, .n_series = m};
-  return finish(hfdea_plot_lines(&sp, png_path), png_path, block);
+  rc = hfdea_plot_lines(&sp, png_path);
+  free(mb);
+  return finish(rc, png_path, block);
 }
 
 int hfdea_plot_strain_voltage(const char *title, const hfdea_plot_strains *s,
                               const hfdea_plot_measured *measured, int n_measured,
                               const char *png_path) {
-  if (n_measured < 0 || n_measured > PLOT_MAX_SERIES - N_STRAINS || (n_measured && !measured))
-    HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: %d measured sets", png_path ? png_path : "plot", n_measured);
-  size_t n_meas_pts = 0;
-  for (int k = 0; k < n_measured; k++) {
-    const hfdea_plot_measured *me = &measured[k];
-    if (me->n < 1 || !me->voltage_V || !me->strain || (unsigned)me->quantity >= N_STRAINS)
-      HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: measured set %d: no data or unknown quantity",
-                  png_path ? png_path : "plot", k);
-    n_meas_pts += (size_t)me->n;
-  }
   hfdea_plot_series series[PLOT_MAX_SERIES];
   int m = 0;
-  double *block = NULL;
+  double *block = NULL, *mb = NULL;
   HFDEA_CALL(strain_series(s, KILO, 0, series, &m, &block, NULL));
-  double *mb = n_meas_pts ? malloc(2 * n_meas_pts * sizeof *mb) : NULL;
-  if (n_meas_pts && !mb) {
-    free(block);
-    HFDEA_ERROR(HFDEA_ERR_MEMORY, "measured points");
-  }
   char labels[PLOT_MAX_SERIES][PLOT_LABEL_LEN];
-  size_t off = 0;
-  for (int k = 0; k < n_measured; k++) {
-    const hfdea_plot_measured *me = &measured[k];
-    double *x = mb + off, *y = mb + off + me->n;
-    off += 2 * (size_t)me->n;
-    scale_copy(x, me->voltage_V, me->n, KILO);
-    scale_copy(y, me->strain, me->n, PERCENT);
-    if (me->label && me->label[0])
-      snprintf(labels[k], sizeof labels[k], "%s", me->label);
-    else
-      snprintf(labels[k], sizeof labels[k], "%s, measured", STRAIN_NAMES[me->quantity]);
-    series[m++] = (hfdea_plot_series){.n = me->n, .x = x, .y = y, .label = labels[k],
-                                      .style = HFDEA_PLOT_POINTS,
-                                      .color = STRAIN_COLORS[me->quantity],
-                                      .marker = k % PLOT_N_MARKERS};
-  }
+  int rc = measured_series(measured, n_measured, KILO, png_path, series, &m, &mb, labels);
+  if (rc != HFDEA_OK) return finish(rc, png_path, block);
   hfdea_plot_spec sp = {.title = title, .x_label = "voltage (kV)", .y_label = "strain (%)",
                         .series = series, .n_series = m};
-  int rc = hfdea_plot_lines(&sp, png_path);
+  rc = hfdea_plot_lines(&sp, png_path);
   free(mb);
   return finish(rc, png_path, block);
 }

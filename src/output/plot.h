@@ -139,7 +139,8 @@ typedef enum hfdea_plot_quantity {
 /* Measured points to overlay (drawn as markers in the quantity's colour). */
 typedef struct hfdea_plot_measured {
   int n;
-  const double *voltage_V;
+  const double *x;            /* SI abscissa: voltage (V) on strain-voltage
+                                 plots, time (s) on strain histories          */
   const double *strain;       /* fraction                                       */
   const char *label;          /* legend text, e.g. "measured, fiber I"          */
   hfdea_plot_quantity quantity;
@@ -147,9 +148,11 @@ typedef struct hfdea_plot_measured {
 
 /* Strain history: time (s, shown in ms when the run is shorter than 1 s)
  * against the strains (%), with `voltage_V` (n values, may be NULL) on the
- * right-hand axis in kV. */
+ * right-hand axis in kV, and `n_measured` measured sets (x = time, s; may be
+ * 0 / NULL) overlaid as points. */
 int hfdea_plot_strain_history(const char *title, const hfdea_plot_strains *s,
-                              const double *voltage_V, const char *png_path);
+                              const double *voltage_V, const hfdea_plot_measured *measured,
+                              int n_measured, const char *png_path);
 
 /* Steady strains (%) against voltage (kV), as the paper's Fig. 4/5, with
  * `n_measured` measured sets (may be 0 / NULL) overlaid as points. */

@@ -9,6 +9,7 @@
 #include "model/model_impl.h"
 #include "output/output.h"
 #include "output/plot.h"
+#include "study/compare.h"
 #include "study/study_impl.h"
 
 /* Exaggeration of the voltage-induced deformation in the section (the paper's Fig. 6). */
@@ -49,6 +50,25 @@ static int read_strains(const hfdea_table *t, const char *x_name, strain_columns
   return HFDEA_OK;
 }
 
+/* The scenario's measured points (compare:) when their abscissa is time
+ * (`history`) or voltage, as plot overlays; n = 0 otherwise.  The sets point
+ * into c (hfdea_compare_release). */
+static int measured_sets(const hfdea_scenario *s, int history, hfdea_compare *c,
+                         hfdea_plot_measured sets[HFDEA_COMPARE_QUANTITIES], int *n) {
+  *n = 0;
+  memset(c, 0, sizeof *c);
+  if (!s->has_compare) return HFDEA_OK;
+  char why[1024];
+  if (hfdea_compare_load(s->compare_file, c, why, sizeof why) != HFDEA_OK)
+    HFDEA_ERROR(HFDEA_ERR_INPUT, "%s", why);
+  if (c->history != history) return HFDEA_OK;
+  for (int q = 0; q < HFDEA_COMPARE_QUANTITIES; q++)
+    if (c->has[q])
+      sets[(*n)++] = (hfdea_plot_measured){.n = c->n, .x = c->x, .strain = c->y[q],
+                                           .quantity = (hfdea_plot_quantity)q};
+  return HFDEA_OK;
+}
+
 int hfdea_study_plot_steady(const hfdea_scenario *s, const char *dir) {
   char path[HFDEA_PATH_LEN + 64], title[256];
   hfdea_table t;
@@ -63,7 +83,12 @@ int hfdea_study_plot_steady(const hfdea_scenario *s, const char *dir) {
   int rc = read_strains(&t, "voltage_V", &c, &st);
   snprintf(title, sizeof title, "%s: steady strains", s->name);
   if (rc == HFDEA_OK) rc = plot_path(path, sizeof path, dir, "strain_voltage.png");
-  if (rc == HFDEA_OK) rc = hfdea_plot_strain_voltage(title, &st, NULL, 0, path);
+  hfdea_compare cmp = {0};
+  hfdea_plot_measured meas[HFDEA_COMPARE_QUANTITIES];
+  int n_meas = 0;
+  if (rc == HFDEA_OK) rc = measured_sets(s, 0, &cmp, meas, &n_meas);
+  if (rc == HFDEA_OK) rc = hfdea_plot_strain_voltage(title, &st, meas, n_meas, path);
+  hfdea_compare_release(&cmp);
   double *qin = hfdea_table_copy_column(&t, "inner_charge_density_C_m2", 1.0);
   double *qout = hfdea_table_copy_column(&t, "outer_charge_density_C_m2", 1.0);
   snprintf(title, sizeof title, "%s: surface charge density", s->name);
@@ -91,7 +116,12 @@ int hfdea_study_plot_history(const hfdea_scenario *s, const char *dir) {
   double *v = hfdea_table_copy_column(&t, "voltage_source_V", 1.0);
   snprintf(title, sizeof title, "%s: strain history", s->name);
   if (rc == HFDEA_OK) rc = plot_path(path, sizeof path, dir, "strain_history.png");
-  if (rc == HFDEA_OK) rc = hfdea_plot_strain_history(title, &st, v, path);
+  hfdea_compare cmp = {0};
+  hfdea_plot_measured meas[HFDEA_COMPARE_QUANTITIES];
+  int n_meas = 0;
+  if (rc == HFDEA_OK) rc = measured_sets(s, 1, &cmp, meas, &n_meas);
+  if (rc == HFDEA_OK) rc = hfdea_plot_strain_history(title, &st, v, meas, n_meas, path);
+  hfdea_compare_release(&cmp);
   free(v);
   strain_columns_free(&c);
   hfdea_table_free(&t);

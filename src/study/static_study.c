@@ -10,6 +10,7 @@
 #include "core/clock.h"
 #include "hfdea/status.h"
 #include "output/output.h"
+#include "study/compare.h"
 #include "study/study_impl.h"
 
 enum { MAX_LEVELS = 100000 };
@@ -135,6 +136,7 @@ static int write_summary(FILE *f, void *ctx) {
     hfdea_json_close_object(&j);
   }
   hfdea_json_close_array(&j);
+  hfdea_compare_summary(&j, r->s, r->dir);
   int rc = hfdea_summary_scenario(&j, r->s);
   hfdea_json_end(&j);
   return rc == HFDEA_OK && !ferror(f) ? HFDEA_OK : HFDEA_ERR_IO;

@@ -4,6 +4,7 @@
 
 #include "hfdea/status.h"
 #include "output/output.h"
+#include "study/compare.h"
 #include "study/study_impl.h"
 
 #ifndef HFDEA_VERSION_STRING
@@ -22,10 +23,8 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
     HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
                 "study 'frequency-response' is not available in hfdea %s yet (available: "
                 "static, transient, sweep)", hfdea_version());
-  if (s->has_compare)
-    HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
-                "compare: (measured points to overlay and score) is not available in hfdea %s "
-                "yet; remove it from the scenario", hfdea_version());
+  /* a bad measured file is an input error, reported before anything is written */
+  HFDEA_CALL(hfdea_compare_check(s));
   if (s->output.checkpoint_interval > 0.0)
     HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
                 "output.checkpoint_interval: checkpoints are not available in hfdea %s yet; "

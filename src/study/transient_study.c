@@ -13,6 +13,7 @@
 #include "output/output.h"
 #include "solver/transient.h"
 #include "study/source.h"
+#include "study/compare.h"
 #include "study/study_impl.h"
 
 /* A time within this fraction of an output interval counts as on it (1). */
@@ -227,6 +228,7 @@ static int write_summary(FILE *f, void *ctx) {
     hfdea_json_close_object(&j);
   }
   hfdea_json_close_array(&j);
+  hfdea_compare_summary(&j, r->s, r->dir);
   int rc = hfdea_summary_scenario(&j, r->s);
   hfdea_json_end(&j);
   return rc == HFDEA_OK && !ferror(f) ? HFDEA_OK : HFDEA_ERR_IO;

@@ -105,9 +105,9 @@ static void test_strain_voltage(void) {
   hfdea_plot_strains s = {.n = NV, .x = v, .axial = ax, .inner_radial = in, .outer_radial = out,
                           .thickness = th};
   hfdea_plot_measured meas[2] = {
-      {.n = NV, .voltage_V = mv, .strain = ma, .label = "axial, measured (fiber I)",
+      {.n = NV, .x = mv, .strain = ma, .label = "axial, measured (fiber I)",
        .quantity = HFDEA_PLOT_AXIAL},
-      {.n = NV, .voltage_V = mv, .strain = mb, .quantity = HFDEA_PLOT_OUTER_RADIAL}};
+      {.n = NV, .x = mv, .strain = mb, .quantity = HFDEA_PLOT_OUTER_RADIAL}};
   CHECK(hfdea_plot_strain_voltage("Fiber I: steady strains, prestretch 1.2", &s, meas, 2,
                                   OUT_DIR "/strain_voltage.png") == HFDEA_OK);
   check_png(OUT_DIR "/strain_voltage.png", HFDEA_PLOT_DEFAULT_WIDTH, HFDEA_PLOT_DEFAULT_HEIGHT);
@@ -156,15 +156,23 @@ static void test_history(void) {
   }
   ax[NT / 2] = NAN; /* a gap in the data breaks the line */
   hfdea_plot_strains s = {.n = NT, .x = t, .axial = ax, .inner_radial = in, .outer_radial = out};
-  CHECK(hfdea_plot_strain_history("Fiber I: staircase 0 to 2 kV", &s, vs,
+  /* measured points at the ends of the dwells, overlaid */
+  double mt[8], ma[8];
+  for (int k = 0; k < 8; k++) {
+    mt[k] = dwell * (k + 1) - 0.01;
+    ma[k] = 0.8 * axial_of(fmin(250.0 * k, V_MAX));
+  }
+  hfdea_plot_measured meas = {.n = 8, .x = mt, .strain = ma, .label = "axial, measured",
+                              .quantity = HFDEA_PLOT_AXIAL};
+  CHECK(hfdea_plot_strain_history("Fiber I: staircase 0 to 2 kV", &s, vs, &meas, 1,
                                   OUT_DIR "/strain_history.png") == HFDEA_OK);
   check_png(OUT_DIR "/strain_history.png", HFDEA_PLOT_DEFAULT_WIDTH, HFDEA_PLOT_DEFAULT_HEIGHT);
 
   /* a short run is shown in ms; no voltage axis */
   for (int i = 0; i < NT; i++) t[i] *= 1e-2;
   ax[NT / 2] = ax[NT / 2 - 1];
-  CHECK(hfdea_plot_strain_history("Short run", &s, NULL, OUT_DIR "/strain_history_ms.png") ==
-        HFDEA_OK);
+  CHECK(hfdea_plot_strain_history("Short run", &s, NULL, NULL, 0,
+                                  OUT_DIR "/strain_history_ms.png") == HFDEA_OK);
   check_png(OUT_DIR "/strain_history_ms.png", HFDEA_PLOT_DEFAULT_WIDTH, HFDEA_PLOT_DEFAULT_HEIGHT);
 }
 

@@ -11,3 +11,8 @@ add_dependencies(study_transient_cli hfdea_cli)
 hfdea_add_test(study_fields SOURCES test_fields.c LABELS study output
   ARGS $<TARGET_FILE:hfdea_cli> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(study_fields hfdea_cli)
+# compare: hand-computed scores of a synthetic case, the scores of real runs
+# (static and transient), bad measured files refused before anything is written.
+hfdea_add_test(study_compare SOURCES test_compare.c LABELS study output
+  ARGS $<TARGET_FILE:hfdea_cli> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(study_compare hfdea_cli)

@@ -112,14 +112,15 @@ int main(int argc, char **argv) {
   CHECK(cf > 0 && t.data[4 * t.n_columns + cf] >= 30e6 && t.data[3 * t.n_columns + cf] < 30e6);
   hfdea_table_free(&t);
 
-  /* compare: is not implemented yet: refused before anything is written */
+  /* a compare file that is not a measured table (a YAML file): refused as bad
+   * input before anything is written */
   char out_c[2048], compare_set[2200];
   snprintf(out_c, sizeof out_c, "%s/compare-refused", dir);
   snprintf(compare_set, sizeof compare_set, "compare.file=%s", charge_yaml);
   char *ac[] = {hfdea, "run", voltage_yaml, "-o", out_c, "--quiet", "--set", compare_set, NULL};
   snprintf(path, sizeof path, "%s/spawn-c", dir);
   CHECK(spawn_run(ac, path, &r) == 2);
-  CHECK(strstr(r.err, "not available") != NULL);
+  CHECK(strstr(r.err, "compare.file") != NULL);
   spawn_free(&r);
   FILE *probe = fopen(out_c, "r");
   CHECK(probe == NULL); /* no output directory */

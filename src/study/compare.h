@@ -1,0 +1,84 @@
+/* compare: measured points scored against a run (private to src/study).
+ *
+ * The measured file is a CSV table with a header row:
+ *   one abscissa column   voltage_V (compared with steady.csv: static
+ *                         equilibria, or the end of each dwell of a
+ *                         transient) or time_s (compared with history.csv;
+ *                         needs study transient)
+ *   one or more of        axial_strain, inner_radial_strain,
+ *                         outer_radial_strain, thickness_strain (fractions,
+ *                         relative to the loaded 0 V state like the outputs)
+ * A row whose cells are all empty or non-numeric (a blank or comment line) is
+ * ignored; any other row needs a number in the abscissa column.  An empty or
+ * non-numeric strain cell means "not measured" for that column.
+ *
+ * Scoring: the simulated curve (the rising branch of steady.csv -- the rows up
+ * to the first drop in voltage --, or history.csv) is interpolated linearly at
+ * every measured abscissa; deviation = simulated - measured.  Per column: n
+ * points scored, RMS and largest |deviation| and where it is.  A measured
+ * point outside the simulated abscissa range is not scored but counted as
+ * skipped: a run that stops early (pull-in, breakdown) still scores the
+ * points it reached.
+ */
+#ifndef HFDEA_STUDY_COMPARE_H
+#define HFDEA_STUDY_COMPARE_H
+
+#include <stddef.h>
+
+#include "hfdea/scenario.h"
+#include "output/output.h"
+
+enum { HFDEA_COMPARE_QUANTITIES = 4 }; /* axial, inner radial, outer radial, thickness */
+
+/* Column names of the four strains, in hfdea_plot_quantity order. */
+extern const char *const hfdea_compare_columns[HFDEA_COMPARE_QUANTITIES];
+
+typedef struct hfdea_compare {
+  int history;       /* 1: abscissa time_s vs history.csv; 0: voltage_V vs steady.csv */
+  int n;             /* measured rows                                     */
+  double *x;         /* n abscissae, SI                                   */
+  int has[HFDEA_COMPARE_QUANTITIES];       /* column present              */
+  double *y[HFDEA_COMPARE_QUANTITIES];     /* n values or NaN (not measured); NULL if absent */
+} hfdea_compare;
+
+/* Score of one strain column. */
+typedef struct hfdea_compare_score {
+  int n;              /* points scored                                    */
+  int skipped;        /* measured points outside the simulated range      */
+  double rms;         /* sqrt(mean(d^2)), NaN when n = 0                   */
+  double max_abs;     /* max |d|, NaN when n = 0                           */
+  double max_at;      /* abscissa of max_abs (V or s)                      */
+  double max_signed;  /* d there (simulated - measured)                   */
+} hfdea_compare_score;
+
+/* Read and validate a measured file.
+ *   path   in   the CSV file
+ *   c      out  the table (hfdea_compare_release), zeroed on error
+ *   why    out  on error: "path:line: what (found ...; expected ...)"
+ * Returns HFDEA_OK, HFDEA_ERR_INPUT (unreadable, no abscissa column, two,
+ * an unknown column, no strain column, a row without an abscissa, no
+ * measured number at all) or HFDEA_ERR_MEMORY. */
+int hfdea_compare_load(const char *path, hfdea_compare *c, char *why, size_t why_size);
+
+/* Validate the scenario's compare: section against its study (before a run
+ * writes anything): the file, and time_s only with study transient, no
+ * compare with a sweep.  Returns HFDEA_OK or HFDEA_ERR_INPUT (recorded with
+ * HFDEA_ERROR: "file:line: compare.file: ..."). */
+int hfdea_compare_check(const hfdea_scenario *s);
+
+/* Score `c` against the simulated table (steady.csv or history.csv read back).
+ *   sim    in   the table; needs the abscissa and the strain columns of c
+ *   score  out  HFDEA_COMPARE_QUANTITIES scores (n = 0 for absent columns)
+ * Returns HFDEA_OK or HFDEA_ERR_INPUT (a column missing from sim). */
+int hfdea_compare_score_table(const hfdea_compare *c, const hfdea_table *sim,
+                              hfdea_compare_score score[HFDEA_COMPARE_QUANTITIES]);
+
+/* Write the member "compare" of summary.json for the run in `dir` (nothing
+ * when the scenario has no compare:).  Never fails: a comparison that cannot
+ * be made is written as {"error": "..."} in that object. */
+struct hfdea_json;
+void hfdea_compare_summary(struct hfdea_json *j, const hfdea_scenario *s, const char *dir);
+
+void hfdea_compare_release(hfdea_compare *c);
+
+#endif
