@@ -325,7 +325,7 @@ static void panel_ranges_compute(const hfdea_plot_spec *sp, panel_ranges *pr) {
 
 /* The legend corner that covers the fewest data samples (ties: TL, TR, BL, BR). */
 static hfdea_plot_legend legend_auto(const hfdea_plot_spec *sp, const panel_ranges *pr,
-                                     int n_entries) {
+                                     int n_entries, long *covered) {
   const double w = PLOT_LEGEND_EST_W;
   const double h = fmin(1.0, PLOT_LEGEND_EST_PAD + PLOT_LEGEND_EST_ROW * n_entries);
   long count[HFDEA_PLOT_LEGEND_NONE] = {0}; /* indexed by corner */
@@ -359,7 +359,31 @@ static hfdea_plot_legend legend_auto(const hfdea_plot_spec *sp, const panel_rang
   hfdea_plot_legend best = HFDEA_PLOT_LEGEND_TOP_LEFT;
   for (int c = HFDEA_PLOT_LEGEND_TOP_RIGHT; c < HFDEA_PLOT_LEGEND_NONE; c++)
     if (count[c] < count[best]) best = (hfdea_plot_legend)c;
+  if (covered) *covered = count[best];
   return best;
+}
+
+static int legend_entries(const hfdea_plot_spec *sp) {
+  int n = 0;
+  for (int k = 0; k < sp->n_series; k++) n += sp->series[k].label && sp->series[k].label[0];
+  return n;
+}
+
+/* When every corner of a fitted y range would hide data under the legend,
+ * raise the top of the range by the legend's height so that it sits above
+ * the curves (the range stays as given when the caller fixed it). */
+static void legend_headroom(const hfdea_plot_spec *sp, panel_ranges *pr) {
+  const int n = legend_entries(sp);
+  if (n == 0 || sp->legend != HFDEA_PLOT_LEGEND_AUTO || sp->log_y || sp->y_min < sp->y_max)
+    return;
+  long covered = 0;
+  legend_auto(sp, pr, n, &covered);
+  if (covered == 0) return;
+  const double h = fmin(0.6, PLOT_LEGEND_EST_PAD + PLOT_LEGEND_EST_ROW * n);
+  const double span = pr->y.hi - pr->y.lo;
+  pr->y.hi += span * h / (1.0 - h);
+  if (pr->has_y2 && !sp->log_y2 && !(sp->y2_min < sp->y2_max))
+    pr->y2.hi += (pr->y2.hi - pr->y2.lo) * h / (1.0 - h);
 }
 
 /* Draw one series in the current window; `col` is its cmap0 index. */
@@ -434,7 +458,7 @@ static void draw_legend(const hfdea_plot_spec *sp, const PLINT *colors, const pa
   }
   if (n == 0 || sp->legend == HFDEA_PLOT_LEGEND_NONE) return;
   hfdea_plot_legend where = sp->legend;
-  if (where == HFDEA_PLOT_LEGEND_AUTO) where = legend_auto(sp, pr, n);
+  if (where == HFDEA_PLOT_LEGEND_AUTO) where = legend_auto(sp, pr, n, NULL);
   PLINT pos = PL_POSITION_INSIDE | PL_POSITION_VIEWPORT;
   pos |= (where == HFDEA_PLOT_LEGEND_TOP_LEFT || where == HFDEA_PLOT_LEGEND_TOP_RIGHT)
              ? PL_POSITION_TOP : PL_POSITION_BOTTOM;
@@ -472,6 +496,7 @@ static int draw_panel(const hfdea_plot_spec *sp, double vx0, double vx1, double 
                       double text_scale) {
   panel_ranges pr;
   panel_ranges_compute(sp, &pr);
+  legend_headroom(sp, &pr);
   PLINT colors[PLOT_MAX_SERIES];
   int used[HFDEA_PLOT_COLOR_COUNT] = {0};
   for (int k = 0; k < sp->n_series; k++)
@@ -752,6 +777,23 @@ int hfdea_plot_sweep(const char *title, const char *param_name, const char *para
   hfdea_plot_spec sp = {.title = title, .x_label = xlabel, .y_label = "strain (%)",
                         .series = series, .n_series = m};
   return finish(hfdea_plot_lines(&sp, png_path), png_path, block);
+}
+
+int hfdea_plot_family_lines(const char *title, const char *x_label, const char *y_label,
+                            const hfdea_plot_family *f, const char *png_path) {
+  if (!f || f->n_x < 1 || f->n_curves < 1 || f->n_curves > PLOT_MAX_SERIES || !f->x || !f->y ||
+      !f->labels)
+    HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: family plot: no data or %d curves",
+                png_path ? png_path : "plot", f ? f->n_curves : 0);
+  hfdea_plot_series series[PLOT_MAX_SERIES];
+  for (int c = 0; c < f->n_curves; c++)
+    series[c] = (hfdea_plot_series){.n = f->n_x, .x = f->x, .y = f->y + (size_t)c * f->n_x,
+                                    .label = f->labels[c], .style = HFDEA_PLOT_LINE_POINTS,
+                                    .marker = c % PLOT_N_MARKERS};
+  hfdea_plot_spec sp = {.title = title, .x_label = x_label, .y_label = y_label,
+                        .series = series, .n_series = f->n_curves};
+  HFDEA_CALL(hfdea_plot_lines(&sp, png_path));
+  return HFDEA_OK;
 }
 
 int hfdea_plot_bode(const char *title, const hfdea_plot_bode_series *s, int n_series,

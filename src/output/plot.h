@@ -175,6 +175,22 @@ int hfdea_plot_charge_density(const char *title, int n, const double *voltage_V,
 int hfdea_plot_sweep(const char *title, const char *param_name, const char *param_unit,
                      double param_scale, const hfdea_plot_strains *s, const char *png_path);
 
+/* A family of curves on one abscissa, e.g. one curve per voltage level of a
+ * sweep (strain against the swept value at 0.5, 1, 1.5, 2 kV) or the
+ * force-stroke lines of a hanging-mass sweep.  Values are plotted as given
+ * (displayed units); NaN breaks a curve.  Lines with a marker at every
+ * point, palette colours in order, legend from `labels`. */
+typedef struct hfdea_plot_family {
+  int n_x;                    /* points per curve (>= 1)                        */
+  int n_curves;               /* 1 .. HFDEA_PLOT_MAX_SERIES                     */
+  const double *x;            /* n_x abscissae                                  */
+  const double *y;            /* n_curves x n_x, row-major (curve c at y + c n_x) */
+  const char *const *labels;  /* n_curves legend texts                          */
+} hfdea_plot_family;
+
+int hfdea_plot_family_lines(const char *title, const char *x_label, const char *y_label,
+                            const hfdea_plot_family *f, const char *png_path);
+
 /* One method's frequency response of the axial strain. */
 typedef struct hfdea_plot_bode_series {
   int n;

@@ -167,6 +167,182 @@ int hfdea_study_plot_section(const hfdea_scenario *s, const char *dir, hfdea_mod
   return rc;
 }
 
+/* ---- sweeps: drawn from sweep.csv ------------------------------------------ */
+
+/* How the swept parameter is shown: lengths in µm, masses in g, else SI. */
+static void sweep_axis(const hfdea_scenario *s, char *label, size_t n, double *scale) {
+  const char *p = s->sweep.parameter;
+  if (!strncmp(p, "geometry.", 9)) {
+    *scale = 1e6;
+    snprintf(label, n, "%s (µm)", p);
+  } else if (!strcmp(p, "load.hanging_mass")) {
+    *scale = 1e3;
+    snprintf(label, n, "%s (g)", p);
+  } else {
+    *scale = 1.0;
+    snprintf(label, n, "%s (SI)", p);
+  }
+}
+
+/* The runs (distinct swept values, in order) and levels (distinct
+ * voltage_V, in order of first appearance) of sweep.csv, and the row of
+ * (run, level) or -1. */
+typedef struct sweep_grid {
+  int n_runs, n_levels;
+  double *value, *level; /* n_runs, n_levels                  */
+  int *row;              /* n_runs x n_levels                  */
+  int *last;             /* n_runs: the run's last row (top level or where it stopped) */
+} sweep_grid;
+
+static void sweep_grid_free(sweep_grid *g) {
+  free(g->value);
+  free(g->level);
+  free(g->row);
+  free(g->last);
+  memset(g, 0, sizeof *g);
+}
+
+static int sweep_grid_build(const hfdea_table *t, int c_par, int c_v, sweep_grid *g) {
+  memset(g, 0, sizeof *g);
+  const size_t n = (size_t)(t->n_rows ? t->n_rows : 1);
+  g->value = malloc(sizeof(double) * n);
+  g->level = malloc(sizeof(double) * n);
+  g->last = malloc(sizeof(int) * n);
+  int *run_of = malloc(sizeof(int) * n), *level_of = malloc(sizeof(int) * n);
+  int rc = g->value && g->level && g->last && run_of && level_of ? HFDEA_OK : HFDEA_ERR_MEMORY;
+  /* pass 1: a new run starts where the swept value changes; levels in order */
+  for (int r = 0; r < t->n_rows && rc == HFDEA_OK; r++) {
+    const double par = t->data[(size_t)r * t->n_columns + c_par];
+    const double v = t->data[(size_t)r * t->n_columns + c_v];
+    if (g->n_runs == 0 || par != g->value[g->n_runs - 1]) g->value[g->n_runs++] = par;
+    int l = 0;
+    while (l < g->n_levels && g->level[l] != v) l++;
+    if (l == g->n_levels) g->level[g->n_levels++] = v;
+    run_of[r] = g->n_runs - 1;
+    level_of[r] = l;
+    g->last[g->n_runs - 1] = r;
+  }
+  /* pass 2: the first row of every (run, level) */
+  if (rc == HFDEA_OK) {
+    g->row = malloc(sizeof(int) * (size_t)(g->n_runs * g->n_levels + 1));
+    if (!g->row) rc = HFDEA_ERR_MEMORY;
+  }
+  for (int k = 0; rc == HFDEA_OK && k < g->n_runs * g->n_levels; k++) g->row[k] = -1;
+  for (int r = 0; r < t->n_rows && rc == HFDEA_OK; r++) {
+    int *slot = &g->row[run_of[r] * g->n_levels + level_of[r]];
+    if (*slot < 0) *slot = r;
+  }
+  free(run_of);
+  free(level_of);
+  if (rc != HFDEA_OK) {
+    sweep_grid_free(g);
+    HFDEA_ERROR(rc, "sweep plot");
+  }
+  return HFDEA_OK;
+}
+
+static double grid_value(const hfdea_table *t, const sweep_grid *g, int run, int level, int col) {
+  const int r = g->row[run * g->n_levels + level];
+  return r < 0 ? NAN : t->data[(size_t)r * t->n_columns + col];
+}
+
+/* One curve per level (at most the plot's series limit, evenly picked)
+ * of y(col) * y_scale + y_offset against x. */
+static int plot_levels(const hfdea_table *t, const sweep_grid *g, const double *x, int col,
+                       double y_scale, double y_offset, int skip_zero, const char *title,
+                       const char *x_label, const char *y_label, const char *path) {
+  int pick[HFDEA_PLOT_MAX_SERIES], n_pick = 0, candidates = 0;
+  for (int l = 0; l < g->n_levels; l++) candidates += !(skip_zero && g->level[l] == 0.0);
+  if (candidates == 0) return HFDEA_OK;
+  const int stride = (candidates + HFDEA_PLOT_MAX_SERIES - 1) / HFDEA_PLOT_MAX_SERIES;
+  for (int l = 0, k = 0; l < g->n_levels; l++) {
+    if (skip_zero && g->level[l] == 0.0) continue;
+    if (k++ % stride == 0 && n_pick < HFDEA_PLOT_MAX_SERIES) pick[n_pick++] = l;
+  }
+  double *y = malloc(sizeof(double) * (size_t)n_pick * (size_t)g->n_runs);
+  char(*labels)[32] = malloc(sizeof *labels * (size_t)n_pick);
+  const char *names[HFDEA_PLOT_MAX_SERIES];
+  if (!y || !labels) {
+    free(y);
+    free(labels);
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "sweep plot");
+  }
+  for (int c = 0; c < n_pick; c++) {
+    snprintf(labels[c], sizeof labels[c], "%.4g kV", g->level[pick[c]] * 1e-3);
+    names[c] = labels[c];
+    for (int i = 0; i < g->n_runs; i++)
+      y[(size_t)c * g->n_runs + i] = grid_value(t, g, i, pick[c], col) * y_scale + y_offset;
+  }
+  const hfdea_plot_family f = {g->n_runs, n_pick, x, y, names};
+  int rc = hfdea_plot_family_lines(title, x_label, y_label, &f, path);
+  free(y);
+  free(labels);
+  return rc;
+}
+
+int hfdea_study_plot_sweep(const hfdea_scenario *s, const char *dir) {
+  char path[HFDEA_PATH_LEN + 64], title[256], x_label[HFDEA_KEY_LEN + 16];
+  hfdea_table t;
+  HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "sweep.csv"));
+  HFDEA_CALL(hfdea_table_read(path, &t));
+  const int c_par = hfdea_table_column(&t, s->sweep.parameter);
+  const int c_v = hfdea_table_column(&t, "voltage_V");
+  const int c_len = hfdea_table_column(&t, "length_m");
+  const int c_ax = hfdea_table_column(&t, "axial_strain");
+  int cq[4];
+  for (int q = 0; q < 4; q++) cq[q] = hfdea_table_column(&t, hfdea_compare_columns[q]);
+  if (c_par < 0 || c_v < 0 || c_len < 0 || c_ax < 0 || cq[1] < 0 || cq[2] < 0 || cq[3] < 0) {
+    hfdea_table_free(&t);
+    HFDEA_ERROR(HFDEA_ERR_IO, "%s lacks the swept value or the steady columns", path);
+  }
+  sweep_grid g;
+  int rc = sweep_grid_build(&t, c_par, c_v, &g);
+  double *buf = rc == HFDEA_OK ? malloc(sizeof(double) * 6 * (size_t)(g.n_runs + 1)) : NULL;
+  if (rc == HFDEA_OK && !buf) rc = hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__,
+                                                    __func__, "sweep plot");
+  double scale = 1.0;
+  sweep_axis(s, x_label, sizeof x_label, &scale);
+  if (rc == HFDEA_OK && g.n_runs > 1) {
+    /* the four strains at the top level of every run (the paper's Fig. 8) */
+    double *x = buf, *top = buf + g.n_runs, *xs = buf + 5 * (size_t)g.n_runs;
+    for (int i = 0; i < g.n_runs; i++) {
+      x[i] = g.value[i];
+      xs[i] = g.value[i] * scale;
+      for (int q = 0; q < 4; q++)
+        top[(size_t)q * g.n_runs + i] = t.data[(size_t)g.last[i] * t.n_columns + cq[q]];
+    }
+    const hfdea_plot_strains st = {g.n_runs, x, top, top + g.n_runs, top + 2 * g.n_runs,
+                                   top + 3 * g.n_runs};
+    snprintf(title, sizeof title, "%s: steady strains at the top level", s->name);
+    rc = plot_path(path, sizeof path, dir, "sweep.png");
+    const char *unit = scale == 1e6 ? "µm" : scale == 1e3 ? "g" : "SI";
+    if (rc == HFDEA_OK)
+      rc = hfdea_plot_sweep(title, s->sweep.parameter, unit, scale, &st, path);
+    /* the axial strain at every level: one curve per voltage */
+    const int voltage_levels = s->protocol.type == HFDEA_PROTOCOL_STAIRCASE;
+    snprintf(title, sizeof title, "%s: axial strain at each voltage", s->name);
+    if (rc == HFDEA_OK && voltage_levels) rc = plot_path(path, sizeof path, dir, "sweep_levels.png");
+    if (rc == HFDEA_OK && voltage_levels)
+      rc = plot_levels(&t, &g, xs, c_ax, 100.0, 0.0, 1, title, x_label, "axial strain (%)",
+                       path);
+    /* a hanging-mass sweep: the force-stroke lines, elongation from the
+     * unstretched length against the weight, one per voltage; the
+     * horizontal gap between two lines at one length is the blocked force */
+    if (rc == HFDEA_OK && voltage_levels && !strcmp(s->sweep.parameter, "load.hanging_mass")) {
+      for (int i = 0; i < g.n_runs; i++) xs[i] = g.value[i] * s->load.gravity * 1e3;
+      snprintf(title, sizeof title, "%s: force-stroke at each voltage", s->name);
+      rc = plot_path(path, sizeof path, dir, "force_stroke.png");
+      if (rc == HFDEA_OK)
+        rc = plot_levels(&t, &g, xs, c_len, 100.0 / s->geometry.length, -100.0, 0, title,
+                         "hanging weight m g (mN)", "elongation (l - L0)/L0 (%)", path);
+    }
+  }
+  free(buf);
+  sweep_grid_free(&g);
+  hfdea_table_free(&t);
+  return rc;
+}
+
 void hfdea_study_plot_warn(int rc) {
   if (rc == HFDEA_OK) return;
   fprintf(stderr, "warning: a plot could not be drawn (the data files are complete):\n");

@@ -93,6 +93,11 @@ const double *hfdea_equilibrium_state(const hfdea_equilibrium *e);
 /* ---- plots (plots.c): drawn from the run's own tables into <dir>/plots ---- */
 int hfdea_study_plot_steady(const hfdea_scenario *s, const char *dir);
 int hfdea_study_plot_history(const hfdea_scenario *s, const char *dir);
+/* From <dir>/sweep.csv: sweep.png (the four strains at the top level of each
+ * run, Fig. 8), sweep_levels.png (axial strain against the swept value, one
+ * curve per voltage level) and, for a load.hanging_mass sweep,
+ * force_stroke.png (elongation against the weight, one line per voltage). */
+int hfdea_study_plot_sweep(const hfdea_scenario *s, const char *dir);
 /* Deformed section (axisymmetric only) at state x, the change from x_ref
  * exaggerated. */
 int hfdea_study_plot_section(const hfdea_scenario *s, const char *dir, hfdea_model *m,

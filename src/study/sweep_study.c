@@ -43,29 +43,6 @@ static int gather_rows(hfdea_csv **csv, const char *sweep_path, const char *run_
   return rc;
 }
 
-/* Steady strains at the top level of every run, against the swept value. */
-static int plot_sweep(const hfdea_scenario *s, const char *dir, const double *x,
-                      double (*top)[4], int n) {
-  char sub[HFDEA_PATH_LEN + 16], path[HFDEA_PATH_LEN + 64], title[256];
-  HFDEA_CALL(hfdea_output_path(sub, sizeof sub, dir, "plots"));
-  HFDEA_CALL(hfdea_output_mkdir(sub));
-  HFDEA_CALL(hfdea_output_path(path, sizeof path, sub, "sweep.png"));
-  double *col = malloc(sizeof(double) * 4 * (size_t)n);
-  if (!col) HFDEA_ERROR(HFDEA_ERR_MEMORY, "sweep plot");
-  for (int i = 0; i < n; i++)
-    for (int k = 0; k < 4; k++) col[k * n + i] = top[i][k];
-  const hfdea_plot_strains st = {n, x, col, col + n, col + 2 * n, col + 3 * n};
-  snprintf(title, sizeof title, "%s: steady strains at the top level", s->name);
-  /* lengths are shown in µm, other quantities in SI */
-  const hfdea_dimension dim = strstr(s->sweep.parameter, "geometry.") ? HFDEA_DIM_LENGTH
-                                                                      : HFDEA_DIM_NONE;
-  int rc = dim == HFDEA_DIM_LENGTH
-               ? hfdea_plot_sweep(title, s->sweep.parameter, "µm", 1e6, &st, path)
-               : hfdea_plot_sweep(title, s->sweep.parameter, "SI", 1.0, &st, path);
-  free(col);
-  return rc;
-}
-
 int hfdea_study_sweep(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt) {
   const int n = s->sweep.n_values;
   hfdea_scenario *run = malloc(sizeof *run);
@@ -119,7 +96,7 @@ int hfdea_study_sweep(const hfdea_scenario *s, const char *dir, const hfdea_run_
   }
   int crc = hfdea_csv_close(&csv);
   if (rc == HFDEA_OK) rc = crc;
-  if (s->output.plots && done > 1) hfdea_study_plot_warn(plot_sweep(s, dir, x, top, done));
+  if (s->output.plots && done > 1) hfdea_study_plot_warn(hfdea_study_plot_sweep(s, dir));
   hfdea_table_free(&last);
   hfdea_diagnostics_free(&diag);
   free(run);
