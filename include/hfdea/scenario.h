@@ -170,13 +170,22 @@ typedef struct hfdea_sweep {
   hfdea_study_type inner_study;  /* static or transient                     */
 } hfdea_sweep;
 
+/* A trend expectation: the values must rise (or fall) strictly. */
+typedef enum hfdea_trend {
+  HFDEA_TREND_NONE = 0,   /* a value expectation                        */
+  HFDEA_TREND_INCREASING,
+  HFDEA_TREND_DECREASING
+} hfdea_trend;
+
 /* One expectation of `hfdea check`. */
 typedef struct hfdea_expect {
-  char quantity[HFDEA_KEY_LEN];  /* steady.<col> | history.<col> | summary.<key> */
+  char quantity[HFDEA_KEY_LEN];  /* steady.<col> | history.<col> | sweep.<col> |
+                                    summary.<key>                               */
+  hfdea_trend trend;             /* NONE: compare `value`; else the trend        */
   int has_at;
   double at;                     /* SI: V for steady, s for history            */
   char at_unit_dimension[16];    /* "voltage" | "time" | "" as written          */
-  double value;
+  double value;                  /* the expected value (trend NONE)             */
   double rel_tol;                /* < 0 when not given                          */
   double abs_tol;                /* < 0 when not given                          */
   hfdea_source_loc loc;          /* of the list item, for messages             */

@@ -25,6 +25,8 @@ static const char HISTORY_AT_COLUMN[] = "time_s";
 static const char STEADY_PREFIX[] = "steady.";
 static const char HISTORY_PREFIX[] = "history.";
 static const char SUMMARY_PREFIX[] = "summary.";
+static const char SWEEP_PREFIX[] = "sweep.";
+static const char SWEEP_FILE[] = "sweep.csv";
 static const char EXIT_STATUS_QUANTITY[] = "summary.exit_status";
 static const char RUN_DIR_STEM[] = "hfdea-check-";
 static const char MKDTEMP_SUFFIX[] = "XXXXXX";
@@ -479,6 +481,93 @@ static int summary_value(const char *run_dir, const char *key, double *got, char
   return rc;
 }
 
+/* ---- trends ---------------------------------------------------------------------- */
+
+/* The sequence a trend expectation runs over: a column of steady.csv or
+ * history.csv (every row), or of sweep.csv (one value per run).  *values is
+ * malloc'ed. */
+static int trend_values(const hfdea_expect *e, const char *run_dir, double **values, int *n,
+                        char *why, size_t size) {
+  const int sweep = starts_with(e->quantity, SWEEP_PREFIX);
+  const char *file = sweep ? SWEEP_FILE
+                     : starts_with(e->quantity, STEADY_PREFIX) ? STEADY_FILE : HISTORY_FILE;
+  const char *col_name = strchr(e->quantity, '.') + 1;
+  hfdea_table t;
+  *values = NULL;
+  *n = 0;
+  if (read_table(run_dir, file, &t, why, size)) return HFDEA_ERR_INPUT;
+  int rc = HFDEA_ERR_INPUT;
+  const int c = find_column(&t, file, col_name, why, size);
+  const int cv = c < 0 || !sweep ? -1 : find_column(&t, file, STEADY_AT_COLUMN, why, size);
+  double *v = t.n_rows > 0 ? malloc(sizeof(double) * (size_t)t.n_rows) : NULL;
+  if (c < 0 || (sweep && cv < 0)) {
+    /* why names the missing column */
+  } else if (t.n_rows == 0 || !v) {
+    snprintf(why, size, "%s has no rows", file);
+  } else if (!sweep) {
+    for (int r = 0; r < t.n_rows; r++) v[r] = cell(&t, r, c);
+    *n = t.n_rows;
+    rc = HFDEA_OK;
+  } else {
+    /* the runs: a new one starts where the swept value (column 0) changes */
+    rc = HFDEA_OK;
+    int run = -1, found = 0;
+    for (int r = 0; r <= t.n_rows && rc == HFDEA_OK; r++) {
+      const int new_run = r == t.n_rows || r == 0 || cell(&t, r, 0) != cell(&t, r - 1, 0);
+      if (new_run && run >= 0 && !found) {
+        snprintf(why, size, "run %d of the sweep (%s = %.6g) has no row at %.10g V in %s", run + 1,
+                 t.names[0], cell(&t, r - 1, 0), e->at, file);
+        rc = HFDEA_ERR_INPUT;
+        break;
+      }
+      if (r == t.n_rows) break;
+      if (new_run) {
+        run++;
+        found = 0;
+      }
+      const double volt = cell(&t, r, cv);
+      const double tol = fmax(HFDEA_CHECK_AT_REL_TOL * fmax(fabs(volt), fabs(e->at)),
+                              STEADY_AT_ABS_FLOOR_V);
+      if (!e->has_at) {
+        v[run] = cell(&t, r, c); /* the last row of the run wins */
+        found = 1;
+      } else if (!found && fabs(volt - e->at) <= tol) {
+        v[run] = cell(&t, r, c);
+        found = 1;
+      }
+    }
+    *n = run + 1;
+  }
+  hfdea_table_free(&t);
+  if (rc == HFDEA_OK && *n < 2) {
+    snprintf(why, size, "a trend needs at least 2 values (%s has %d)", file, *n);
+    rc = HFDEA_ERR_INPUT;
+  }
+  if (rc == HFDEA_OK)
+    *values = v;
+  else
+    free(v);
+  return rc;
+}
+
+/* Evaluate a trend expectation into r (after set-up by the caller). */
+static void trend_verdict(const hfdea_expect *e, const double *v, int n, hfdea_check_result *r) {
+  const int up = e->trend == HFDEA_TREND_INCREASING;
+  r->n_values = n;
+  r->first = v[0];
+  r->last = v[n - 1];
+  r->got = v[n - 1];
+  r->tolerance = 0.0;
+  r->broken_at = -1;
+  for (int i = 1; i < n && r->broken_at < 0; i++)
+    if (!(up ? v[i] > v[i - 1] : v[i] < v[i - 1])) { /* NaN breaks it too */
+      r->broken_at = i;
+      r->before = v[i - 1];
+      r->after = v[i];
+    }
+  r->verdict = r->broken_at < 0 ? HFDEA_CHECK_PASS : HFDEA_CHECK_FAIL;
+}
+
 /* ---- one expectation ------------------------------------------------------------ */
 
 static void set_error(hfdea_check_result *r, const char *file, const hfdea_expect *e,
@@ -497,6 +586,25 @@ hfdea_check_verdict hfdea_check_expectation(const hfdea_expect *e, const char *f
   int rc;
   memset(r, 0, sizeof *r);
   why[0] = '\0';
+  if (e->trend != HFDEA_TREND_NONE) {
+    if (starts_with(e->quantity, SUMMARY_PREFIX)) {
+      set_error(r, file, e, "a summary value has no trend");
+      return r->verdict;
+    }
+    double *v = NULL;
+    int n = 0;
+    if (trend_values(e, run_dir, &v, &n, why, sizeof why) != HFDEA_OK) {
+      set_error(r, file, e, why);
+      return r->verdict;
+    }
+    trend_verdict(e, v, n, r);
+    free(v);
+    return r->verdict;
+  }
+  if (starts_with(e->quantity, SWEEP_PREFIX)) {
+    set_error(r, file, e, "sweep values take a trend (increasing or decreasing)");
+    return r->verdict;
+  }
   if (starts_with(e->quantity, STEADY_PREFIX)) {
     rc = steady_value(e, run_dir, e->quantity + strlen(STEADY_PREFIX), &got, why, sizeof why);
   } else if (starts_with(e->quantity, HISTORY_PREFIX)) {
@@ -509,8 +617,8 @@ hfdea_check_verdict hfdea_check_expectation(const hfdea_expect *e, const char *f
       rc = summary_value(run_dir, e->quantity + strlen(SUMMARY_PREFIX), &got, why, sizeof why);
     }
   } else {
-    snprintf(why, sizeof why, "unknown quantity (expected steady.<column>, history.<column> "
-             "or summary.<key>)");
+    snprintf(why, sizeof why, "unknown quantity (expected steady.<column>, history.<column>, "
+             "sweep.<column> or summary.<key>)");
     rc = HFDEA_ERR_INPUT;
   }
   if (rc != HFDEA_OK) {
@@ -549,7 +657,20 @@ static void print_result(FILE *out, const char *file, const hfdea_expect *e,
   char at[64] = "", tol[96];
   if (e->has_at)
     snprintf(at, sizeof at, " at %.10g %s", e->at,
-             starts_with(e->quantity, STEADY_PREFIX) ? "V" : "s");
+             starts_with(e->quantity, HISTORY_PREFIX) ? "s" : "V");
+  if (e->trend != HFDEA_TREND_NONE) {
+    const char *dir = e->trend == HFDEA_TREND_INCREASING ? "increasing" : "decreasing";
+    const char *what = starts_with(e->quantity, SWEEP_PREFIX) ? "runs"
+                       : starts_with(e->quantity, STEADY_PREFIX) ? "levels" : "rows";
+    if (r->verdict == HFDEA_CHECK_PASS)
+      fprintf(out, "PASS %s:%d %s%s %s over %d %s (%.8g ... %.8g)\n", file, e->loc.line,
+              e->quantity, at, dir, r->n_values, what, r->first, r->last);
+    else
+      fprintf(out, "FAIL %s:%d %s%s not %s over %d %s: value %d is %.8g after %.8g "
+              "(%.8g ... %.8g)\n", file, e->loc.line, e->quantity, at, dir, r->n_values, what,
+              r->broken_at + 1, r->after, r->before, r->first, r->last);
+    return;
+  }
   format_tolerance(e, tol, sizeof tol);
   fprintf(out, "%s %s:%d %s%s = %.8g (expected %.8g %s", r->verdict == HFDEA_CHECK_PASS ?
           "PASS" : "FAIL", file, e->loc.line, e->quantity, at, r->got, e->value, tol);

@@ -10,10 +10,20 @@
  *   history.<column>  a column of history.csv: with `at` (a time, s) linearly
  *                     interpolated between the two rows around it (an error
  *                     outside the recorded times); without `at` the last row.
+ *   sweep.<column>    (trend only) a column of sweep.csv, one value per run
+ *                     of the sweep in the order of sweep.values: with `at` (a
+ *                     voltage) the row of each run at that voltage (an error
+ *                     if a run has none, e.g. it stopped before it), without
+ *                     `at` the last row of each run (its top level).
  *   summary.<path>    a number in summary.json by dotted path: objects by key,
  *                     arrays by 0-based index (summary.prestretch,
  *                     summary.reference.length_m, summary.solver.steps,
  *                     summary.events.0.last_converged); true/false read as 1/0.
+ * Trends: `trend: increasing` (or decreasing) instead of a value passes when
+ * every value is strictly above (below) the one before: steady.<column> over
+ * the rows of steady.csv (the protocol's levels in order), history.<column>
+ * over the rows of history.csv, sweep.<column> over the runs.  Fewer than
+ * two values is an ERROR.
  * Tolerance: pass when |got - value| <= max(abs_tol, rel_tol |value|) with
  * whichever of abs_tol and rel_tol is given; with neither, rel_tol defaults to
  * HFDEA_CHECK_DEFAULT_REL_TOL (so an expected 0 must then be met exactly).
@@ -65,6 +75,11 @@ typedef struct hfdea_check_result {
   double got;       /* the value found (NaN on ERROR)                    */
   double tolerance; /* the absolute tolerance applied                    */
   char message[HFDEA_CHECK_MESSAGE_LEN]; /* ERROR: what is wrong         */
+  /* trend expectations */
+  int n_values;       /* values in the sequence                          */
+  double first, last; /* its first and last value                        */
+  int broken_at;      /* FAIL: 0-based index of the first value off the trend */
+  double before, after; /* FAIL: the values at broken_at - 1 and broken_at */
 } hfdea_check_result;
 
 /* Check every scenario named by `paths` (files or directories) and print one

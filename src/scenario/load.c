@@ -608,8 +608,9 @@ static int convert_branches(loader *L, int k) {
 }
 
 static int convert_expect(loader *L, int k) {
-  static const char *const names[] = {"quantity", "at", "value", "rel_tol", "abs_tol"};
-  enum { E_QUANTITY, E_AT, E_VALUE, E_REL, E_ABS, E_COUNT };
+  static const char *const names[] = {"quantity", "at", "value", "rel_tol", "abs_tol",
+                                      "trend"};
+  enum { E_QUANTITY, E_AT, E_VALUE, E_REL, E_ABS, E_TREND, E_COUNT };
   const key_src *o = &L->src[k];
   const ynode *n = o->node;
   const char *path = hfdea_key_get(k)->path;
@@ -650,19 +651,53 @@ static int convert_expect(loader *L, int k) {
     } else {
       const char *t = val[E_QUANTITY]->text;
       int kind_ok = !strncmp(t, "steady.", 7) || !strncmp(t, "history.", 8) ||
-                    !strncmp(t, "summary.", 8);
+                    !strncmp(t, "summary.", 8) || !strncmp(t, "sweep.", 6);
       const char *dot = strchr(t, '.');
       if (!kind_ok || !dot[1] || strlen(t) >= sizeof e->quantity) {
         node_error(L, o, val[E_QUANTITY], q, "not a quantity (found '%s'; expected "
-                   "steady.<column>, history.<column> or summary.<key>)", t);
+                   "steady.<column>, history.<column>, sweep.<column> or summary.<key>)", t);
         rc = HFDEA_ERR_INPUT;
       } else {
         memset(e->quantity, 0, sizeof e->quantity);
         memcpy(e->quantity, t, strlen(t));
       }
     }
+    /* trend: increasing | decreasing, instead of a value */
+    if (val[E_TREND]) {
+      snprintf(q, sizeof q, "%s.trend", p);
+      const char *tt = val[E_TREND]->type == YN_SCALAR ? val[E_TREND]->text : NULL;
+      if (tt && !strcmp(tt, "increasing")) {
+        e->trend = HFDEA_TREND_INCREASING;
+      } else if (tt && !strcmp(tt, "decreasing")) {
+        e->trend = HFDEA_TREND_DECREASING;
+      } else {
+        node_error(L, o, val[E_TREND], q, "not a trend (found %s%s%s; expected increasing or "
+                   "decreasing)", tt ? "'" : "", tt ? tt : node_kind(val[E_TREND]), tt ? "'" : "");
+        rc = HFDEA_ERR_INPUT;
+      }
+      if (!strncmp(e->quantity, "summary.", 8)) {
+        node_error(L, o, val[E_TREND], q, "a summary value has no trend (found %s; expected a "
+                   "steady.<column>, history.<column> or sweep.<column> quantity)",
+                   e->quantity);
+        rc = HFDEA_ERR_INPUT;
+      }
+      for (int j = E_VALUE; j <= E_ABS; j++)
+        if (val[j]) {
+          snprintf(q, sizeof q, "%s.%s", p, names[j]);
+          node_error(L, o, val[j], q, "not used with a trend (found %s with trend %s; expected "
+                     "either value (and its tolerances) or trend)", names[j], tt ? tt : "?");
+          rc = HFDEA_ERR_INPUT;
+        }
+    } else if (!strncmp(e->quantity, "sweep.", 6)) {
+      snprintf(q, sizeof q, "%s.trend", p);
+      node_error(L, o, it, q, "required for a sweep quantity (found no trend; expected trend: "
+                 "increasing or decreasing over the swept values)");
+      rc = HFDEA_ERR_INPUT;
+    }
     snprintf(q, sizeof q, "%s.value", p);
-    if (!val[E_VALUE]) {
+    if (val[E_TREND]) {
+      /* the trend replaces the value */
+    } else if (!val[E_VALUE]) {
       node_error(L, o, it, q, "required key missing (found no value; expected the expected "
                  "number)");
       rc = HFDEA_ERR_INPUT;
@@ -692,12 +727,19 @@ static int convert_expect(loader *L, int k) {
       } else {
         int steady = !strncmp(e->quantity, "steady.", 7);
         int history = !strncmp(e->quantity, "history.", 8);
-        if ((steady && d != HFDEA_DIM_NONE && d != HFDEA_DIM_VOLTAGE) ||
+        int sweep = !strncmp(e->quantity, "sweep.", 6);
+        if (((steady || sweep) && d != HFDEA_DIM_NONE && d != HFDEA_DIM_VOLTAGE) ||
             (history && d != HFDEA_DIM_NONE && d != HFDEA_DIM_TIME) ||
-            (!steady && !history && e->quantity[0])) {
+            (!steady && !history && !sweep && e->quantity[0])) {
           node_error(L, o, val[E_AT], q, "wrong kind of 'at' (found %s, a %s; expected %s)",
                      val[E_AT]->text, hfdea_dimension_name(d),
-                     steady ? "a voltage" : history ? "a time" : "no 'at' for summary values");
+                     steady || sweep ? "a voltage" : history ? "a time"
+                                                    : "no 'at' for summary values");
+          rc = HFDEA_ERR_INPUT;
+        } else if ((steady || history) && e->trend != HFDEA_TREND_NONE) {
+          node_error(L, o, val[E_AT], q, "not used with a %s trend (found at: %s; expected "
+                     "no 'at': the trend runs over every row of %s)", steady ? "steady" :
+                     "history", val[E_AT]->text, steady ? "steady.csv" : "history.csv");
           rc = HFDEA_ERR_INPUT;
         }
         e->has_at = 1;

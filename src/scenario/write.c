@@ -152,8 +152,13 @@ static void write_value(const emitter *E, const hfdea_scenario *s, int k) {
             write_string(E, e->at_unit_dimension);
           }
         }
-        fputs(E->json ? ", \"value\": " : ", value: ", o);
-        write_number(E, e->value);
+        if (e->trend != HFDEA_TREND_NONE) {
+          fputs(E->json ? ", \"trend\": " : ", trend: ", o);
+          write_string(E, e->trend == HFDEA_TREND_INCREASING ? "increasing" : "decreasing");
+        } else {
+          fputs(E->json ? ", \"value\": " : ", value: ", o);
+          write_number(E, e->value);
+        }
         if (e->rel_tol >= 0) {
           fputs(E->json ? ", \"rel_tol\": " : ", rel_tol: ", o);
           write_number(E, e->rel_tol);

@@ -41,3 +41,8 @@ if(HFDEA_SANITIZE)
   set_tests_properties(check_regression_suite PROPERTIES ENVIRONMENT
                        "${HFDEA_CHECK_SANITIZER_ENV}")
 endif()
+
+# Trend expectations (steady levels, sweep runs) and their load errors.
+hfdea_add_test(check_trend SOURCES test_trend.c LABELS check
+  ARGS ${HFDEA_CHECK_COMMAND} ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(check_trend ${HFDEA_CHECK_TARGET})

@@ -16,3 +16,7 @@ add_dependencies(study_fields hfdea_cli)
 hfdea_add_test(study_compare SOURCES test_compare.c LABELS study output
   ARGS $<TARGET_FILE:hfdea_cli> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(study_compare hfdea_cli)
+# Blocked force at fixed length = the gap between the force-stroke lines.
+hfdea_add_test(study_holding_force SOURCES test_holding_force.c LABELS study paper
+  ARGS $<TARGET_FILE:hfdea_cli> ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(study_holding_force hfdea_cli)
