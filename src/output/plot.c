@@ -80,7 +80,7 @@ static const double PLOT_XLABEL_DISP = 3.0;    /* label offsets in character hei
 static const double PLOT_YLABEL_DISP = 5.3;
 static const double PLOT_Y2LABEL_DISP = 4.6;
 static const double PLOT_TITLE_DISP = 1.6;
-static const double PLOT_TITLE_DISP_SUB = 2.8; /* title above a subtitle          */
+static const double PLOT_TITLE_DISP_SUB = 2.2; /* title above a subtitle          */
 static const double PLOT_SUBTITLE_DISP = 1.0;
 static const double PLOT_LEGEND_OFFSET = 0.015;/* legend inset, viewport units    */
 static const double PLOT_LEGEND_SAMPLE = 0.07; /* line sample length, viewport units */
@@ -980,7 +980,10 @@ int hfdea_plot_section(const hfdea_plot_section_spec *sp, const char *png_path) 
 
   char exag[PLOT_LABEL_LEN] = "";
   if (sp->exaggeration > 0.0) snprintf(exag, sizeof exag, "deformation ×%g", sp->exaggeration);
-  const char *parts[] = {exag, sp->r_ref ? "dashed: undeformed" : "",
+  char outline[PLOT_LABEL_LEN] = "";
+  if (sp->r_ref)
+    snprintf(outline, sizeof outline, "dashed: %s", sp->ref_label ? sp->ref_label : "undeformed");
+  const char *parts[] = {exag, outline,
                          to_scale ? "" : "r and z not to scale"};
   char subtitle[PLOT_LABEL_LEN] = "";
   for (size_t q = 0, len = 0; q < sizeof parts / sizeof parts[0]; q++)

@@ -221,6 +221,8 @@ typedef struct hfdea_plot_section_spec {
   const double *value;        /* nodal scalar, SI (e.g. potential, V)           */
   const double *r_ref, *z_ref;/* undeformed positions for the dashed outline;
                                  NULL = no outline                             */
+  const char *ref_label;      /* what the outline is ("loaded, 0 V");
+                                 NULL = "undeformed"                           */
   const char *value_label;    /* colour-bar label with unit; NULL = "potential (kV)" */
   double value_scale;         /* SI -> displayed; <= 0 = 1e-3 (V -> kV)         */
   double z_min, z_max;        /* shown z window (m); z_min >= z_max = all       */

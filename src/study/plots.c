@@ -96,6 +96,29 @@ int hfdea_study_plot_steady(const hfdea_scenario *s, const char *dir) {
   if (rc == HFDEA_OK) rc = hfdea_plot_charge_density(title, t.n_rows, c.x, qin, qout, path);
   free(qin);
   free(qout);
+  /* held length: the blocked force and the force left in the top clamp */
+  if (rc == HFDEA_OK && s->load.fixed_length) {
+    const int cb = hfdea_table_column(&t, "blocked_force_N");
+    const int cc = hfdea_table_column(&t, "clamp_force_N");
+    double *buf = malloc(sizeof(double) * 3 * (size_t)t.n_rows);
+    if (cb < 0 || cc < 0 || !buf) {
+      free(buf);
+      strain_columns_free(&c);
+      hfdea_table_free(&t);
+      HFDEA_ERROR(buf ? HFDEA_ERR_IO : HFDEA_ERR_MEMORY, "steady.csv: force columns");
+    }
+    for (int i = 0; i < t.n_rows; i++) {
+      buf[i] = c.x[i] * 1e-3; /* kV */
+      buf[t.n_rows + i] = t.data[(size_t)i * t.n_columns + cb] * 1e3;     /* mN */
+      buf[2 * t.n_rows + i] = t.data[(size_t)i * t.n_columns + cc] * 1e3; /* mN */
+    }
+    const char *names[] = {"blocked force (drop of the holding force)", "top clamp force"};
+    const hfdea_plot_family f = {t.n_rows, 2, buf, buf + t.n_rows, names};
+    snprintf(title, sizeof title, "%s: holding force at the fixed length", s->name);
+    rc = plot_path(path, sizeof path, dir, "force_voltage.png");
+    if (rc == HFDEA_OK) rc = hfdea_plot_family_lines(title, "voltage (kV)", "force (mN)", &f, path);
+    free(buf);
+  }
   strain_columns_free(&c);
   hfdea_table_free(&t);
   return rc;
@@ -159,6 +182,7 @@ int hfdea_study_plot_section(const hfdea_scenario *s, const char *dir, hfdea_mod
   const double half = fmax(3.0 * s->geometry.outer_radius, 2.0 * element);
   hfdea_plot_section_spec spec = {.title = title, .nodes_r = nodes_r, .nodes_z = nodes_z,
                                   .r = r, .z = z, .value = phi, .r_ref = r0, .z_ref = z0,
+                                  .ref_label = "loaded, 0 V",
                                   .z_min = zmid - half, .z_max = zmid + half,
                                   .exaggeration = SECTION_EXAGGERATION};
   if (rc == HFDEA_OK) rc = plot_path(path, sizeof path, dir, "section.png");

@@ -209,6 +209,25 @@ static void test_sweep(void) {
 
 enum { NF = 40, NF_TD = 9 };
 
+/* One curve per voltage against a swept value (sweep_levels.png,
+ * force_stroke.png, force_voltage.png of the studies). */
+static void test_family(void) {
+  enum { NM = 9, NL = 5 };
+  double mass[NM], y[NL * NM];
+  const char *labels[NL] = {"0 kV", "0.5 kV", "1 kV", "1.5 kV", "2 kV"};
+  for (int i = 0; i < NM; i++) {
+    mass[i] = 0.2 + 0.1 * i;
+    for (int l = 0; l < NL; l++) y[l * NM + i] = 4.0 + 25.0 * (mass[i] - 0.2) + 0.3 * l * l;
+  }
+  const hfdea_plot_family f = {NM, NL, mass, y, labels};
+  CHECK(hfdea_plot_family_lines("Force-stroke", "hanging mass (g)", "elongation (%)", &f,
+                                OUT_DIR "/family.png") == HFDEA_OK);
+  check_png(OUT_DIR "/family.png", HFDEA_PLOT_DEFAULT_WIDTH, HFDEA_PLOT_DEFAULT_HEIGHT);
+  const hfdea_plot_family none = {NM, 0, mass, y, labels};
+  CHECK(hfdea_plot_family_lines("x", "x", "y", &none, OUT_DIR "/bad.png") == HFDEA_ERR_INPUT);
+  hfdea_error_clear();
+}
+
 static void test_bode(void) {
   double f[NF], amp[NF], ph[NF], ft[NF_TD], at[NF_TD], pt[NF_TD];
   const double a0 = 2e-3, fc = 8.0, f0 = 60.0, zeta = 0.15;
@@ -347,6 +366,7 @@ int main(void) {
   test_history();
   test_charge_density();
   test_sweep();
+  test_family();
   test_bode();
   test_section();
   test_lines();
