@@ -77,7 +77,3 @@ output:
   history_interval: 2 ms      # 22500 rows over the 45 s staircase
   fields: [steps]             # one snapshot at the end of each level
   plots: true
-# paper, Sec. 4: fiber I's measured axial strain at 2 kV (4.1 %), scored in
-# summary.json ("compare") and drawn over the steady strains.  The paper gives
-# no number for the measured radial strain.
-compare: {file: data/fiber1-measured.csv}
