@@ -3,8 +3,8 @@
  * must equal the force read off the force-stroke lines of
  * scenarios/fiber1-force-stroke.yaml: on the 2 kV line, the weight m* that
  * gives the 0.6 g length at 0 V, interpolated linearly between the swept
- * masses, and F_blocked = (0.6 g - m*) g.  Both plots are drawn
- * (force_stroke.png, sweep_levels.png).
+ * masses, and F_blocked = (0.6 g - m*) g.  The plots are drawn
+ * (force_voltage.png, force_stroke.png, sweep_levels.png).
  * usage: test_holding_force HFDEA_EXECUTABLE SCENARIOS_DIR BINARY_DIR */
 #include <stdlib.h>
 #include <string.h>
@@ -78,6 +78,8 @@ int main(int argc, char **argv) {
   hfdea_table_free(&h);
   hfdea_table_free(&s);
   struct stat st;
+  snprintf(path, sizeof path, "%s/plots/force_voltage.png", out_h);
+  CHECK(stat(path, &st) == 0 && st.st_size > 0);
   snprintf(path, sizeof path, "%s/plots/force_stroke.png", out_s);
   CHECK(stat(path, &st) == 0 && st.st_size > 0);
   snprintf(path, sizeof path, "%s/plots/sweep_levels.png", out_s);
