@@ -20,3 +20,18 @@ add_dependencies(study_compare hfdea_cli)
 hfdea_add_test(study_holding_force SOURCES test_holding_force.c LABELS study paper
   ARGS $<TARGET_FILE:hfdea_cli> ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(study_holding_force hfdea_cli)
+# Memcheck (flags of tests/valgrind) on a run that writes every new output:
+# compare score and overlay, VTK fields with their gradients, the revolved body.
+find_program(VALGRIND_EXECUTABLE valgrind)
+if(VALGRIND_EXECUTABLE AND NOT HFDEA_SANITIZE)
+  add_test(NAME valgrind_measured_fields
+    COMMAND ${VALGRIND_EXECUTABLE} --error-exitcode=99 --leak-check=full
+            --errors-for-leak-kinds=definite,indirect,possible
+            --show-leak-kinds=definite,indirect,possible --quiet
+            --suppressions=${PROJECT_SOURCE_DIR}/tests/output/valgrind.supp
+            $<TARGET_FILE:hfdea_cli> run ${PROJECT_SOURCE_DIR}/scenarios/fiber1-measured.yaml
+            --quiet --set mesh.axial_elements=2 --set mesh.radial_elements=2
+            --set output.revolve=4 --set output.fields=[steps]
+            -o ${CMAKE_CURRENT_BINARY_DIR}/valgrind-measured)
+  set_tests_properties(valgrind_measured_fields PROPERTIES LABELS "study;valgrind")
+endif()
