@@ -266,6 +266,40 @@ int main(void) {
     CHECK(fclose(f) == 0);
   }
 
+  /* a partial outer electrode: charge only on the covered outer nodes */
+  {
+    hfdea_scenario part = s;
+    part.electrodes.outer_coverage[0] = 0.25;
+    part.electrodes.outer_coverage[1] = 0.75;
+    hfdea_equilibrium *ep = NULL;
+    hfdea_reference rp;
+    CHECK(hfdea_equilibrium_create(&part, &ep) == HFDEA_OK);
+    CHECK(hfdea_loaded_reference(ep, &part, &rp) == HFDEA_OK);
+    hfdea_path pp = {.from = rp.control, .to = rp.control};
+    pp.to.voltage = VOLTAGE;
+    hfdea_observables op;
+    CHECK(hfdea_follow(ep, &pp, &op, &s_good, &s_bad, NULL, 0) == HFDEA_OK);
+    hfdea_model *mp = hfdea_equilibrium_model(ep);
+    int covered = 0, bare = 0;
+    for (int j = 0; j < nodes_z; j++) {
+      const int node = nodes_r - 1 + nodes_r * j;
+      nodal_gradients g;
+      average_at(mp, hfdea_equilibrium_state(ep), node, &g);
+      const double zf = (double)j / (nodes_z - 1); /* uniform mesh: Z / L0 */
+      if (zf >= 0.25 - 1e-9 && zf <= 0.75 + 1e-9) {
+        CHECK(g.electrode == 2 && g.sigma < 0.0);
+        covered++;
+      } else {
+        CHECK(g.electrode == 0 && g.sigma == 0.0);
+        bare++;
+      }
+    }
+    printf("partial outer electrode [0.25, 0.75]: %d covered outer nodes charged, %d bare "
+           "ones at 0\n", covered, bare);
+    CHECK(covered == 5 && bare == 4);
+    hfdea_equilibrium_free(&ep);
+  }
+
   /* a model other than axisymmetric is refused */
   hfdea_scenario lf = s;
   lf.model = HFDEA_MODEL_LONG_FIBER;
