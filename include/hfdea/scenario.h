@@ -146,6 +146,8 @@ typedef struct hfdea_output {
   int n_field_times;
   double field_times[HFDEA_MAX_FIELD_TIMES]; /* s, increasing (HFDEA_FIELDS_TIMES) */
   int fields_end;                /* also write at the end (with TIMES) */
+  int revolve;                   /* 0: section only; >= 3: also the body revolved
+                                    in this many angular segments (3-D .vtu) */
   int plots;
   double checkpoint_interval;    /* s; 0 = none                         */
 } hfdea_output;
@@ -170,13 +172,22 @@ typedef struct hfdea_sweep {
   hfdea_study_type inner_study;  /* static or transient                     */
 } hfdea_sweep;
 
+/* A trend expectation: the values must rise (or fall) strictly. */
+typedef enum hfdea_trend {
+  HFDEA_TREND_NONE = 0,   /* a value expectation                        */
+  HFDEA_TREND_INCREASING,
+  HFDEA_TREND_DECREASING
+} hfdea_trend;
+
 /* One expectation of `hfdea check`. */
 typedef struct hfdea_expect {
-  char quantity[HFDEA_KEY_LEN];  /* steady.<col> | history.<col> | summary.<key> */
+  char quantity[HFDEA_KEY_LEN];  /* steady.<col> | history.<col> | sweep.<col> |
+                                    summary.<key>                               */
+  hfdea_trend trend;             /* NONE: compare `value`; else the trend        */
   int has_at;
   double at;                     /* SI: V for steady, s for history            */
   char at_unit_dimension[16];    /* "voltage" | "time" | "" as written          */
-  double value;
+  double value;                  /* the expected value (trend NONE)             */
   double rel_tol;                /* < 0 when not given                          */
   double abs_tol;                /* < 0 when not given                          */
   hfdea_source_loc loc;          /* of the list item, for messages             */

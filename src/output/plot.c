@@ -80,7 +80,7 @@ static const double PLOT_XLABEL_DISP = 3.0;    /* label offsets in character hei
 static const double PLOT_YLABEL_DISP = 5.3;
 static const double PLOT_Y2LABEL_DISP = 4.6;
 static const double PLOT_TITLE_DISP = 1.6;
-static const double PLOT_TITLE_DISP_SUB = 2.8; /* title above a subtitle          */
+static const double PLOT_TITLE_DISP_SUB = 2.2; /* title above a subtitle          */
 static const double PLOT_SUBTITLE_DISP = 1.0;
 static const double PLOT_LEGEND_OFFSET = 0.015;/* legend inset, viewport units    */
 static const double PLOT_LEGEND_SAMPLE = 0.07; /* line sample length, viewport units */
@@ -325,7 +325,7 @@ static void panel_ranges_compute(const hfdea_plot_spec *sp, panel_ranges *pr) {
 
 /* The legend corner that covers the fewest data samples (ties: TL, TR, BL, BR). */
 static hfdea_plot_legend legend_auto(const hfdea_plot_spec *sp, const panel_ranges *pr,
-                                     int n_entries) {
+                                     int n_entries, long *covered) {
   const double w = PLOT_LEGEND_EST_W;
   const double h = fmin(1.0, PLOT_LEGEND_EST_PAD + PLOT_LEGEND_EST_ROW * n_entries);
   long count[HFDEA_PLOT_LEGEND_NONE] = {0}; /* indexed by corner */
@@ -359,7 +359,31 @@ static hfdea_plot_legend legend_auto(const hfdea_plot_spec *sp, const panel_rang
   hfdea_plot_legend best = HFDEA_PLOT_LEGEND_TOP_LEFT;
   for (int c = HFDEA_PLOT_LEGEND_TOP_RIGHT; c < HFDEA_PLOT_LEGEND_NONE; c++)
     if (count[c] < count[best]) best = (hfdea_plot_legend)c;
+  if (covered) *covered = count[best];
   return best;
+}
+
+static int legend_entries(const hfdea_plot_spec *sp) {
+  int n = 0;
+  for (int k = 0; k < sp->n_series; k++) n += sp->series[k].label && sp->series[k].label[0];
+  return n;
+}
+
+/* When every corner of a fitted y range would hide data under the legend,
+ * raise the top of the range by the legend's height so that it sits above
+ * the curves (the range stays as given when the caller fixed it). */
+static void legend_headroom(const hfdea_plot_spec *sp, panel_ranges *pr) {
+  const int n = legend_entries(sp);
+  if (n == 0 || sp->legend != HFDEA_PLOT_LEGEND_AUTO || sp->log_y || sp->y_min < sp->y_max)
+    return;
+  long covered = 0;
+  legend_auto(sp, pr, n, &covered);
+  if (covered == 0) return;
+  const double h = fmin(0.6, PLOT_LEGEND_EST_PAD + PLOT_LEGEND_EST_ROW * n);
+  const double span = pr->y.hi - pr->y.lo;
+  pr->y.hi += span * h / (1.0 - h);
+  if (pr->has_y2 && !sp->log_y2 && !(sp->y2_min < sp->y2_max))
+    pr->y2.hi += (pr->y2.hi - pr->y2.lo) * h / (1.0 - h);
 }
 
 /* Draw one series in the current window; `col` is its cmap0 index. */
@@ -434,7 +458,7 @@ static void draw_legend(const hfdea_plot_spec *sp, const PLINT *colors, const pa
   }
   if (n == 0 || sp->legend == HFDEA_PLOT_LEGEND_NONE) return;
   hfdea_plot_legend where = sp->legend;
-  if (where == HFDEA_PLOT_LEGEND_AUTO) where = legend_auto(sp, pr, n);
+  if (where == HFDEA_PLOT_LEGEND_AUTO) where = legend_auto(sp, pr, n, NULL);
   PLINT pos = PL_POSITION_INSIDE | PL_POSITION_VIEWPORT;
   pos |= (where == HFDEA_PLOT_LEGEND_TOP_LEFT || where == HFDEA_PLOT_LEGEND_TOP_RIGHT)
              ? PL_POSITION_TOP : PL_POSITION_BOTTOM;
@@ -472,6 +496,7 @@ static int draw_panel(const hfdea_plot_spec *sp, double vx0, double vx1, double 
                       double text_scale) {
   panel_ranges pr;
   panel_ranges_compute(sp, &pr);
+  legend_headroom(sp, &pr);
   PLINT colors[PLOT_MAX_SERIES];
   int used[HFDEA_PLOT_COLOR_COUNT] = {0};
   for (int k = 0; k < sp->n_series; k++)
@@ -605,11 +630,53 @@ static int finish(int rc, const char *png_path, double *block) {
   return rc;
 }
 
+/* Append the measured sets to `series` (from index *m) as markers in their
+ * quantity's colour, x scaled by x_scale and the strain shown in %.  The
+ * points live in *block_out and the labels in `labels` (caller frees the block). */
+static int measured_series(const hfdea_plot_measured *measured, int n_measured, double x_scale,
+                           const char *png_path, hfdea_plot_series *series, int *m,
+                           double **block_out, char (*labels)[PLOT_LABEL_LEN]) {
+  *block_out = NULL;
+  if (n_measured < 0 || n_measured > PLOT_MAX_SERIES - N_STRAINS - 1 ||
+      (n_measured && !measured))
+    HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: %d measured sets", png_path ? png_path : "plot", n_measured);
+  size_t n_meas_pts = 0;
+  for (int k = 0; k < n_measured; k++) {
+    const hfdea_plot_measured *me = &measured[k];
+    if (me->n < 1 || !me->x || !me->strain || (unsigned)me->quantity >= N_STRAINS)
+      HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: measured set %d: no data or unknown quantity",
+                  png_path ? png_path : "plot", k);
+    n_meas_pts += (size_t)me->n;
+  }
+  if (!n_meas_pts) return HFDEA_OK;
+  double *mb = malloc(2 * n_meas_pts * sizeof *mb);
+  if (!mb) HFDEA_ERROR(HFDEA_ERR_MEMORY, "measured points");
+  size_t off = 0;
+  for (int k = 0; k < n_measured; k++) {
+    const hfdea_plot_measured *me = &measured[k];
+    double *x = mb + off, *y = mb + off + me->n;
+    off += 2 * (size_t)me->n;
+    scale_copy(x, me->x, me->n, x_scale);
+    scale_copy(y, me->strain, me->n, PERCENT);
+    if (me->label && me->label[0])
+      snprintf(labels[k], PLOT_LABEL_LEN, "%s", me->label);
+    else
+      snprintf(labels[k], PLOT_LABEL_LEN, "%s, measured", STRAIN_NAMES[me->quantity]);
+    series[(*m)++] = (hfdea_plot_series){.n = me->n, .x = x, .y = y, .label = labels[k],
+                                         .style = HFDEA_PLOT_POINTS,
+                                         .color = STRAIN_COLORS[me->quantity],
+                                         .marker = k % PLOT_N_MARKERS};
+  }
+  *block_out = mb;
+  return HFDEA_OK;
+}
+
 int hfdea_plot_strain_history(const char *title, const hfdea_plot_strains *s,
-                              const double *voltage_V, const char *png_path) {
-  hfdea_plot_series series[N_STRAINS + 1];
+                              const double *voltage_V, const hfdea_plot_measured *measured,
+                              int n_measured, const char *png_path) {
+  hfdea_plot_series series[PLOT_MAX_SERIES];
   int m = 0;
-  double *block = NULL, *volt = NULL;
+  double *block = NULL, *volt = NULL, *mb = NULL;
   double t_max = 0.0;
   if (s && s->x)
     for (int i = 0; i < s->n; i++)
@@ -623,54 +690,31 @@ int hfdea_plot_strain_history(const char *title, const hfdea_plot_strains *s,
                                       .axis = HFDEA_PLOT_AXIS_RIGHT, .dashed = 1,
                                       .color = HFDEA_PLOT_COLOR_GREY};
   }
+  char labels[PLOT_MAX_SERIES][PLOT_LABEL_LEN];
+  int rc = measured_series(measured, n_measured, ms ? MILLI : 1.0, png_path, series, &m, &mb,
+                           labels);
+  if (rc != HFDEA_OK) return finish(rc, png_path, block);
   hfdea_plot_spec sp = {.title = title, .x_label = ms ? "time (ms)" : "time (s)",
                         .y_label = "strain (%)", .y2_label = "source voltage (kV)",
                         .series = series, .n_series = m};
-  return finish(hfdea_plot_lines(&sp, png_path), png_path, block);
+  rc = hfdea_plot_lines(&sp, png_path);
+  free(mb);
+  return finish(rc, png_path, block);
 }
 
 int hfdea_plot_strain_voltage(const char *title, const hfdea_plot_strains *s,
                               const hfdea_plot_measured *measured, int n_measured,
                               const char *png_path) {
-  if (n_measured < 0 || n_measured > PLOT_MAX_SERIES - N_STRAINS || (n_measured && !measured))
-    HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: %d measured sets", png_path ? png_path : "plot", n_measured);
-  size_t n_meas_pts = 0;
-  for (int k = 0; k < n_measured; k++) {
-    const hfdea_plot_measured *me = &measured[k];
-    if (me->n < 1 || !me->voltage_V || !me->strain || (unsigned)me->quantity >= N_STRAINS)
-      HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: measured set %d: no data or unknown quantity",
-                  png_path ? png_path : "plot", k);
-    n_meas_pts += (size_t)me->n;
-  }
   hfdea_plot_series series[PLOT_MAX_SERIES];
   int m = 0;
-  double *block = NULL;
+  double *block = NULL, *mb = NULL;
   HFDEA_CALL(strain_series(s, KILO, 0, series, &m, &block, NULL));
-  double *mb = n_meas_pts ? malloc(2 * n_meas_pts * sizeof *mb) : NULL;
-  if (n_meas_pts && !mb) {
-    free(block);
-    HFDEA_ERROR(HFDEA_ERR_MEMORY, "measured points");
-  }
   char labels[PLOT_MAX_SERIES][PLOT_LABEL_LEN];
-  size_t off = 0;
-  for (int k = 0; k < n_measured; k++) {
-    const hfdea_plot_measured *me = &measured[k];
-    double *x = mb + off, *y = mb + off + me->n;
-    off += 2 * (size_t)me->n;
-    scale_copy(x, me->voltage_V, me->n, KILO);
-    scale_copy(y, me->strain, me->n, PERCENT);
-    if (me->label && me->label[0])
-      snprintf(labels[k], sizeof labels[k], "%s", me->label);
-    else
-      snprintf(labels[k], sizeof labels[k], "%s, measured", STRAIN_NAMES[me->quantity]);
-    series[m++] = (hfdea_plot_series){.n = me->n, .x = x, .y = y, .label = labels[k],
-                                      .style = HFDEA_PLOT_POINTS,
-                                      .color = STRAIN_COLORS[me->quantity],
-                                      .marker = k % PLOT_N_MARKERS};
-  }
+  int rc = measured_series(measured, n_measured, KILO, png_path, series, &m, &mb, labels);
+  if (rc != HFDEA_OK) return finish(rc, png_path, block);
   hfdea_plot_spec sp = {.title = title, .x_label = "voltage (kV)", .y_label = "strain (%)",
                         .series = series, .n_series = m};
-  int rc = hfdea_plot_lines(&sp, png_path);
+  rc = hfdea_plot_lines(&sp, png_path);
   free(mb);
   return finish(rc, png_path, block);
 }
@@ -733,6 +777,23 @@ int hfdea_plot_sweep(const char *title, const char *param_name, const char *para
   hfdea_plot_spec sp = {.title = title, .x_label = xlabel, .y_label = "strain (%)",
                         .series = series, .n_series = m};
   return finish(hfdea_plot_lines(&sp, png_path), png_path, block);
+}
+
+int hfdea_plot_family_lines(const char *title, const char *x_label, const char *y_label,
+                            const hfdea_plot_family *f, const char *png_path) {
+  if (!f || f->n_x < 1 || f->n_curves < 1 || f->n_curves > PLOT_MAX_SERIES || !f->x || !f->y ||
+      !f->labels)
+    HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: family plot: no data or %d curves",
+                png_path ? png_path : "plot", f ? f->n_curves : 0);
+  hfdea_plot_series series[PLOT_MAX_SERIES];
+  for (int c = 0; c < f->n_curves; c++)
+    series[c] = (hfdea_plot_series){.n = f->n_x, .x = f->x, .y = f->y + (size_t)c * f->n_x,
+                                    .label = f->labels[c], .style = HFDEA_PLOT_LINE_POINTS,
+                                    .marker = c % PLOT_N_MARKERS};
+  hfdea_plot_spec sp = {.title = title, .x_label = x_label, .y_label = y_label,
+                        .series = series, .n_series = f->n_curves};
+  HFDEA_CALL(hfdea_plot_lines(&sp, png_path));
+  return HFDEA_OK;
 }
 
 int hfdea_plot_bode(const char *title, const hfdea_plot_bode_series *s, int n_series,
@@ -919,7 +980,10 @@ int hfdea_plot_section(const hfdea_plot_section_spec *sp, const char *png_path) 
 
   char exag[PLOT_LABEL_LEN] = "";
   if (sp->exaggeration > 0.0) snprintf(exag, sizeof exag, "deformation ×%g", sp->exaggeration);
-  const char *parts[] = {exag, sp->r_ref ? "dashed: undeformed" : "",
+  char outline[PLOT_LABEL_LEN] = "";
+  if (sp->r_ref)
+    snprintf(outline, sizeof outline, "dashed: %s", sp->ref_label ? sp->ref_label : "undeformed");
+  const char *parts[] = {exag, outline,
                          to_scale ? "" : "r and z not to scale"};
   char subtitle[PLOT_LABEL_LEN] = "";
   for (size_t q = 0, len = 0; q < sizeof parts / sizeof parts[0]; q++)

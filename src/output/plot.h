@@ -139,7 +139,8 @@ typedef enum hfdea_plot_quantity {
 /* Measured points to overlay (drawn as markers in the quantity's colour). */
 typedef struct hfdea_plot_measured {
   int n;
-  const double *voltage_V;
+  const double *x;            /* SI abscissa: voltage (V) on strain-voltage
+                                 plots, time (s) on strain histories          */
   const double *strain;       /* fraction                                       */
   const char *label;          /* legend text, e.g. "measured, fiber I"          */
   hfdea_plot_quantity quantity;
@@ -147,9 +148,11 @@ typedef struct hfdea_plot_measured {
 
 /* Strain history: time (s, shown in ms when the run is shorter than 1 s)
  * against the strains (%), with `voltage_V` (n values, may be NULL) on the
- * right-hand axis in kV. */
+ * right-hand axis in kV, and `n_measured` measured sets (x = time, s; may be
+ * 0 / NULL) overlaid as points. */
 int hfdea_plot_strain_history(const char *title, const hfdea_plot_strains *s,
-                              const double *voltage_V, const char *png_path);
+                              const double *voltage_V, const hfdea_plot_measured *measured,
+                              int n_measured, const char *png_path);
 
 /* Steady strains (%) against voltage (kV), as the paper's Fig. 4/5, with
  * `n_measured` measured sets (may be 0 / NULL) overlaid as points. */
@@ -171,6 +174,22 @@ int hfdea_plot_charge_density(const char *title, int n, const double *voltage_V,
  * param_scale <= 0 means 1. */
 int hfdea_plot_sweep(const char *title, const char *param_name, const char *param_unit,
                      double param_scale, const hfdea_plot_strains *s, const char *png_path);
+
+/* A family of curves on one abscissa, e.g. one curve per voltage level of a
+ * sweep (strain against the swept value at 0.5, 1, 1.5, 2 kV) or the
+ * force-stroke lines of a hanging-mass sweep.  Values are plotted as given
+ * (displayed units); NaN breaks a curve.  Lines with a marker at every
+ * point, palette colours in order, legend from `labels`. */
+typedef struct hfdea_plot_family {
+  int n_x;                    /* points per curve (>= 1)                        */
+  int n_curves;               /* 1 .. HFDEA_PLOT_MAX_SERIES                     */
+  const double *x;            /* n_x abscissae                                  */
+  const double *y;            /* n_curves x n_x, row-major (curve c at y + c n_x) */
+  const char *const *labels;  /* n_curves legend texts                          */
+} hfdea_plot_family;
+
+int hfdea_plot_family_lines(const char *title, const char *x_label, const char *y_label,
+                            const hfdea_plot_family *f, const char *png_path);
 
 /* One method's frequency response of the axial strain. */
 typedef struct hfdea_plot_bode_series {
@@ -202,6 +221,8 @@ typedef struct hfdea_plot_section_spec {
   const double *value;        /* nodal scalar, SI (e.g. potential, V)           */
   const double *r_ref, *z_ref;/* undeformed positions for the dashed outline;
                                  NULL = no outline                             */
+  const char *ref_label;      /* what the outline is ("loaded, 0 V");
+                                 NULL = "undeformed"                           */
   const char *value_label;    /* colour-bar label with unit; NULL = "potential (kV)" */
   double value_scale;         /* SI -> displayed; <= 0 = 1e-3 (V -> kV)         */
   double z_min, z_max;        /* shown z window (m); z_min >= z_max = all       */
