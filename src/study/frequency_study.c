@@ -645,21 +645,21 @@ static int features(fr_run *r, int method, fr_features *ft) {
     if (ss) rc = bisect_level(r, r->freq[i3 - 1], r->freq[i3], level, &ft->bandwidth);
     else ft->bandwidth = interpolate_crossing(r->freq, g, i3, level);
   }
-  /* half-power points of the resonance peak (small-signal only) */
+  /* half-power points of the resonance peak (small-signal only): bracketed
+   * by the refined peak and the nearest grid point on each side below the
+   * half-power level (a sharp peak can leave every grid point below it) */
   if (rc == HFDEA_OK && ss && ft->has_peak) {
     const double half = HALF_POWER * ft->gain_peak;
-    int lo_i = -1, hi_i = -1;
-    for (int i = imax; i > 0 && lo_i < 0; i--)
-      if (g[i - 1] < half) lo_i = i;
-    for (int i = imax; i < n - 1 && hi_i < 0; i++)
-      if (g[i + 1] < half) hi_i = i;
-    if (lo_i > 0 && hi_i >= 0) {
+    int lo_i = -1, hi_i = -1; /* the last such point below, the first above */
+    for (int i = 0; i < n; i++) {
+      if (g[i] >= half) continue;
+      if (r->freq[i] < ft->f_peak) lo_i = i;
+      else if (hi_i < 0) hi_i = i;
+    }
+    if (lo_i >= 0 && hi_i >= 0) {
       ft->has_width = 1;
-      rc = bisect_level(r, r->freq[lo_i - 1], fmin(r->freq[lo_i], ft->f_peak), half,
-                        &ft->f_half_lo);
-      if (rc == HFDEA_OK)
-        rc = bisect_level(r, fmax(r->freq[hi_i], ft->f_peak), r->freq[hi_i + 1], half,
-                          &ft->f_half_hi);
+      rc = bisect_level(r, r->freq[lo_i], ft->f_peak, half, &ft->f_half_lo);
+      if (rc == HFDEA_OK) rc = bisect_level(r, ft->f_peak, r->freq[hi_i], half, &ft->f_half_hi);
     }
   }
   free(g);

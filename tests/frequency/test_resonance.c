@@ -1,15 +1,18 @@
 /* The resonance of the hanging mass in the small-signal response.
  *  - Elastic wall, almost no drag (the wall's Kelvin-Voigt regularization
- *    still gives Q ≈ 24): the refined peak of the axial-strain gain
- *    sits at (1/2π) √(k/(m + m_wall/3)), k = dF/dl the tangent axial stiffness
- *    at the dc bias from two length-controlled static solves, within 0.5 %
- *    for the long-fiber and the axisymmetric model.  The fiber is long and
- *    the mass light (m_wall/m = 0.22) so that m_wall/3 moves the frequency by
- *    3.5 %, far more than the tolerance: the wall's inertia is really in.
- *  - With a Maxwell branch (G = 0.3 μ0, τ = 1/ω_r) the peak broadens (the
- *    quality factor falls by more than half), the response lags the voltage
- *    at low frequency (the branch dissipates), and the peak moves up but
- *    stays between the relaxed and the unrelaxed elastic resonance. */
+ *    still gives Q ≈ 210 at 40 Hz): the refined peak of the axial-strain
+ *    gain sits at (1/2π) √(k/(m + m_wall/3)), k = dF/dl the tangent axial
+ *    stiffness at the dc bias from two length-controlled static solves,
+ *    within 0.5 % for the long-fiber and the axisymmetric model, and the
+ *    quality factor from the half-power points equals the peak-to-static
+ *    gain within 5 % (a lightly damped oscillator).  The fiber is long and
+ *    the mass light (m_wall/m = 0.22) so that m_wall/3 moves the frequency
+ *    by 3.5 %, far more than the tolerance: the wall's inertia is really in.
+ *  - With a Maxwell branch (G = 0.3 μ0, τ = 1/ω_r) the peak broadens: the
+ *    quality factor falls to within 20 % of what the loss tangent of a
+ *    standard linear solid predicts; the response lags the voltage at low
+ *    frequency (the branch dissipates); and the peak moves up but stays
+ *    between the relaxed and the unrelaxed elastic resonance. */
 #include "check.h"
 #include "frequency/fr_common.h"
 #include "transient/tr_common.h"
@@ -66,7 +69,10 @@ static void elastic_case(const char *dir, const char *model, const char *tag) {
          tag, f, f_pred, f / f_pred - 1.0, f_no_wall, f / f_no_wall - 1.0, q);
   CHECK(fabs(f / f_pred - 1.0) < 5e-3);
   CHECK(fabs(f / f_no_wall - 1.0) > 2e-2); /* the test can tell the wall's mass */
+  const double gain = fr_summary(out, "frequency_response.small_signal.resonance_gain");
+  printf("  quality factor %.2f from the half-power points, peak / static gain %.2f\n", q, gain);
   CHECK(q > 10.0); /* a sharp peak: only the wall's own damping is left */
+  CHECK(fabs(q / gain - 1.0) < 0.05); /* light damping: Q = peak / static gain */
   CHECK(fr_summary(out, "frequency_response.small_signal.solver.symbolic_analyses") == 1.0);
   hfdea_scenario_free(&s);
 }
@@ -97,6 +103,14 @@ int main(int argc, char **argv) {
   printf("viscoelastic: resonance %.4f Hz (elastic %.4f Hz, unrelaxed bound %.4f Hz), Q %.2f "
          "(elastic %.1f); phase at %.1f Hz %.3f deg (elastic %.3f deg)\n",
          fv, fe, fe * sqrt(1.3), qv, qe, le->f, lv->phase[FR_AXIAL], le->phase[FR_AXIAL]);
+  /* a standard linear solid at the new resonance: the loss tangent of
+   * μ0 + G iωτ/(1 + iωτ), plus the elastic run's own damping */
+  const double x = 2.0 * TR_PI * fv / (2.0 * TR_PI * fe), mu0 = 163.6e3, G = 49.08e3;
+  const double g1 = mu0 + G * x * x / (1.0 + x * x), g2 = G * x / (1.0 + x * x);
+  const double q_pred = 1.0 / (g2 / g1 + 1.0 / qe);
+  printf("  standard-linear-solid estimate of Q: %.2f (measured %.2f, %+.1f %%)\n", q_pred, qv,
+         100.0 * (qv / q_pred - 1.0));
+  CHECK(fabs(qv / q_pred - 1.0) < 0.2);
   CHECK(qv < 0.5 * qe);               /* the peak broadens */
   CHECK(qv > 1.0);                     /* ... but is still a peak */
   CHECK(lv->phase[FR_AXIAL] < le->phase[FR_AXIAL] - 1.0); /* the response lags */
