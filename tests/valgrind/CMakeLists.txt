@@ -22,3 +22,11 @@ add_test(NAME valgrind_static_run
           --set study=static --set mesh.axial_elements=4 --set mesh.radial_elements=2
           -o ${CMAKE_CURRENT_BINARY_DIR}/static-run)
 set_tests_properties(valgrind_validate_paper valgrind_static_run PROPERTIES LABELS valgrind)
+# The frequency response, both methods, with its Bode plot (complex KLU,
+# the linearization, the time-domain cycles, PLplot).
+add_test(NAME valgrind_frequency_run
+  COMMAND ${HFDEA_MEMCHECK} $<TARGET_FILE:hfdea_cli> run
+          ${PROJECT_SOURCE_DIR}/tests/scenarios/fiber1-frequency.yaml --quiet
+          --set frequency_response.frequencies.points=2 --set output.plots=true
+          -o ${CMAKE_CURRENT_BINARY_DIR}/frequency-run)
+set_tests_properties(valgrind_frequency_run PROPERTIES LABELS valgrind)
