@@ -605,7 +605,7 @@ static double held_voltage(void *ctx, double t) {
   return *(const double *)ctx;
 }
 
-/* Run `body` with the source held at V; the protocol's source is restored. */
+/* The protocol's source, saved while V_s is held at one value. */
 typedef struct held_source {
   double (*source)(void *ctx, double t);
   void *ctx;
@@ -625,12 +625,12 @@ static void release_source(hfdea_transient *tr, const held_source *h) {
   tr->prm.source_ctx = h->ctx;
 }
 
-/* Wrap caller arrays as serial N_Vectors without copying. */
-static int wrap_vectors(hfdea_transient *tr, const double *y, const double *yp, double *F,
-                        N_Vector *Y, N_Vector *YP, N_Vector *R) {
+/* Wrap the caller's y, ẏ as serial N_Vectors without copying; R is new. */
+static int wrap_vectors(hfdea_transient *tr, const double *y, const double *yp, N_Vector *Y,
+                        N_Vector *YP, N_Vector *R) {
   *Y = N_VMake_Serial(tr->N, (double *)y, tr->ctx);
   *YP = N_VMake_Serial(tr->N, (double *)yp, tr->ctx);
-  *R = F ? N_VMake_Serial(tr->N, F, tr->ctx) : N_VNew_Serial(tr->N, tr->ctx);
+  *R = N_VNew_Serial(tr->N, tr->ctx);
   if (!*Y || !*YP || !*R) HFDEA_ERROR(HFDEA_ERR_MEMORY, "linearization vectors");
   return HFDEA_OK;
 }
@@ -640,20 +640,6 @@ static void unwrap_vectors(N_Vector *Y, N_Vector *YP, N_Vector *R) {
   if (*YP) N_VDestroy(*YP);
   if (*R) N_VDestroy(*R);
   *Y = *YP = *R = NULL;
-}
-
-int hfdea_transient_residual_at(hfdea_transient *tr, double V, const double *y,
-                                const double *yp, double *F) {
-  N_Vector Y = NULL, YP = NULL, R = NULL;
-  int rc = wrap_vectors(tr, y, yp, F, &Y, &YP, &R);
-  if (rc == HFDEA_OK) {
-    held_source h;
-    hold_source(tr, &h, V);
-    rc = dae_residual(tr->t, Y, YP, R, tr);
-    release_source(tr, &h);
-  }
-  unwrap_vectors(&Y, &YP, &R);
-  return rc;
 }
 
 /* Relative step of the V_s difference quotient (F is affine in V_s: only
@@ -672,7 +658,7 @@ int hfdea_transient_linearize(hfdea_transient *tr, double V, const double *y, co
   SUNMatrix J = NULL;
   held_source h;
   hold_source(tr, &h, V);
-  int rc = wrap_vectors(tr, y, yp, NULL, &Y, &YP, &R);
+  int rc = wrap_vectors(tr, y, yp, &Y, &YP, &R);
   if (rc == HFDEA_OK && (J0 || J1)) {
     J = SUNSparseMatrix(tr->N, tr->N, P->nnz, CSC_MAT, tr->ctx);
     if (!J) rc = hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "Jacobian");

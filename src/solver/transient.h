@@ -94,15 +94,6 @@ int hfdea_transient_check_jacobian(hfdea_transient *tr, double t, double cj, con
 
 /* ---- linearization (small-signal frequency response) --------------------- */
 
-/* The DAE residual F(y, ẏ; V_s) at the source voltage V_s (V), whatever the
- * protocol says: for the small-signal analysis, which perturbs V_s itself.
- *   V     in   source voltage (V)
- *   y, yp in   state and its time derivative (hfdea_transient_size values)
- *   F     out  residual (hfdea_transient_size values)
- * Returns HFDEA_OK, or > 0 / < 0 when the model refuses the state (inverted). */
-int hfdea_transient_residual_at(hfdea_transient *tr, double V, const double *y,
-                                const double *yp, double *F);
-
 /* The DAE linearized at (y, ẏ) under the source voltage V: the values of
  * J0 = ∂F/∂y and J1 = ∂F/∂ẏ on the iteration matrix's pattern, and
  * dF_dV = ∂F/∂V_s (per volt, by a central difference: F is affine in V_s).

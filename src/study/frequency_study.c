@@ -86,7 +86,6 @@ enum { N_BODE = sizeof bode_columns / sizeof bode_columns[0], BODE_METHOD_COLUMN
 
 /* One series of the study: a method and a harmonic over the frequencies. */
 typedef struct fr_series {
-  int n;
   double complex *out[N_OUT]; /* phasors per frequency                     */
   double *phase_prev;         /* unwrapped phase of the last row (deg)      */
   int has_prev;
@@ -109,7 +108,7 @@ typedef struct fr_run {
   /* small-signal */
   hfdea_transient *lin;         /* a transient used only for its residual     */
   hfdea_index N;
-  double *y0, *yp0, *dFdV, *F0, *Fw, *yw, *ypw;
+  double *y0, *yp0, *dFdV, *Fw, *yw, *ypw;
   double *work;                 /* WORK_VECTORS x N                           */
   const hfdea_index *colptr, *rowval; /* the DAE Jacobian's pattern (borrowed) */
   double *J0, *J1;              /* ∂F/∂y, ∂F/∂ẏ at the operating point         */
@@ -124,8 +123,7 @@ typedef struct fr_run {
   /* results: series[method][harmonic - 1] */
   fr_series series[N_METHODS][MAX_HARMONIC];
   int done[N_METHODS];          /* frequencies finished per method            */
-  double *distortion, *td_cycles_of;
-  int *td_converged;
+  double *distortion;           /* time-domain THD of the axial strain        */
   hfdea_csv *bode;
   long bode_rows;
   int event, status;
@@ -244,7 +242,7 @@ static int small_signal_setup(fr_run *r) {
   HFDEA_CALL(hfdea_transient_create(r->m, r->x0, 0.0, &prm, &r->lin));
   r->N = hfdea_transient_size(r->lin);
   const size_t N = (size_t)r->N;
-  double **reals[] = {&r->y0, &r->yp0, &r->dFdV, &r->F0, &r->Fw, &r->yw, &r->ypw};
+  double **reals[] = {&r->y0, &r->yp0, &r->dFdV, &r->Fw, &r->yw, &r->ypw};
   for (size_t k = 0; k < sizeof reals / sizeof reals[0]; k++)
     if (!(*reals[k] = calloc(N, sizeof(double)))) HFDEA_ERROR(HFDEA_ERR_MEMORY, "small-signal");
   if (!(r->work = malloc(sizeof(double) * WORK_VECTORS * N)))
@@ -274,8 +272,6 @@ static int small_signal_setup(fr_run *r) {
   r->J0w = malloc(sizeof(double) * (size_t)nnz);
   r->J1w = malloc(sizeof(double) * (size_t)nnz);
   if (!r->J0w || !r->J1w) HFDEA_ERROR(HFDEA_ERR_MEMORY, "linearization (%ld entries)", (long)nnz);
-  if (hfdea_transient_residual_at(r->lin, r->dc, r->y0, r->yp0, r->F0) != 0)
-    HFDEA_ERROR(HFDEA_ERR_PHYSICS, "the residual failed at the operating point");
   HFDEA_CALL(state_outputs(r, r->y0, r->out0));
   r->ss_wall += hfdea_wall_clock() - t0;
   return HFDEA_OK;
@@ -519,8 +515,6 @@ static int run_time_domain(fr_run *r) {
     const double a1 = cabs(h[0][OUT_AXIAL]);
     r->distortion[i] =
         a1 > 0.0 ? hypot(cabs(h[1][OUT_AXIAL]), cabs(h[2][OUT_AXIAL])) / a1 : INFINITY;
-    r->td_cycles_of[i] = cycles;
-    r->td_converged[i] = converged;
     if (!converged) r->td_unconverged++;
     r->done[METHOD_TIME_DOMAIN] = i + 1;
     for (int k = 1; k <= MAX_HARMONIC; k++)
@@ -944,9 +938,7 @@ static int allocate(fr_run *r) {
   r->nf = fr->points;
   r->freq = malloc(sizeof(double) * (size_t)r->nf);
   r->distortion = calloc((size_t)r->nf, sizeof(double));
-  r->td_cycles_of = calloc((size_t)r->nf, sizeof(double));
-  r->td_converged = calloc((size_t)r->nf, sizeof(int));
-  if (!r->freq || !r->distortion || !r->td_cycles_of || !r->td_converged)
+  if (!r->freq || !r->distortion)
     HFDEA_ERROR(HFDEA_ERR_MEMORY, "frequency grid");
   for (int i = 0; i < r->nf; i++) {
     const double t = r->nf > 1 ? (double)i / (r->nf - 1) : 0.0;
@@ -962,7 +954,6 @@ static int allocate(fr_run *r) {
       for (int q = 0; q < N_OUT; q++)
         if (!(se->out[q] = calloc((size_t)r->nf, sizeof(double complex))))
           HFDEA_ERROR(HFDEA_ERR_MEMORY, "frequency series");
-      se->n = r->nf;
     }
   return HFDEA_OK;
 }
@@ -970,10 +961,9 @@ static int allocate(fr_run *r) {
 static void release(fr_run *r) {
   hfdea_harmonic_free(&r->hs);
   hfdea_transient_free(&r->lin);
-  double *reals[] = {r->y0, r->yp0, r->dFdV, r->F0, r->Fw, r->yw, r->ypw, r->work, r->x0,
-                     r->freq, r->distortion, r->td_cycles_of};
+  double *reals[] = {r->y0, r->yp0, r->dFdV, r->Fw, r->yw, r->ypw, r->work, r->x0,
+                     r->freq, r->distortion};
   for (size_t k = 0; k < sizeof reals / sizeof reals[0]; k++) free(reals[k]);
-  free(r->td_converged);
   free(r->J0);
   free(r->J1);
   free(r->J0w);
