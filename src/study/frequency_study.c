@@ -837,8 +837,9 @@ static int write_summary(FILE *f, void *ctx) {
     hfdea_json_object(&j);
     hfdea_json_key(&j, "type");
     hfdea_json_string(&j, r->event == HFDEA_ERR_PHYSICS ? "physical_event" : "solver_failure");
-    hfdea_json_key(&j, "frequency_Hz");
-    hfdea_json_number(&j, r->event_frequency);
+    hfdea_json_key(&j, "frequency_Hz"); /* null: at the operating point */
+    if (r->event_frequency > 0.0) hfdea_json_number(&j, r->event_frequency);
+    else hfdea_json_raw(&j, "null");
     hfdea_json_key(&j, "message");
     hfdea_json_string(&j, r->event_message);
     hfdea_json_close_object(&j);
@@ -922,9 +923,13 @@ static int operating_point(fr_run *r) {
     double s_good, s_bad;
     char why[512] = "";
     int rc = hfdea_follow(r->eq, &p, &r->op, &s_good, &s_bad, why, sizeof why);
-    if (rc != HFDEA_OK)
-      HFDEA_ERROR(rc, "no static equilibrium at the dc bias %g V (last converged %g V): %s",
-                  r->dc, s_good * r->dc, why);
+    if (rc != HFDEA_OK) {
+      snprintf(r->event_message, sizeof r->event_message,
+               "no static equilibrium at the dc bias %g V (last converged %g V): %s. Is the "
+               "bias beyond pull-in? Try a lower frequency_response.dc.",
+               r->dc, s_good * r->dc, why);
+      HFDEA_ERROR(rc, "%s", r->event_message);
+    }
   }
   r->m = hfdea_equilibrium_model(r->eq);
   r->x0 = malloc(sizeof(double) * (size_t)r->m->n);
@@ -986,6 +991,9 @@ static int run(fr_run *r) {
                 "model 'analytic' is quasi-static: a frequency response needs model "
                 "'axisymmetric' or 'long-fiber'");
   HFDEA_CALL(allocate(r));
+  char path[HFDEA_PATH_LEN + 32];
+  HFDEA_CALL(hfdea_output_path(path, sizeof path, r->dir, "bode.csv"));
+  HFDEA_CALL(hfdea_csv_open(path, bode_columns, N_BODE, &r->bode));
   HFDEA_CALL(operating_point(r));
   r->prm = (hfdea_transient_params){
       .control = r->ref.control,
@@ -998,9 +1006,6 @@ static int run(fr_run *r) {
       .source = constant_voltage,
       .source_ctx = &r->dc};
   r->prm.control.voltage = r->dc;
-  char path[HFDEA_PATH_LEN + 32];
-  HFDEA_CALL(hfdea_output_path(path, sizeof path, r->dir, "bode.csv"));
-  HFDEA_CALL(hfdea_csv_open(path, bode_columns, N_BODE, &r->bode));
   if (fr->method != HFDEA_FR_TIME_DOMAIN) HFDEA_CALL(run_small_signal(r));
   if (fr->method != HFDEA_FR_SMALL_SIGNAL) HFDEA_CALL(run_time_domain(r));
   return HFDEA_OK;
@@ -1014,10 +1019,11 @@ int hfdea_study_frequency(const hfdea_scenario *s, const char *dir, const hfdea_
   r.leak = s->electrodes.leakage_conductivity /
            (HFDEA_EPSILON0 * s->material.relative_permittivity);
   int rc = run(&r);
-  if (rc != HFDEA_OK && r.bode) {
-    /* a physical event or solver failure: keep the rows so far */
+  if (rc == HFDEA_ERR_PHYSICS || rc == HFDEA_ERR_SOLVER) {
+    /* a physical event or solver failure: the rows so far are kept */
     r.event = rc;
-    snprintf(r.event_message, sizeof r.event_message, "%s", hfdea_error_message());
+    if (!r.event_message[0]) /* else the operating point's own message */
+      snprintf(r.event_message, sizeof r.event_message, "%s", hfdea_error_message());
   }
   const int crc = hfdea_csv_close(&r.bode);
   if (rc == HFDEA_OK) rc = crc;

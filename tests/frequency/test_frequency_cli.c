@@ -3,7 +3,9 @@
  * (harmonics 1 and 2), one symbolic analysis for every complex
  * factorization, a resonance refined between grid points and below the
  * -3 dB bandwidth, and plots/bode.png, a 1200 x 1000 PNG.  A frequency
- * response of the analytic model is refused with exit 2. */
+ * response of the analytic model is refused with exit 2; a dc bias past
+ * pull-in ends with exit 3, the event in summary.json and an empty but
+ * valid bode.csv. */
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -74,5 +76,26 @@ int main(int argc, char **argv) {
   printf("analytic: exit %d: %s", r.exit_code, r.err);
   CHECK(r.exit_code == 2 && strstr(r.err, "quasi-static") != NULL);
   spawn_free(&r);
+
+  /* a bias past pull-in: exit 3, the event in summary.json, a valid (empty) bode.csv */
+  snprintf(out, sizeof out, "%s/cli-pullin", argv[3]);
+  char *av3[] = {argv[1], "run", scenario, "-o", out, "--quiet", "--set",
+                 "frequency_response.dc=6kV", NULL};
+  snprintf(path, sizeof path, "%s/spawn-pullin", argv[3]);
+  spawn_run(av3, path, &r);
+  printf("bias past pull-in: exit %d\n", r.exit_code);
+  CHECK(r.exit_code == 3);
+  spawn_free(&r);
+  CHECK(fr_summary(out, "exit_status") == 3.0);
+  CHECK(fr_read_bode(out, &t) == 0 && t.n == 0);
+  snprintf(path, sizeof path, "%s/summary.json", out);
+  FILE *f = fopen(path, "r");
+  char text[8192] = "";
+  if (f) {
+    const size_t n = fread(text, 1, sizeof text - 1, f);
+    text[n] = '\0';
+    fclose(f);
+  }
+  CHECK(strstr(text, "dc bias 6000 V") != NULL && strstr(text, "pull-in") != NULL);
   CHECK_DONE();
 }
