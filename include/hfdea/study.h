@@ -13,6 +13,8 @@ typedef struct hfdea_run_options {
   const char *output_directory; /* overrides scenario output.directory when non-NULL */
   int quiet;                    /* 1: print nothing but errors                        */
   int progress;                 /* 1: progress bar on stderr (CLI: when a terminal)   */
+  int resume;                   /* 1: continue the interrupted transient run in the
+                                   output directory from its checkpoint file          */
 } hfdea_run_options;
 
 /* Run the scenario's study and write its outputs.

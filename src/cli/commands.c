@@ -18,6 +18,7 @@ typedef struct cli_args {
   hfdea_override *set;
   int n_set;
   const char *output;
+  const char *resume; /* --resume DIR */
   int quiet;
   int help;
 } cli_args;
@@ -49,8 +50,8 @@ static int add_set(cli_args *a, const char *cmd, const char *arg) {
 
 /* Parse argv (argv[0] is the subcommand).  `with_run` enables -o and --quiet. */
 static int parse_args(int argc, char **argv, int with_run, cli_args *a) {
-  static const char *const run_opts[] = {"--set", "--output", "-o", "--quiet", "-q", "--help",
-                                         NULL};
+  static const char *const run_opts[] = {"--set",    "--output", "-o",     "--quiet",
+                                         "-q",       "--resume", "--help", NULL};
   static const char *const validate_opts[] = {"--set", "--help", NULL};
   const char *cmd = argv[0];
   memset(a, 0, sizeof *a);
@@ -84,6 +85,15 @@ static int parse_args(int argc, char **argv, int with_run, cli_args *a) {
       a->output = argv[++i];
     } else if (with_run && !strncmp(arg, "--output=", 9) && arg[9]) {
       a->output = arg + 9;
+    } else if (with_run && !strcmp(arg, "--resume")) {
+      if (i + 1 >= argc || !argv[i + 1][0]) {
+        fprintf(stderr, "hfdea %s: --resume needs the output directory of the interrupted run\n",
+                cmd);
+        return CLI_EXIT_BAD_INPUT;
+      }
+      a->resume = argv[++i];
+    } else if (with_run && !strncmp(arg, "--resume=", 9) && arg[9]) {
+      a->resume = arg + 9;
     } else if (with_run && (!strcmp(arg, "--quiet") || !strcmp(arg, "-q"))) {
       a->quiet = 1;
     } else {
@@ -99,6 +109,7 @@ void cli_help_run(FILE *out) {
           "\n"
           "Usage:\n"
           "  hfdea run FILE [-o DIR] [--set KEY=VALUE]... [--quiet]\n"
+          "  hfdea run FILE --resume DIR [--set KEY=VALUE]... [--quiet]\n"
           "\n"
           "The whole scenario (with every override) is checked before anything is written:\n"
           "a bad input leaves the output directory untouched. The study named by `study:`\n"
@@ -113,12 +124,18 @@ void cli_help_run(FILE *out) {
           "                       --set geometry.inner_radius=\"150 um\"\n"
           "                       --set electrodes.outer_coverage=\"[0.1, 0.9]\"\n"
           "                       (repeatable; the same checks as the file)\n"
+          "  --resume DIR         continue the interrupted transient run in DIR from\n"
+          "                       DIR/checkpoint (written every output.checkpoint_interval);\n"
+          "                       FILE and --set must give the same scenario; the run ends\n"
+          "                       with the outputs an uninterrupted run writes\n"
           "  -q, --quiet          print nothing but errors (no progress bar)\n"
           "  -h, --help           this help\n"
           "\n"
           "Examples:\n"
           "  hfdea run scenarios/fiber1-staircase.yaml\n"
           "  hfdea run scenarios/fiber1-staircase.yaml -o out/f1 --set load.prestretch=1.2\n"
+          "  hfdea run fiber.yaml -o out/f1 --set output.checkpoint_interval=\"10 s\"\n"
+          "  hfdea run fiber.yaml --resume out/f1 --set output.checkpoint_interval=\"10 s\"\n"
           "\n"
           "Exit codes:\n"
           "  0  the study finished\n"
@@ -213,13 +230,18 @@ int cli_run(int argc, char **argv) {
             "--help'.\n", a.n_files ? "one scenario at a time" : "no scenario file given",
             a.n_files);
     rc = CLI_EXIT_BAD_INPUT;
+  } else if (rc == CLI_EXIT_OK && a.resume && a.output && strcmp(a.resume, a.output) != 0) {
+    fprintf(stderr, "hfdea run: --resume %s continues in that directory; -o %s names another "
+            "(give one of them)\n", a.resume, a.output);
+    rc = CLI_EXIT_BAD_INPUT;
   } else if (rc == CLI_EXIT_OK) {
     hfdea_scenario *s = NULL;
     rc = load_one(a.files[0], &a, &s);
     if (rc == CLI_EXIT_OK) {
       hfdea_run_options opt;
       memset(&opt, 0, sizeof opt);
-      opt.output_directory = a.output;
+      opt.output_directory = a.resume ? a.resume : a.output;
+      opt.resume = a.resume != NULL;
       opt.quiet = a.quiet;
       opt.progress = isatty(fileno(stderr)) && !a.quiet;
       int st = hfdea_study_run(s, &opt);

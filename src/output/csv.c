@@ -2,7 +2,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <stdio.h>
 #include <sys/stat.h>
+#include <sys/types.h>
 
 #include "hfdea/status.h"
 #include "output/output.h"
@@ -59,6 +61,72 @@ int hfdea_csv_open(const char *path, const char *const *columns, int n_columns, 
   for (int i = 0; i < n_columns; i++) fprintf(c->f, "%s%s", i ? "," : "", columns[i]);
   fputc('\n', c->f);
   if (fflush(c->f) != 0) HFDEA_ERROR(HFDEA_ERR_IO, "cannot write %s", path);
+  *out = c;
+  return HFDEA_OK;
+}
+
+int hfdea_csv_resume(const char *path, const char *const *columns, int n_columns, long keep_rows,
+                     hfdea_csv **out) {
+  *out = NULL;
+  char tmp[4096];
+  if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp)
+    HFDEA_ERROR(HFDEA_ERR_IO, "path too long: %s", path);
+  FILE *in = fopen(path, "r");
+  if (!in) HFDEA_ERROR(HFDEA_ERR_INPUT, "cannot resume %s: %s", path, strerror(errno));
+  FILE *f = fopen(tmp, "w");
+  if (!f) {
+    const int err = errno;
+    fclose(in);
+    HFDEA_ERROR(HFDEA_ERR_IO, "cannot write %s: %s", tmp, strerror(err));
+  }
+  char *line = NULL;
+  size_t cap = 0;
+  long rows = -1; /* the header is row -1 */
+  int header_ok = 1;
+  ssize_t n;
+  while (rows < keep_rows && (n = getline(&line, &cap, in)) > 0) {
+    if (line[n - 1] != '\n') break; /* a partial last row: never kept */
+    if (rows < 0) {
+      /* the header must be this table's */
+      const char *c = line;
+      for (int i = 0; i < n_columns && header_ok; i++) {
+        const size_t len = strlen(columns[i]);
+        if (strncmp(c, columns[i], len) != 0 || c[len] != (i + 1 < n_columns ? ',' : '\n'))
+          header_ok = 0;
+        else
+          c += len + 1;
+      }
+      if (!header_ok) break;
+    }
+    fwrite(line, 1, (size_t)n, f);
+    rows++;
+  }
+  free(line);
+  fclose(in);
+  const int write_ok = fflush(f) == 0 && !ferror(f);
+  if (fclose(f) != 0 || !write_ok || !header_ok || rows < keep_rows) {
+    remove(tmp);
+    if (!header_ok) HFDEA_ERROR(HFDEA_ERR_INPUT, "cannot resume %s: its header is not the one "
+                                "this run writes", path);
+    if (rows < keep_rows)
+      HFDEA_ERROR(HFDEA_ERR_INPUT, "cannot resume %s: it has %ld complete rows, the checkpoint "
+                  "needs %ld", path, rows < 0 ? 0 : rows, keep_rows);
+    HFDEA_ERROR(HFDEA_ERR_IO, "cannot write %s", tmp);
+  }
+  if (rename(tmp, path) != 0)
+    HFDEA_ERROR(HFDEA_ERR_IO, "cannot rename %s to %s: %s", tmp, path, strerror(errno));
+  hfdea_csv *c = calloc(1, sizeof *c);
+  if (!c) HFDEA_ERROR(HFDEA_ERR_MEMORY, "csv writer");
+  c->n_columns = n_columns;
+  snprintf(c->path, sizeof c->path, "%s", path);
+  c->row_capacity = (size_t)n_columns * CSV_NUMBER_CHARS + 256;
+  c->row = malloc(c->row_capacity);
+  c->f = fopen(path, "a");
+  if (!c->row || !c->f) {
+    const int err = errno;
+    hfdea_csv_close(&c);
+    HFDEA_ERROR(HFDEA_ERR_IO, "cannot append to %s: %s", path, strerror(err));
+  }
   *out = c;
   return HFDEA_OK;
 }

@@ -20,6 +20,13 @@ typedef struct hfdea_csv hfdea_csv;
  *   out       out  writer (hfdea_csv_close) */
 int hfdea_csv_open(const char *path, const char *const *columns, int n_columns, hfdea_csv **out);
 
+/* Continue a table an interrupted run wrote: keep its header (which must be
+ * `columns`) and its first `keep_rows` complete rows, drop the rest (written
+ * to a temporary file and renamed into place), and append from there.
+ * HFDEA_ERR_INPUT if the file is missing, has another header or fewer rows. */
+int hfdea_csv_resume(const char *path, const char *const *columns, int n_columns, long keep_rows,
+                     hfdea_csv **out);
+
 /* Append one row of numbers (`%.17g`, C locale) and flush it. */
 int hfdea_csv_row(hfdea_csv *c, const double *values);
 

@@ -55,6 +55,9 @@ struct hfdea_transient {
   SUNLinearSolver LS;
   double t;
   double residual_seconds, jacobian_seconds, wall_seconds;
+  /* IDA counters of the integrators before the last (re)initialization:
+   * IDAReInit and a restart zero IDA's own counters */
+  long base_steps, base_res, base_jac, base_nni, base_ncf, base_netf;
 };
 
 /* Map an extended index (static < n, internal >= n) to a y index. */
@@ -329,6 +332,45 @@ static int initial_state(hfdea_transient *tr, const double *x0) {
   return HFDEA_OK;
 }
 
+/* A fresh KLU solver and IDA integrator at (tr->t, y, y'), with the same
+ * settings every time: the initial creation and every restart go through
+ * here, so a restarted integration is the same computation whether the
+ * state came from memory or from a checkpoint file. */
+static int integrator_setup(hfdea_transient *tr) {
+  const hfdea_transient_params *prm = &tr->prm;
+  int ok = (tr->LS = SUNLinSol_KLU(tr->y, tr->J, tr->ctx)) != NULL;
+  /* AMD on A + Aᵀ suits the structurally symmetric FEM matrix far better
+   * than SUNDIALS' default COLAMD: much less fill, faster refactorizations */
+  if (ok) ok = SUNLinSol_KLUSetOrdering(tr->LS, HFDEA_KLU_ORDERING_AMD) == SUNLS_SUCCESS;
+  if (ok) ok = (tr->ida = IDACreate(tr->ctx)) != NULL;
+  if (ok) ok = IDAInit(tr->ida, dae_residual, tr->t, tr->y, tr->yp) == IDA_SUCCESS;
+  if (ok) ok = IDASVtolerances(tr->ida, prm->rtol, tr->atol) == IDA_SUCCESS;
+  if (ok) ok = IDASetUserData(tr->ida, tr) == IDA_SUCCESS;
+  if (ok) ok = IDASetId(tr->ida, tr->id) == IDA_SUCCESS;
+  if (ok) ok = IDASetSuppressAlg(tr->ida, SUNTRUE) == IDA_SUCCESS;
+  if (ok) ok = IDASetLinearSolver(tr->ida, tr->LS, tr->J) == IDA_SUCCESS;
+  if (ok) ok = IDASetJacFn(tr->ida, dae_jacobian) == IDA_SUCCESS;
+  if (ok) ok = IDASetMaxNumSteps(tr->ida, IDA_MAX_STEPS) == IDA_SUCCESS;
+  if (ok) ok = IDASetErrHandlerFn(tr->ida, ida_silent, NULL) == IDA_SUCCESS;
+  if (ok && prm->max_step > 0.0) ok = IDASetMaxStep(tr->ida, prm->max_step) == IDA_SUCCESS;
+  if (ok && prm->breakdown_field > 0.0)
+    ok = IDARootInit(tr->ida, 1, breakdown_root) == IDA_SUCCESS;
+  if (!ok) HFDEA_ERROR(HFDEA_ERR_MEMORY, "setting up IDA/KLU at t = %g s", tr->t);
+  return HFDEA_OK;
+}
+
+/* Add IDA's counters to the base before they are zeroed. */
+static void accumulate_counters(hfdea_transient *tr) {
+  long v;
+  if (!tr->ida) return;
+  if (IDAGetNumSteps(tr->ida, &v) == IDA_SUCCESS) tr->base_steps += v;
+  if (IDAGetNumResEvals(tr->ida, &v) == IDA_SUCCESS) tr->base_res += v;
+  if (IDAGetNumJacEvals(tr->ida, &v) == IDA_SUCCESS) tr->base_jac += v;
+  if (IDAGetNumNonlinSolvIters(tr->ida, &v) == IDA_SUCCESS) tr->base_nni += v;
+  if (IDAGetNumNonlinSolvConvFails(tr->ida, &v) == IDA_SUCCESS) tr->base_ncf += v;
+  if (IDAGetNumErrTestFails(tr->ida, &v) == IDA_SUCCESS) tr->base_netf += v;
+}
+
 int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
                            const hfdea_transient_params *prm, hfdea_transient **out) {
   *out = NULL;
@@ -367,23 +409,7 @@ int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
   if (ok) ok = (tr->id = N_VNew_Serial(tr->N, tr->ctx)) != NULL;
   if (ok) ok = initial_state(tr, x0) == HFDEA_OK;
   if (ok) ok = (tr->J = SUNSparseMatrix(tr->N, tr->N, tr->pattern.nnz, CSC_MAT, tr->ctx)) != NULL;
-  if (ok) ok = (tr->LS = SUNLinSol_KLU(tr->y, tr->J, tr->ctx)) != NULL;
-  /* AMD on A + Aᵀ suits the structurally symmetric FEM matrix far better
-   * than SUNDIALS' default COLAMD: much less fill, faster refactorizations */
-  if (ok) ok = SUNLinSol_KLUSetOrdering(tr->LS, HFDEA_KLU_ORDERING_AMD) == SUNLS_SUCCESS;
-  if (ok) ok = (tr->ida = IDACreate(tr->ctx)) != NULL;
-  if (ok) ok = IDAInit(tr->ida, dae_residual, t0, tr->y, tr->yp) == IDA_SUCCESS;
-  if (ok) ok = IDASVtolerances(tr->ida, prm->rtol, tr->atol) == IDA_SUCCESS;
-  if (ok) ok = IDASetUserData(tr->ida, tr) == IDA_SUCCESS;
-  if (ok) ok = IDASetId(tr->ida, tr->id) == IDA_SUCCESS;
-  if (ok) ok = IDASetSuppressAlg(tr->ida, SUNTRUE) == IDA_SUCCESS;
-  if (ok) ok = IDASetLinearSolver(tr->ida, tr->LS, tr->J) == IDA_SUCCESS;
-  if (ok) ok = IDASetJacFn(tr->ida, dae_jacobian) == IDA_SUCCESS;
-  if (ok) ok = IDASetMaxNumSteps(tr->ida, IDA_MAX_STEPS) == IDA_SUCCESS;
-  if (ok) ok = IDASetErrHandlerFn(tr->ida, ida_silent, NULL) == IDA_SUCCESS;
-  if (ok && prm->max_step > 0.0) ok = IDASetMaxStep(tr->ida, prm->max_step) == IDA_SUCCESS;
-  if (ok && prm->breakdown_field > 0.0)
-    ok = IDARootInit(tr->ida, 1, breakdown_root) == IDA_SUCCESS;
+  if (ok) ok = integrator_setup(tr) == HFDEA_OK;
   if (!ok) {
     hfdea_transient_free(&tr);
     if (rc != HFDEA_OK) return rc;
@@ -437,6 +463,7 @@ int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached
 }
 
 int hfdea_transient_reinit_jump(hfdea_transient *tr) {
+  accumulate_counters(tr);
   if (IDAReInit(tr->ida, tr->t, tr->y, tr->yp) != IDA_SUCCESS)
     HFDEA_ERROR(HFDEA_ERR_INTERNAL, "IDAReInit failed at t = %g s", tr->t);
   /* look ahead a short time for the consistent algebraic state after the jump */
@@ -501,11 +528,57 @@ void hfdea_transient_get_stats(const hfdea_transient *tr, hfdea_transient_stats 
     IDAGetLastStep(tr->ida, &st->last_step);
     IDAGetLastOrder(tr->ida, &st->last_order);
   }
+  st->steps += tr->base_steps;
+  st->residual_evals += tr->base_res;
+  st->jacobian_evals += tr->base_jac;
+  st->nonlinear_iterations += tr->base_nni;
+  st->nonlinear_failures += tr->base_ncf;
+  st->error_test_failures += tr->base_netf;
   st->residual_seconds = tr->residual_seconds;
   st->jacobian_seconds = tr->jacobian_seconds;
   st->wall_seconds = tr->wall_seconds;
   st->n_state = (long)tr->N;
   st->nnz = (long)tr->pattern.nnz;
+}
+
+int hfdea_transient_restart(hfdea_transient *tr) {
+  accumulate_counters(tr);
+  if (tr->ida) IDAFree(&tr->ida);
+  if (tr->LS) SUNLinSolFree(tr->LS);
+  tr->LS = NULL;
+  HFDEA_CALL(integrator_setup(tr));
+  return HFDEA_OK;
+}
+
+int hfdea_transient_get_state(const hfdea_transient *tr, double *t, const double **y,
+                              const double **yp) {
+  *t = tr->t;
+  *y = N_VGetArrayPointer(tr->y);
+  *yp = N_VGetArrayPointer(tr->yp);
+  return HFDEA_OK;
+}
+
+int hfdea_transient_set_state(hfdea_transient *tr, double t, const double *y, const double *yp,
+                              const hfdea_transient_stats *counters) {
+  for (hfdea_index i = 0; i < tr->N; i++)
+    if (!isfinite(y[i]) || !isfinite(yp[i]))
+      HFDEA_ERROR(HFDEA_ERR_INPUT, "state value %ld is not finite", (long)i);
+  memcpy(N_VGetArrayPointer(tr->y), y, sizeof(double) * (size_t)tr->N);
+  memcpy(N_VGetArrayPointer(tr->yp), yp, sizeof(double) * (size_t)tr->N);
+  tr->t = t;
+  HFDEA_CALL(hfdea_transient_restart(tr));
+  /* the counters and timings of the run so far replace those of the
+   * integrator that was created only to be restarted */
+  tr->base_steps = counters->steps;
+  tr->base_res = counters->residual_evals;
+  tr->base_jac = counters->jacobian_evals;
+  tr->base_nni = counters->nonlinear_iterations;
+  tr->base_ncf = counters->nonlinear_failures;
+  tr->base_netf = counters->error_test_failures;
+  tr->residual_seconds = counters->residual_seconds;
+  tr->jacobian_seconds = counters->jacobian_seconds;
+  tr->wall_seconds = counters->wall_seconds;
+  return HFDEA_OK;
 }
 
 void hfdea_transient_free(hfdea_transient **ptr) {

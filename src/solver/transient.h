@@ -69,6 +69,26 @@ int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached
  * unknowns and all derivatives are recomputed (IDAReInit + IDACalcIC). */
 int hfdea_transient_reinit_jump(hfdea_transient *tr);
 
+/* Restart the integration at the current (t, y, y'): a fresh IDA and KLU
+ * with the same settings (order 1, a new initial step, a new factorization).
+ * The transient study restarts at every checkpoint time, written or not, so
+ * that a run resumed from a checkpoint repeats the uninterrupted run bit for
+ * bit.  The statistics keep counting across restarts. */
+int hfdea_transient_restart(hfdea_transient *tr);
+
+/* The current time and DAE state (hfdea_transient_size values each,
+ * borrowed: valid until the next advance). */
+int hfdea_transient_get_state(const hfdea_transient *tr, double *t, const double **y,
+                              const double **yp);
+
+/* Replace the state by (t, y, y') of a checkpoint and restart there.
+ *   y, yp     in  hfdea_transient_size values each (copied; finite, else
+ *                 HFDEA_ERR_INPUT)
+ *   counters  in  statistics of the run up to t (steps, evaluations,
+ *                 failures, seconds) that the totals continue from */
+int hfdea_transient_set_state(hfdea_transient *tr, double t, const double *y, const double *yp,
+                              const hfdea_transient_stats *counters);
+
 /* Observables at the current time. */
 int hfdea_transient_observe(hfdea_transient *tr, hfdea_transient_observables *out);
 

@@ -26,11 +26,17 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
     HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
                 "compare: (measured points to overlay and score) is not available in hfdea %s "
                 "yet; remove it from the scenario", hfdea_version());
-  if (s->output.checkpoint_interval > 0.0)
+  /* checkpoints hold an integrator state: only a transient study has one */
+  if (s->output.checkpoint_interval > 0.0 && s->study != HFDEA_STUDY_TRANSIENT)
     HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
-                "output.checkpoint_interval: checkpoints are not available in hfdea %s yet; "
-                "set it to 0", hfdea_version());
-  HFDEA_CALL(hfdea_output_mkdir(dir));
+                "output.checkpoint_interval: checkpoints are written by transient studies only "
+                "(this one is '%s'); set it to 0", hfdea_study_name(s->study));
+  if (opt->resume && s->study != HFDEA_STUDY_TRANSIENT)
+    HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
+                "--resume continues a transient study from its checkpoint; this scenario's "
+                "study is '%s'", hfdea_study_name(s->study));
+  /* a resumed run continues in an existing directory (its checkpoint says) */
+  if (!opt->resume) HFDEA_CALL(hfdea_output_mkdir(dir));
   switch (s->study) {
     case HFDEA_STUDY_STATIC: HFDEA_CALL(hfdea_study_static(s, dir, opt)); break;
     case HFDEA_STUDY_TRANSIENT: HFDEA_CALL(hfdea_study_transient(s, dir, opt)); break;

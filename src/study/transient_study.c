@@ -11,7 +11,9 @@
 #include "core/constants.h"
 #include "hfdea/status.h"
 #include "output/output.h"
+#include "output/vtk.h"
 #include "solver/transient.h"
+#include "study/checkpoint.h"
 #include "study/source.h"
 #include "study/study_impl.h"
 
@@ -45,6 +47,18 @@ typedef struct transient_run {
   double *x_ref;             /* static state at t = 0 (plots) */
   hfdea_fields fields;       /* VTK snapshots                 */
   const char *dir;
+  /* position in the protocol: what a checkpoint saves */
+  int b;                     /* breakpoint being approached             */
+  long k_out;                /* next history time k_out * interval      */
+  int k_field;               /* next output.fields time                 */
+  long k_ck;                 /* next checkpoint time k_ck * interval    */
+  double t;                  /* s, time reached                         */
+  char *scenario_text;       /* resolved scenario (checkpoints)         */
+  size_t scenario_length;
+  hfdea_checkpoint resume;   /* the checkpoint resumed from (resumed)   */
+  int resumed;
+  int started;               /* the outputs are open and the run under way */
+  long checkpoints_written;
 } transient_run;
 
 static double source_voltage(void *ctx, double t) {
@@ -118,51 +132,102 @@ static int snapshot(transient_run *r, double t) {
                                hfdea_transient_static_state(r->tr), t);
 }
 
+/* Write <dir>/checkpoint: the state at the current time (just restarted)
+ * and the position in the protocol and in the output files. */
+static int write_checkpoint(transient_run *r) {
+  char path[HFDEA_PATH_LEN + 32];
+  HFDEA_CALL(hfdea_output_path(path, sizeof path, r->dir, HFDEA_CHECKPOINT_FILE));
+  double t;
+  const double *y, *yp;
+  HFDEA_CALL(hfdea_transient_get_state(r->tr, &t, &y, &yp));
+  hfdea_checkpoint c = {
+      .scenario = r->scenario_text,
+      .scenario_length = r->scenario_length,
+      .n_state = (long)hfdea_transient_size(r->tr),
+      .t = t,
+      .breakpoint = r->b,
+      .next_output = r->k_out,
+      .next_field = r->k_field,
+      .next_checkpoint = r->k_ck,
+      .history_rows = r->history_rows,
+      .steady_rows = r->steady_rows,
+      .n_fields = r->fields.n,
+      .field_stamps = r->fields.stamps,
+      /* the writer only reads the arrays */
+      .y = (double *)y,
+      .yp = (double *)yp};
+  hfdea_transient_get_stats(r->tr, &c.stats);
+  HFDEA_CALL(hfdea_checkpoint_write(path, &c));
+  r->checkpoints_written++;
+  return HFDEA_OK;
+}
+
+/* Integrate the protocol from the current position (t = 0, or a checkpoint).
+ * The segments end at breakpoints and, with output.checkpoint_interval, at
+ * every checkpoint time, where the integrator is restarted and the
+ * checkpoint written: a resumed run restarts at the same times from the same
+ * state, so it repeats the uninterrupted run exactly. */
 static int integrate(transient_run *r) {
   const hfdea_scenario *s = r->s;
   const hfdea_breakpoint *bp;
   const int nbp = hfdea_source_breakpoints(r->source, &bp);
   const double dt = s->output.history_interval, t_end = hfdea_source_end(r->source);
+  const double ci = s->output.checkpoint_interval;
   const int timed = s->output.fields == HFDEA_FIELDS_TIMES;
-  long k_out = 1;
-  int k_field = 0;
-  double t = 0.0;
-  HFDEA_CALL(write_history(r));
-  for (int b = 0; b < nbp; b++) {
-    HFDEA_CALL(hfdea_transient_set_stop(r->tr, bp[b].t));
-    while (t < bp[b].t) {
-      const double next = k_out * dt;
-      double tout = fmin(next, bp[b].t);
-      const int field_due = timed && k_field < s->output.n_field_times &&
-                            s->output.field_times[k_field] <= tout;
-      if (field_due) tout = s->output.field_times[k_field];
-      int rc = hfdea_transient_advance(r->tr, tout, &t);
+  if (!r->resumed) {
+    r->b = 0;
+    r->k_out = 1;
+    r->k_field = 0;
+    r->k_ck = 1;
+    r->t = 0.0;
+    HFDEA_CALL(write_history(r));
+  }
+  while (r->b < nbp) {
+    const hfdea_breakpoint *B = &bp[r->b];
+    const double t_ck = ci > 0.0 ? (double)r->k_ck * ci : INFINITY;
+    const double seg_end = fmin(B->t, t_ck);
+    HFDEA_CALL(hfdea_transient_set_stop(r->tr, seg_end));
+    while (r->t < seg_end) {
+      const double next = (double)r->k_out * dt;
+      double tout = fmin(next, seg_end);
+      const int field_due = timed && r->k_field < s->output.n_field_times &&
+                            s->output.field_times[r->k_field] <= tout;
+      if (field_due) tout = s->output.field_times[r->k_field];
+      int rc = hfdea_transient_advance(r->tr, tout, &r->t);
       if (rc != HFDEA_OK) {
         r->event = rc;
-        r->event_time = t;
+        r->event_time = r->t;
         snprintf(r->event_message, sizeof r->event_message, "%s", hfdea_error_message());
         write_history(r); /* the state where it stopped */
         return rc;
       }
-      if (field_due && t >= tout) {
-        HFDEA_CALL(snapshot(r, t));
-        k_field++;
+      if (field_due && r->t >= tout) {
+        HFDEA_CALL(snapshot(r, r->t));
+        r->k_field++;
       }
-      if (t >= next - OUTPUT_TIME_TOL * dt) {
+      if (r->t >= next - OUTPUT_TIME_TOL * dt) {
         HFDEA_CALL(write_history(r));
-        k_out++;
+        r->k_out++;
       }
-      progress(r, t, t_end, 0);
+      progress(r, r->t, t_end, 0);
     }
-    if (bp[b].dwell_end) {
-      HFDEA_CALL(write_steady(r, bp[b].level));
-      if (s->output.fields == HFDEA_FIELDS_STEPS) HFDEA_CALL(snapshot(r, t));
+    if (r->t >= B->t) {
+      if (B->dwell_end) {
+        HFDEA_CALL(write_steady(r, B->level));
+        if (s->output.fields == HFDEA_FIELDS_STEPS) HFDEA_CALL(snapshot(r, r->t));
+      }
+      if (B->jump) HFDEA_CALL(hfdea_transient_reinit_jump(r->tr));
+      r->b++;
     }
-    if (bp[b].jump) HFDEA_CALL(hfdea_transient_reinit_jump(r->tr));
+    if (r->t >= t_ck) {
+      r->k_ck++;
+      HFDEA_CALL(hfdea_transient_restart(r->tr));
+      HFDEA_CALL(write_checkpoint(r));
+    }
   }
-  progress(r, t, t_end, 1);
+  progress(r, r->t, t_end, 1);
   if (s->output.fields == HFDEA_FIELDS_END || (timed && s->output.fields_end))
-    HFDEA_CALL(snapshot(r, t));
+    HFDEA_CALL(snapshot(r, r->t));
   return HFDEA_OK;
 }
 
@@ -211,6 +276,16 @@ static int write_summary(FILE *f, void *ctx) {
   hfdea_json_key(&j, "wall_seconds");
   hfdea_json_number(&j, hfdea_wall_clock() - r->wall_start);
   hfdea_json_close_object(&j);
+  if (r->s->output.checkpoint_interval > 0.0) {
+    hfdea_json_key(&j, "checkpoints");
+    hfdea_json_object(&j);
+    hfdea_json_key(&j, "interval_s");
+    hfdea_json_number(&j, r->s->output.checkpoint_interval);
+    hfdea_json_key(&j, "resumed_from_s");
+    if (r->resumed) hfdea_json_number(&j, r->resume.t);
+    else hfdea_json_raw(&j, "null");
+    hfdea_json_close_object(&j);
+  }
   hfdea_json_key(&j, "events");
   hfdea_json_array(&j);
   if (r->event) {
@@ -232,6 +307,64 @@ static int write_summary(FILE *f, void *ctx) {
   return rc == HFDEA_OK && !ferror(f) ? HFDEA_OK : HFDEA_ERR_IO;
 }
 
+/* The field snapshots written before the checkpoint, named as fields.c
+ * names them (fields/NNNN.vtu in order), and fields.pvd listing just those. */
+static int resume_fields(transient_run *r) {
+  const long n = r->resume.n_fields;
+  if (n == 0) return HFDEA_OK;
+  hfdea_fields *f = &r->fields;
+  f->stamps = malloc(sizeof(double) * (size_t)n);
+  f->files = calloc((size_t)n, sizeof(char *));
+  if (!f->stamps || !f->files) HFDEA_ERROR(HFDEA_ERR_MEMORY, "field list");
+  f->cap = (int)n;
+  for (long k = 0; k < n; k++) {
+    char rel[32];
+    snprintf(rel, sizeof rel, "fields/%04ld.vtu", k);
+    f->files[k] = strdup(rel);
+    if (!f->files[k]) HFDEA_ERROR(HFDEA_ERR_MEMORY, "field list");
+    f->stamps[k] = r->resume.field_stamps[k];
+    f->n++;
+  }
+  char path[HFDEA_PATH_LEN + 32];
+  HFDEA_CALL(hfdea_output_path(path, sizeof path, r->dir, "fields.pvd"));
+  HFDEA_CALL(hfdea_pvd_write(path, f->stamps, (const char *const *)f->files, f->n));
+  return HFDEA_OK;
+}
+
+/* Put the checkpointed state and position into the run. */
+static int resume_state(transient_run *r) {
+  const hfdea_checkpoint *c = &r->resume;
+  const hfdea_breakpoint *bp;
+  const int nbp = hfdea_source_breakpoints(r->source, &bp);
+  if (c->n_state != (long)hfdea_transient_size(r->tr) || c->breakpoint > nbp ||
+      c->next_field > r->s->output.n_field_times)
+    HFDEA_ERROR(HFDEA_ERR_INPUT,
+                "%s/%s: the checkpoint does not fit this model (state of %ld values, the model "
+                "has %ld; breakpoint %ld of %d)", r->dir, HFDEA_CHECKPOINT_FILE, c->n_state,
+                (long)hfdea_transient_size(r->tr), c->breakpoint, nbp);
+  HFDEA_CALL(hfdea_transient_set_state(r->tr, c->t, c->y, c->yp, &c->stats));
+  r->t = c->t;
+  r->b = (int)c->breakpoint;
+  r->k_out = c->next_output;
+  r->k_field = (int)c->next_field;
+  r->k_ck = c->next_checkpoint;
+  r->history_rows = c->history_rows;
+  r->steady_rows = c->steady_rows;
+  HFDEA_CALL(resume_fields(r));
+  return HFDEA_OK;
+}
+
+/* Read <dir>/checkpoint and check it belongs to this scenario, before
+ * anything is computed or written. */
+static int load_checkpoint(transient_run *r) {
+  char path[HFDEA_PATH_LEN + 32];
+  HFDEA_CALL(hfdea_output_path(path, sizeof path, r->dir, HFDEA_CHECKPOINT_FILE));
+  HFDEA_CALL(hfdea_checkpoint_read(path, &r->resume));
+  HFDEA_CALL(hfdea_checkpoint_match(&r->resume, path, r->scenario_text, r->scenario_length));
+  r->resumed = 1;
+  return HFDEA_OK;
+}
+
 static int run(transient_run *r, const char *dir) {
   const hfdea_scenario *s = r->s;
   char path[HFDEA_PATH_LEN + 32];
@@ -239,6 +372,9 @@ static int run(transient_run *r, const char *dir) {
     HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
                 "model 'analytic' is quasi-static: a transient study needs model "
                 "'axisymmetric' or 'long-fiber' (or use study 'static')");
+  if (s->output.checkpoint_interval > 0.0 || r->opt->resume)
+    HFDEA_CALL(hfdea_checkpoint_scenario_text(s, &r->scenario_text, &r->scenario_length));
+  if (r->opt->resume) HFDEA_CALL(load_checkpoint(r));
   HFDEA_CALL(hfdea_source_create(&s->protocol, &r->source));
   HFDEA_CALL(hfdea_equilibrium_create(s, &r->eq));
   HFDEA_CALL(initial_state(r));
@@ -258,10 +394,20 @@ static int run(transient_run *r, const char *dir) {
   if (!r->x_ref) HFDEA_ERROR(HFDEA_ERR_MEMORY, "initial state");
   memcpy(r->x_ref, hfdea_equilibrium_state(r->eq), sizeof(double) * (size_t)m->n);
   HFDEA_CALL(hfdea_transient_create(m, r->x_ref, 0.0, &prm, &r->tr));
-  HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "history.csv"));
-  HFDEA_CALL(hfdea_csv_open(path, history_columns, N_HISTORY, &r->history));
-  HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "steady.csv"));
-  HFDEA_CALL(hfdea_csv_open(path, hfdea_steady_columns, HFDEA_STEADY_COLUMNS, &r->steady));
+  if (r->resumed) {
+    HFDEA_CALL(resume_state(r));
+    HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "history.csv"));
+    HFDEA_CALL(hfdea_csv_resume(path, history_columns, N_HISTORY, r->history_rows, &r->history));
+    HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "steady.csv"));
+    HFDEA_CALL(hfdea_csv_resume(path, hfdea_steady_columns, HFDEA_STEADY_COLUMNS,
+                                r->steady_rows, &r->steady));
+  } else {
+    HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "history.csv"));
+    HFDEA_CALL(hfdea_csv_open(path, history_columns, N_HISTORY, &r->history));
+    HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "steady.csv"));
+    HFDEA_CALL(hfdea_csv_open(path, hfdea_steady_columns, HFDEA_STEADY_COLUMNS, &r->steady));
+  }
+  r->started = 1;
   HFDEA_CALL(integrate(r));
   return HFDEA_OK;
 }
@@ -275,7 +421,9 @@ int hfdea_study_transient(const hfdea_scenario *s, const char *dir, const hfdea_
   else hfdea_csv_close(&r.steady);
   if (rc == HFDEA_OK) rc = crc;
   r.status = hfdea_status_exit_code(rc);
-  if (s->output.plots && r.history_rows > 1) {
+  /* a resume refused before it started leaves the directory as it was */
+  const int report = !r.resumed || r.started;
+  if (report && s->output.plots && r.history_rows > 1) {
     hfdea_study_plot_warn(hfdea_study_plot_history(s, dir));
     if (r.steady_rows > 0) hfdea_study_plot_warn(hfdea_study_plot_steady(s, dir));
     if (r.tr && r.x_ref) {
@@ -288,9 +436,12 @@ int hfdea_study_transient(const hfdea_scenario *s, const char *dir, const hfdea_
   }
   char path[HFDEA_PATH_LEN + 32];
   int src = hfdea_output_path(path, sizeof path, dir, "summary.json");
-  if (src == HFDEA_OK && r.eq) src = hfdea_output_write_atomic(path, write_summary, &r);
+  if (src == HFDEA_OK && r.eq && report)
+    src = hfdea_output_write_atomic(path, write_summary, &r);
   hfdea_transient_free(&r.tr);
   free(r.x_ref);
+  free(r.scenario_text);
+  hfdea_checkpoint_release(&r.resume);
   hfdea_fields_release(&r.fields);
   hfdea_equilibrium_free(&r.eq);
   hfdea_source_free(&r.source);
