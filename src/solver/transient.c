@@ -22,6 +22,16 @@
 /* Relative step of the directional derivative that gives the current (1). */
 #define CURRENT_FD_STEP 1e-6
 enum { IDA_MAX_STEPS = 1000000 };
+/* IDA is called for at most this many steps at a time, so that a stalled
+ * integration is seen long before IDA_MAX_STEPS: continuing a call that ran
+ * out of steps is the same computation as one longer call. */
+enum { IDA_STEP_CHUNK = 10000 };
+/* A chunk of steps that advances less than this (s) has stalled: the fastest
+ * motion the models resolve (the wall's own damped vibration) takes
+ * microseconds, so an average step below 1e-13 s means the state is running
+ * into a singularity (the wall collapsing past pull-in, an element about to
+ * invert) that smaller and smaller steps chase without end. */
+#define IDA_STALL_ADVANCE 1e-9
 
 struct hfdea_transient {
   hfdea_model *model;
@@ -350,7 +360,7 @@ static int integrator_setup(hfdea_transient *tr) {
   if (ok) ok = IDASetSuppressAlg(tr->ida, SUNTRUE) == IDA_SUCCESS;
   if (ok) ok = IDASetLinearSolver(tr->ida, tr->LS, tr->J) == IDA_SUCCESS;
   if (ok) ok = IDASetJacFn(tr->ida, dae_jacobian) == IDA_SUCCESS;
-  if (ok) ok = IDASetMaxNumSteps(tr->ida, IDA_MAX_STEPS) == IDA_SUCCESS;
+  if (ok) ok = IDASetMaxNumSteps(tr->ida, IDA_STEP_CHUNK) == IDA_SUCCESS;
   if (ok) ok = IDASetErrHandlerFn(tr->ida, ida_silent, NULL) == IDA_SUCCESS;
   if (ok && prm->max_step > 0.0) ok = IDASetMaxStep(tr->ida, prm->max_step) == IDA_SUCCESS;
   if (ok && prm->breakdown_field > 0.0)
@@ -441,23 +451,64 @@ static const char *ida_flag_text(int flag) {
   }
 }
 
+/* What to try after IDA flag `flag`. */
+static const char *ida_flag_hint(int flag) {
+  switch (flag) {
+    case IDA_TOO_MUCH_ACC:
+      return "loosen solver.rtol and solver.atol (they ask for more digits than double precision "
+             "holds)";
+    case IDA_TOO_MUCH_WORK:
+    case IDA_ERR_FAIL:
+    case IDA_CONV_FAIL:
+    case IDA_REP_RES_ERR:
+      return "if the voltage is above the pull-in voltage (see a static study of the same "
+             "scenario) the wall collapses and the run cannot go on: lower protocol.max or set "
+             "material.breakdown_field; otherwise give a finite protocol.rise_time or a smaller "
+             "solver.max_step";
+    case IDA_LSETUP_FAIL:
+    case IDA_LSOLVE_FAIL:
+      return "the Jacobian became singular, as at an instability: check the load and the "
+             "voltage against a static study of the same scenario";
+    default:
+      return "try a smaller solver.rtol or solver.max_step, or a finite protocol.rise_time";
+  }
+}
+
 int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached) {
   const double t0 = hfdea_wall_clock();
-  double tret = tr->t;
-  int flag = IDASolve(tr->ida, t_out, &tret, tr->y, tr->yp, IDA_NORMAL);
+  double tret = tr->t, t_chunk = tr->t;
+  long steps = 0;
+  int flag, stalled = 0;
+  for (;;) {
+    flag = IDASolve(tr->ida, t_out, &tret, tr->y, tr->yp, IDA_NORMAL);
+    if (flag != IDA_TOO_MUCH_WORK) break;
+    steps += IDA_STEP_CHUNK;
+    stalled = tret - t_chunk < IDA_STALL_ADVANCE;
+    if (stalled || steps >= IDA_MAX_STEPS) break;
+    t_chunk = tret;
+  }
   tr->wall_seconds += hfdea_wall_clock() - t0;
   tr->t = tret;
   *t_reached = tret;
   if (flag == IDA_ROOT_RETURN)
     HFDEA_ERROR(HFDEA_ERR_PHYSICS,
                 "dielectric breakdown at t = %.9g s: the true field reached the breakdown field "
-                "%.4g V/m", tret, tr->prm.breakdown_field);
+                "%.4g V/m. To see past it, raise or remove material.breakdown_field", tret,
+                tr->prm.breakdown_field);
+  if (stalled) {
+    double h = 0.0;
+    IDAGetLastStep(tr->ida, &h);
+    HFDEA_ERROR(HFDEA_ERR_PHYSICS,
+                "the transient integration stalled at t = %.9g s: %d steps advanced less than "
+                "%g s (last step %.3g s), as when the wall collapses (electromechanical "
+                "instability) or an element is about to invert. Try: %s.", tret, IDA_STEP_CHUNK,
+                IDA_STALL_ADVANCE, h, ida_flag_hint(IDA_TOO_MUCH_WORK));
+  }
   if (flag < 0) {
     const int physical = flag == IDA_REP_RES_ERR;
     HFDEA_ERROR(physical ? HFDEA_ERR_PHYSICS : HFDEA_ERR_SOLVER,
-                "the transient integration stopped at t = %.9g s: %s (IDA flag %d). Try a smaller "
-                "solver.rtol or solver.max_step, a finite protocol.rise_time, or check the load.",
-                tret, ida_flag_text(flag), flag);
+                "the transient integration stopped at t = %.9g s: %s (IDA flag %d). Try: %s.",
+                tret, ida_flag_text(flag), flag, ida_flag_hint(flag));
   }
   return HFDEA_OK;
 }

@@ -198,8 +198,11 @@ static int integrate(transient_run *r) {
         r->event = rc;
         r->event_time = r->t;
         snprintf(r->event_message, sizeof r->event_message, "%s", hfdea_error_message());
-        write_history(r); /* the state where it stopped */
-        return rc;
+        /* the state where it stopped, if it can still be evaluated (a
+         * collapsed wall may not be); the event alone is reported */
+        write_history(r);
+        hfdea_error_clear();
+        return hfdea_error_push(rc, __FILE__, __LINE__, __func__, "%s", r->event_message);
       }
       if (field_due && r->t >= tout) {
         HFDEA_CALL(snapshot(r, r->t));
