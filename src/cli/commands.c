@@ -248,6 +248,10 @@ int cli_run(int argc, char **argv) {
       if (st != HFDEA_OK) {
         hfdea_error_print(stderr);
         rc = hfdea_status_exit_code(st);
+        if (st == HFDEA_ERR_MEMORY)
+          fprintf(stderr, "hfdea run: out of memory. Try a coarser mesh (mesh.radial_elements, "
+                  "mesh.axial_elements) or a machine with more memory; the outputs written so "
+                  "far are kept.\n");
       }
     }
     hfdea_scenario_free(&s);

@@ -618,17 +618,14 @@ int hfdea_transient_set_state(hfdea_transient *tr, double t, const double *y, co
   memcpy(N_VGetArrayPointer(tr->yp), yp, sizeof(double) * (size_t)tr->N);
   tr->t = t;
   HFDEA_CALL(hfdea_transient_restart(tr));
-  /* the counters and timings of the run so far replace those of the
-   * integrator that was created only to be restarted */
+  /* the counters of the run so far replace those of the integrator that
+   * was created only to be restarted (wall times count from here) */
   tr->base_steps = counters->steps;
   tr->base_res = counters->residual_evals;
   tr->base_jac = counters->jacobian_evals;
   tr->base_nni = counters->nonlinear_iterations;
   tr->base_ncf = counters->nonlinear_failures;
   tr->base_netf = counters->error_test_failures;
-  tr->residual_seconds = counters->residual_seconds;
-  tr->jacobian_seconds = counters->jacobian_seconds;
-  tr->wall_seconds = counters->wall_seconds;
   return HFDEA_OK;
 }
 

@@ -85,7 +85,8 @@ int hfdea_transient_get_state(const hfdea_transient *tr, double *t, const double
  *   y, yp     in  hfdea_transient_size values each (copied; finite, else
  *                 HFDEA_ERR_INPUT)
  *   counters  in  statistics of the run up to t (steps, evaluations,
- *                 failures, seconds) that the totals continue from */
+ *                 failures) that the totals continue from; the seconds
+ *                 are not used (wall times count from the restart) */
 int hfdea_transient_set_state(hfdea_transient *tr, double t, const double *y, const double *yp,
                               const hfdea_transient_stats *counters);
 

@@ -74,6 +74,7 @@ static int serialize(const hfdea_checkpoint *c, char **buf, size_t *len) {
   put(f, c->scenario, c->scenario_length);
   put_i64(f, c->n_state);
   put_f64(f, c->t);
+  put_f64(f, c->history_t);
   const long progress[] = {c->breakpoint,   c->next_output, c->next_field, c->next_checkpoint,
                            c->history_rows, c->steady_rows, c->n_fields};
   for (size_t i = 0; i < sizeof progress / sizeof progress[0]; i++) put_i64(f, progress[i]);
@@ -82,9 +83,6 @@ static int serialize(const hfdea_checkpoint *c, char **buf, size_t *len) {
                            st->nonlinear_iterations, st->nonlinear_failures,
                            st->error_test_failures};
   for (size_t i = 0; i < sizeof counters / sizeof counters[0]; i++) put_i64(f, counters[i]);
-  put_f64(f, st->residual_seconds);
-  put_f64(f, st->jacobian_seconds);
-  put_f64(f, st->wall_seconds);
   for (long k = 0; k < c->n_fields; k++) put_f64(f, c->field_stamps[k]);
   put(f, c->y, sizeof(double) * (size_t)c->n_state);
   put(f, c->yp, sizeof(double) * (size_t)c->n_state);
@@ -225,6 +223,7 @@ static int parse(const char *path, const unsigned char *buf, size_t len, hfdea_c
   c->scenario_length = (size_t)n_text;
   c->n_state = get_i64(&r);
   c->t = get_f64(&r);
+  c->history_t = get_f64(&r);
   c->breakpoint = get_i64(&r);
   c->next_output = get_i64(&r);
   c->next_field = get_i64(&r);
@@ -239,9 +238,6 @@ static int parse(const char *path, const unsigned char *buf, size_t len, hfdea_c
   st->nonlinear_iterations = get_i64(&r);
   st->nonlinear_failures = get_i64(&r);
   st->error_test_failures = get_i64(&r);
-  st->residual_seconds = get_f64(&r);
-  st->jacobian_seconds = get_f64(&r);
-  st->wall_seconds = get_f64(&r);
   if (!r.short_read) c->field_stamps = get_f64_array(&r, c->n_fields);
   if (!r.short_read) c->y = get_f64_array(&r, c->n_state);
   if (!r.short_read) c->yp = get_f64_array(&r, c->n_state);

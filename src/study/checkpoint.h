@@ -7,13 +7,15 @@
  *   u32 byte-order marker       0x01020304
  *   u64 n, then n bytes         the resolved scenario (JSON, output directory blanked)
  *   i64 state size N
- *   f64 t
+ *   f64 t, f64 time of the last history row
  *   i64 x 7                     breakpoint, next history row, next field time,
  *                               next checkpoint, history rows, steady rows,
  *                               field snapshots written (n_fields)
- *   i64 x 6, f64 x 3            solver statistics so far (steps, residual and
+ *   i64 x 6                     solver statistics so far (steps, residual and
  *                               Jacobian evaluations, nonlinear iterations,
- *                               nonlinear and error-test failures; seconds)
+ *                               nonlinear and error-test failures); no wall
+ *                               times, so that a checkpoint is as
+ *                               deterministic as the run
  *   f64 x n_fields              stamps of the field snapshots
  *   f64 x N, f64 x N            y and y'
  *   u64 FNV-1a 64 of every byte above
@@ -38,6 +40,7 @@ typedef struct hfdea_checkpoint {
   size_t scenario_length;  /* bytes                                             */
   long n_state;            /* DAE state size                                    */
   double t;                /* s, time of the state                              */
+  double history_t;        /* s, time of the last history.csv row               */
   long breakpoint;         /* index of the protocol breakpoint being approached */
   long next_output;        /* index k of the next history time k * interval     */
   long next_field;         /* index of the next output.fields time              */
@@ -46,7 +49,7 @@ typedef struct hfdea_checkpoint {
   long steady_rows;        /* rows of steady.csv at t                           */
   long n_fields;           /* field snapshots written                           */
   double *field_stamps;    /* n_fields stamps (owned)                           */
-  hfdea_transient_stats stats; /* counters and seconds so far                   */
+  hfdea_transient_stats stats; /* counters so far (the seconds are not saved)   */
   double *y, *yp;          /* n_state values each (owned)                       */
 } hfdea_checkpoint;
 

@@ -80,7 +80,8 @@ int hfdea_loaded_reference(hfdea_equilibrium *eq, const hfdea_scenario *s,
   p.to.hanging_mass = ref->hanging_mass;
   int rc = hfdea_follow(eq, &p, &obs, &s_good, &s_bad, why, sizeof why);
   if (rc != HFDEA_OK)
-    HFDEA_ERROR(rc, "no equilibrium under the hanging mass %g kg at 0 V: %s",
+    HFDEA_ERROR(rc, "no equilibrium under the hanging mass %g kg at 0 V: %s. Try a smaller "
+                "load.hanging_mass (or load.prestretch), or check the material constants",
                 ref->hanging_mass, why);
   ref->obs = obs;
   ref->control = p.to;

@@ -39,6 +39,7 @@ typedef struct transient_run {
   hfdea_reference ref;
   hfdea_csv *history, *steady;
   long history_rows, steady_rows;
+  double history_t;          /* s, time of the last history row */
   int event;                 /* 0 none, else the failing status */
   double event_time;
   char event_message[1024];
@@ -80,6 +81,7 @@ static int write_history(transient_run *r) {
                                  t.o.hold_force, t.o.lumen_pressure};
   HFDEA_CALL(hfdea_csv_row(r->history, row));
   r->history_rows++;
+  r->history_t = t.time;
   return HFDEA_OK;
 }
 
@@ -150,6 +152,7 @@ static int write_checkpoint(transient_run *r) {
       .next_field = r->k_field,
       .next_checkpoint = r->k_ck,
       .history_rows = r->history_rows,
+      .history_t = r->history_t,
       .steady_rows = r->steady_rows,
       .n_fields = r->fields.n,
       .field_stamps = r->fields.stamps,
@@ -200,7 +203,7 @@ static int integrate(transient_run *r) {
         snprintf(r->event_message, sizeof r->event_message, "%s", hfdea_error_message());
         /* the state where it stopped, if it can still be evaluated (a
          * collapsed wall may not be); the event alone is reported */
-        write_history(r);
+        if (r->t > r->history_t) write_history(r);
         hfdea_error_clear();
         return hfdea_error_push(rc, __FILE__, __LINE__, __func__, "%s", r->event_message);
       }
@@ -294,7 +297,7 @@ static int write_summary(FILE *f, void *ctx) {
   if (r->event) {
     hfdea_json_object(&j);
     hfdea_json_key(&j, "type");
-    const int breakdown = strstr(r->event_message, "breakdown") != NULL;
+    const int breakdown = strstr(r->event_message, "dielectric breakdown at") != NULL;
     hfdea_json_string(&j, breakdown ? "dielectric_breakdown"
                           : r->event == HFDEA_ERR_PHYSICS ? "physical_event"
                                                           : "solver_failure");
@@ -352,6 +355,7 @@ static int resume_state(transient_run *r) {
   r->k_field = (int)c->next_field;
   r->k_ck = c->next_checkpoint;
   r->history_rows = c->history_rows;
+  r->history_t = c->history_t;
   r->steady_rows = c->steady_rows;
   HFDEA_CALL(resume_fields(r));
   return HFDEA_OK;
@@ -419,6 +423,13 @@ int hfdea_study_transient(const hfdea_scenario *s, const char *dir, const hfdea_
   transient_run r = {.s = s, .opt = opt, .dir = dir};
   r.wall_start = hfdea_wall_clock();
   int rc = run(&r, dir);
+  if ((rc == HFDEA_ERR_SOLVER || rc == HFDEA_ERR_PHYSICS) && !r.event) {
+    /* stopped before the integration (the initial equilibrium): the
+     * summary names the event all the same */
+    r.event = rc;
+    r.event_time = r.t;
+    snprintf(r.event_message, sizeof r.event_message, "%s", hfdea_error_message());
+  }
   int crc = hfdea_csv_close(&r.history);
   if (crc == HFDEA_OK) crc = hfdea_csv_close(&r.steady);
   else hfdea_csv_close(&r.steady);

@@ -1,0 +1,232 @@
+/* Helpers of the robustness tests: start the hfdea command without waiting,
+ * kill it, and check what a run left behind (tables that parse completely,
+ * a valid ParaView collection, byte-identical files).  Header-only. */
+#ifndef HFDEA_TESTS_ROBUST_H
+#define HFDEA_TESTS_ROBUST_H
+
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli/spawn.h"
+
+/* Polling period while waiting for a child's output (s). */
+#define ROBUST_POLL_SECONDS 0.002
+
+static inline void robust_sleep(double seconds) {
+  struct timespec ts = {(time_t)seconds, (long)((seconds - (double)(time_t)seconds) * 1e9)};
+  nanosleep(&ts, NULL);
+}
+
+/* Start argv (NULL-terminated) with stdout and stderr to /dev/null; pid or -1. */
+static inline pid_t robust_start(char *const argv[]) {
+  fflush(NULL);
+  pid_t pid = fork();
+  if (pid == 0) {
+    int null = open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      dup2(null, 1);
+      dup2(null, 2);
+    }
+    execv(argv[0], argv);
+    _exit(127);
+  }
+  return pid;
+}
+
+/* Status of a finished child: 1 if it is still running, else reap it and
+ * return 0 with *status set. */
+static inline int robust_running(pid_t pid, int *status) {
+  return waitpid(pid, status, WNOHANG) == 0;
+}
+
+/* SIGKILL the child and reap it.  Returns 1 if the kill ended it (it was
+ * still running), 0 if it had exited before. */
+static inline int robust_kill(pid_t pid) {
+  int status = 0;
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+}
+
+static inline long robust_file_size(const char *path) {
+  struct stat st;
+  return stat(path, &st) == 0 ? (long)st.st_size : -1;
+}
+
+/* Complete lines of a file (its '\n' count), -1 if unreadable. */
+static inline long robust_count_lines(const char *path) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return -1;
+  long n = 0;
+  int c;
+  while ((c = getc(f)) != EOF) n += c == '\n';
+  fclose(f);
+  return n;
+}
+
+/* Parse a CSV table strictly: a header of `n_columns` names, then rows of
+ * exactly n_columns finite numbers, every line ended by '\n', the first
+ * column strictly increasing.  Returns the number of rows, or -1 with a
+ * reason on stderr. */
+static inline long robust_parse_table(const char *path, int n_columns, double *first, double *last) {
+  char *text = spawn_slurp(path);
+  if (!text) return -1;
+  long rows = -1;
+  double prev = -INFINITY;
+  const char *line = text;
+  int ok = *text != '\0';
+  while (ok && *line) {
+    const char *nl = strchr(line, '\n');
+    if (!nl) {
+      fprintf(stderr, "%s: line %ld has no end of line (a partial row)\n", path, rows + 2);
+      ok = 0;
+      break;
+    }
+    if (rows < 0) {
+      int commas = 0;
+      for (const char *c = line; c < nl; c++) commas += *c == ',';
+      if (commas + 1 != n_columns) {
+        fprintf(stderr, "%s: header has %d columns, expected %d\n", path, commas + 1, n_columns);
+        ok = 0;
+      }
+    } else {
+      const char *c = line;
+      for (int k = 0; k < n_columns && ok; k++) {
+        char *end;
+        const double v = strtod(c, &end);
+        const char want = k + 1 < n_columns ? ',' : '\n';
+        if (end == c || *end != want || !isfinite(v)) {
+          fprintf(stderr, "%s: row %ld column %d is not a finite number\n", path, rows + 1, k + 1);
+          ok = 0;
+        } else if (k == 0) {
+          if (!(v > prev)) {
+            fprintf(stderr, "%s: row %ld: first column %.17g after %.17g\n", path, rows + 1, v,
+                    prev);
+            ok = 0;
+          }
+          if (rows == 0 && first) *first = v;
+          prev = v;
+        }
+        c = end + 1;
+      }
+    }
+    rows++;
+    line = nl + 1;
+  }
+  free(text);
+  if (last) *last = prev;
+  return ok ? rows : -1;
+}
+
+/* A ParaView collection that parses: the XML declaration, one closed
+ * VTKFile/Collection, DataSet entries with increasing timesteps whose files
+ * exist next to it and are complete .vtu files.  Returns the number of
+ * datasets or -1. */
+static inline int robust_check_pvd(const char *dir) {
+  char path[4200];
+  snprintf(path, sizeof path, "%s/fields.pvd", dir);
+  char *text = spawn_slurp(path);
+  if (!text) return -1;
+  int n = 0, ok = strncmp(text, "<?xml version=\"1.0\"?>\n", 22) == 0;
+  const size_t len = strlen(text);
+  const char *tail = "  </Collection>\n</VTKFile>\n";
+  ok = ok && len > strlen(tail) && strcmp(text + len - strlen(tail), tail) == 0;
+  ok = ok && strstr(text, "<VTKFile type=\"Collection\"") != NULL;
+  double prev = -INFINITY;
+  for (const char *d = strstr(text, "<DataSet "); ok && d; d = strstr(d + 1, "<DataSet ")) {
+    const char *ts = strstr(d, "timestep=\""), *fl = strstr(d, "file=\"");
+    const char *close = strstr(d, "/>");
+    if (!ts || !fl || !close || fl > close) {
+      ok = 0;
+      break;
+    }
+    const double t = strtod(ts + 10, NULL);
+    ok = t > prev;
+    prev = t;
+    char file[4400], name[256];
+    const char *q = strchr(fl + 6, '"');
+    if (!q || q - (fl + 6) >= (long)sizeof name) {
+      ok = 0;
+      break;
+    }
+    memcpy(name, fl + 6, (size_t)(q - (fl + 6)));
+    name[q - (fl + 6)] = '\0';
+    snprintf(file, sizeof file, "%s/%s", dir, name);
+    char *vtu = spawn_slurp(file);
+    const size_t vl = vtu ? strlen(vtu) : 0;
+    const char *vtail = "</VTKFile>\n";
+    if (!vtu || vl < strlen(vtail) || strcmp(vtu + vl - strlen(vtail), vtail) != 0 ||
+        strncmp(vtu, "<?xml", 5) != 0) {
+      fprintf(stderr, "%s: dataset %s is missing or incomplete\n", path, name);
+      ok = 0;
+    }
+    free(vtu);
+    n++;
+  }
+  free(text);
+  return ok ? n : -1;
+}
+
+/* 1 if both files exist and have the same bytes. */
+static inline int robust_same_file(const char *a, const char *b) {
+  FILE *fa = fopen(a, "rb"), *fb = fopen(b, "rb");
+  int same = fa && fb;
+  while (same) {
+    const int ca = getc(fa), cb = getc(fb);
+    if (ca != cb) same = 0;
+    if (ca == EOF || cb == EOF) break;
+  }
+  if (fa) fclose(fa);
+  if (fb) fclose(fb);
+  if (!same) fprintf(stderr, "files differ: %s %s\n", a, b);
+  return same;
+}
+
+/* 1 if two summary.json files are the same except for the values of keys
+ * ending in "seconds" (wall-clock timings) and "resumed_from_s". */
+static inline int robust_same_summary(const char *a, const char *b) {
+  char *ta = spawn_slurp(a), *tb = spawn_slurp(b);
+  int same = ta && tb && *ta && *tb;
+  const char *pa = ta, *pb = tb;
+  while (same && *pa && *pb) {
+    const char *ea = strchr(pa, '\n'), *eb = strchr(pb, '\n');
+    const size_t la = ea ? (size_t)(ea - pa) : strlen(pa), lb = eb ? (size_t)(eb - pb) : strlen(pb);
+    const int masked_a = (strstr(pa, "seconds\":") && strstr(pa, "seconds\":") < pa + la) ||
+                         (strstr(pa, "\"resumed_from_s\"") &&
+                          strstr(pa, "\"resumed_from_s\"") < pa + la);
+    const int masked_b = (strstr(pb, "seconds\":") && strstr(pb, "seconds\":") < pb + lb) ||
+                         (strstr(pb, "\"resumed_from_s\"") &&
+                          strstr(pb, "\"resumed_from_s\"") < pb + lb);
+    if (masked_a != masked_b || (!masked_a && (la != lb || memcmp(pa, pb, la) != 0))) {
+      fprintf(stderr, "summaries differ: '%.*s' vs '%.*s'\n", (int)la, pa, (int)lb, pb);
+      same = 0;
+    }
+    pa += la + (ea ? 1 : 0);
+    pb += lb + (eb ? 1 : 0);
+  }
+  same = same && !*pa && !*pb;
+  free(ta);
+  free(tb);
+  return same;
+}
+
+/* Copy a file byte for byte; 1 on success. */
+static inline int robust_copy_file(const char *from, const char *to) {
+  FILE *a = fopen(from, "rb"), *b = fopen(to, "wb");
+  int ok = a && b, c;
+  while (ok && (c = getc(a)) != EOF) ok = putc(c, b) != EOF;
+  if (a) fclose(a);
+  if (b && fclose(b) != 0) ok = 0;
+  return ok;
+}
+
+#endif /* HFDEA_TESTS_ROBUST_H */

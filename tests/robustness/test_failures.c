@@ -1,0 +1,181 @@
+/* Every way a run can stop early, through the real command: the exit code,
+ * the message (what, when, what to try) and the outputs kept up to that
+ * moment (tables that parse completely, summary.json with the exit status
+ * and the event).
+ *   pull-in (static)               exit 3  "electromechanical instability (pull-in)"
+ *   dielectric breakdown           exit 3  "dielectric breakdown at t = "
+ *   wall collapse past pull-in     exit 3  "the transient integration stalled at t = "
+ *     (long-fiber; axisymmetric: elements about to invert)
+ *   IDA: tolerances impossible     exit 3  "the tolerances cannot be met"
+ *   KINSOL: no initial equilibrium exit 3  "no equilibrium under the hanging mass"
+ *   out of memory (address limit)  exit 4  "out of memory"
+ * The messages are printed by the test for the record. */
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+
+#include "check.h"
+#include "robustness/robust.h"
+
+enum { TABLE_COLUMNS = 16 };
+/* Address-space limit of the out-of-memory run (bytes): the program and its
+ * libraries fit, a 64 x 4096 axisymmetric mesh does not. */
+#define OOM_ADDRESS_LIMIT (400L << 20)
+
+static char *hfdea, *src, *bin;
+
+typedef struct outcome {
+  int code;
+  char dir[2100];
+  char first_line[600]; /* the "error: ..." line */
+  char *err;
+} outcome;
+
+/* Run `scenario` (relative to the test sources) into bin/tag with overrides;
+ * a positive `address_limit` caps the child's address space. */
+static void run(const char *tag, const char *scenario, const char *const *sets, int n_sets,
+                long address_limit, outcome *o) {
+  char file[2100], errpath[2200], *av[32];
+  snprintf(file, sizeof file, "%s/%s", src, scenario);
+  snprintf(o->dir, sizeof o->dir, "%s/%s", bin, tag);
+  snprintf(errpath, sizeof errpath, "%s.stderr", o->dir);
+  int k = 0;
+  av[k++] = hfdea;
+  av[k++] = "run";
+  av[k++] = file;
+  av[k++] = "-o";
+  av[k++] = o->dir;
+  av[k++] = "--quiet";
+  for (int i = 0; i < n_sets; i++) {
+    av[k++] = "--set";
+    av[k++] = (char *)sets[i];
+  }
+  av[k] = NULL;
+  fflush(NULL);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fe = open(errpath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int null = open("/dev/null", O_WRONLY);
+    if (fe < 0 || null < 0) _exit(127);
+    dup2(null, 1);
+    dup2(fe, 2);
+    if (address_limit > 0) {
+      struct rlimit lim = {(rlim_t)address_limit, (rlim_t)address_limit};
+      if (setrlimit(RLIMIT_AS, &lim) != 0) _exit(127);
+    }
+    execv(av[0], av);
+    _exit(127);
+  }
+  int status = 0;
+  o->code = -1;
+  if (pid > 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status))
+    o->code = WEXITSTATUS(status);
+  o->err = spawn_slurp(errpath);
+  const char *e = strstr(o->err, "error: ");
+  const char *nl = e ? strchr(e, '\n') : NULL;
+  snprintf(o->first_line, sizeof o->first_line, "%.*s", e ? (nl ? (int)(nl - e) : 500) : 0,
+           e ? e : "");
+  printf("%-22s exit %d  %s\n", tag, o->code, o->first_line);
+}
+
+/* summary.json of the run names the exit status and (if given) the event. */
+static int summary_says(const outcome *o, int code, const char *event) {
+  char path[2200], want[64];
+  snprintf(path, sizeof path, "%s/summary.json", o->dir);
+  char *js = spawn_slurp(path);
+  snprintf(want, sizeof want, "\"exit_status\": %d", code);
+  int ok = js && strstr(js, want) && (!event || strstr(js, event));
+  if (!ok) fprintf(stderr, "%s: summary.json lacks %s / %s\n", path, want, event ? event : "");
+  free(js);
+  return ok;
+}
+
+static long history_rows(const outcome *o, double *t_last) {
+  char path[2200];
+  snprintf(path, sizeof path, "%s/history.csv", o->dir);
+  return robust_parse_table(path, TABLE_COLUMNS, NULL, t_last);
+}
+
+int main(int argc, char **argv) {
+  if (argc < 4) return 2;
+  hfdea = argv[1];
+  src = argv[2];
+  static char work[2048];
+  snprintf(work, sizeof work, "%s/failures-work", argv[3]);
+  mkdir(work, 0777);
+  bin = work;
+  outcome o;
+  double t_last = 0.0;
+  (void)spawn_run; /* the shared helpers this test does without */
+  (void)spawn_free;
+
+  /* pull-in in a static study: the converged levels are kept */
+  run("pullin-static", "../study/pullin-voltage.yaml", NULL, 0, 0, &o);
+  CHECK(o.code == 3);
+  CHECK(strstr(o.first_line, "electromechanical instability (pull-in)") != NULL);
+  CHECK(summary_says(&o, 3, NULL));
+  char steady[2200];
+  snprintf(steady, sizeof steady, "%s/steady.csv", o.dir);
+  CHECK(robust_parse_table(steady, TABLE_COLUMNS, NULL, NULL) >= 5);
+  free(o.err);
+
+  /* dielectric breakdown in a transient: history up to the breakdown time */
+  const char *bd[] = {"material.breakdown_field=12 V/um"};
+  run("breakdown", "robust-long.yaml", bd, 1, 0, &o);
+  CHECK(o.code == 3);
+  CHECK(strstr(o.first_line, "dielectric breakdown at t = ") != NULL);
+  CHECK(strstr(o.first_line, "breakdown_field") != NULL); /* what to try */
+  const char *at = strstr(o.first_line, "t = ");
+  const double t_bd = at ? strtod(at + 4, NULL) : -1.0;
+  CHECK(history_rows(&o, &t_last) > 1000);
+  CHECK_CLOSE(t_last, t_bd, 1e-8);
+  CHECK(summary_says(&o, 3, "\"dielectric_breakdown\""));
+  free(o.err);
+
+  /* a jump far past pull-in: the wall collapses, the integration stalls */
+  const char *collapse[] = {"protocol.step=20 kV", "protocol.max=20 kV", "protocol.rise_time=0",
+                            "protocol.dwell=0.1 s"};
+  run("collapse-long-fiber", "robust-long.yaml", collapse, 4, 0, &o);
+  CHECK(o.code == 3);
+  CHECK(strstr(o.first_line, "the transient integration stalled at t = ") != NULL);
+  CHECK(strstr(o.first_line, "pull-in") != NULL);
+  CHECK(history_rows(&o, &t_last) >= 100);
+  CHECK(t_last >= 0.1 && t_last < 0.101);
+  CHECK(summary_says(&o, 3, "\"physical_event\""));
+  free(o.err);
+  run("collapse-axisymmetric", "robust-axi.yaml", collapse, 4, 0, &o);
+  CHECK(o.code == 3);
+  CHECK(strstr(o.first_line, "the transient integration stalled at t = ") != NULL);
+  CHECK(history_rows(&o, &t_last) >= 100);
+  CHECK(summary_says(&o, 3, "\"physical_event\""));
+  free(o.err);
+
+  /* IDA cannot meet the tolerances: the initial row is kept */
+  const char *tol[] = {"solver.rtol=1e-300", "solver.atol=1e-300"};
+  run("ida-tolerances", "robust-long.yaml", tol, 2, 0, &o);
+  CHECK(o.code == 3);
+  CHECK(strstr(o.first_line, "the tolerances cannot be met") != NULL);
+  CHECK(strstr(o.first_line, "loosen solver.rtol") != NULL);
+  CHECK(history_rows(&o, &t_last) >= 1);
+  CHECK(summary_says(&o, 3, "\"solver_failure\""));
+  free(o.err);
+
+  /* KINSOL finds no loaded equilibrium: nothing to integrate from */
+  const char *mass[] = {"load.hanging_mass=1 kg"};
+  run("kinsol-initial", "robust-long.yaml", mass, 1, 0, &o);
+  CHECK(o.code == 3);
+  CHECK(strstr(o.err, "no equilibrium under the hanging mass 1 kg at 0 V") != NULL);
+  CHECK(strstr(o.err, "Try a smaller load.hanging_mass") != NULL);
+  CHECK(summary_says(&o, 3, "\"solver_failure\""));
+  free(o.err);
+
+#ifndef HFDEA_TEST_SANITIZE /* AddressSanitizer needs far more address space */
+  /* out of memory: a clean exit 4 that says so, no crash */
+  const char *huge[] = {"mesh.radial_elements=64", "mesh.axial_elements=4096"};
+  run("out-of-memory", "robust-axi.yaml", huge, 2, OOM_ADDRESS_LIMIT, &o);
+  CHECK(o.code == 4);
+  CHECK(strstr(o.err, "out of memory") != NULL);
+  free(o.err);
+#endif
+  CHECK_DONE();
+}

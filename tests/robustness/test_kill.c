@@ -1,0 +1,117 @@
+/* Kill safety: a transient run killed with SIGKILL at any moment leaves a
+ * history.csv that parses completely (a header, whole rows of finite
+ * numbers, time strictly increasing, nothing after the last newline) and a
+ * fields.pvd that is a complete collection of complete .vtu files.  The
+ * axisymmetric run is killed mid-dwell at several points, and a long-fiber
+ * run with checkpoints is killed while its checkpoint is being rewritten
+ * often; its checkpoint must still be whole (it resumes). */
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "robustness/robust.h"
+
+enum { HISTORY_COLUMNS = 16 };
+#define KILL_WAIT_SECONDS 300.0
+
+static char *hfdea, *src, *bin;
+
+/* Run `scenario` into dir and SIGKILL it when history.csv has `rows` lines.
+ * Returns 1 if the kill ended it while running. */
+static int run_killed(const char *scenario, const char *dir, const char *const *sets, int n_sets,
+                      long rows) {
+  char file[2100], hist[2200], *av[32];
+  snprintf(file, sizeof file, "%s/%s", src, scenario);
+  snprintf(hist, sizeof hist, "%s/history.csv", dir);
+  remove(hist);
+  int k = 0;
+  av[k++] = hfdea;
+  av[k++] = "run";
+  av[k++] = file;
+  av[k++] = "-o";
+  av[k++] = (char *)dir;
+  av[k++] = "--quiet";
+  for (int i = 0; i < n_sets; i++) {
+    av[k++] = "--set";
+    av[k++] = (char *)sets[i];
+  }
+  av[k] = NULL;
+  const pid_t pid = robust_start(av);
+  if (pid < 0) return 0;
+  int status;
+  for (double waited = 0.0; waited < KILL_WAIT_SECONDS; waited += ROBUST_POLL_SECONDS) {
+    if (!robust_running(pid, &status)) return 0;
+    if (robust_count_lines(hist) >= rows) break;
+    robust_sleep(ROBUST_POLL_SECONDS);
+  }
+  return robust_kill(pid);
+}
+
+int main(int argc, char **argv) {
+  if (argc < 4) return 2;
+  hfdea = argv[1];
+  src = argv[2];
+  static char work[2048];
+  snprintf(work, sizeof work, "%s/kill-work", argv[3]);
+  mkdir(work, 0777);
+  bin = work;
+  char dir[2100], hist[2200];
+  /* robust-axi: dwells of 0.5 s from t = 0, 0.501, 1.002, ... (1 ms rises):
+   * rows at 250, 700, 1300 and 1800 are inside dwells 0 to 3 */
+  const long kill_rows[] = {250, 700, 1300, 1800};
+  for (size_t i = 0; i < sizeof kill_rows / sizeof kill_rows[0]; i++) {
+    snprintf(dir, sizeof dir, "%s/axi-%zu", bin, i);
+    CHECK(run_killed("robust-axi.yaml", dir, NULL, 0, kill_rows[i]));
+    snprintf(hist, sizeof hist, "%s/history.csv", dir);
+    double t0 = -1.0, t_last = -1.0;
+    const long rows = robust_parse_table(hist, HISTORY_COLUMNS, &t0, &t_last);
+    const int datasets = robust_check_pvd(dir);
+    printf("killed at %ld rows: history.csv parses with %ld rows, t = %.6g .. %.6g s; "
+           "fields.pvd %d complete datasets\n", kill_rows[i], rows, t0, t_last, datasets);
+    CHECK(rows >= kill_rows[i] - 1);
+    CHECK(t0 == 0.0);
+    /* one snapshot per finished dwell (0.501 s each), none of a later one */
+    const int dwells_done = (int)(t_last / 0.501);
+    CHECK(i == 0 ? datasets <= 0 : datasets >= dwells_done && datasets <= dwells_done + 1);
+  }
+
+  /* checkpoints every 50 ms (300 in the run): a kill may land while one is
+   * being rewritten; whatever the moment, the checkpoint on disk is whole
+   * and the resumed run ends as the uninterrupted one */
+  const char *ci[] = {"output.checkpoint_interval=50 ms"};
+  char file[2100], full[2100], scratch[2200], a[2200], b[2200];
+  snprintf(file, sizeof file, "%s/robust-long.yaml", src);
+  snprintf(full, sizeof full, "%s/long-full", bin);
+  snprintf(scratch, sizeof scratch, "%s.spawn", full);
+  char *fv[] = {hfdea, "run", file, "-o", full, "--quiet", "--set", (char *)ci[0], NULL};
+  spawn_result r;
+  CHECK(spawn_run(fv, scratch, &r) == 0);
+  spawn_free(&r);
+  const long ck_rows[] = {900, 2600, 5100};
+  for (size_t i = 0; i < sizeof ck_rows / sizeof ck_rows[0]; i++) {
+    snprintf(dir, sizeof dir, "%s/long-%zu", bin, i);
+    snprintf(a, sizeof a, "%s/checkpoint", dir);
+    remove(a);
+    CHECK(run_killed("robust-long.yaml", dir, ci, 1, ck_rows[i]));
+    snprintf(hist, sizeof hist, "%s/history.csv", dir);
+    double t_last = -1.0;
+    const long rows = robust_parse_table(hist, HISTORY_COLUMNS, NULL, &t_last);
+    CHECK(rows >= ck_rows[i] - 1);
+    snprintf(scratch, sizeof scratch, "%s.spawn", dir);
+    char *av[] = {hfdea, "run", file, "--resume", dir, "--quiet", "--set", (char *)ci[0], NULL};
+    const int code = spawn_run(av, scratch, &r);
+    if (code) fprintf(stderr, "%s", r.err);
+    spawn_free(&r);
+    int same = 1;
+    static const char *const tables[] = {"history.csv", "steady.csv"};
+    for (int k = 0; k < 2; k++) {
+      snprintf(a, sizeof a, "%s/%s", full, tables[k]);
+      snprintf(b, sizeof b, "%s/%s", dir, tables[k]);
+      same &= robust_same_file(a, b);
+    }
+    printf("long-fiber killed at t = %.6g s (%ld rows): resume exit %d, tables identical to "
+           "the uninterrupted run: %s\n", t_last, rows, code, same ? "yes" : "NO");
+    CHECK(code == 0 && same);
+  }
+  CHECK_DONE();
+}
