@@ -12,6 +12,7 @@ endif()
 option(HFDEA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HFDEA_BUILD_TESTS "Build the test suite" ON)
 option(HFDEA_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(HFDEA_FUZZ "Build the libFuzzer targets in fuzz/ (needs CC=clang)" OFF)
 
 include(GNUInstallDirs)
 
@@ -34,6 +35,16 @@ add_compile_options(-Wall -Wextra -Werror)
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 if(HFDEA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HFDEA_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HFDEA_FUZZ needs clang (libFuzzer): configure with CC=clang")
+  endif()
+  # everything instrumented for coverage and checked by ASan/UBSan; only the
+  # fuzz targets link libFuzzer's main
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -105,4 +116,8 @@ if(HFDEA_BUILD_TESTS)
 endif()
 if(HFDEA_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(HFDEA_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()

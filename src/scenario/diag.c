@@ -90,7 +90,12 @@ const char *hfdea_closest_word(const char *word, const char *const *candidates, 
   if (allowed < MIN_ALLOWED) allowed = MIN_ALLOWED;
   const char *best = NULL;
   int best_d = allowed + 1;
+  const size_t lw0 = strlen(word);
   for (int i = 0; i < n; i++) {
+    /* the length difference bounds the distance from below: a long word
+     * (a 60 kB key from a fuzzer) is not compared cell by cell */
+    const size_t lc = strlen(candidates[i]);
+    if ((lw0 > lc ? lw0 - lc : lc - lw0) >= (size_t)best_d) continue;
     int d = hfdea_edit_distance(word, candidates[i]);
     if (d < best_d) {
       best_d = d;

@@ -122,7 +122,7 @@ static int build_breakpoints(hfdea_source *s, const hfdea_protocol *p) {
   s->n_bp = 0;
   for (int k = 1; k < s->n; k++) {
     if (s->t[k] == s->t[k - 1]) { /* the second row of a jump */
-      s->bp[s->n_bp - 1].jump = 1;
+      if (s->n_bp > 0) s->bp[s->n_bp - 1].jump = 1; /* (none at t = 0: dropped above) */
       continue;
     }
     hfdea_breakpoint *b = &s->bp[s->n_bp++];
@@ -162,6 +162,12 @@ int hfdea_source_create(const hfdea_protocol *p, hfdea_source **out) {
       rc = hfdea_error_push(HFDEA_ERR_UNSUPPORTED, __FILE__, __LINE__, __func__,
                             "a charge protocol prescribes static levels: use study 'static'");
       break;
+  }
+  /* a jump at t = 0 (rows at the same start time): the run starts after it */
+  while (rc == HFDEA_OK && s->n >= 2 && s->t[1] == s->t[0]) {
+    memmove(s->t, s->t + 1, sizeof(double) * (size_t)(s->n - 1));
+    memmove(s->v, s->v + 1, sizeof(double) * (size_t)(s->n - 1));
+    s->n--;
   }
   if (rc == HFDEA_OK) rc = build_breakpoints(s, p);
   if (rc != HFDEA_OK) {

@@ -4,6 +4,7 @@
 
 #include "hfdea/status.h"
 #include "output/output.h"
+#include "study/source.h"
 #include "study/study_impl.h"
 
 #ifndef HFDEA_VERSION_STRING
@@ -35,6 +36,12 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
     HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
                 "--resume continues a transient study from its checkpoint; this scenario's "
                 "study is '%s'", hfdea_study_name(s->study));
+  /* a protocol table is input too: read it before anything is written */
+  if (s->protocol.type == HFDEA_PROTOCOL_TABLE) {
+    hfdea_source *src = NULL;
+    HFDEA_CALL(hfdea_source_create(&s->protocol, &src));
+    hfdea_source_free(&src);
+  }
   /* a resumed run continues in an existing directory (its checkpoint says) */
   if (!opt->resume) HFDEA_CALL(hfdea_output_mkdir(dir));
   switch (s->study) {
