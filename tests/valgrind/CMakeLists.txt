@@ -22,3 +22,27 @@ add_test(NAME valgrind_static_run
           --set study=static --set mesh.axial_elements=4 --set mesh.radial_elements=2
           -o ${CMAKE_CURRENT_BINARY_DIR}/static-run)
 set_tests_properties(valgrind_validate_paper valgrind_static_run PROPERTIES LABELS valgrind)
+
+# The paper scenarios through the transient study, shortened (one 500 V step,
+# 50 ms dwells, a coarse mesh): IDA/KLU, VTK snapshots, plots, checkpoints;
+# then the fiber I run resumed from its last checkpoint.
+set(HFDEA_MEMCHECK_SHORT --quiet --set protocol.max=500V --set protocol.dwell=0.05s
+    --set mesh.axial_elements=4 --set mesh.radial_elements=2)
+add_test(NAME valgrind_transient_paper1
+  COMMAND ${HFDEA_MEMCHECK} $<TARGET_FILE:hfdea_cli> run
+          ${PROJECT_SOURCE_DIR}/scenarios/fiber1-staircase.yaml ${HFDEA_MEMCHECK_SHORT}
+          --set output.checkpoint_interval=0.04s --set output.plots=false
+          -o ${CMAKE_CURRENT_BINARY_DIR}/transient-paper1)
+add_test(NAME valgrind_resume_paper1
+  COMMAND ${HFDEA_MEMCHECK} $<TARGET_FILE:hfdea_cli> run
+          ${PROJECT_SOURCE_DIR}/scenarios/fiber1-staircase.yaml ${HFDEA_MEMCHECK_SHORT}
+          --set output.checkpoint_interval=0.04s --set output.plots=false
+          --resume ${CMAKE_CURRENT_BINARY_DIR}/transient-paper1)
+add_test(NAME valgrind_transient_paper2
+  COMMAND ${HFDEA_MEMCHECK} $<TARGET_FILE:hfdea_cli> run
+          ${PROJECT_SOURCE_DIR}/scenarios/fiber2-staircase.yaml ${HFDEA_MEMCHECK_SHORT}
+          -o ${CMAKE_CURRENT_BINARY_DIR}/transient-paper2)
+set_tests_properties(valgrind_transient_paper1 PROPERTIES FIXTURES_SETUP paper1_run)
+set_tests_properties(valgrind_resume_paper1 PROPERTIES FIXTURES_REQUIRED paper1_run)
+set_tests_properties(valgrind_transient_paper1 valgrind_resume_paper1 valgrind_transient_paper2
+                     PROPERTIES LABELS valgrind)
