@@ -52,15 +52,24 @@ int hfdea_csv_open(const char *path, const char *const *columns, int n_columns, 
   snprintf(c->path, sizeof c->path, "%s", path);
   c->row_capacity = (size_t)n_columns * CSV_NUMBER_CHARS + 256;
   c->row = malloc(c->row_capacity);
-  c->f = fopen(path, "w");
-  if (!c->row || !c->f) {
+  /* the header goes into a temporary file renamed into place: a killed run
+   * never leaves an empty or half-headed table, nor a table of an older run
+   * cut short */
+  char tmp[4096];
+  const int fits = snprintf(tmp, sizeof tmp, "%s.tmp", path) < (int)sizeof tmp;
+  FILE *h = c->row && fits ? fopen(tmp, "w") : NULL;
+  int ok = h != NULL;
+  for (int i = 0; ok && i < n_columns; i++) ok = fprintf(h, "%s%s", i ? "," : "", columns[i]) > 0;
+  if (ok) ok = fputc('\n', h) != EOF;
+  if (h && fclose(h) != 0) ok = 0;
+  if (ok) ok = rename(tmp, path) == 0;
+  if (ok) ok = (c->f = fopen(path, "a")) != NULL;
+  if (!ok) {
     int err = errno;
+    if (h) remove(tmp);
     hfdea_csv_close(&c);
     HFDEA_ERROR(HFDEA_ERR_IO, "cannot write %s: %s", path, strerror(err));
   }
-  for (int i = 0; i < n_columns; i++) fprintf(c->f, "%s%s", i ? "," : "", columns[i]);
-  fputc('\n', c->f);
-  if (fflush(c->f) != 0) HFDEA_ERROR(HFDEA_ERR_IO, "cannot write %s", path);
   *out = c;
   return HFDEA_OK;
 }

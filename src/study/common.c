@@ -79,10 +79,16 @@ int hfdea_loaded_reference(hfdea_equilibrium *eq, const hfdea_scenario *s,
   p.from.hanging_mass = s->load.prestretch_given ? ref->hanging_mass : 0.0;
   p.to.hanging_mass = ref->hanging_mass;
   int rc = hfdea_follow(eq, &p, &obs, &s_good, &s_bad, why, sizeof why);
-  if (rc != HFDEA_OK)
-    HFDEA_ERROR(rc, "no equilibrium under the hanging mass %g kg at 0 V: %s. Try a smaller "
+  if (rc == HFDEA_ERR_SOLVER) {
+    /* the solver's own frames are summed up in `why`: this message leads */
+    hfdea_error_clear();
+    HFDEA_ERROR(rc, "no equilibrium under the hanging mass %g kg at 0 V (the loaded state at "
+                "t = 0, last converged at %.3g of the mass): %s. Try a smaller "
                 "load.hanging_mass (or load.prestretch), or check the material constants",
-                ref->hanging_mass, why);
+                ref->hanging_mass, s_good, why);
+  }
+  if (rc != HFDEA_OK) HFDEA_ERROR(rc, "no equilibrium under the hanging mass %g kg at 0 V: %s",
+                                  ref->hanging_mass, why);
   ref->obs = obs;
   ref->control = p.to;
   if (s->load.fixed_length) {

@@ -10,7 +10,7 @@ material:
   density: 1000 kg/m^3
   relative_permittivity: 2.8
 load: {hanging_mass: 0.6 g, mass_damping: 0.015 N s/m}
-protocol: {type: staircase, start: 0 V, step: 250 V, max: 1 kV, dwell: 0.5 s, rise_time: 1 ms}
+protocol: {type: staircase, start: 0 V, step: 250 V, max: 1 kV, dwell: 0.2 s, rise_time: 1 ms}
 study: transient
 model: axisymmetric
 mesh: {radial_elements: 1, axial_elements: 4}

@@ -1,7 +1,8 @@
 # Robustness tests (tests/robustness): a long-fiber staircase that runs for
-# about a second of wall time, long enough to be killed mid-dwell.  The
-# checkpoint interval (set by the tests) of 0.5 s falls on the breakpoints
-# at 3 s, 9 s and between them.
+# a few tenths of a second (seconds under the sanitizers): 5 dwells of 1 s,
+# 5000 history rows, long enough to be killed mid-dwell.  The checkpoint
+# interval of 0.5 s (set by the tests) falls on the breakpoint at 1 s and
+# between breakpoints.
 hfdea: 1
 name: robust-long
 geometry: {inner_radius: 142 um, outer_radius: 235 um, length: 20 mm}
@@ -11,7 +12,7 @@ material:
   density: 1000 kg/m^3
   relative_permittivity: 2.8
 load: {hanging_mass: 0.6 g, mass_damping: 0.015 N s/m}
-protocol: {type: staircase, start: 0 V, step: 500 V, max: 2 kV, dwell: 3 s, rise_time: 1 ms}
+protocol: {type: staircase, start: 0 V, step: 500 V, max: 2 kV, dwell: 1 s, rise_time: 1 ms}
 study: transient
 model: long-fiber
 mesh: {radial_elements: 4}

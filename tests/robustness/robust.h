@@ -130,10 +130,11 @@ static inline long robust_parse_table(const char *path, int n_columns, double *f
 /* A ParaView collection that parses: the XML declaration, one closed
  * VTKFile/Collection, DataSet entries with increasing timesteps whose files
  * exist next to it and are complete .vtu files.  Returns the number of
- * datasets or -1. */
+ * datasets, 0 if there is no fields.pvd, -1 if it is not valid. */
 static inline int robust_check_pvd(const char *dir) {
   char path[4200];
   snprintf(path, sizeof path, "%s/fields.pvd", dir);
+  if (robust_file_size(path) < 0) return 0; /* no snapshot yet */
   char *text = spawn_slurp(path);
   if (!text) return -1;
   int n = 0, ok = strncmp(text, "<?xml version=\"1.0\"?>\n", 22) == 0;

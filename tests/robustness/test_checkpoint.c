@@ -173,8 +173,8 @@ int main(int argc, char **argv) {
   CHECK(robust_file_size(ck) > 0);
 
   /* killed after the first checkpoints, mid-dwell, and later; resumed */
-  kill_and_resume("robust-long.yaml", "long-kill-early", full, ci, 1, 1500, 0);
-  kill_and_resume("robust-long.yaml", "long-kill-late", full, ci, 1, 8000, 0);
+  kill_and_resume("robust-long.yaml", "long-kill-early", full, ci, 1, 700, 0);
+  kill_and_resume("robust-long.yaml", "long-kill-late", full, ci, 1, 3300, 0);
 
   /* resuming a finished run from its last checkpoint repeats its tail */
   snprintf(dir, sizeof dir, "%s/long-again", bin);
@@ -185,13 +185,13 @@ int main(int argc, char **argv) {
   CHECK(same_outputs(full, dir, 0));
 
   /* axisymmetric model with a VTK snapshot at every dwell end */
-  const char *ci_axi[] = {"output.checkpoint_interval=0.3 s"};
+  const char *ci_axi[] = {"output.checkpoint_interval=0.15 s"};
   char axi[2100];
   snprintf(axi, sizeof axi, "%s/axi-full", bin);
   CHECK(run("robust-axi.yaml", "-o", axi, ci_axi, 1, &r) == 0);
   spawn_free(&r);
   CHECK(robust_check_pvd(axi) == 5);
-  kill_and_resume("robust-axi.yaml", "axi-kill", axi, ci_axi, 1, 1200, 5);
+  kill_and_resume("robust-axi.yaml", "axi-kill", axi, ci_axi, 1, 500, 5);
 
   /* refusals: each on a fresh copy of a killed run's directory */
   snprintf(dir, sizeof dir, "%s/long-kill-early", bin);

@@ -143,12 +143,14 @@ int main(int argc, char **argv) {
   CHECK(t_last >= 0.1 && t_last < 0.101);
   CHECK(summary_says(&o, 3, "\"physical_event\""));
   free(o.err);
+#ifndef HFDEA_TEST_SANITIZE /* the same path as above, minutes under the sanitizers */
   run("collapse-axisymmetric", "robust-axi.yaml", collapse, 4, 0, &o);
   CHECK(o.code == 3);
   CHECK(strstr(o.first_line, "the transient integration stalled at t = ") != NULL);
   CHECK(history_rows(&o, &t_last) >= 100);
   CHECK(summary_says(&o, 3, "\"physical_event\""));
   free(o.err);
+#endif
 
   /* IDA cannot meet the tolerances: the initial row is kept */
   const char *tol[] = {"solver.rtol=1e-300", "solver.atol=1e-300"};
@@ -164,8 +166,9 @@ int main(int argc, char **argv) {
   const char *mass[] = {"load.hanging_mass=1 kg"};
   run("kinsol-initial", "robust-long.yaml", mass, 1, 0, &o);
   CHECK(o.code == 3);
-  CHECK(strstr(o.err, "no equilibrium under the hanging mass 1 kg at 0 V") != NULL);
-  CHECK(strstr(o.err, "Try a smaller load.hanging_mass") != NULL);
+  CHECK(strstr(o.first_line, "no equilibrium under the hanging mass 1 kg at 0 V") != NULL);
+  CHECK(strstr(o.first_line, "KINSOL flag") != NULL);
+  CHECK(strstr(o.first_line, "Try a smaller load.hanging_mass") != NULL);
   CHECK(summary_says(&o, 3, "\"solver_failure\""));
   free(o.err);
 

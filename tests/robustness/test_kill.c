@@ -56,9 +56,9 @@ int main(int argc, char **argv) {
   mkdir(work, 0777);
   bin = work;
   char dir[2100], hist[2200];
-  /* robust-axi: dwells of 0.5 s from t = 0, 0.501, 1.002, ... (1 ms rises):
-   * rows at 250, 700, 1300 and 1800 are inside dwells 0 to 3 */
-  const long kill_rows[] = {250, 700, 1300, 1800};
+  /* robust-axi: dwells of 0.2 s from t = 0, 0.201, 0.402, ... (1 ms rises):
+   * rows at 100, 300, 500 and 750 are inside dwells 0 to 3 */
+  const long kill_rows[] = {100, 300, 500, 750};
   for (size_t i = 0; i < sizeof kill_rows / sizeof kill_rows[0]; i++) {
     snprintf(dir, sizeof dir, "%s/axi-%zu", bin, i);
     CHECK(run_killed("robust-axi.yaml", dir, NULL, 0, kill_rows[i]));
@@ -70,12 +70,12 @@ int main(int argc, char **argv) {
            "fields.pvd %d complete datasets\n", kill_rows[i], rows, t0, t_last, datasets);
     CHECK(rows >= kill_rows[i] - 1);
     CHECK(t0 == 0.0);
-    /* one snapshot per finished dwell (0.501 s each), none of a later one */
-    const int dwells_done = (int)(t_last / 0.501);
-    CHECK(i == 0 ? datasets <= 0 : datasets >= dwells_done && datasets <= dwells_done + 1);
+    /* one snapshot per finished dwell (0.201 s each), none of a later one */
+    const int dwells_done = (int)(t_last / 0.201);
+    CHECK(i == 0 ? datasets == 0 : datasets >= dwells_done && datasets <= dwells_done + 1);
   }
 
-  /* checkpoints every 50 ms (300 in the run): a kill may land while one is
+  /* checkpoints every 50 ms (100 in the run): a kill may land while one is
    * being rewritten; whatever the moment, the checkpoint on disk is whole
    * and the resumed run ends as the uninterrupted one */
   const char *ci[] = {"output.checkpoint_interval=50 ms"};
@@ -87,7 +87,7 @@ int main(int argc, char **argv) {
   spawn_result r;
   CHECK(spawn_run(fv, scratch, &r) == 0);
   spawn_free(&r);
-  const long ck_rows[] = {900, 2600, 5100};
+  const long ck_rows[] = {900, 3100};
   for (size_t i = 0; i < sizeof ck_rows / sizeof ck_rows[0]; i++) {
     snprintf(dir, sizeof dir, "%s/long-%zu", bin, i);
     snprintf(a, sizeof a, "%s/checkpoint", dir);
