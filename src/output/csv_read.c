@@ -19,8 +19,10 @@ void hfdea_table_free(hfdea_table *t) {
 }
 
 static int split_header(hfdea_table *t, char *line) {
+  /* at most one name more than separators: count every character the
+   * tokenizer splits at, not only the commas (a '\r' inside the header) */
   int n = 1;
-  for (char *c = line; *c; c++) n += *c == ',';
+  for (char *c = line; *c; c++) n += *c == ',' || *c == '\r' || *c == '\n';
   t->names = calloc((size_t)n, sizeof(char *));
   if (!t->names) HFDEA_ERROR(HFDEA_ERR_MEMORY, "csv header");
   char *save = NULL;

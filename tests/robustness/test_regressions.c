@@ -4,12 +4,16 @@
  *                           breakpoint array: it is a valid table whose
  *                           source is right-continuous at 0.
  *   table-bad-row.csv       a bad row of a protocol table is bad input: exit 2
- *                           with file:line, and nothing is written. */
+ *                           with file:line, and nothing is written.
+ *   table-header-cr.csv     carriage returns inside a header row split it into
+ *                           more names than it has commas: the table reader
+ *                           (plots, check) wrote past its name array. */
 #include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
 #include "hfdea/status.h"
+#include "output/output.h"
 #include "robustness/robust.h"
 #include "study/source.h"
 
@@ -32,6 +36,16 @@ int main(int argc, char **argv) {
     CHECK(n == 2 && bp[0].t == 0.05 && bp[0].jump && bp[1].t == 0.1 && !bp[1].jump);
   }
   hfdea_source_free(&s);
+
+  char csv[2100];
+  snprintf(csv, sizeof csv, "%s/regressions/table-header-cr.csv", src);
+  hfdea_table t;
+  CHECK(hfdea_table_read(csv, &t) == HFDEA_OK);
+  printf("table-header-cr.csv: %d names, %d rows\n", t.n_columns, t.n_rows);
+  CHECK(t.n_columns == 3 && t.n_rows == 1);
+  CHECK(t.n_columns == 3 && !strcmp(t.names[0], ".") && !strcmp(t.names[1], "05") &&
+        !strcmp(t.names[2], "600"));
+  hfdea_table_free(&t);
 
   /* through the command: the jump at 0 runs, the bad row is refused */
   char scenario[2100], table[2200], out[2100], scratch[2200];
