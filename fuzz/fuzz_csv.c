@@ -17,9 +17,16 @@
 
 static char path_[64];
 
-/* The readers take a path: the input goes to a per-process file. */
+static void remove_input(void) { remove(path_); }
+
+/* The readers take a path: the input goes to a per-process file, in memory
+ * (/dev/shm) where there is one. */
 static int write_input(const uint8_t *data, size_t size) {
-  if (!path_[0]) snprintf(path_, sizeof path_, "/tmp/hfdea-fuzz-csv-%ld.csv", (long)getpid());
+  if (!path_[0]) {
+    snprintf(path_, sizeof path_, "%s/hfdea-fuzz-csv-%ld.csv",
+             access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp", (long)getpid());
+    atexit(remove_input);
+  }
   FILE *f = fopen(path_, "wb");
   if (!f) return 0;
   const int ok = fwrite(data, 1, size, f) == size;
