@@ -32,6 +32,7 @@ void cli_help_main(FILE *out) {
           "\n"
           "Usage:\n"
           "  hfdea run FILE [-o DIR] [--set KEY=VALUE]... [--quiet]\n"
+          "  hfdea run FILE --resume DIR [--set KEY=VALUE]...\n"
           "  hfdea validate FILE... [--set KEY=VALUE]...\n"
           "  hfdea check FILE|DIR... [--work DIR] [--keep]\n"
           "  hfdea fit DATA.csv [--model NAME|all]... [-o DIR] [--plot PNG]\n"

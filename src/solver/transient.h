@@ -61,8 +61,9 @@ int hfdea_transient_set_stop(hfdea_transient *tr, double t_stop);
 
 /* Advance to t_out (<= the stop time); *t_reached is where it stopped.
  * Returns HFDEA_OK; HFDEA_ERR_PHYSICS when the breakdown field was reached
- * (at *t_reached) or an element inverted for good; HFDEA_ERR_SOLVER on an
- * IDA failure (message recorded). */
+ * (at *t_reached), an element inverted for good, or the integration stalled
+ * (steps shrinking without end: the wall collapsing); HFDEA_ERR_SOLVER on
+ * another IDA failure.  The message says what, when and what to try. */
 int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached);
 
 /* Re-initialize after a jump of the source at the current time: algebraic
