@@ -10,6 +10,15 @@
 #include "output/output.h"
 
 enum { CSV_NUMBER_CHARS = 32 };
+/* Longest number a cell holds: %.17g of a double, "-1.2345678901234567e-308". */
+enum { CSV_MAX_NUMBER = 24 };
+/* Longest text cell a row is expected to hold (sweep labels). */
+enum { CSV_MAX_TEXT = 256 };
+/* Rows never straddle a boundary of this many bytes of the file.  Linux
+ * copies a write() page by page and a SIGKILL can stop it between two pages,
+ * leaving half a row; a write inside one page is all or nothing.  4096 is the
+ * smallest page size, and every larger page boundary is also one of these. */
+enum { CSV_ATOMIC_BLOCK = 4096 };
 
 struct hfdea_csv {
   FILE *f;
@@ -17,7 +26,14 @@ struct hfdea_csv {
   char path[1024];
   char *row; /* one row's text, written with a single fwrite */
   size_t row_capacity;
+  long offset;     /* bytes in the file                                     */
+  size_t max_row;  /* longest row expected (numbers, separators, a text)    */
 };
+
+/* Bound of a row's length: what the next row may need within a block. */
+static size_t csv_max_row(int n_columns) {
+  return (size_t)n_columns * (CSV_MAX_NUMBER + 1) + CSV_MAX_TEXT;
+}
 
 int hfdea_output_mkdir(const char *path) {
   char buf[4096];
@@ -50,7 +66,8 @@ int hfdea_csv_open(const char *path, const char *const *columns, int n_columns, 
   if (!c) HFDEA_ERROR(HFDEA_ERR_MEMORY, "csv writer");
   c->n_columns = n_columns;
   snprintf(c->path, sizeof c->path, "%s", path);
-  c->row_capacity = (size_t)n_columns * CSV_NUMBER_CHARS + 256;
+  c->max_row = csv_max_row(n_columns);
+  c->row_capacity = 2 * c->max_row + 8;
   c->row = malloc(c->row_capacity);
   /* the header goes into a temporary file renamed into place: a killed run
    * never leaves an empty or half-headed table, nor a table of an older run
@@ -61,6 +78,7 @@ int hfdea_csv_open(const char *path, const char *const *columns, int n_columns, 
   int ok = h != NULL;
   for (int i = 0; ok && i < n_columns; i++) ok = fprintf(h, "%s%s", i ? "," : "", columns[i]) > 0;
   if (ok) ok = fputc('\n', h) != EOF;
+  if (ok) c->offset = ftell(h);
   if (h && fclose(h) != 0) ok = 0;
   if (ok) ok = rename(tmp, path) == 0;
   if (ok) ok = (c->f = fopen(path, "a")) != NULL;
@@ -91,6 +109,7 @@ int hfdea_csv_resume(const char *path, const char *const *columns, int n_columns
   char *line = NULL;
   size_t cap = 0;
   long rows = -1; /* the header is row -1 */
+  long kept = 0;  /* bytes */
   int header_ok = 1;
   ssize_t n;
   while (rows < keep_rows && (n = getline(&line, &cap, in)) > 0) {
@@ -108,6 +127,7 @@ int hfdea_csv_resume(const char *path, const char *const *columns, int n_columns
       if (!header_ok) break;
     }
     fwrite(line, 1, (size_t)n, f);
+    kept += n;
     rows++;
   }
   free(line);
@@ -128,8 +148,10 @@ int hfdea_csv_resume(const char *path, const char *const *columns, int n_columns
   if (!c) HFDEA_ERROR(HFDEA_ERR_MEMORY, "csv writer");
   c->n_columns = n_columns;
   snprintf(c->path, sizeof c->path, "%s", path);
-  c->row_capacity = (size_t)n_columns * CSV_NUMBER_CHARS + 256;
+  c->max_row = csv_max_row(n_columns);
+  c->row_capacity = 2 * c->max_row + 8;
   c->row = malloc(c->row_capacity);
+  c->offset = kept; /* the rows kept were laid out by the same rule */
   c->f = fopen(path, "a");
   if (!c->row || !c->f) {
     const int err = errno;
@@ -143,12 +165,12 @@ int hfdea_csv_resume(const char *path, const char *const *columns, int n_columns
 static int csv_emit(hfdea_csv *c, const double *v, int text_column, const char *text) {
   size_t len = 0;
   const size_t text_len = text ? strlen(text) : 0;
-  if (c->row_capacity < (size_t)c->n_columns * CSV_NUMBER_CHARS + text_len + 8) {
-    size_t cap = (size_t)c->n_columns * CSV_NUMBER_CHARS + text_len + 256;
-    char *r = realloc(c->row, cap);
+  const size_t need = (size_t)c->n_columns * CSV_NUMBER_CHARS + text_len + c->max_row + 8;
+  if (c->row_capacity < need) {
+    char *r = realloc(c->row, need);
     if (!r) HFDEA_ERROR(HFDEA_ERR_MEMORY, "csv row");
     c->row = r;
-    c->row_capacity = cap;
+    c->row_capacity = need;
   }
   for (int i = 0; i < c->n_columns; i++) {
     if (i) c->row[len++] = ',';
@@ -161,9 +183,21 @@ static int csv_emit(hfdea_csv *c, const double *v, int text_column, const char *
       len += (size_t)snprintf(c->row + len, c->row_capacity - len, "nan");
     }
   }
+  /* Every row starts where the rest of its block holds the longest row; if
+   * this one leaves less than that, spaces after its last number fill the
+   * block, so the next row starts on a boundary.  No row crosses one. */
+  const size_t room = CSV_ATOMIC_BLOCK - (size_t)(c->offset % CSV_ATOMIC_BLOCK);
+  if (len + 1 <= room) {
+    const size_t after = room - (len + 1);
+    if (after < c->max_row) {
+      memset(c->row + len, ' ', after);
+      len += after;
+    }
+  }
   c->row[len++] = '\n';
   if (fwrite(c->row, 1, len, c->f) != len || fflush(c->f) != 0)
     HFDEA_ERROR(HFDEA_ERR_IO, "cannot write %s", c->path);
+  c->offset += (long)len;
   return HFDEA_OK;
 }
 

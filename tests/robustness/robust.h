@@ -74,7 +74,8 @@ static inline long robust_count_lines(const char *path) {
 }
 
 /* Parse a CSV table strictly: a header of `n_columns` names, then rows of
- * exactly n_columns finite numbers, every line ended by '\n', the first
+ * exactly n_columns finite numbers (the last may be followed by the spaces
+ * that keep rows off block boundaries), every line ended by '\n', the first
  * column strictly increasing.  Returns the number of rows, or -1 with a
  * reason on stderr. */
 static inline long robust_parse_table(const char *path, int n_columns, double *first, double *last) {
@@ -104,6 +105,9 @@ static inline long robust_parse_table(const char *path, int n_columns, double *f
         char *end;
         const double v = strtod(c, &end);
         const char want = k + 1 < n_columns ? ',' : '\n';
+        /* a row that ends near a 4 KiB boundary is padded with spaces */
+        if (want == '\n')
+          while (*end == ' ') end++;
         if (end == c || *end != want || !isfinite(v)) {
           fprintf(stderr, "%s: row %ld column %d is not a finite number\n", path, rows + 1, k + 1);
           ok = 0;
@@ -125,6 +129,31 @@ static inline long robust_parse_table(const char *path, int n_columns, double *f
   free(text);
   if (last) *last = prev;
   return ok ? rows : -1;
+}
+
+/* 1 if no row of a table (after its header) crosses a 4096-byte boundary of
+ * the file: what makes each row's write all or nothing under SIGKILL. */
+static inline int robust_rows_in_blocks(const char *path) {
+  enum { BLOCK = 4096 };
+  char *text = spawn_slurp(path);
+  if (!text || !*text) {
+    free(text);
+    return 0;
+  }
+  const char *header_end = strchr(text, '\n');
+  int ok = header_end != NULL;
+  for (const char *row = header_end ? header_end + 1 : text; ok && *row;) {
+    const char *nl = strchr(row, '\n');
+    if (!nl) break;
+    const long start = (long)(row - text), end = (long)(nl - text); /* the '\n' */
+    if (start / BLOCK != end / BLOCK) {
+      fprintf(stderr, "%s: the row at byte %ld crosses a %d-byte boundary\n", path, start, BLOCK);
+      ok = 0;
+    }
+    row = nl + 1;
+  }
+  free(text);
+  return ok;
 }
 
 /* A ParaView collection that parses: the XML declaration, one closed

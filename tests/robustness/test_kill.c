@@ -4,7 +4,9 @@
  * fields.pvd that is a complete collection of complete .vtu files.  The
  * axisymmetric run is killed mid-dwell at several points, and a long-fiber
  * run with checkpoints is killed while its checkpoint is being rewritten
- * often; its checkpoint must still be whole (it resumes). */
+ * often; its checkpoint must still be whole (it resumes).  No row of a
+ * table crosses a 4096-byte boundary of the file (the kernel may cut a write
+ * there when the process is killed). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -12,6 +14,7 @@
 #include "robustness/robust.h"
 
 enum { HISTORY_COLUMNS = 16 };
+#define PYTHON3 "/usr/bin/python3" /* optional: the XML check of fields.pvd */
 #define KILL_WAIT_SECONDS 300.0
 
 static char *hfdea, *src, *bin;
@@ -73,6 +76,18 @@ int main(int argc, char **argv) {
     /* one snapshot per finished dwell (0.201 s each), none of a later one */
     const int dwells_done = (int)(t_last / 0.201);
     CHECK(i == 0 ? datasets == 0 : datasets >= dwells_done && datasets <= dwells_done + 1);
+    if (datasets > 0 && access(PYTHON3, X_OK) == 0) {
+      /* and a real XML parser agrees */
+      char script[2100], scratch[2200];
+      snprintf(script, sizeof script, "%s/check_pvd.py", src);
+      snprintf(scratch, sizeof scratch, "%s.xml", dir);
+      char *pv[] = {PYTHON3, script, dir, NULL};
+      spawn_result x;
+      CHECK(spawn_run(pv, scratch, &x) == 0);
+      CHECK(atoi(x.out) == datasets);
+      printf("  XML parser: %s", x.out);
+      spawn_free(&x);
+    }
   }
 
   /* checkpoints every 50 ms (100 in the run): a kill may land while one is
@@ -87,6 +102,11 @@ int main(int argc, char **argv) {
   spawn_result r;
   CHECK(spawn_run(fv, scratch, &r) == 0);
   spawn_free(&r);
+  snprintf(a, sizeof a, "%s/history.csv", full);
+  const int in_blocks = robust_rows_in_blocks(a);
+  printf("long-fiber history.csv: no row crosses a 4096-byte boundary: %s\n",
+         in_blocks ? "yes" : "NO");
+  CHECK(in_blocks);
   const long ck_rows[] = {900, 3100};
   for (size_t i = 0; i < sizeof ck_rows / sizeof ck_rows[0]; i++) {
     snprintf(dir, sizeof dir, "%s/long-%zu", bin, i);
