@@ -28,6 +28,16 @@
 /* Relative step of the directional derivative that gives the current (1). */
 #define CURRENT_FD_STEP 1e-6
 enum { IDA_MAX_STEPS = 1000000 };
+/* IDA is called for at most this many steps at a time, so that a stalled
+ * integration is seen long before IDA_MAX_STEPS: continuing a call that ran
+ * out of steps is the same computation as one longer call. */
+enum { IDA_STEP_CHUNK = 10000 };
+/* A chunk of steps that advances less than this (s) has stalled: the fastest
+ * motion the models resolve (the wall's own damped vibration) takes
+ * microseconds, so an average step below 1e-13 s means the state is running
+ * into a singularity (the wall collapsing past pull-in, an element about to
+ * invert) that smaller and smaller steps chase without end. */
+#define IDA_STALL_ADVANCE 1e-9
 
 struct hfdea_transient {
   hfdea_model *model;
@@ -61,6 +71,9 @@ struct hfdea_transient {
   SUNLinearSolver LS;
   double t;
   double residual_seconds, jacobian_seconds, wall_seconds;
+  /* IDA counters of the integrators before the last (re)initialization:
+   * IDAReInit and a restart zero IDA's own counters */
+  long base_steps, base_res, base_jac, base_nni, base_ncf, base_netf;
 };
 
 /* Map an extended index (static < n, internal >= n) to a y index. */
@@ -336,6 +349,45 @@ static int initial_state(hfdea_transient *tr, const double *x0) {
   return HFDEA_OK;
 }
 
+/* A fresh KLU solver and IDA integrator at (tr->t, y, y'), with the same
+ * settings every time: the initial creation and every restart go through
+ * here, so a restarted integration is the same computation whether the
+ * state came from memory or from a checkpoint file. */
+static int integrator_setup(hfdea_transient *tr) {
+  const hfdea_transient_params *prm = &tr->prm;
+  int ok = (tr->LS = SUNLinSol_KLU(tr->y, tr->J, tr->ctx)) != NULL;
+  /* AMD on A + Aᵀ suits the structurally symmetric FEM matrix far better
+   * than SUNDIALS' default COLAMD: much less fill, faster refactorizations */
+  if (ok) ok = SUNLinSol_KLUSetOrdering(tr->LS, HFDEA_KLU_ORDERING_AMD) == SUNLS_SUCCESS;
+  if (ok) ok = (tr->ida = IDACreate(tr->ctx)) != NULL;
+  if (ok) ok = IDAInit(tr->ida, dae_residual, tr->t, tr->y, tr->yp) == IDA_SUCCESS;
+  if (ok) ok = IDASVtolerances(tr->ida, prm->rtol, tr->atol) == IDA_SUCCESS;
+  if (ok) ok = IDASetUserData(tr->ida, tr) == IDA_SUCCESS;
+  if (ok) ok = IDASetId(tr->ida, tr->id) == IDA_SUCCESS;
+  if (ok) ok = IDASetSuppressAlg(tr->ida, SUNTRUE) == IDA_SUCCESS;
+  if (ok) ok = IDASetLinearSolver(tr->ida, tr->LS, tr->J) == IDA_SUCCESS;
+  if (ok) ok = IDASetJacFn(tr->ida, dae_jacobian) == IDA_SUCCESS;
+  if (ok) ok = IDASetMaxNumSteps(tr->ida, IDA_STEP_CHUNK) == IDA_SUCCESS;
+  if (ok) ok = IDASetErrHandlerFn(tr->ida, ida_silent, NULL) == IDA_SUCCESS;
+  if (ok && prm->max_step > 0.0) ok = IDASetMaxStep(tr->ida, prm->max_step) == IDA_SUCCESS;
+  if (ok && prm->breakdown_field > 0.0)
+    ok = IDARootInit(tr->ida, 1, breakdown_root) == IDA_SUCCESS;
+  if (!ok) HFDEA_ERROR(HFDEA_ERR_MEMORY, "setting up IDA/KLU at t = %g s", tr->t);
+  return HFDEA_OK;
+}
+
+/* Add IDA's counters to the base before they are zeroed. */
+static void accumulate_counters(hfdea_transient *tr) {
+  long v;
+  if (!tr->ida) return;
+  if (IDAGetNumSteps(tr->ida, &v) == IDA_SUCCESS) tr->base_steps += v;
+  if (IDAGetNumResEvals(tr->ida, &v) == IDA_SUCCESS) tr->base_res += v;
+  if (IDAGetNumJacEvals(tr->ida, &v) == IDA_SUCCESS) tr->base_jac += v;
+  if (IDAGetNumNonlinSolvIters(tr->ida, &v) == IDA_SUCCESS) tr->base_nni += v;
+  if (IDAGetNumNonlinSolvConvFails(tr->ida, &v) == IDA_SUCCESS) tr->base_ncf += v;
+  if (IDAGetNumErrTestFails(tr->ida, &v) == IDA_SUCCESS) tr->base_netf += v;
+}
+
 int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
                            const hfdea_transient_params *prm, hfdea_transient **out) {
   *out = NULL;
@@ -374,23 +426,7 @@ int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
   if (ok) ok = (tr->id = N_VNew_Serial(tr->N, tr->ctx)) != NULL;
   if (ok) ok = initial_state(tr, x0) == HFDEA_OK;
   if (ok) ok = (tr->J = SUNSparseMatrix(tr->N, tr->N, tr->pattern.nnz, CSC_MAT, tr->ctx)) != NULL;
-  if (ok) ok = (tr->LS = SUNLinSol_KLU(tr->y, tr->J, tr->ctx)) != NULL;
-  /* AMD on A + Aᵀ suits the structurally symmetric FEM matrix far better
-   * than SUNDIALS' default COLAMD: much less fill, faster refactorizations */
-  if (ok) ok = SUNLinSol_KLUSetOrdering(tr->LS, HFDEA_KLU_ORDERING_AMD) == SUNLS_SUCCESS;
-  if (ok) ok = (tr->ida = IDACreate(tr->ctx)) != NULL;
-  if (ok) ok = IDAInit(tr->ida, dae_residual, t0, tr->y, tr->yp) == IDA_SUCCESS;
-  if (ok) ok = IDASVtolerances(tr->ida, prm->rtol, tr->atol) == IDA_SUCCESS;
-  if (ok) ok = IDASetUserData(tr->ida, tr) == IDA_SUCCESS;
-  if (ok) ok = IDASetId(tr->ida, tr->id) == IDA_SUCCESS;
-  if (ok) ok = IDASetSuppressAlg(tr->ida, SUNTRUE) == IDA_SUCCESS;
-  if (ok) ok = IDASetLinearSolver(tr->ida, tr->LS, tr->J) == IDA_SUCCESS;
-  if (ok) ok = IDASetJacFn(tr->ida, dae_jacobian) == IDA_SUCCESS;
-  if (ok) ok = IDASetMaxNumSteps(tr->ida, IDA_MAX_STEPS) == IDA_SUCCESS;
-  if (ok) ok = IDASetErrHandlerFn(tr->ida, ida_silent, NULL) == IDA_SUCCESS;
-  if (ok && prm->max_step > 0.0) ok = IDASetMaxStep(tr->ida, prm->max_step) == IDA_SUCCESS;
-  if (ok && prm->breakdown_field > 0.0)
-    ok = IDARootInit(tr->ida, 1, breakdown_root) == IDA_SUCCESS;
+  if (ok) ok = integrator_setup(tr) == HFDEA_OK;
   if (!ok) {
     hfdea_transient_free(&tr);
     if (rc != HFDEA_OK) return rc;
@@ -422,28 +458,70 @@ static const char *ida_flag_text(int flag) {
   }
 }
 
+/* What to try after IDA flag `flag`. */
+static const char *ida_flag_hint(int flag) {
+  switch (flag) {
+    case IDA_TOO_MUCH_ACC:
+      return "loosen solver.rtol and solver.atol (they ask for more digits than double precision "
+             "holds)";
+    case IDA_TOO_MUCH_WORK:
+    case IDA_ERR_FAIL:
+    case IDA_CONV_FAIL:
+    case IDA_REP_RES_ERR:
+      return "if the voltage is above the pull-in voltage (see a static study of the same "
+             "scenario) the wall collapses and the run cannot go on: lower protocol.max or set "
+             "material.breakdown_field; otherwise give a finite protocol.rise_time or a smaller "
+             "solver.max_step";
+    case IDA_LSETUP_FAIL:
+    case IDA_LSOLVE_FAIL:
+      return "the Jacobian became singular, as at an instability: check the load and the "
+             "voltage against a static study of the same scenario";
+    default:
+      return "try a smaller solver.rtol or solver.max_step, or a finite protocol.rise_time";
+  }
+}
+
 int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached) {
   const double t0 = hfdea_wall_clock();
-  double tret = tr->t;
-  int flag = IDASolve(tr->ida, t_out, &tret, tr->y, tr->yp, IDA_NORMAL);
+  double tret = tr->t, t_chunk = tr->t;
+  long steps = 0;
+  int flag, stalled = 0;
+  for (;;) {
+    flag = IDASolve(tr->ida, t_out, &tret, tr->y, tr->yp, IDA_NORMAL);
+    if (flag != IDA_TOO_MUCH_WORK) break;
+    steps += IDA_STEP_CHUNK;
+    stalled = tret - t_chunk < IDA_STALL_ADVANCE;
+    if (stalled || steps >= IDA_MAX_STEPS) break;
+    t_chunk = tret;
+  }
   tr->wall_seconds += hfdea_wall_clock() - t0;
   tr->t = tret;
   *t_reached = tret;
   if (flag == IDA_ROOT_RETURN)
     HFDEA_ERROR(HFDEA_ERR_PHYSICS,
                 "dielectric breakdown at t = %.9g s: the true field reached the breakdown field "
-                "%.4g V/m", tret, tr->prm.breakdown_field);
+                "%.4g V/m. To see past it, raise or remove material.breakdown_field", tret,
+                tr->prm.breakdown_field);
+  if (stalled) {
+    double h = 0.0;
+    IDAGetLastStep(tr->ida, &h);
+    HFDEA_ERROR(HFDEA_ERR_PHYSICS,
+                "the transient integration stalled at t = %.9g s: %d steps advanced less than "
+                "%g s (last step %.3g s), as when the wall collapses (electromechanical "
+                "instability) or an element is about to invert. Try: %s.", tret, IDA_STEP_CHUNK,
+                IDA_STALL_ADVANCE, h, ida_flag_hint(IDA_TOO_MUCH_WORK));
+  }
   if (flag < 0) {
     const int physical = flag == IDA_REP_RES_ERR;
     HFDEA_ERROR(physical ? HFDEA_ERR_PHYSICS : HFDEA_ERR_SOLVER,
-                "the transient integration stopped at t = %.9g s: %s (IDA flag %d). Try a smaller "
-                "solver.rtol or solver.max_step, a finite protocol.rise_time, or check the load.",
-                tret, ida_flag_text(flag), flag);
+                "the transient integration stopped at t = %.9g s: %s (IDA flag %d). Try: %s.",
+                tret, ida_flag_text(flag), flag, ida_flag_hint(flag));
   }
   return HFDEA_OK;
 }
 
 int hfdea_transient_reinit_jump(hfdea_transient *tr) {
+  accumulate_counters(tr);
   if (IDAReInit(tr->ida, tr->t, tr->y, tr->yp) != IDA_SUCCESS)
     HFDEA_ERROR(HFDEA_ERR_INTERNAL, "IDAReInit failed at t = %g s", tr->t);
   /* look ahead a short time for the consistent algebraic state after the jump */
@@ -508,11 +586,54 @@ void hfdea_transient_get_stats(const hfdea_transient *tr, hfdea_transient_stats 
     IDAGetLastStep(tr->ida, &st->last_step);
     IDAGetLastOrder(tr->ida, &st->last_order);
   }
+  st->steps += tr->base_steps;
+  st->residual_evals += tr->base_res;
+  st->jacobian_evals += tr->base_jac;
+  st->nonlinear_iterations += tr->base_nni;
+  st->nonlinear_failures += tr->base_ncf;
+  st->error_test_failures += tr->base_netf;
   st->residual_seconds = tr->residual_seconds;
   st->jacobian_seconds = tr->jacobian_seconds;
   st->wall_seconds = tr->wall_seconds;
   st->n_state = (long)tr->N;
   st->nnz = (long)tr->pattern.nnz;
+}
+
+int hfdea_transient_restart(hfdea_transient *tr) {
+  accumulate_counters(tr);
+  if (tr->ida) IDAFree(&tr->ida);
+  if (tr->LS) SUNLinSolFree(tr->LS);
+  tr->LS = NULL;
+  HFDEA_CALL(integrator_setup(tr));
+  return HFDEA_OK;
+}
+
+int hfdea_transient_get_state(const hfdea_transient *tr, double *t, const double **y,
+                              const double **yp) {
+  *t = tr->t;
+  *y = N_VGetArrayPointer(tr->y);
+  *yp = N_VGetArrayPointer(tr->yp);
+  return HFDEA_OK;
+}
+
+int hfdea_transient_set_state(hfdea_transient *tr, double t, const double *y, const double *yp,
+                              const hfdea_transient_stats *counters) {
+  for (hfdea_index i = 0; i < tr->N; i++)
+    if (!isfinite(y[i]) || !isfinite(yp[i]))
+      HFDEA_ERROR(HFDEA_ERR_INPUT, "state value %ld is not finite", (long)i);
+  memcpy(N_VGetArrayPointer(tr->y), y, sizeof(double) * (size_t)tr->N);
+  memcpy(N_VGetArrayPointer(tr->yp), yp, sizeof(double) * (size_t)tr->N);
+  tr->t = t;
+  HFDEA_CALL(hfdea_transient_restart(tr));
+  /* the counters of the run so far replace those of the integrator that
+   * was created only to be restarted (wall times count from here) */
+  tr->base_steps = counters->steps;
+  tr->base_res = counters->residual_evals;
+  tr->base_jac = counters->jacobian_evals;
+  tr->base_nni = counters->nonlinear_iterations;
+  tr->base_ncf = counters->nonlinear_failures;
+  tr->base_netf = counters->error_test_failures;
+  return HFDEA_OK;
 }
 
 void hfdea_transient_free(hfdea_transient **ptr) {
