@@ -6,14 +6,11 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "core/clock.h"
 #include "hfdea/status.h"
-
-/* KLU ordering choice 0 of SUNLinSol_KLUSetOrdering: AMD (1 COLAMD, 2 natural). */
-#define HFDEA_KLU_ORDERING_AMD 0
+#include "solver/klu_linsol.h"
 
 /* Convergence: max-norm of the (non-dimensional) residual, and the scaled
  * step below which Newton has stalled at round-off. */
@@ -71,9 +68,9 @@ int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out) {
   if (ok) ok = (s->x = N_VNew_Serial(m->n, s->ctx)) != NULL;
   if (ok) ok = (s->scale = N_VNew_Serial(m->n, s->ctx)) != NULL;
   if (ok) ok = (s->J = SUNSparseMatrix(m->n, m->n, m->nnz, CSC_MAT, s->ctx)) != NULL;
-  if (ok) ok = (s->LS = SUNLinSol_KLU(s->x, s->J, s->ctx)) != NULL;
-  /* AMD on A + Aᵀ: the FEM matrix is structurally symmetric */
-  if (ok) ok = SUNLinSol_KLUSetOrdering(s->LS, HFDEA_KLU_ORDERING_AMD) == SUNLS_SUCCESS;
+  /* hfdea's KLU solver (AMD + BTF) keeps the ordering and the pivots across
+   * KINSol calls: one analysis for all continuation levels. */
+  if (ok) ok = hfdea_klu_linsol_create(s->ctx, &s->LS) == HFDEA_OK;
   if (ok) ok = (s->kin = KINCreate(s->ctx)) != NULL;
   if (ok) ok = KINInit(s->kin, kin_residual, s->x) == KIN_SUCCESS;
   if (ok) ok = KINSetUserData(s->kin, s) == KIN_SUCCESS;
@@ -142,6 +139,7 @@ int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
 
 void hfdea_static_solver_stats(const hfdea_static_solver *s, hfdea_static_stats *st) {
   *st = s->stats;
+  hfdea_klu_linsol_stats(s->LS, &st->klu);
 }
 
 void hfdea_static_solver_free(hfdea_static_solver **ps) {

@@ -4,6 +4,7 @@
 #define HFDEA_STATIC_SOLVER_H
 
 #include "model/model.h"
+#include "solver/klu_linsol.h"
 
 typedef struct hfdea_static_stats {
   long newton_iterations;   /* of the last solve                       */
@@ -14,6 +15,7 @@ typedef struct hfdea_static_stats {
   double jacobian_seconds;  /* cumulative wall time in Jacobians        */
   double solve_seconds;     /* cumulative wall time in KINSol           */
   double final_residual;    /* max-norm of the residual at the end      */
+  hfdea_klu_stats klu;      /* KLU analyses, factorizations, solves, times */
 } hfdea_static_stats;
 
 typedef struct hfdea_static_solver hfdea_static_solver;

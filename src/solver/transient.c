@@ -6,16 +6,13 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "core/constants.h"
 #include "fem/csc_pattern.h"
 #include "core/clock.h"
 #include "hfdea/status.h"
-
-/* KLU ordering choice 0 of SUNLinSol_KLUSetOrdering: AMD (1 COLAMD, 2 natural). */
-#define HFDEA_KLU_ORDERING_AMD 0
+#include "solver/klu_linsol.h"
 
 /* Velocity tolerances: a displacement tolerance per this time (s). */
 #define VELOCITY_TIME_SCALE 1e-3
@@ -367,10 +364,10 @@ int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
   if (ok) ok = (tr->id = N_VNew_Serial(tr->N, tr->ctx)) != NULL;
   if (ok) ok = initial_state(tr, x0) == HFDEA_OK;
   if (ok) ok = (tr->J = SUNSparseMatrix(tr->N, tr->N, tr->pattern.nnz, CSC_MAT, tr->ctx)) != NULL;
-  if (ok) ok = (tr->LS = SUNLinSol_KLU(tr->y, tr->J, tr->ctx)) != NULL;
-  /* AMD on A + Aᵀ suits the structurally symmetric FEM matrix far better
-   * than SUNDIALS' default COLAMD: much less fill, faster refactorizations */
-  if (ok) ok = SUNLinSol_KLUSetOrdering(tr->LS, HFDEA_KLU_ORDERING_AMD) == SUNLS_SUCCESS;
+  /* hfdea's KLU solver: AMD on A + Aᵀ (far less fill than SUNDIALS' default
+   * COLAMD on this structurally symmetric matrix), one analysis for the whole
+   * run, kept across the IDAReInit of every jump. */
+  if (ok) ok = hfdea_klu_linsol_create(tr->ctx, &tr->LS) == HFDEA_OK;
   if (ok) ok = (tr->ida = IDACreate(tr->ctx)) != NULL;
   if (ok) ok = IDAInit(tr->ida, dae_residual, t0, tr->y, tr->yp) == IDA_SUCCESS;
   if (ok) ok = IDASVtolerances(tr->ida, prm->rtol, tr->atol) == IDA_SUCCESS;
@@ -506,6 +503,7 @@ void hfdea_transient_get_stats(const hfdea_transient *tr, hfdea_transient_stats 
   st->wall_seconds = tr->wall_seconds;
   st->n_state = (long)tr->N;
   st->nnz = (long)tr->pattern.nnz;
+  hfdea_klu_linsol_stats(tr->LS, &st->klu);
 }
 
 void hfdea_transient_free(hfdea_transient **ptr) {

@@ -15,6 +15,7 @@
 #define HFDEA_TRANSIENT_H
 
 #include "model/model.h"
+#include "solver/klu_linsol.h"
 
 typedef struct hfdea_transient_params {
   hfdea_control control;          /* mass or length mode (voltage/charge set here)  */
@@ -34,6 +35,7 @@ typedef struct hfdea_transient_stats {
   double last_step;        /* s                                            */
   int last_order;
   long n_state, nnz;
+  hfdea_klu_stats klu;     /* analyses, factorizations, solves and their times */
 } hfdea_transient_stats;
 
 /* Quantities of the state at the current time, SI. */
