@@ -12,6 +12,9 @@ endif()
 option(HFDEA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HFDEA_BUILD_TESTS "Build the test suite" ON)
 option(HFDEA_BUILD_BENCH "Build the benchmarks in bench/" ON)
+set(HFDEA_MPI AUTO CACHE STRING
+    "Distribute sweep points over MPI ranks: AUTO (when MPI is found), ON (required), OFF")
+set_property(CACHE HFDEA_MPI PROPERTY STRINGS AUTO ON OFF)
 
 include(GNUInstallDirs)
 
@@ -28,6 +31,21 @@ find_library(COLAMD_LIBRARY colamd REQUIRED)
 find_library(BTF_LIBRARY btf REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 find_library(MATH_LIBRARY m REQUIRED)
+# MPI is optional: without it (or with HFDEA_MPI=OFF) the build is serial and
+# `mpirun hfdea` is refused by the test; with it, sweeps split their points.
+set(HFDEA_HAVE_MPI OFF)
+if(HFDEA_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS C)
+  set(HFDEA_HAVE_MPI ON)
+elseif(HFDEA_MPI STREQUAL "AUTO")
+  find_package(MPI QUIET COMPONENTS C)
+  if(MPI_C_FOUND)
+    set(HFDEA_HAVE_MPI ON)
+  endif()
+elseif(NOT HFDEA_MPI STREQUAL "OFF")
+  message(FATAL_ERROR "HFDEA_MPI must be AUTO, ON or OFF, not '${HFDEA_MPI}'")
+endif()
+message(STATUS "hfdea: sweeps over MPI ranks: ${HFDEA_HAVE_MPI}")
 
 add_compile_options(-Wall -Wextra -Werror)
 # POSIX.1-2008 for clock_gettime, mkdir, fsync and friends; the code is C11 otherwise.
@@ -67,6 +85,14 @@ target_link_libraries(hfdea PRIVATE
   ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${BTF_LIBRARY}
   ${SUITESPARSECONFIG_LIBRARY}
   PUBLIC ${MATH_LIBRARY})
+set(HFDEA_PC_MPI_LIBS "")
+if(HFDEA_HAVE_MPI)
+  target_compile_definitions(hfdea PRIVATE HFDEA_HAVE_MPI=1)
+  target_link_libraries(hfdea PRIVATE MPI::MPI_C)
+  foreach(lib ${MPI_C_LIBRARIES})
+    string(APPEND HFDEA_PC_MPI_LIBS " ${lib}")
+  endforeach()
+endif()
 
 # ---- the hfdea command ---------------------------------------------------------
 file(GLOB HFDEA_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.c)

@@ -4,6 +4,7 @@
 
 #include "hfdea/status.h"
 #include "output/output.h"
+#include "study/distribute.h"
 #include "study/study_impl.h"
 
 #ifndef HFDEA_VERSION_STRING
@@ -30,6 +31,8 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
     HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
                 "output.checkpoint_interval: checkpoints are not available in hfdea %s yet; "
                 "set it to 0", hfdea_version());
+  /* under mpirun only a sweep shares its points; other studies run on rank 0 */
+  if (s->study != HFDEA_STUDY_SWEEP && hfdea_distribute_rank() != 0) return HFDEA_OK;
   HFDEA_CALL(hfdea_output_mkdir(dir));
   switch (s->study) {
     case HFDEA_STUDY_STATIC: HFDEA_CALL(hfdea_study_static(s, dir, opt)); break;

@@ -2,7 +2,11 @@
  * numeric key, optionally holding another key fixed (the paper's inner
  * diameter study holds geometry.wall_thickness).  Each run writes its full
  * outputs into <dir>/sweep-NNN/; sweep.csv gathers the swept value and the
- * steady columns of every level of every run. */
+ * steady columns of every level of every run.  Under mpirun the values are
+ * shared among the ranks (study/distribute.h); each rank writes the
+ * sweep-NNN/ directories of its own values (one shared output directory, as
+ * on one machine), rank 0 alone sweep.csv and the plot. */
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,36 +14,144 @@
 #include "hfdea/status.h"
 #include "output/output.h"
 #include "output/plot.h"
+#include "study/distribute.h"
 #include "study/study_impl.h"
 
 enum { SWEEP_MAX_COLUMNS = 64 };
 
-/* Append the rows of one run's steady.csv to sweep.csv, with the value first. */
-static int gather_rows(hfdea_csv **csv, const char *sweep_path, const char *run_dir,
-                       const char *parameter, double value, hfdea_table *last) {
-  char path[HFDEA_PATH_LEN + 32];
-  HFDEA_CALL(hfdea_output_path(path, sizeof path, run_dir, "steady.csv"));
-  hfdea_table t;
-  HFDEA_CALL(hfdea_table_read(path, &t));
-  if (t.n_columns + 1 > SWEEP_MAX_COLUMNS) {
-    hfdea_table_free(&t);
-    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "steady.csv has %d columns", t.n_columns);
+/* ---- one point: run the inner study, pack its steady rows ------------------
+ *
+ * A point's result travels as bytes (from another MPI rank or from this
+ * process): a header of int32 [table_status, n_rows, n_columns, names_bytes],
+ * the column names (each '\0'-terminated), then the rows as doubles.  The
+ * doubles are those read back from the point's steady.csv, exactly as the
+ * serial sweep always gathered them, so sweep.csv is the same byte for byte
+ * however the points were distributed. */
+enum { PACK_HEADER_INTS = 4 };
+
+typedef struct sweep_ctx {
+  const hfdea_scenario *s;
+  const char *dir;
+  const hfdea_run_options *opt;
+  hfdea_scenario *run;        /* work copy of the scenario */
+  hfdea_diagnostics *diag;
+} sweep_ctx;
+
+static int pack_table(const hfdea_table *t, int table_status, void **data, size_t *size) {
+  size_t names_bytes = 0;
+  for (int c = 0; c < t->n_columns; c++) names_bytes += strlen(t->names[c]) + 1;
+  const size_t values = (size_t)t->n_rows * (size_t)t->n_columns;
+  const size_t head = sizeof(int32_t) * PACK_HEADER_INTS;
+  const size_t bytes = head + names_bytes + sizeof(double) * values;
+  unsigned char *p = malloc(bytes);
+  if (!p) HFDEA_ERROR(HFDEA_ERR_MEMORY, "%zu bytes of sweep results", bytes);
+  const int32_t h[PACK_HEADER_INTS] = {table_status, t->n_rows, t->n_columns,
+                                       (int32_t)names_bytes};
+  memcpy(p, h, head);
+  size_t off = head;
+  for (int c = 0; c < t->n_columns; c++) {
+    const size_t l = strlen(t->names[c]) + 1;
+    memcpy(p + off, t->names[c], l);
+    off += l;
   }
+  if (values) memcpy(p + off, t->data, sizeof(double) * values);
+  *data = p;
+  *size = bytes;
+  return HFDEA_OK;
+}
+
+/* The unpacked view of a point's bytes (names point into the bytes). */
+typedef struct packed_rows {
+  int table_status, n_rows, n_columns;
+  const char *names[SWEEP_MAX_COLUMNS];
+  const unsigned char *rows_bytes; /* doubles, maybe unaligned: read with memcpy */
+} packed_rows;
+
+static int unpack_table(const void *data, size_t size, packed_rows *u) {
+  const size_t head = sizeof(int32_t) * PACK_HEADER_INTS;
+  int32_t h[PACK_HEADER_INTS];
+  if (!data || size < head) HFDEA_ERROR(HFDEA_ERR_INTERNAL, "short sweep result (%zu bytes)", size);
+  memcpy(h, data, head);
+  if (h[1] < 0 || h[2] < 0 || h[2] + 1 > SWEEP_MAX_COLUMNS || h[3] < 0 ||
+      head + (size_t)h[3] + sizeof(double) * (size_t)h[1] * (size_t)h[2] != size)
+    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "malformed sweep result (%zu bytes)", size);
+  u->table_status = h[0];
+  u->n_rows = h[1];
+  u->n_columns = h[2];
+  const char *q = (const char *)data + head, *names_end = q + h[3];
+  for (int c = 0; c < u->n_columns; c++) {
+    if (q >= names_end) HFDEA_ERROR(HFDEA_ERR_INTERNAL, "malformed sweep result names");
+    u->names[c] = q;
+    q += strlen(q) + 1;
+  }
+  u->rows_bytes = (const unsigned char *)names_end;
+  return HFDEA_OK;
+}
+
+/* Point i: the inner study at value i in <dir>/sweep-NNN/, then its steady
+ * rows (also from a run that stopped on an event: what converged is kept). */
+static int sweep_point(void *vctx, int i, void **data, size_t *size) {
+  sweep_ctx *c = vctx;
+  const hfdea_scenario *s = c->s;
+  *data = NULL;
+  *size = 0;
+  *c->run = *s;
+  int rc = hfdea_scenario_set_number(c->run, s->sweep.parameter, s->sweep.values[i],
+                                     s->sweep.hold, c->diag);
+  if (rc != HFDEA_OK) {
+    hfdea_error_clear();
+    /* no data: the sweep ends here without rows of this point */
+    return hfdea_error_push(HFDEA_ERR_INPUT, __FILE__, __LINE__, __func__,
+                            "sweep value %d (%s = %g): %s", i + 1, s->sweep.parameter,
+                            s->sweep.values[i],
+                            hfdea_diagnostics_count(c->diag)
+                                ? hfdea_diagnostics_message(c->diag, 0)
+                                : "invalid");
+  }
+  c->run->study = s->sweep.inner_study;
+  c->run->has_sweep = 0;
+  char run_dir[HFDEA_PATH_LEN + 32], path[HFDEA_PATH_LEN + 64];
+  snprintf(run_dir, sizeof run_dir, "%s/sweep-%03d", c->dir, i + 1);
+  rc = hfdea_output_mkdir(run_dir);
+  if (rc == HFDEA_OK) {
+    if (c->opt && !c->opt->quiet)
+      fprintf(stderr, "sweep %d/%d: %s = %.6g\n", i + 1, s->sweep.n_values, s->sweep.parameter,
+              s->sweep.values[i]);
+    rc = c->run->study == HFDEA_STUDY_STATIC ? hfdea_study_static(c->run, run_dir, c->opt)
+                                             : hfdea_study_transient(c->run, run_dir, c->opt);
+  }
+  hfdea_table t = {0};
+  int trc = hfdea_output_path(path, sizeof path, run_dir, "steady.csv");
+  if (trc == HFDEA_OK) trc = hfdea_table_read(path, &t);
+  if (trc == HFDEA_OK && t.n_columns + 1 > SWEEP_MAX_COLUMNS)
+    trc = hfdea_error_push(HFDEA_ERR_INTERNAL, __FILE__, __LINE__, __func__,
+                           "steady.csv has %d columns", t.n_columns);
+  const hfdea_table none = {0};
+  int prc = pack_table(trc == HFDEA_OK ? &t : &none, trc, data, size);
+  hfdea_table_free(&t);
+  if (rc == HFDEA_OK) rc = trc;
+  if (rc == HFDEA_OK) rc = prc;
+  return rc;
+}
+
+/* Append the rows of one point to sweep.csv, with the value first (the
+ * header from the first point that has rows). */
+static int gather_rows(hfdea_csv **csv, const char *sweep_path, const char *parameter,
+                       double value, const packed_rows *u) {
   int rc = HFDEA_OK;
   if (!*csv) {
     const char *names[SWEEP_MAX_COLUMNS];
     names[0] = parameter;
-    for (int c = 0; c < t.n_columns; c++) names[c + 1] = t.names[c];
-    rc = hfdea_csv_open(sweep_path, names, t.n_columns + 1, csv);
+    for (int c = 0; c < u->n_columns; c++) names[c + 1] = u->names[c];
+    rc = hfdea_csv_open(sweep_path, names, u->n_columns + 1, csv);
   }
   double row[SWEEP_MAX_COLUMNS];
-  for (int r = 0; r < t.n_rows && rc == HFDEA_OK; r++) {
+  const size_t row_bytes = sizeof(double) * (size_t)u->n_columns;
+  for (int r = 0; r < u->n_rows && rc == HFDEA_OK; r++) {
     row[0] = value;
-    memcpy(row + 1, t.data + (size_t)r * t.n_columns, sizeof(double) * (size_t)t.n_columns);
+    memcpy(row + 1, u->rows_bytes + (size_t)r * row_bytes, row_bytes);
     rc = hfdea_csv_row(*csv, row);
   }
-  hfdea_table_free(last);
-  *last = t;
   return rc;
 }
 
@@ -68,61 +180,72 @@ static int plot_sweep(const hfdea_scenario *s, const char *dir, const double *x,
 
 int hfdea_study_sweep(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt) {
   const int n = s->sweep.n_values;
-  hfdea_scenario *run = malloc(sizeof *run);
+  sweep_ctx ctx = {s, dir, opt, malloc(sizeof *ctx.run), hfdea_diagnostics_create()};
   double(*top)[4] = calloc((size_t)n, sizeof *top);
   double *x = calloc((size_t)n, sizeof(double));
-  hfdea_diagnostics *diag = hfdea_diagnostics_create();
-  if (!run || !top || !x || !diag) {
-    free(run);
+  hfdea_point_result *res = calloc((size_t)n, sizeof *res);
+  if (!ctx.run || !top || !x || !ctx.diag || !res) {
+    free(ctx.run);
     free(top);
     free(x);
-    hfdea_diagnostics_free(&diag);
+    free(res);
+    hfdea_diagnostics_free(&ctx.diag);
     HFDEA_ERROR(HFDEA_ERR_MEMORY, "sweep");
   }
-  char sweep_path[HFDEA_PATH_LEN + 32], run_dir[HFDEA_PATH_LEN + 32];
+  /* Every rank runs its share of the points (all of them when serial); rank
+   * 0 alone writes sweep.csv and the plot, from the gathered results, in
+   * point order and up to the first failed point, as the serial loop did. */
+  int rc = hfdea_distribute_points(n, sweep_point, &ctx, res);
+  if (rc != HFDEA_OK || hfdea_distribute_rank() != 0) {
+    hfdea_point_results_free(res, n);
+    free(ctx.run);
+    free(top);
+    free(x);
+    free(res);
+    hfdea_diagnostics_free(&ctx.diag);
+    return rc;
+  }
+  char sweep_path[HFDEA_PATH_LEN + 32];
   hfdea_csv *csv = NULL;
-  hfdea_table last = {0};
-  int rc = hfdea_output_path(sweep_path, sizeof sweep_path, dir, "sweep.csv"), done = 0;
+  int done = 0;
+  rc = hfdea_output_path(sweep_path, sizeof sweep_path, dir, "sweep.csv");
   for (int i = 0; i < n && rc == HFDEA_OK; i++) {
-    *run = *s;
-    rc = hfdea_scenario_set_number(run, s->sweep.parameter, s->sweep.values[i], s->sweep.hold,
-                                   diag);
-    if (rc != HFDEA_OK) {
+    const hfdea_point_result *r = &res[i];
+    if (!r->ran)
+      HFDEA_ERROR(HFDEA_ERR_INTERNAL, "sweep point %d was not run", i + 1); /* cannot happen */
+    int grc = HFDEA_OK;
+    if (r->data) {
+      packed_rows u = {0};
+      grc = unpack_table(r->data, r->size, &u);
+      if (grc == HFDEA_OK && u.table_status == HFDEA_OK) {
+        grc = gather_rows(&csv, sweep_path, s->sweep.parameter, s->sweep.values[i], &u);
+        if (grc == HFDEA_OK && u.n_rows > 0) {
+          const size_t row_bytes = sizeof(double) * (size_t)u.n_columns;
+          double last[SWEEP_MAX_COLUMNS];
+          memcpy(last, u.rows_bytes + (size_t)(u.n_rows - 1) * row_bytes, row_bytes);
+          for (int k = 0; k < 4; k++) top[done][k] = last[1 + k];
+          x[done++] = s->sweep.values[i];
+        }
+      }
+    }
+    if (r->status == HFDEA_OK) {
+      rc = grc;
+    } else if (r->rank == 0) {
+      rc = r->status; /* its trace is this process's */
+    } else {
+      /* a failure on another rank: its innermost message on this trace */
       hfdea_error_clear();
-      rc = hfdea_error_push(HFDEA_ERR_INPUT, __FILE__, __LINE__, __func__,
-                            "sweep value %d (%s = %g): %s", i + 1, s->sweep.parameter,
-                            s->sweep.values[i],
-                            hfdea_diagnostics_count(diag) ? hfdea_diagnostics_message(diag, 0)
-                                                          : "invalid");
-      break;
+      rc = hfdea_error_push(r->status, __FILE__, __LINE__, __func__,
+                            "sweep point %d (rank %d): %s", i + 1, r->rank, r->message);
     }
-    run->study = s->sweep.inner_study;
-    run->has_sweep = 0;
-    snprintf(run_dir, sizeof run_dir, "%s/sweep-%03d", dir, i + 1);
-    rc = hfdea_output_mkdir(run_dir);
-    if (rc == HFDEA_OK) {
-      if (opt && !opt->quiet)
-        fprintf(stderr, "sweep %d/%d: %s = %.6g\n", i + 1, n, s->sweep.parameter,
-                s->sweep.values[i]);
-      rc = run->study == HFDEA_STUDY_STATIC ? hfdea_study_static(run, run_dir, opt)
-                                            : hfdea_study_transient(run, run_dir, opt);
-    }
-    /* keep what converged, also from a run that stopped on an event */
-    int grc = gather_rows(&csv, sweep_path, run_dir, s->sweep.parameter, s->sweep.values[i],
-                          &last);
-    if (grc == HFDEA_OK && last.n_rows > 0) {
-      const double *r = last.data + (size_t)(last.n_rows - 1) * last.n_columns;
-      for (int k = 0; k < 4; k++) top[done][k] = r[1 + k];
-      x[done++] = s->sweep.values[i];
-    }
-    if (rc == HFDEA_OK) rc = grc;
   }
   int crc = hfdea_csv_close(&csv);
   if (rc == HFDEA_OK) rc = crc;
   if (s->output.plots && done > 1) hfdea_study_plot_warn(plot_sweep(s, dir, x, top, done));
-  hfdea_table_free(&last);
-  hfdea_diagnostics_free(&diag);
-  free(run);
+  hfdea_point_results_free(res, n);
+  free(res);
+  hfdea_diagnostics_free(&ctx.diag);
+  free(ctx.run);
   free(top);
   free(x);
   return rc;

@@ -1,0 +1,20 @@
+# A sweep run by `mpirun -np 2 hfdea run` against the same sweep run serially:
+# sweep.csv and every point's steady.csv must be identical byte for byte, and
+# a sweep whose third value is invalid must fail the same way (exit code and
+# the rows gathered before it).  Skipped (exit 77) when hfdea is built without
+# MPI or mpirun is not installed.
+find_program(HFDEA_MPIRUN NAMES mpirun mpiexec)
+if(NOT HFDEA_MPIRUN)
+  set(HFDEA_MPIRUN "")
+endif()
+add_test(NAME mpi_sweep
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh $<TARGET_FILE:hfdea_cli>
+          "${HFDEA_HAVE_MPI}" "${HFDEA_MPIRUN}"
+          ${CMAKE_CURRENT_SOURCE_DIR}/sweep.yaml ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(mpi_sweep PROPERTIES LABELS "mpi" SKIP_RETURN_CODE 77)
+if(HFDEA_SANITIZE)
+  # Open MPI's own start-up allocations are reported as leaks; hfdea's are not
+  # (every other test runs LeakSanitizer on the same code).
+  set_tests_properties(mpi_sweep PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()

@@ -1,0 +1,39 @@
+#!/bin/sh
+# usage: mpi_sweep.sh HFDEA HAVE_MPI MPIRUN SCENARIO WORKDIR
+hfdea=$1 have_mpi=$2 mpirun=$3 scenario=$4 work=$5
+case "$have_mpi" in
+  ON|on|1|TRUE|true) ;;
+  *) echo "SKIP: hfdea was built without MPI (HFDEA_MPI=OFF or no MPI found)"; exit 77 ;;
+esac
+if [ -z "$mpirun" ] || ! command -v "$mpirun" >/dev/null 2>&1; then
+  echo "SKIP: mpirun not found (install openmpi-bin to run this test)"; exit 77
+fi
+# Open MPI refuses root without this; more ranks than cores is fine here.
+launch="$mpirun -np 2 --oversubscribe --allow-run-as-root"
+rm -rf "$work" && mkdir -p "$work" || exit 1
+fail=0
+
+"$hfdea" run "$scenario" -q -o "$work/serial"; s_rc=$?
+$launch "$hfdea" run "$scenario" -q -o "$work/mpi"; p_rc=$?
+echo "serial exit $s_rc, 2 ranks exit $p_rc"
+[ "$s_rc" -eq 0 ] && [ "$p_rc" -eq 0 ] || fail=1
+cmp "$work/serial/sweep.csv" "$work/mpi/sweep.csv" || fail=1
+for d in "$work"/serial/sweep-*; do
+  cmp "$d/steady.csv" "$work/mpi/$(basename "$d")/steady.csv" || fail=1
+done
+n_serial=$(ls -d "$work"/serial/sweep-* | wc -l)
+n_mpi=$(ls -d "$work"/mpi/sweep-* | wc -l)
+[ "$n_serial" -eq 6 ] && [ "$n_mpi" -eq 6 ] || { echo "points: $n_serial serial, $n_mpi mpi"; fail=1; }
+
+# sweep-pullin.yaml fails at its third value (run by rank 0 of 2; rank 1 runs
+# the second and fourth): both runs end with exit 3 and the rows of the first
+# two values.
+bad=$(dirname "$scenario")/sweep-pullin.yaml
+"$hfdea" run "$bad" -q -o "$work/serial-bad" 2>"$work/serial-bad.err"; s_rc=$?
+$launch "$hfdea" run "$bad" -q -o "$work/mpi-bad" 2>"$work/mpi-bad.err"; p_rc=$?
+echo "failing sweep: serial exit $s_rc, 2 ranks exit $p_rc"
+[ "$s_rc" -eq 3 ] && [ "$p_rc" -eq 3 ] || fail=1
+cmp "$work/serial-bad/sweep.csv" "$work/mpi-bad/sweep.csv" || fail=1
+
+[ "$fail" -eq 0 ] && echo "PASS: 2 ranks gave the serial sweep.csv" || echo "FAIL"
+exit $fail
