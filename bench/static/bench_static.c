@@ -50,6 +50,7 @@ typedef struct bench_case {
   double lu_nnz;         /* nnz(L) + nnz(U) + off-diagonal blocks */
   double t_analyze, t_factor, t_refactor, t_solve; /* s, one call each */
   double v_top;
+  hfdea_klu_stats klu;   /* the solver's own KLU counts and times */
 } bench_case;
 
 /* Time KLU alone on the Jacobian at state x: analyze (AMD, BTF), factor,
@@ -147,6 +148,7 @@ static int run_case(const hfdea_scenario *base, bench_case *bc, int n_levels_max
   bc->residual_s = st1.residual_seconds;
   bc->jacobian_s = st1.jacobian_seconds;
   bc->kinsol_s = st1.solve_seconds;
+  bc->klu = st1.klu;
   bc->ok = 1;
   if (bc->model != HFDEA_MODEL_ANALYTIC)
     klu_probe(hfdea_equilibrium_model(eq), hfdea_equilibrium_state(eq), bc);
@@ -319,6 +321,22 @@ int main(int argc, char **argv) {
              b->residual_evals ? 1e3 * b->residual_s / b->residual_evals : 0.0, b->jacobian_s,
              b->jacobian_evals, b->jacobian_evals ? 1e3 * b->jacobian_s / b->jacobian_evals : 0.0);
     }
+  }
+  printf("\nKLU inside KINSol (the solver's own counts, cumulative s):\n");
+  for (int c = 0; c < nc; c++) {
+    const bench_case *b = &cases[c];
+    if (!b->ok || b->model == HFDEA_MODEL_ANALYTIC) continue;
+    char mesh[32];
+    if (b->model == HFDEA_MODEL_AXISYMMETRIC) snprintf(mesh, sizeof mesh, "%dx%d", b->nr, b->nz);
+    else snprintf(mesh, sizeof mesh, "%dx-", b->nr);
+    const hfdea_klu_stats *k = &b->klu;
+    const double klu = k->analyze_seconds + k->factor_seconds + k->refactor_seconds +
+                       k->solve_seconds;
+    printf("  %-12s %-7s analyze %ld (%.4f)  factor %ld (%.4f)  refactor %ld (%.4f)  solve %ld "
+           "(%.4f)  KLU %.4f  KINSOL rest %.4f\n",
+           model_label(b->model), mesh, k->analyses, k->analyze_seconds, k->factorizations,
+           k->factor_seconds, k->refactorizations, k->refactor_seconds, k->solves,
+           k->solve_seconds, klu, b->kinsol_s - b->residual_s - b->jacobian_s - klu);
   }
   printf("\nKLU alone on the Jacobian of the final state (one call each, s):\n");
   for (int c = 0; c < nc; c++) {

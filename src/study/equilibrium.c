@@ -141,6 +141,7 @@ void hfdea_equilibrium_get_stats(const hfdea_equilibrium *e, hfdea_equilibrium_s
   st->residual_seconds = ss.residual_seconds;
   st->jacobian_seconds = ss.jacobian_seconds;
   st->solve_seconds = ss.solve_seconds;
+  st->klu = ss.klu;
   st->n_unknowns = (long)e->model->n;
   st->nnz = (long)e->model->nnz;
 }

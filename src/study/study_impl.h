@@ -7,6 +7,7 @@
 #include "hfdea/scenario.h"
 #include "hfdea/study.h"
 #include "model/model.h"
+#include "solver/klu_linsol.h"
 
 typedef struct hfdea_equilibrium hfdea_equilibrium;
 
@@ -16,6 +17,7 @@ typedef struct hfdea_equilibrium_stats {
   long jacobian_evals;
   double residual_seconds, jacobian_seconds, solve_seconds;
   long n_unknowns, nnz;
+  hfdea_klu_stats klu;     /* the KLU work inside solve_seconds */
 } hfdea_equilibrium_stats;
 
 /* Create the equilibrium solver of the scenario's model (axisymmetric,
