@@ -3,8 +3,6 @@
 #include <math.h>
 #include <string.h>
 
-#include "fem/bmatrix.h"
-
 #include "hfdea/status.h"
 
 int hfdea_wall_point_geometry(const double Rn[9], const double Zn[9], double xi, double eta,
@@ -26,6 +24,7 @@ int hfdea_wall_point_geometry(const double Rn[9], const double Zn[9], double xi,
     qp->dNdR[k] = (Z_eta * dxi[k] - Z_xi * deta[k]) / det;
     qp->dNdZ[k] = (-R_eta * dxi[k] + R_xi * deta[k]) / det;
   }
+  for (int k = 0; k < 9; k++) qp->NoR[k] = qp->N[k] / R;
   qp->R = R;
   qp->weight = det * R;
   return HFDEA_OK;
@@ -68,21 +67,53 @@ void hfdea_wall_point_state(const hfdea_wall_qp *q, const double ue[WALL_NLOC],
   }
 }
 
-typedef hfdea_bcol bcol;
+/* The element matrix is the Hessian of the element's enthalpy, hence
+ * symmetric: per Gauss point only its upper triangle is accumulated, and it
+ * is mirrored once at the end.  B = ∂x/∂(local dof) is never formed: each
+ * dof moves at most three point variables, with the coefficients
+ *   u_r:  (F_rr, F_rz, F_θθ)  <-  (∂N/∂R, ∂N/∂Z, N/R)
+ *   u_z:  (F_zr, F_zz)        <-  (∂N/∂R, ∂N/∂Z)
+ *   φ:    (E0_R, E0_Z)        <-  (-∂N/∂R, -∂N/∂Z)
+ * so H B (7 x 27) and Bᵀ (H B) are written out per field, in loops over the
+ * nine nodes that the compiler vectorizes. */
+enum { NQ2 = 27 };
 
-static void build_b(const hfdea_wall_qp *q, bcol B[27]) {
+/* HB[v][j] = Σ_b H[v][b] B[b][j] for the 27 displacement/potential dofs. */
+static void h_times_b(const double H[HFDEA_PT_NVAR][HFDEA_PT_NVAR], const hfdea_wall_qp *q,
+                      double HB[HFDEA_PT_NVAR][NQ2]) {
+  for (int v = 0; v < HFDEA_PT_NVAR; v++) {
+    const double *h = H[v];
+    double *o = HB[v];
+    for (int k = 0; k < 9; k++) {
+      o[WALL_UR + k] = h[HFDEA_PT_FRR] * q->dNdR[k] + h[HFDEA_PT_FRZ] * q->dNdZ[k] +
+                       h[HFDEA_PT_FTT] * q->NoR[k];
+      o[WALL_UZ + k] = h[HFDEA_PT_FZR] * q->dNdR[k] + h[HFDEA_PT_FZZ] * q->dNdZ[k];
+      o[WALL_PHI + k] = -(h[HFDEA_PT_ER] * q->dNdR[k] + h[HFDEA_PT_EZ] * q->dNdZ[k]);
+    }
+  }
+}
+
+/* Upper triangle (j >= i) of w Bᵀ (H B) into Ke, rows 0 .. 26. */
+static void add_btb_upper(double w, const hfdea_wall_qp *q, const double HB[HFDEA_PT_NVAR][NQ2],
+                          double *Ke) {
   for (int k = 0; k < 9; k++) {
-    B[WALL_UR + k] = (bcol){3, {HFDEA_PT_FRR, HFDEA_PT_FRZ, HFDEA_PT_FTT},
-                            {q->dNdR[k], q->dNdZ[k], q->N[k] / q->R}};
-    B[WALL_UZ + k] = (bcol){2, {HFDEA_PT_FZR, HFDEA_PT_FZZ, 0}, {q->dNdR[k], q->dNdZ[k], 0}};
-    B[WALL_PHI + k] = (bcol){2, {HFDEA_PT_ER, HFDEA_PT_EZ, 0}, {-q->dNdR[k], -q->dNdZ[k], 0}};
+    const double gr = w * q->dNdR[k], gz = w * q->dNdZ[k], gt = w * q->NoR[k];
+    const int i_r = WALL_UR + k, i_z = WALL_UZ + k, i_p = WALL_PHI + k;
+    double *row = Ke + (size_t)i_r * WALL_NLOC;
+    for (int j = i_r; j < NQ2; j++)
+      row[j] += gr * HB[HFDEA_PT_FRR][j] + gz * HB[HFDEA_PT_FRZ][j] + gt * HB[HFDEA_PT_FTT][j];
+    row = Ke + (size_t)i_z * WALL_NLOC;
+    for (int j = i_z; j < NQ2; j++)
+      row[j] += gr * HB[HFDEA_PT_FZR][j] + gz * HB[HFDEA_PT_FZZ][j];
+    row = Ke + (size_t)i_p * WALL_NLOC;
+    for (int j = i_p; j < NQ2; j++)
+      row[j] -= gr * HB[HFDEA_PT_ER][j] + gz * HB[HFDEA_PT_EZ][j];
   }
 }
 
 int hfdea_wall_element(const hfdea_point_params *prm, const hfdea_wall_qp qp[HFDEA_GAUSS_2D],
                        double body_force, const double ue[WALL_NLOC], double re[WALL_NLOC],
                        double *Ke) {
-  enum { NQ2 = 27 };
   memset(re, 0, sizeof(double) * WALL_NLOC);
   if (Ke) memset(Ke, 0, sizeof(double) * WALL_NLOC * WALL_NLOC);
   for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
@@ -92,44 +123,39 @@ int hfdea_wall_element(const hfdea_point_params *prm, const hfdea_wall_qp qp[HFD
     hfdea_point_eval ev;
     int rc = hfdea_point_enthalpy(prm, x, p, Ke != NULL, &ev);
     if (rc != HFDEA_OK) return rc;
-    bcol B[NQ2];
-    build_b(q, B);
     const double w = q->weight;
-    for (int i = 0; i < NQ2; i++) {
-      double s = 0;
-      for (int a = 0; a < B[i].n; a++) s += B[i].coef[a] * ev.dpsi[B[i].var[a]];
-      re[i] += w * s;
+    const double *dp = ev.dpsi;
+    for (int k = 0; k < 9; k++) {
+      re[WALL_UR + k] += w * (dp[HFDEA_PT_FRR] * q->dNdR[k] + dp[HFDEA_PT_FRZ] * q->dNdZ[k] +
+                              dp[HFDEA_PT_FTT] * q->NoR[k]);
+      re[WALL_UZ + k] += w * (dp[HFDEA_PT_FZR] * q->dNdR[k] + dp[HFDEA_PT_FZZ] * q->dNdZ[k] +
+                              body_force * q->N[k]);
+      re[WALL_PHI + k] -= w * (dp[HFDEA_PT_ER] * q->dNdR[k] + dp[HFDEA_PT_EZ] * q->dNdZ[k]);
     }
-    for (int k = 0; k < 9; k++) re[WALL_UZ + k] += w * body_force * q->N[k];
     for (int k = 0; k < 4; k++) re[WALL_P + k] += w * q->Np[k] * ev.dpsi_dp;
     if (!Ke) continue;
-    /* HB = H B (7 x 27), dJB = dJᵀ B (27) */
-    double HB[HFDEA_PT_NVAR][NQ2], dJB[NQ2];
-    for (int j = 0; j < NQ2; j++) {
-      dJB[j] = 0;
-      for (int v = 0; v < HFDEA_PT_NVAR; v++) {
-        double s = 0;
-        for (int a = 0; a < B[j].n; a++) s += ev.d2psi[v][B[j].var[a]] * B[j].coef[a];
-        HB[v][j] = s;
-      }
-      for (int a = 0; a < B[j].n; a++) dJB[j] += ev.d2psi_dxdp[B[j].var[a]] * B[j].coef[a];
-    }
-    for (int i = 0; i < NQ2; i++) {
-      double *row = Ke + (size_t)i * WALL_NLOC;
-      for (int j = 0; j < NQ2; j++) {
-        double s = 0;
-        for (int a = 0; a < B[i].n; a++) s += B[i].coef[a] * HB[B[i].var[a]][j];
-        row[j] += w * s;
-      }
-      for (int k = 0; k < 4; k++) {
-        const double c = w * dJB[i] * q->Np[k];
-        row[WALL_P + k] += c;
-        Ke[(size_t)(WALL_P + k) * WALL_NLOC + i] += c;
+    double HB[HFDEA_PT_NVAR][NQ2];
+    h_times_b(ev.d2psi, q, HB);
+    add_btb_upper(w, q, HB, Ke);
+    /* pressure columns: w (∂J/∂x · B)_i Np_k; the rows follow by symmetry */
+    const double *dJ = ev.d2psi_dxdp;
+    for (int k = 0; k < 9; k++) {
+      const double jr = w * (dJ[HFDEA_PT_FRR] * q->dNdR[k] + dJ[HFDEA_PT_FRZ] * q->dNdZ[k] +
+                             dJ[HFDEA_PT_FTT] * q->NoR[k]);
+      const double jz = w * (dJ[HFDEA_PT_FZR] * q->dNdR[k] + dJ[HFDEA_PT_FZZ] * q->dNdZ[k]);
+      /* ∂J/∂E0 = 0: the potential rows have no pressure coupling */
+      for (int l = 0; l < 4; l++) {
+        Ke[(size_t)(WALL_UR + k) * WALL_NLOC + WALL_P + l] += jr * q->Np[l];
+        Ke[(size_t)(WALL_UZ + k) * WALL_NLOC + WALL_P + l] += jz * q->Np[l];
       }
     }
+    const double wk = w * ev.d2psi_dp2;
     for (int k = 0; k < 4; k++)
-      for (int l = 0; l < 4; l++)
-        Ke[(size_t)(WALL_P + k) * WALL_NLOC + WALL_P + l] += w * ev.d2psi_dp2 * q->Np[k] * q->Np[l];
+      for (int l = k; l < 4; l++)
+        Ke[(size_t)(WALL_P + k) * WALL_NLOC + WALL_P + l] += wk * q->Np[k] * q->Np[l];
   }
+  if (Ke)
+    for (int i = 1; i < WALL_NLOC; i++)
+      for (int j = 0; j < i; j++) Ke[(size_t)i * WALL_NLOC + j] = Ke[(size_t)j * WALL_NLOC + i];
   return HFDEA_OK;
 }

@@ -15,6 +15,7 @@ enum { WALL_UR = 0, WALL_UZ = 9, WALL_PHI = 18, WALL_P = 27, WALL_NLOC = 31 };
 /* Precomputed data of one quadrature point. */
 typedef struct hfdea_wall_qp {
   double N[9], dNdR[9], dNdZ[9]; /* Q2 functions and reference gradients   */
+  double NoR[9];                 /* N / R: ∂F_θθ/∂u_r of each node          */
   double Np[4];                  /* Q1 pressure functions                  */
   double R;                      /* radius of the point                    */
   double weight;                 /* w_ξ w_η |det ∂(R,Z)/∂(ξ,η)| R          */
