@@ -20,16 +20,16 @@ enum { NV = HFDEA_PT_NVAR, A_ = HFDEA_PT_FRR, B_ = HFDEA_PT_FRZ, C_ = HFDEA_PT_F
        D_ = HFDEA_PT_FZZ, T_ = HFDEA_PT_FTT, ER_ = HFDEA_PT_ER, EZ_ = HFDEA_PT_EZ };
 
 
-/* f = J^alpha * I: gradient and Hessian from those of J and I. */
-static void power_product(double alpha, double J, const vec7 dJ, const mat7 HJ, double I,
-                          const vec7 dI, const mat7 HI, int want_hessian, double *f, vec7 df,
-                          mat7 Hf) {
-  const double Ja = pow(J, alpha);
+/* f = J^alpha * I: gradient and Hessian from those of J and I; Ja = J^alpha
+ * is passed in (one pow serves both isochoric invariants). */
+static void power_product(double alpha, double Ja, double J, const vec7 dJ, const mat7 HJ,
+                          double I, const vec7 dI, const mat7 HI, int want_hessian, double *f,
+                          vec7 df, mat7 Hf) {
   const double Ja1 = alpha * Ja / J;               /* α J^(α-1)          */
-  const double Ja2 = alpha * (alpha - 1.0) * Ja / (J * J); /* α(α-1) J^(α-2) */
   *f = Ja * I;
   for (int i = 0; i < NV; i++) df[i] = Ja1 * I * dJ[i] + Ja * dI[i];
   if (!want_hessian) return;
+  const double Ja2 = alpha * (alpha - 1.0) * Ja / (J * J); /* α(α-1) J^(α-2) */
   memset(Hf, 0, sizeof(mat7));
   add_outer(Hf, Ja2 * I, dJ);
   add_sym_outer(Hf, Ja1, dI, dJ);
@@ -54,33 +54,39 @@ int hfdea_point_enthalpy(const hfdea_point_params *prm, const double x[HFDEA_PT_
 
   for (int i = 0; i < NV; i++) dJ[i] = t * dj2[i];
   dJ[T_] = j2;
-  for (int i = 0; i < NV; i++)
-    for (int j = 0; j < NV; j++) HJ[i][j] = t * Hj2[i][j];
-  for (int i = A_; i <= D_; i++) set_pair(HJ, i, T_, dj2[i]);
+  /* the residual needs gradients only: Hessians of the invariants are built
+   * for the Jacobian alone */
+  if (want_hessian) {
+    for (int i = 0; i < NV; i++)
+      for (int j = 0; j < NV; j++) HJ[i][j] = t * Hj2[i][j];
+    for (int i = A_; i <= D_; i++) set_pair(HJ, i, T_, dj2[i]);
+  }
 
   const double s4 = a * a + b * b + c * c + d * d;
   const double I1 = s4 + t * t;
   const double I2 = t * t * s4 + j2 * j2;
-  for (int i = A_; i <= T_; i++) {
-    dI1[i] = 2.0 * x[i];
-    HI1[i][i] = 2.0;
-  }
-  for (int i = A_; i <= D_; i++) {
-    dI2[i] = 2.0 * t * t * x[i] + 2.0 * j2 * dj2[i];
-    HI2[i][i] += 2.0 * t * t;
-    HI2[i][T_] = HI2[T_][i] = 4.0 * t * x[i];
-  }
+  for (int i = A_; i <= T_; i++) dI1[i] = 2.0 * x[i];
+  for (int i = A_; i <= D_; i++) dI2[i] = 2.0 * t * t * x[i] + 2.0 * j2 * dj2[i];
   dI2[T_] = 2.0 * t * s4;
-  HI2[T_][T_] = 2.0 * s4;
-  add_outer(HI2, 2.0, dj2);
-  add_scaled(HI2, 2.0 * j2, Hj2);
+  if (want_hessian) {
+    for (int i = A_; i <= T_; i++) HI1[i][i] = 2.0;
+    for (int i = A_; i <= D_; i++) {
+      HI2[i][i] += 2.0 * t * t;
+      HI2[i][T_] = HI2[T_][i] = 4.0 * t * x[i];
+    }
+    HI2[T_][T_] = 2.0 * s4;
+    add_outer(HI2, 2.0, dj2);
+    add_scaled(HI2, 2.0 * j2, Hj2);
+  }
 
   /* --- isochoric invariants Ī1 = J^(-2/3) I1, Ī2 = J^(-4/3) I2 --- */
   double I1b, I2b;
   vec7 dI1b, dI2b;
   mat7 HI1b, HI2b;
-  power_product(-2.0 / 3.0, J, dJ, HJ, I1, dI1, HI1, want_hessian, &I1b, dI1b, HI1b);
-  power_product(-4.0 / 3.0, J, dJ, HJ, I2, dI2, HI2, want_hessian, &I2b, dI2b, HI2b);
+  const double Jm23 = pow(J, -2.0 / 3.0); /* J^(-4/3) is its square */
+  power_product(-2.0 / 3.0, Jm23, J, dJ, HJ, I1, dI1, HI1, want_hessian, &I1b, dI1b, HI1b);
+  power_product(-4.0 / 3.0, Jm23 * Jm23, J, dJ, HJ, I2, dI2, HI2, want_hessian, &I2b, dI2b,
+                HI2b);
 
   hfdea_wiso w;
   int rc = hfdea_wiso_eval(&prm->hyper, I1b, I2b, &w);

@@ -19,6 +19,13 @@
 #define STATIC_STALL_ACCEPT 1e-8
 #define STATIC_MAX_STEP 1e12
 enum { STATIC_MAX_NEWTON = 60 };
+/* Modified Newton: the Jacobian and its KLU factors are reused for up to this
+ * many iterations, also from one KINSol call (continuation level) to the
+ * next.  KINSOL's residual monitoring and its retry on a failed line search
+ * with a stale Jacobian bring in a fresh one whenever convergence slows, and
+ * the stopping test is the same residual tolerance: the solution is the same
+ * to that tolerance, for a fraction of the factorizations. */
+enum { STATIC_MAX_SETUP_CALLS = 10 };
 
 struct hfdea_static_solver {
   hfdea_model *model;
@@ -27,6 +34,7 @@ struct hfdea_static_solver {
   N_Vector x, scale;
   SUNMatrix J;
   SUNLinearSolver LS;
+  int have_factors;  /* a solve succeeded: KLU holds factors to start from */
   hfdea_static_stats stats;
 };
 
@@ -76,7 +84,7 @@ int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out) {
   if (ok) ok = KINSetUserData(s->kin, s) == KIN_SUCCESS;
   if (ok) ok = KINSetLinearSolver(s->kin, s->LS, s->J) == KIN_SUCCESS;
   if (ok) ok = KINSetJacFn(s->kin, kin_jacobian) == KIN_SUCCESS;
-  if (ok) ok = KINSetMaxSetupCalls(s->kin, 1) == KIN_SUCCESS; /* exact Newton */
+  if (ok) ok = KINSetMaxSetupCalls(s->kin, STATIC_MAX_SETUP_CALLS) == KIN_SUCCESS;
   if (ok) ok = KINSetFuncNormTol(s->kin, STATIC_FNORM_TOL) == KIN_SUCCESS;
   if (ok) ok = KINSetScaledStepTol(s->kin, STATIC_STEP_TOL) == KIN_SUCCESS;
   if (ok) ok = KINSetNumMaxIters(s->kin, STATIC_MAX_NEWTON) == KIN_SUCCESS;
@@ -110,30 +118,51 @@ static const char *kin_flag_text(int flag) {
   }
 }
 
-int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
-  const hfdea_index n = s->model->n;
-  double *xv = N_VGetArrayPointer(s->x);
-  memcpy(xv, x, sizeof(double) * (size_t)n);
+/* One KINSol call from x; 1 if converged.  *flag, *iters, *fnorm: KINSOL's. */
+static int kinsol_from(hfdea_static_solver *s, const double *x, int *flag, long *iters,
+                       double *fnorm) {
+  memcpy(N_VGetArrayPointer(s->x), x, sizeof(double) * (size_t)s->model->n);
   const double t0 = hfdea_wall_clock();
-  int flag = KINSol(s->kin, s->x, KIN_LINESEARCH, s->scale, s->scale);
+  *flag = KINSol(s->kin, s->x, KIN_LINESEARCH, s->scale, s->scale);
   s->stats.solve_seconds += hfdea_wall_clock() - t0;
-  long iters = 0;
-  KINGetNumNonlinSolvIters(s->kin, &iters);
-  s->stats.newton_iterations = iters;
-  s->stats.newton_iterations_total += iters;
-  double fnorm = 0.0;
-  KINGetFuncNorm(s->kin, &fnorm);
-  s->stats.final_residual = fnorm;
+  *iters = 0;
+  KINGetNumNonlinSolvIters(s->kin, iters);
+  s->stats.newton_iterations += *iters;
+  s->stats.newton_iterations_total += *iters;
+  *fnorm = 0.0;
+  KINGetFuncNorm(s->kin, fnorm);
+  s->stats.final_residual = *fnorm;
   /* A stalled Newton (step below tolerance, or a line search that cannot
    * improve on a residual already at round-off) has converged if the residual
    * meets the tolerance; KINSOL tests its initial guess 100x tighter. */
-  const int converged = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
-                        fnorm <= STATIC_FNORM_TOL ||
-                        (flag == KIN_STEP_LT_STPTOL && fnorm < STATIC_STALL_ACCEPT);
+  return *flag == KIN_SUCCESS || *flag == KIN_INITIAL_GUESS_OK || *fnorm <= STATIC_FNORM_TOL ||
+         (*flag == KIN_STEP_LT_STPTOL && *fnorm < STATIC_STALL_ACCEPT);
+}
+
+int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
+  int flag;
+  long iters;
+  double fnorm;
+  s->stats.newton_iterations = 0;
+  int converged = kinsol_from(s, x, &flag, &iters, &fnorm);
+  if (!converged && s->have_factors) {
+    /* Where the modified Newton fails (near a limit point a stale Jacobian
+     * can step into an inverted element), exact Newton from the same guess
+     * decides: whether an equilibrium is found, and so the pull-in voltage,
+     * is exact Newton's answer. */
+    int ok = KINSetMaxSetupCalls(s->kin, 1) == KIN_SUCCESS &&
+             KINSetNoInitSetup(s->kin, SUNFALSE) == KIN_SUCCESS;
+    if (ok) converged = kinsol_from(s, x, &flag, &iters, &fnorm);
+    KINSetMaxSetupCalls(s->kin, STATIC_MAX_SETUP_CALLS);
+    KINSetNoInitSetup(s->kin, SUNTRUE);
+    s->stats.exact_retries++;
+  }
   if (!converged)
     HFDEA_ERROR(HFDEA_ERR_SOLVER, "static equilibrium not found: %s (KINSOL flag %d, %ld iterations, residual %.3g)",
                 kin_flag_text(flag), flag, iters, fnorm);
-  memcpy(x, xv, sizeof(double) * (size_t)n);
+  memcpy(x, N_VGetArrayPointer(s->x), sizeof(double) * (size_t)s->model->n);
+  /* from now on factors exist: the next call may start on them */
+  if (!s->have_factors && KINSetNoInitSetup(s->kin, SUNTRUE) == KIN_SUCCESS) s->have_factors = 1;
   return HFDEA_OK;
 }
 
