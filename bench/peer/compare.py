@@ -1,0 +1,89 @@
+"""Table of the peer comparison from the key=value lines of bench_peer_hfdea
+and fenicsx_fiber.py (bench/peer/run.sh).
+
+error = max over the 2 kV axial, inner and outer radial strains (relative to
+the loaded 0 V state) of |strain - analytic| / |analytic|, the analytic long
+tube being hfdea's `model: analytic` (incompressible).  The fastest of the
+repeated runs of a case is kept.
+
+Usage: /usr/bin/python3 compare.py HFDEA.txt FENICSX.txt
+"""
+import sys
+
+KEYS = ("axial", "inner", "outer")
+# errors within this relative margin count as equal (the two codes agree to ~1e-9)
+EQUAL_ERROR_MARGIN = 1e-6
+
+
+def read(path):
+    rows = []
+    for line in open(path):
+        if not line.startswith("code="):
+            continue
+        rows.append(dict(kv.split("=", 1) for kv in line.split()))
+    return rows
+
+
+def main(hfdea_path, fenicsx_path):
+    rows = read(hfdea_path) + read(fenicsx_path)
+    analytic = next(r for r in rows if r["code"] == "analytic")
+    best = {}
+    for r in rows:
+        if r["code"] == "analytic":
+            continue
+        for k in ("setup_s", "solve_s", "assembly_s", "lu_s"):
+            r[k] = float(r[k])
+        r["error"] = max(abs(float(r[k]) - float(analytic[k])) / abs(float(analytic[k]))
+                         for k in KEYS)
+        key = (r["code"], r["mesh"])
+        if key not in best or r["solve_s"] < best[key]["solve_s"]:
+            best[key] = r
+    meshes = []
+    for code, mesh in best:
+        if mesh not in meshes:
+            meshes.append(mesh)
+    print("analytic long tube at 2 kV: axial %s, inner %s, outer %s" %
+          tuple(analytic[k] for k in KEYS))
+    hdr = ("mesh", "code", "dofs", "Newton", "per level", "setup s", "solve s", "assembly s",
+           "LU s", "error", "solve ratio", "total ratio")
+    print("%-6s %-8s %6s %6s %-28s %8s %8s %10s %8s %10s %11s %11s" % hdr)
+    for mesh in meshes:
+        h, f = best.get(("hfdea", mesh)), best.get(("fenicsx", mesh))
+        for r in (h, f):
+            if r is None:
+                continue
+            ratio = tot = ""
+            if r is h and f is not None:
+                ratio = "%.1fx" % (f["solve_s"] / h["solve_s"])
+                tot = "%.1fx" % ((f["setup_s"] + f["solve_s"]) / (h["setup_s"] + h["solve_s"]))
+            lu = r.get("lu", "")
+            print("%-6s %-8s %6s %6s %-28s %8.4f %8.4f %10.4f %8.4f %10.3e %11s %11s" % (
+                mesh, r["code"] + ("" if not lu else ""), r["dofs"], r["newton"],
+                r["per_level"], r["setup_s"], r["solve_s"], r["assembly_s"], r["lu_s"],
+                r["error"], ratio, tot))
+    print("\nspeed ratio at equal error (FEniCSx solve time / solve time of the cheapest hfdea "
+          "mesh\nwhose error is equal or better, margin %.0e relative):" % EQUAL_ERROR_MARGIN)
+    hs = sorted((r for (c, m), r in best.items() if c == "hfdea"), key=lambda r: r["solve_s"])
+    ok_all = True
+    for mesh in meshes:
+        f = best.get(("fenicsx", mesh))
+        if f is None:
+            continue
+        h = next((r for r in hs if r["error"] <= f["error"] * (1 + EQUAL_ERROR_MARGIN)), None)
+        hm = best.get(("hfdea", mesh))
+        same = (f["solve_s"] / hm["solve_s"]) if hm else float("nan")
+        if h is None:
+            print("  FEniCSx %-6s error %.3e: no hfdea mesh as accurate" % (mesh, f["error"]))
+            ok_all = False
+            continue
+        print("  FEniCSx %-6s error %.3e  solve %8.4f s | hfdea %-6s error %.3e solve %8.4f s: "
+              "%.1fx  (same mesh: %.1fx)" % (mesh, f["error"], f["solve_s"], h["mesh"],
+                                             h["error"], h["solve_s"],
+                                             f["solve_s"] / h["solve_s"], same))
+        if hm is None or hm["error"] > f["error"] * (1 + EQUAL_ERROR_MARGIN):
+            ok_all = False
+    print("hfdea's error equal or better on every matched mesh: %s" % ("yes" if ok_all else "no"))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])

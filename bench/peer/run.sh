@@ -1,0 +1,38 @@
+#!/bin/sh
+# The peer comparison: fiber I's static staircase in hfdea and in FEniCSx
+# (dolfinx 0.5, Debian's python3-dolfinx-real) on three matched meshes, then
+# the table (compare.py).  Run from the top of the repository, as root (it
+# installs dolfinx when missing).  Not part of CI or ctest.
+#
+#   sh bench/peer/run.sh [BUILD_DIR]          (default build-bench)
+#   MESHES="2x20 4x80" REPEAT=3 sh bench/peer/run.sh
+set -e
+build=${1:-build-bench}
+meshes=${MESHES:-"2x20 4x80 8x320"}
+repeat=${REPEAT:-2}
+if ! /usr/bin/python3 -c "import dolfinx" >/dev/null 2>&1; then
+  apt-get update && apt-get install -y --no-install-recommends python3-dolfinx-real
+fi
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" -j2 --target bench_peer_hfdea >/dev/null
+out="$build/peer"
+mkdir -p "$out"
+mesh_args=""
+for m in $meshes; do mesh_args="$mesh_args --mesh $m"; done
+# shellcheck disable=SC2086
+"$build/bench/peer/bench_peer_hfdea" --repeat "$repeat" $mesh_args > "$out/hfdea.txt"
+# FFCx compiles the forms on first use and caches them: a tiny run warms the
+# cache, so the setup times below are those of a user's second run (jit_s
+# shows what compilation still cost).
+/usr/bin/python3 bench/peer/fenicsx_fiber.py 1 2 >/dev/null 2>&1 || true
+: > "$out/fenicsx.txt"
+for m in $meshes; do
+  k=0
+  while [ "$k" -lt "$repeat" ]; do
+    /usr/bin/python3 bench/peer/fenicsx_fiber.py "${m%x*}" "${m#*x}" 2>/dev/null \
+      | grep '^code=' >> "$out/fenicsx.txt"
+    k=$((k + 1))
+  done
+done
+echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+/usr/bin/python3 bench/peer/compare.py "$out/hfdea.txt" "$out/fenicsx.txt"
