@@ -7,6 +7,9 @@
 #   sh bench/peer/run.sh [BUILD_DIR]          (default build-bench)
 #   MESHES="2x20 4x80" REPEAT=3 sh bench/peer/run.sh
 set -e
+# Both codes on one core: hfdea is single-threaded; a threaded BLAS under
+# MUMPS would only oversubscribe the shared cores.
+export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 build=${1:-build-bench}
 meshes=${MESHES:-"2x20 4x80 8x320"}
 repeat=${REPEAT:-2}

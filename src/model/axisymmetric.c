@@ -620,6 +620,28 @@ static void axi_ucols(const hfdea_wall_qp *q, hfdea_bcol B[AXI_NU]) {
   }
 }
 
+/* K = Bᵀ H B over the 18 displacement dofs of a point, for a point matrix H
+ * (not necessarily symmetric) of which only the F rows and columns matter:
+ * H B first (5 x 18), then Bᵀ (H B), with B's few coefficients per dof
+ * written out (see the wall element) instead of looped over. */
+static void axi_btb_u(const hfdea_wall_qp *q, const double H[HFDEA_PT_NVAR][HFDEA_PT_NVAR],
+                      double K[AXI_NU][AXI_NU]) {
+  enum { NF = HFDEA_PT_FTT + 1 }; /* the five F variables come first */
+  double HB[NF][AXI_NU];
+  for (int v = 0; v < NF; v++)
+    for (int k = 0; k < 9; k++) {
+      HB[v][k] = H[v][HFDEA_PT_FRR] * q->dNdR[k] + H[v][HFDEA_PT_FRZ] * q->dNdZ[k] +
+                 H[v][HFDEA_PT_FTT] * q->NoR[k];
+      HB[v][9 + k] = H[v][HFDEA_PT_FZR] * q->dNdR[k] + H[v][HFDEA_PT_FZZ] * q->dNdZ[k];
+    }
+  for (int k = 0; k < 9; k++)
+    for (int j = 0; j < AXI_NU; j++) {
+      K[k][j] = q->dNdR[k] * HB[HFDEA_PT_FRR][j] + q->dNdZ[k] * HB[HFDEA_PT_FRZ][j] +
+                q->NoR[k] * HB[HFDEA_PT_FTT][j];
+      K[9 + k][j] = q->dNdR[k] * HB[HFDEA_PT_FZR][j] + q->dNdZ[k] * HB[HFDEA_PT_FZZ][j];
+    }
+}
+
 /* Internal-variable index of (element, Gauss point, branch, component). */
 static hfdea_index axi_aidx(const axi_model *am, int e, int g, int k, int c) {
   return (((hfdea_index)e * HFDEA_GAUSS_2D + g) * am->n_branches + k) * HFDEA_SYM4_N + c;
@@ -818,18 +840,17 @@ static int axi_rate_eval(hfdea_model *m, const double *x, const double *xdot, do
           Jx[sl] += w * tau_b * q->Np[k] * cx;
           Jxdot[sl] += w * tau_b * q->Np[k] * cxd;
         }
-        for (int i = 0; i < AXI_NU; i++) {
-          const hfdea_index sl = slot[(size_t)axi_udof(i) * WALL_NLOC + axi_udof(j)];
+      }
+      double Kx[AXI_NU][AXI_NU], Kxd[AXI_NU][AXI_NU];
+      axi_btb_u(q, dPdx, Kx);
+      axi_btb_u(q, dPdxd, Kxd);
+      for (int i = 0; i < AXI_NU; i++) {
+        const hfdea_index *srow = slot + (size_t)axi_udof(i) * WALL_NLOC;
+        for (int j = 0; j < AXI_NU; j++) {
+          const hfdea_index sl = srow[axi_udof(j)];
           if (sl < 0) continue;
-          double hx = 0, hxd = 0;
-          for (int a = 0; a < B[i].n; a++)
-            for (int b = 0; b < B[j].n; b++) {
-              const double cc = B[i].coef[a] * B[j].coef[b];
-              hx += cc * dPdx[B[i].var[a]][B[j].var[b]];
-              hxd += cc * dPdxd[B[i].var[a]][B[j].var[b]];
-            }
-          Jx[sl] += w * hx;
-          Jxdot[sl] += w * hxd;
+          Jx[sl] += w * Kx[i][j];
+          Jxdot[sl] += w * Kxd[i][j];
         }
       }
     }
