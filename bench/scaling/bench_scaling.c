@@ -2,11 +2,13 @@
  * ~1e3 to ~2e5 unknowns, and the fitted exponent of cost ~ n^p.
  *
  * For each mesh: the loaded 0 V equilibrium at 2 kV's neighbour (the static
- * study's reference, then the 250 V level) is solved once; at that state one
- * Newton iteration is timed piece by piece, as the static solver does it:
- * residual, Jacobian (assembly), KLU refactorization on the kept ordering and
- * pivots, KLU solve.  Each piece is repeated (--repeat, default 5) and the
- * fastest kept.  The fit is least squares of log(cost) on log(n).
+ * study's reference, then the 250 V level) is solved once, and the time per
+ * Newton iteration of those solves, as the static solver ran them (modified
+ * Newton: Jacobian and KLU factors reused), is reported ("as run").  At that
+ * state one full Newton iteration is then timed piece by piece: residual,
+ * Jacobian (assembly), KLU refactorization on the kept ordering and pivots,
+ * KLU solve.  Each piece is repeated (--repeat, default 5) and the fastest
+ * kept.  The fits are least squares of log(cost) on log(n).
  *
  * Usage: bench_scaling [--mesh RxA]... [--repeat K]
  * Not a ctest test. */
@@ -33,6 +35,9 @@ typedef struct row {
   int nr, nz;
   long n, nnz, nnz_lu;
   double t_res, t_jac, t_refactor, t_solve; /* s, fastest of the repeats */
+  double t_as_run;  /* s per Newton iteration of the solves to the state, as the
+                       static solver ran them (modified Newton, KLU reuse) */
+  long iterations, setups;
 } row;
 
 static double fastest(double a, double b) { return a < b ? a : b; }
@@ -60,6 +65,11 @@ static int measure(const hfdea_scenario *base, int nr, int nz, int repeat, row *
     hfdea_equilibrium_free(&eq);
     return rc;
   }
+  hfdea_equilibrium_stats st;
+  hfdea_equilibrium_get_stats(eq, &st);
+  out->iterations = st.newton_iterations;
+  out->setups = st.jacobian_evals;
+  out->t_as_run = st.newton_iterations ? st.solve_seconds / (double)st.newton_iterations : 0.0;
   hfdea_model *m = hfdea_equilibrium_model(eq);
   const double *x = hfdea_equilibrium_state(eq);
   const long n = (long)m->n, nnz = (long)m->nnz;
@@ -156,13 +166,15 @@ int main(int argc, char **argv) {
   hfdea_diagnostics_free(&diag);
   row rows[MAX_MESHES];
   double nx[MAX_MESHES], total[MAX_MESHES], asmb[MAX_MESHES], lin[MAX_MESHES];
+  double run[MAX_MESHES];
   int nrow = 0;
   printf("bench_scaling: one static Newton iteration of fiber I at %g V (fastest of %d)\n",
          STATE_VOLTAGE, repeat);
-  printf("%-8s %8s %10s %10s %10s %10s %10s %10s %10s %6s\n", "mesh", "unknowns", "nnz(J)",
-         "nnz(LU)", "residual", "Jacobian", "refactor", "solve", "iteration", "asm%");
-  printf("%-8s %8s %10s %10s %10s %10s %10s %10s %10s %6s\n", "RxA", "", "", "", "ms", "ms", "ms",
-         "ms", "ms", "");
+  printf("%-8s %8s %10s %10s %10s %10s %10s %10s %10s %6s %12s\n", "mesh", "unknowns",
+         "nnz(J)", "nnz(LU)", "residual", "Jacobian", "refactor", "solve", "iteration", "asm%",
+         "as run");
+  printf("%-8s %8s %10s %10s %10s %10s %10s %10s %10s %6s %12s\n", "RxA", "", "", "", "ms", "ms",
+         "ms", "ms", "ms", "", "ms (it/J)");
   for (int k = 0; k < n_meshes; k++) {
     row *w = &rows[nrow];
     if (measure(base, meshes[k][0], meshes[k][1], repeat, w) != HFDEA_OK) {
@@ -176,11 +188,13 @@ int main(int argc, char **argv) {
     total[nrow] = it;
     asmb[nrow] = w->t_res + w->t_jac;
     lin[nrow] = w->t_refactor + w->t_solve;
+    run[nrow] = w->t_as_run;
     char mesh[32];
     snprintf(mesh, sizeof mesh, "%dx%d", w->nr, w->nz);
-    printf("%-8s %8ld %10ld %10ld %10.3f %10.3f %10.3f %10.3f %10.3f %5.0f%%\n", mesh, w->n,
-           w->nnz, w->nnz_lu, 1e3 * w->t_res, 1e3 * w->t_jac, 1e3 * w->t_refactor,
-           1e3 * w->t_solve, 1e3 * it, 100.0 * asmb[nrow] / it);
+    printf("%-8s %8ld %10ld %10ld %10.3f %10.3f %10.3f %10.3f %10.3f %5.0f%% %7.3f (%ld/%ld)\n",
+           mesh, w->n, w->nnz, w->nnz_lu, 1e3 * w->t_res, 1e3 * w->t_jac, 1e3 * w->t_refactor,
+           1e3 * w->t_solve, 1e3 * it, 100.0 * asmb[nrow] / it, 1e3 * w->t_as_run,
+           w->iterations, w->setups);
     fflush(stdout);
     nrow++;
   }
@@ -188,6 +202,9 @@ int main(int argc, char **argv) {
     printf("\nfitted exponent (cost ~ n^p, least squares on all rows): iteration p = %.3f, "
            "assembly p = %.3f, KLU refactor + solve p = %.3f\n",
            slope(nx, total, nrow), slope(nx, asmb, nrow), slope(nx, lin, nrow));
+  if (nrow >= 2)
+    printf("fitted exponent of the Newton iteration as run (modified Newton): p = %.3f\n",
+           slope(nx, run, nrow));
   hfdea_scenario_free(&base);
   return 0;
 }
