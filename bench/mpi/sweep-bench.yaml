@@ -1,6 +1,7 @@
 # The sweep of the MPI speed-up measurement (bench/mpi/run.sh): the paper's
 # inner-diameter study (scenarios/fiber-inner-diameter.yaml) with 12 values
-# and a 4 x 40 mesh, so that each point costs well over MPI's start-up.
+# and an 8 x 160 mesh (17 146 unknowns), so that each point costs well over
+# MPI's start-up.
 hfdea: 1
 name: mpi-sweep-bench
 geometry: {inner_radius: 142 um, wall_thickness: 93 um, length: 20 mm}
@@ -14,7 +15,7 @@ load:
 protocol: {type: staircase, start: 0 V, step: 250 V, max: 2 kV}
 study: sweep
 model: axisymmetric
-mesh: {radial_elements: 4, axial_elements: 40}
+mesh: {radial_elements: 8, axial_elements: 160}
 sweep:
   parameter: geometry.inner_radius
   values: [50 um, 75 um, 100 um, 125 um, 150 um, 175 um, 200 um, 250 um, 300 um, 350 um, 400 um, 500 um]
