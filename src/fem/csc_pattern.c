@@ -28,15 +28,42 @@ void hfdea_pair_list_release(hfdea_pair_list *l) {
   *l = (hfdea_pair_list){0};
 }
 
-static int compare_index(const void *a, const void *b) {
-  const hfdea_index x = *(const hfdea_index *)a, y = *(const hfdea_index *)b;
-  return (x > y) - (x < y);
+/* Sort the keys col * n + row by (col, row): a stable counting sort by row,
+ * then by column, O(count + n) — the element pairs of a large mesh number in
+ * the millions, where a comparison sort dominated the model setup. */
+static int sort_keys(hfdea_pair_list *l) {
+  const hfdea_index n = l->n;
+  const size_t count = l->count;
+  hfdea_index *tmp = malloc((count ? count : 1) * sizeof *tmp);
+  size_t *start = malloc(((size_t)n + 1) * sizeof *start);
+  if (!tmp || !start) {
+    free(tmp);
+    free(start);
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "sorting %zu pattern pairs", count);
+  }
+  for (int pass = 0; pass < 2; pass++) {
+    const hfdea_index *src = pass == 0 ? l->key : tmp;
+    hfdea_index *dst = pass == 0 ? tmp : l->key;
+    for (hfdea_index j = 0; j <= n; j++) start[j] = 0;
+    for (size_t i = 0; i < count; i++) {
+      const hfdea_index d = pass == 0 ? src[i] % n : src[i] / n;
+      start[d + 1]++;
+    }
+    for (hfdea_index j = 0; j < n; j++) start[j + 1] += start[j];
+    for (size_t i = 0; i < count; i++) {
+      const hfdea_index d = pass == 0 ? src[i] % n : src[i] / n;
+      dst[start[d]++] = src[i];
+    }
+  }
+  free(tmp);
+  free(start);
+  return HFDEA_OK;
 }
 
 int hfdea_csc_pattern_build(hfdea_pair_list *l, hfdea_csc_pattern *out) {
   const hfdea_index n = l->n;
   *out = (hfdea_csc_pattern){0};
-  qsort(l->key, l->count, sizeof *l->key, compare_index);
+  if (n > 0) HFDEA_CALL(sort_keys(l));
   size_t unique = 0;
   for (size_t i = 0; i < l->count; i++)
     if (i == 0 || l->key[i] != l->key[unique - 1]) l->key[unique++] = l->key[i];
