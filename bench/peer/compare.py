@@ -3,8 +3,16 @@ and fenicsx_fiber.py (bench/peer/run.sh).
 
 error = max over the 2 kV axial, inner and outer radial strains (relative to
 the loaded 0 V state) of |strain - analytic| / |analytic|, the analytic long
-tube being hfdea's `model: analytic` (incompressible).  The fastest of the
-repeated runs of a case is kept.
+tube being hfdea's `model: analytic` (incompressible).  Both FEM codes solve
+the nearly incompressible problem (kappa = 1000 mu0), whose own exact answer
+differs from the incompressible tube by ~5e-4: that model error, the same for
+both codes, dominates `error` and even grows under refinement (the coarse mesh
+is "closer" to the incompressible answer).  So the table also gives
+disc.error, the same measure against the FEniCSx solution on the finest mesh
+(the other code, not hfdea's own): the discretization error.  "Equal error"
+below uses disc.error (differences under DISC_FLOOR count as equal: the
+solvers stop at a 1e-10 residual).  The fastest of the repeated runs of a case
+is kept.
 
 Usage: /usr/bin/python3 compare.py HFDEA.txt FENICSX.txt
 """
@@ -13,6 +21,7 @@ import sys
 KEYS = ("axial", "inner", "outer")
 # errors within this relative margin count as equal (the two codes agree to ~1e-9)
 EQUAL_ERROR_MARGIN = 1e-6
+DISC_FLOOR = 1e-8
 
 
 def read(path):
@@ -38,6 +47,11 @@ def main(hfdea_path, fenicsx_path):
         key = (r["code"], r["mesh"])
         if key not in best or r["solve_s"] < best[key]["solve_s"]:
             best[key] = r
+    fx = [r for (c, m), r in best.items() if c == "fenicsx"]
+    ref = max(fx, key=lambda r: int(r["dofs"])) if fx else None
+    for r in best.values():
+        r["disc"] = (max(abs(float(r[k]) - float(ref[k])) / abs(float(ref[k])) for k in KEYS)
+                     if ref else float("nan"))
     meshes = []
     for code, mesh in best:
         if mesh not in meshes:
@@ -45,8 +59,8 @@ def main(hfdea_path, fenicsx_path):
     print("analytic long tube at 2 kV: axial %s, inner %s, outer %s" %
           tuple(analytic[k] for k in KEYS))
     hdr = ("mesh", "code", "dofs", "Newton", "per level", "setup s", "solve s", "assembly s",
-           "LU s", "error", "solve ratio", "total ratio")
-    print("%-6s %-8s %6s %6s %-28s %8s %8s %10s %8s %10s %11s %11s" % hdr)
+           "LU s", "error", "disc.error", "solve ratio", "total ratio")
+    print("%-6s %-8s %6s %6s %-28s %8s %8s %10s %8s %10s %10s %11s %11s" % hdr)
     for mesh in meshes:
         h, f = best.get(("hfdea", mesh)), best.get(("fenicsx", mesh))
         for r in (h, f):
@@ -57,31 +71,30 @@ def main(hfdea_path, fenicsx_path):
                 ratio = "%.1fx" % (f["solve_s"] / h["solve_s"])
                 tot = "%.1fx" % ((f["setup_s"] + f["solve_s"]) / (h["setup_s"] + h["solve_s"]))
             lu = r.get("lu", "")
-            print("%-6s %-8s %6s %6s %-28s %8.4f %8.4f %10.4f %8.4f %10.3e %11s %11s" % (
-                mesh, r["code"] + ("" if not lu else ""), r["dofs"], r["newton"],
-                r["per_level"], r["setup_s"], r["solve_s"], r["assembly_s"], r["lu_s"],
-                r["error"], ratio, tot))
+            print("%-6s %-8s %6s %6s %-28s %8.4f %8.4f %10.4f %8.4f %10.3e %10.3e %11s %11s" % (
+                mesh, r["code"], r["dofs"], r["newton"], r["per_level"], r["setup_s"],
+                r["solve_s"], r["assembly_s"], r["lu_s"], r["error"], r["disc"], ratio, tot))
+    def as_good(h, f):
+        return h["disc"] <= max(f["disc"] * (1 + EQUAL_ERROR_MARGIN), DISC_FLOOR)
+
     print("\nspeed ratio at equal error (FEniCSx solve time / solve time of the cheapest hfdea "
-          "mesh\nwhose error is equal or better, margin %.0e relative):" % EQUAL_ERROR_MARGIN)
+          "mesh\nwhose disc.error is equal or better):")
     hs = sorted((r for (c, m), r in best.items() if c == "hfdea"), key=lambda r: r["solve_s"])
     ok_all = True
     for mesh in meshes:
         f = best.get(("fenicsx", mesh))
         if f is None:
             continue
-        h = next((r for r in hs if r["error"] <= f["error"] * (1 + EQUAL_ERROR_MARGIN)), None)
+        h = next((r for r in hs if as_good(r, f)), None)
         hm = best.get(("hfdea", mesh))
-        same = (f["solve_s"] / hm["solve_s"]) if hm else float("nan")
+        if hm is None or not as_good(hm, f):
+            ok_all = False
         if h is None:
-            print("  FEniCSx %-6s error %.3e: no hfdea mesh as accurate" % (mesh, f["error"]))
-            ok_all = False
+            print("  FEniCSx %-6s disc.error %.3e: no hfdea mesh as accurate" % (mesh, f["disc"]))
             continue
-        print("  FEniCSx %-6s error %.3e  solve %8.4f s | hfdea %-6s error %.3e solve %8.4f s: "
-              "%.1fx  (same mesh: %.1fx)" % (mesh, f["error"], f["solve_s"], h["mesh"],
-                                             h["error"], h["solve_s"],
-                                             f["solve_s"] / h["solve_s"], same))
-        if hm is None or hm["error"] > f["error"] * (1 + EQUAL_ERROR_MARGIN):
-            ok_all = False
+        print("  FEniCSx %-6s disc.error %.3e solve %8.4f s | hfdea %-6s disc.error %.3e solve "
+              "%8.4f s: %.1fx" % (mesh, f["disc"], f["solve_s"], h["mesh"], h["disc"],
+                                  h["solve_s"], f["solve_s"] / h["solve_s"]))
     print("hfdea's error equal or better on every matched mesh: %s" % ("yes" if ok_all else "no"))
 
 

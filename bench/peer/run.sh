@@ -20,22 +20,22 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j2 --target bench_peer_hfdea >/dev/null
 out="$build/peer"
 mkdir -p "$out"
-mesh_args=""
-for m in $meshes; do mesh_args="$mesh_args --mesh $m"; done
-# shellcheck disable=SC2086
-"$build/bench/peer/bench_peer_hfdea" --repeat "$repeat" $mesh_args > "$out/hfdea.txt"
 # FFCx compiles the forms on first use and caches them: a tiny run warms the
 # cache, so the setup times below are those of a user's second run (jit_s
 # shows what compilation still cost).
 /usr/bin/python3 bench/peer/fenicsx_fiber.py 1 2 >/dev/null 2>&1 || true
+# The two codes alternate, mesh by mesh and round by round, so that a change
+# of load on a shared machine hits both; compare.py keeps the fastest run.
+: > "$out/hfdea.txt"
 : > "$out/fenicsx.txt"
-for m in $meshes; do
-  k=0
-  while [ "$k" -lt "$repeat" ]; do
+k=0
+while [ "$k" -lt "$repeat" ]; do
+  for m in $meshes; do
+    "$build/bench/peer/bench_peer_hfdea" --mesh "$m" >> "$out/hfdea.txt"
     /usr/bin/python3 bench/peer/fenicsx_fiber.py "${m%x*}" "${m#*x}" 2>/dev/null \
       | grep '^code=' >> "$out/fenicsx.txt"
-    k=$((k + 1))
   done
+  k=$((k + 1))
 done
-echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "machine: $(getconf _NPROCESSORS_ONLN) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 /usr/bin/python3 bench/peer/compare.py "$out/hfdea.txt" "$out/fenicsx.txt"
