@@ -16,6 +16,12 @@ struct hfdea_equilibrium {
   hfdea_model *model;
   hfdea_static_solver *solver;
   double *x, *x_trial;
+  /* the accepted states before x (x_hist[0] the newer) and their voltages,
+   * while only the voltage changed: the start of the next voltage level is
+   * extrapolated from them (n_hist of them are valid) */
+  double *x_hist[2], v_hist[2], v_last;
+  int n_hist, have_last; /* have_last: x was solved under c_last, v_last */
+  hfdea_control c_last;
   /* analytic */
   int analytic;
   hfdea_longtube_params tube;
@@ -54,7 +60,9 @@ int hfdea_equilibrium_create(const hfdea_scenario *s, hfdea_equilibrium **out) {
   if (rc == HFDEA_OK) {
     e->x = malloc(sizeof(double) * (size_t)e->model->n);
     e->x_trial = malloc(sizeof(double) * (size_t)e->model->n);
-    if (!e->x || !e->x_trial) rc = HFDEA_ERR_MEMORY;
+    e->x_hist[0] = malloc(sizeof(double) * (size_t)e->model->n);
+    e->x_hist[1] = malloc(sizeof(double) * (size_t)e->model->n);
+    if (!e->x || !e->x_trial || !e->x_hist[0] || !e->x_hist[1]) rc = HFDEA_ERR_MEMORY;
   }
   if (rc != HFDEA_OK) {
     hfdea_equilibrium_free(&e);
@@ -113,17 +121,77 @@ static int analytic_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_ob
   return HFDEA_OK;
 }
 
+/* The voltage is extrapolated at most this many last steps ahead (1). */
+#define MAX_EXTRAPOLATION_STEPS 2.0
+
+/* Same control apart from the voltage (voltage control on both). */
+static int voltage_only_change(const hfdea_control *a, const hfdea_control *b) {
+  return !a->charge_control && !b->charge_control && a->length_control == b->length_control &&
+         a->hanging_mass == b->hanging_mass && a->length == b->length;
+}
+
+/* Start of a voltage level: the polynomial through the last accepted states
+ * in V (quadratic with two earlier states, linear with one), evaluated at the
+ * new voltage.  The static response goes as V², so the quadratic start is
+ * nearly the answer and Newton needs fewer iterations.  0 if not applicable. */
+static int extrapolated_start(const hfdea_equilibrium *e, const hfdea_control *c, double *xt) {
+  if (!e->have_last || e->n_hist < 1 || !voltage_only_change(c, &e->c_last)) return 0;
+  const double V = c->voltage, V2 = e->v_last, V1 = e->v_hist[0];
+  if (V2 == V1 || !((V - V2) / (V2 - V1) > 0.0) ||
+      (V - V2) / (V2 - V1) > MAX_EXTRAPOLATION_STEPS)
+    return 0;
+  const hfdea_index n = e->model->n;
+  const double *x2 = e->x, *x1 = e->x_hist[0], *x0 = e->x_hist[1];
+  if (e->n_hist >= 2 && e->v_hist[1] != V1 && e->v_hist[1] != V2) {
+    const double V0 = e->v_hist[1];
+    const double w2 = (V - V0) * (V - V1) / ((V2 - V0) * (V2 - V1));
+    const double w1 = (V - V0) * (V - V2) / ((V1 - V0) * (V1 - V2));
+    const double w0 = (V - V1) * (V - V2) / ((V0 - V1) * (V0 - V2));
+    for (hfdea_index i = 0; i < n; i++) xt[i] = w2 * x2[i] + w1 * x1[i] + w0 * x0[i];
+  } else {
+    const double w = (V - V2) / (V2 - V1);
+    for (hfdea_index i = 0; i < n; i++) xt[i] = x2[i] + w * (x2[i] - x1[i]);
+  }
+  return 1;
+}
+
 int hfdea_equilibrium_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_observables *o) {
   if (e->analytic) return analytic_solve(e, c, o);
   hfdea_model *m = e->model;
   HFDEA_CALL(m->ops->set_control(m, c));
-  memcpy(e->x_trial, e->x, sizeof(double) * (size_t)m->n);
-  /* Start the prescribed global unknowns at their targets: continuation from
-   * the last state, shifted to the new load. */
-  if (!c->charge_control) e->x_trial[m->ve_index] = c->voltage / m->voltage_scale;
-  HFDEA_CALL(hfdea_static_solver_solve(e->solver, e->x_trial));
-  HFDEA_CALL(m->ops->observe(m, e->x_trial, o));
-  memcpy(e->x, e->x_trial, sizeof(double) * (size_t)m->n);
+  const size_t bytes = sizeof(double) * (size_t)m->n;
+  int rc = HFDEA_ERR_SOLVER;
+  if (extrapolated_start(e, c, e->x_trial)) {
+    e->x_trial[m->ve_index] = c->voltage / m->voltage_scale;
+    rc = hfdea_static_solver_solve(e->solver, e->x_trial);
+    if (rc == HFDEA_OK) rc = m->ops->observe(m, e->x_trial, o);
+    /* not from there: from the last state, exactly as without the predictor,
+     * so whether an equilibrium is found does not depend on it */
+    if (rc != HFDEA_OK) hfdea_error_clear();
+  }
+  if (rc != HFDEA_OK) {
+    memcpy(e->x_trial, e->x, bytes);
+    /* Start the prescribed global unknowns at their targets: continuation
+     * from the last state, shifted to the new load. */
+    if (!c->charge_control) e->x_trial[m->ve_index] = c->voltage / m->voltage_scale;
+    HFDEA_CALL(hfdea_static_solver_solve(e->solver, e->x_trial));
+    HFDEA_CALL(m->ops->observe(m, e->x_trial, o));
+  }
+  if (e->have_last && voltage_only_change(c, &e->c_last)) {
+    double *oldest = e->x_hist[1];
+    e->x_hist[1] = e->x_hist[0];
+    e->x_hist[0] = oldest;
+    e->v_hist[1] = e->v_hist[0];
+    memcpy(e->x_hist[0], e->x, bytes);
+    e->v_hist[0] = e->v_last;
+    e->n_hist = e->n_hist < 2 ? e->n_hist + 1 : 2;
+  } else {
+    e->n_hist = 0;
+  }
+  memcpy(e->x, e->x_trial, bytes);
+  e->v_last = c->voltage;
+  e->c_last = *c;
+  e->have_last = 1;
   return HFDEA_OK;
 }
 
@@ -153,6 +221,8 @@ void hfdea_equilibrium_free(hfdea_equilibrium **pe) {
   hfdea_model_free(&e->model);
   free(e->x);
   free(e->x_trial);
+  free(e->x_hist[0]);
+  free(e->x_hist[1]);
   free(e);
   *pe = NULL;
 }
