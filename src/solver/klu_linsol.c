@@ -19,6 +19,10 @@
  * SUNDIALS' own KLU module uses for the same decision. */
 #define REFACTOR_RCOND_MIN 3.7e-11
 
+/* The index arrays of a SUNSparseMatrix go to klu_l_* as they are. */
+_Static_assert(sizeof(SuiteSparse_long) == sizeof(sunindextype),
+               "KLU's long and SUNDIALS' index type must have one size");
+
 typedef struct klu_content {
   klu_l_common common;
   klu_l_symbolic *symbolic;
