@@ -15,6 +15,12 @@
 /* Convergence: max-norm of the (non-dimensional) residual, and the scaled
  * step below which Newton has stalled at round-off. */
 #define STATIC_FNORM_TOL 1e-10
+/* Where KINSOL stops: exact Newton's last, quadratic step used to land far
+ * below STATIC_FNORM_TOL, and a transient started from the static state (or
+ * compared with it) relies on that; the linearly converging modified Newton
+ * is asked to go there too.  A solve that stalls between the two is still
+ * accepted by STATIC_FNORM_TOL. */
+#define STATIC_FNORM_TARGET 1e-13
 #define STATIC_STEP_TOL 1e-14
 #define STATIC_STALL_ACCEPT 1e-8
 #define STATIC_MAX_STEP 1e12
@@ -85,7 +91,7 @@ int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out) {
   if (ok) ok = KINSetLinearSolver(s->kin, s->LS, s->J) == KIN_SUCCESS;
   if (ok) ok = KINSetJacFn(s->kin, kin_jacobian) == KIN_SUCCESS;
   if (ok) ok = KINSetMaxSetupCalls(s->kin, STATIC_MAX_SETUP_CALLS) == KIN_SUCCESS;
-  if (ok) ok = KINSetFuncNormTol(s->kin, STATIC_FNORM_TOL) == KIN_SUCCESS;
+  if (ok) ok = KINSetFuncNormTol(s->kin, STATIC_FNORM_TARGET) == KIN_SUCCESS;
   if (ok) ok = KINSetScaledStepTol(s->kin, STATIC_STEP_TOL) == KIN_SUCCESS;
   if (ok) ok = KINSetNumMaxIters(s->kin, STATIC_MAX_NEWTON) == KIN_SUCCESS;
   /* The line search, not a step cap, keeps Newton honest; KINSOL's default
