@@ -15,12 +15,14 @@
 /* Convergence: max-norm of the (non-dimensional) residual, and the scaled
  * step below which Newton has stalled at round-off. */
 #define STATIC_FNORM_TOL 1e-10
-/* Where KINSOL stops: exact Newton's last, quadratic step used to land far
- * below STATIC_FNORM_TOL, and a transient started from the static state (or
- * compared with it) relies on that; the linearly converging modified Newton
- * is asked to go there too.  A solve that stalls between the two is still
- * accepted by STATIC_FNORM_TOL. */
-#define STATIC_FNORM_TARGET 1e-13
+/* Exact Newton's last, quadratic step used to land far below
+ * STATIC_FNORM_TOL, and a transient started from the static state (or
+ * compared with it, to IDA's tightest tolerances) relies on that.  So after
+ * the modified Newton has met the tolerance, one exact Newton step (fresh
+ * Jacobian and factors) and, on those factors, further corrections while
+ * they still reduce the residual, down to this. */
+#define STATIC_FNORM_POLISH 1e-16
+enum { STATIC_MAX_POLISH = 4 };
 #define STATIC_STEP_TOL 1e-14
 #define STATIC_STALL_ACCEPT 1e-8
 #define STATIC_MAX_STEP 1e12
@@ -40,6 +42,7 @@ struct hfdea_static_solver {
   N_Vector x, scale;
   SUNMatrix J;
   SUNLinearSolver LS;
+  N_Vector r, dx;    /* work of the final corrections */
   int have_factors;  /* a solve succeeded: KLU holds factors to start from */
   hfdea_static_stats stats;
 };
@@ -81,6 +84,8 @@ int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out) {
   int ok = SUNContext_Create(NULL, &s->ctx) == 0;
   if (ok) ok = (s->x = N_VNew_Serial(m->n, s->ctx)) != NULL;
   if (ok) ok = (s->scale = N_VNew_Serial(m->n, s->ctx)) != NULL;
+  if (ok) ok = (s->r = N_VNew_Serial(m->n, s->ctx)) != NULL;
+  if (ok) ok = (s->dx = N_VNew_Serial(m->n, s->ctx)) != NULL;
   if (ok) ok = (s->J = SUNSparseMatrix(m->n, m->n, m->nnz, CSC_MAT, s->ctx)) != NULL;
   /* hfdea's KLU solver (AMD + BTF) keeps the ordering and the pivots across
    * KINSol calls: one analysis for all continuation levels. */
@@ -91,7 +96,7 @@ int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out) {
   if (ok) ok = KINSetLinearSolver(s->kin, s->LS, s->J) == KIN_SUCCESS;
   if (ok) ok = KINSetJacFn(s->kin, kin_jacobian) == KIN_SUCCESS;
   if (ok) ok = KINSetMaxSetupCalls(s->kin, STATIC_MAX_SETUP_CALLS) == KIN_SUCCESS;
-  if (ok) ok = KINSetFuncNormTol(s->kin, STATIC_FNORM_TARGET) == KIN_SUCCESS;
+  if (ok) ok = KINSetFuncNormTol(s->kin, STATIC_FNORM_TOL) == KIN_SUCCESS;
   if (ok) ok = KINSetScaledStepTol(s->kin, STATIC_STEP_TOL) == KIN_SUCCESS;
   if (ok) ok = KINSetNumMaxIters(s->kin, STATIC_MAX_NEWTON) == KIN_SUCCESS;
   /* The line search, not a step cap, keeps Newton honest; KINSOL's default
@@ -145,6 +150,36 @@ static int kinsol_from(hfdea_static_solver *s, const double *x, int *flag, long 
          (*flag == KIN_STEP_LT_STPTOL && *fnorm < STATIC_STALL_ACCEPT);
 }
 
+/* Scaled max-norm of the residual at s->x into s->r; < 0 if it failed. */
+static double scaled_residual(hfdea_static_solver *s) {
+  if (kin_residual(s->x, s->r, s) != 0) return -1.0;
+  N_VProd(s->r, s->scale, s->dx);
+  return N_VMaxNorm(s->dx);
+}
+
+/* Corrections x -= J⁻¹ r(x) on the factors KLU holds, while they reduce the
+ * residual, down to STATIC_FNORM_POLISH; a correction that does not help is
+ * undone.  *fnorm in/out: the scaled residual at s->x. */
+static void polish(hfdea_static_solver *s, double *fnorm) {
+  if (*fnorm <= STATIC_FNORM_POLISH) return;
+  /* the exact step: Jacobian at the solution, refactorization */
+  if (kin_jacobian(s->x, s->r, s->J, s, NULL, NULL) != 0 ||
+      SUNLinSolSetup(s->LS, s->J) != SUNLS_SUCCESS)
+    return;
+  for (int k = 0; k < STATIC_MAX_POLISH && *fnorm > STATIC_FNORM_POLISH; k++) {
+    if (scaled_residual(s) < 0.0) return;
+    if (SUNLinSolSolve(s->LS, s->J, s->dx, s->r, 0.0) != SUNLS_SUCCESS) return;
+    N_VLinearSum(1.0, s->x, -1.0, s->dx, s->x);
+    const double f = scaled_residual(s);
+    if (!(f >= 0.0) || !(f < *fnorm)) {
+      N_VLinearSum(1.0, s->x, 1.0, s->dx, s->x); /* no better: undo */
+      return;
+    }
+    *fnorm = f;
+    s->stats.polish_steps++;
+  }
+}
+
 int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
   int flag;
   long iters;
@@ -162,6 +197,10 @@ int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
     KINSetMaxSetupCalls(s->kin, STATIC_MAX_SETUP_CALLS);
     KINSetNoInitSetup(s->kin, SUNTRUE);
     s->stats.exact_retries++;
+  }
+  if (converged) {
+    polish(s, &fnorm);
+    s->stats.final_residual = fnorm;
   }
   if (!converged)
     HFDEA_ERROR(HFDEA_ERR_SOLVER, "static equilibrium not found: %s (KINSOL flag %d, %ld iterations, residual %.3g)",
@@ -185,6 +224,8 @@ void hfdea_static_solver_free(hfdea_static_solver **ps) {
   if (s->J) SUNMatDestroy(s->J);
   if (s->x) N_VDestroy(s->x);
   if (s->scale) N_VDestroy(s->scale);
+  if (s->r) N_VDestroy(s->r);
+  if (s->dx) N_VDestroy(s->dx);
   if (s->ctx) SUNContext_Free(&s->ctx);
   free(s);
   *ps = NULL;

@@ -15,6 +15,7 @@ typedef struct hfdea_static_stats {
   double jacobian_seconds;  /* cumulative wall time in Jacobians        */
   double solve_seconds;     /* cumulative wall time in KINSol           */
   double final_residual;    /* max-norm of the residual at the end      */
+  long polish_steps;        /* final corrections on the kept factors     */
   long exact_retries;       /* solves redone by exact Newton after the
                                modified Newton failed (cumulative)      */
   hfdea_klu_stats klu;      /* KLU analyses, factorizations, solves, times */
