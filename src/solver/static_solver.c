@@ -199,7 +199,9 @@ int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
     s->stats.exact_retries++;
   }
   if (converged) {
+    const double t0 = hfdea_wall_clock();
     polish(s, &fnorm);
+    s->stats.solve_seconds += hfdea_wall_clock() - t0; /* part of the solve */
     s->stats.final_residual = fnorm;
   }
   if (!converged)

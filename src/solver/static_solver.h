@@ -13,7 +13,8 @@ typedef struct hfdea_static_stats {
   long jacobian_evals;      /* cumulative                              */
   double residual_seconds;  /* cumulative wall time in residuals        */
   double jacobian_seconds;  /* cumulative wall time in Jacobians        */
-  double solve_seconds;     /* cumulative wall time in KINSol           */
+  double solve_seconds;     /* cumulative wall time in KINSol and the
+                               final exact step                         */
   double final_residual;    /* max-norm of the residual at the end      */
   long polish_steps;        /* final corrections on the kept factors     */
   long exact_retries;       /* solves redone by exact Newton after the
