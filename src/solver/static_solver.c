@@ -6,22 +6,34 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "core/clock.h"
 #include "hfdea/status.h"
-
-/* KLU ordering choice 0 of SUNLinSol_KLUSetOrdering: AMD (1 COLAMD, 2 natural). */
-#define HFDEA_KLU_ORDERING_AMD 0
+#include "solver/klu_linsol.h"
 
 /* Convergence: max-norm of the (non-dimensional) residual, and the scaled
  * step below which Newton has stalled at round-off. */
 #define STATIC_FNORM_TOL 1e-10
+/* Exact Newton's last, quadratic step used to land far below
+ * STATIC_FNORM_TOL, and a transient started from the static state (or
+ * compared with it, to IDA's tightest tolerances) relies on that.  So after
+ * the modified Newton has met the tolerance, one exact Newton step (fresh
+ * Jacobian and factors) and, on those factors, further corrections while
+ * they still reduce the residual, down to this. */
+#define STATIC_FNORM_POLISH 1e-16
+enum { STATIC_MAX_POLISH = 4 };
 #define STATIC_STEP_TOL 1e-14
 #define STATIC_STALL_ACCEPT 1e-8
 #define STATIC_MAX_STEP 1e12
 enum { STATIC_MAX_NEWTON = 60 };
+/* Modified Newton: the Jacobian and its KLU factors are reused for up to this
+ * many iterations, also from one KINSol call (continuation level) to the
+ * next.  KINSOL's residual monitoring and its retry on a failed line search
+ * with a stale Jacobian bring in a fresh one whenever convergence slows, and
+ * the stopping test is the same residual tolerance: the solution is the same
+ * to that tolerance, for a fraction of the factorizations. */
+enum { STATIC_MAX_SETUP_CALLS = 10 };
 
 struct hfdea_static_solver {
   hfdea_model *model;
@@ -30,6 +42,8 @@ struct hfdea_static_solver {
   N_Vector x, scale;
   SUNMatrix J;
   SUNLinearSolver LS;
+  N_Vector r, dx;    /* work of the final corrections */
+  int have_factors;  /* a solve succeeded: KLU holds factors to start from */
   hfdea_static_stats stats;
 };
 
@@ -70,16 +84,18 @@ int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out) {
   int ok = SUNContext_Create(NULL, &s->ctx) == 0;
   if (ok) ok = (s->x = N_VNew_Serial(m->n, s->ctx)) != NULL;
   if (ok) ok = (s->scale = N_VNew_Serial(m->n, s->ctx)) != NULL;
+  if (ok) ok = (s->r = N_VNew_Serial(m->n, s->ctx)) != NULL;
+  if (ok) ok = (s->dx = N_VNew_Serial(m->n, s->ctx)) != NULL;
   if (ok) ok = (s->J = SUNSparseMatrix(m->n, m->n, m->nnz, CSC_MAT, s->ctx)) != NULL;
-  if (ok) ok = (s->LS = SUNLinSol_KLU(s->x, s->J, s->ctx)) != NULL;
-  /* AMD on A + Aᵀ: the FEM matrix is structurally symmetric */
-  if (ok) ok = SUNLinSol_KLUSetOrdering(s->LS, HFDEA_KLU_ORDERING_AMD) == SUNLS_SUCCESS;
+  /* hfdea's KLU solver (AMD + BTF) keeps the ordering and the pivots across
+   * KINSol calls: one analysis for all continuation levels. */
+  if (ok) ok = hfdea_klu_linsol_create(s->ctx, &s->LS) == HFDEA_OK;
   if (ok) ok = (s->kin = KINCreate(s->ctx)) != NULL;
   if (ok) ok = KINInit(s->kin, kin_residual, s->x) == KIN_SUCCESS;
   if (ok) ok = KINSetUserData(s->kin, s) == KIN_SUCCESS;
   if (ok) ok = KINSetLinearSolver(s->kin, s->LS, s->J) == KIN_SUCCESS;
   if (ok) ok = KINSetJacFn(s->kin, kin_jacobian) == KIN_SUCCESS;
-  if (ok) ok = KINSetMaxSetupCalls(s->kin, 1) == KIN_SUCCESS; /* exact Newton */
+  if (ok) ok = KINSetMaxSetupCalls(s->kin, STATIC_MAX_SETUP_CALLS) == KIN_SUCCESS;
   if (ok) ok = KINSetFuncNormTol(s->kin, STATIC_FNORM_TOL) == KIN_SUCCESS;
   if (ok) ok = KINSetScaledStepTol(s->kin, STATIC_STEP_TOL) == KIN_SUCCESS;
   if (ok) ok = KINSetNumMaxIters(s->kin, STATIC_MAX_NEWTON) == KIN_SUCCESS;
@@ -113,35 +129,93 @@ static const char *kin_flag_text(int flag) {
   }
 }
 
-int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
-  const hfdea_index n = s->model->n;
-  double *xv = N_VGetArrayPointer(s->x);
-  memcpy(xv, x, sizeof(double) * (size_t)n);
+/* One KINSol call from x; 1 if converged.  *flag, *iters, *fnorm: KINSOL's. */
+static int kinsol_from(hfdea_static_solver *s, const double *x, int *flag, long *iters,
+                       double *fnorm) {
+  memcpy(N_VGetArrayPointer(s->x), x, sizeof(double) * (size_t)s->model->n);
   const double t0 = hfdea_wall_clock();
-  int flag = KINSol(s->kin, s->x, KIN_LINESEARCH, s->scale, s->scale);
+  *flag = KINSol(s->kin, s->x, KIN_LINESEARCH, s->scale, s->scale);
   s->stats.solve_seconds += hfdea_wall_clock() - t0;
-  long iters = 0;
-  KINGetNumNonlinSolvIters(s->kin, &iters);
-  s->stats.newton_iterations = iters;
-  s->stats.newton_iterations_total += iters;
-  double fnorm = 0.0;
-  KINGetFuncNorm(s->kin, &fnorm);
-  s->stats.final_residual = fnorm;
+  *iters = 0;
+  KINGetNumNonlinSolvIters(s->kin, iters);
+  s->stats.newton_iterations += *iters;
+  s->stats.newton_iterations_total += *iters;
+  *fnorm = 0.0;
+  KINGetFuncNorm(s->kin, fnorm);
+  s->stats.final_residual = *fnorm;
   /* A stalled Newton (step below tolerance, or a line search that cannot
    * improve on a residual already at round-off) has converged if the residual
    * meets the tolerance; KINSOL tests its initial guess 100x tighter. */
-  const int converged = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
-                        fnorm <= STATIC_FNORM_TOL ||
-                        (flag == KIN_STEP_LT_STPTOL && fnorm < STATIC_STALL_ACCEPT);
+  return *flag == KIN_SUCCESS || *flag == KIN_INITIAL_GUESS_OK || *fnorm <= STATIC_FNORM_TOL ||
+         (*flag == KIN_STEP_LT_STPTOL && *fnorm < STATIC_STALL_ACCEPT);
+}
+
+/* Scaled max-norm of the residual at s->x into s->r; < 0 if it failed. */
+static double scaled_residual(hfdea_static_solver *s) {
+  if (kin_residual(s->x, s->r, s) != 0) return -1.0;
+  N_VProd(s->r, s->scale, s->dx);
+  return N_VMaxNorm(s->dx);
+}
+
+/* Corrections x -= J⁻¹ r(x) on the factors KLU holds, while they reduce the
+ * residual, down to STATIC_FNORM_POLISH; a correction that does not help is
+ * undone.  *fnorm in/out: the scaled residual at s->x. */
+static void polish(hfdea_static_solver *s, double *fnorm) {
+  if (*fnorm <= STATIC_FNORM_POLISH) return;
+  /* the exact step: Jacobian at the solution, refactorization */
+  if (kin_jacobian(s->x, s->r, s->J, s, NULL, NULL) != 0 ||
+      SUNLinSolSetup(s->LS, s->J) != SUNLS_SUCCESS)
+    return;
+  for (int k = 0; k < STATIC_MAX_POLISH && *fnorm > STATIC_FNORM_POLISH; k++) {
+    if (scaled_residual(s) < 0.0) return;
+    if (SUNLinSolSolve(s->LS, s->J, s->dx, s->r, 0.0) != SUNLS_SUCCESS) return;
+    N_VLinearSum(1.0, s->x, -1.0, s->dx, s->x);
+    const double f = scaled_residual(s);
+    if (!(f >= 0.0) || !(f < *fnorm)) {
+      N_VLinearSum(1.0, s->x, 1.0, s->dx, s->x); /* no better: undo */
+      return;
+    }
+    *fnorm = f;
+    s->stats.polish_steps++;
+  }
+}
+
+int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
+  int flag;
+  long iters;
+  double fnorm;
+  s->stats.newton_iterations = 0;
+  int converged = kinsol_from(s, x, &flag, &iters, &fnorm);
+  if (!converged && s->have_factors) {
+    /* Where the modified Newton fails (near a limit point a stale Jacobian
+     * can step into an inverted element), exact Newton from the same guess
+     * decides: whether an equilibrium is found, and so the pull-in voltage,
+     * is exact Newton's answer. */
+    int ok = KINSetMaxSetupCalls(s->kin, 1) == KIN_SUCCESS &&
+             KINSetNoInitSetup(s->kin, SUNFALSE) == KIN_SUCCESS;
+    if (ok) converged = kinsol_from(s, x, &flag, &iters, &fnorm);
+    KINSetMaxSetupCalls(s->kin, STATIC_MAX_SETUP_CALLS);
+    KINSetNoInitSetup(s->kin, SUNTRUE);
+    s->stats.exact_retries++;
+  }
+  if (converged) {
+    const double t0 = hfdea_wall_clock();
+    polish(s, &fnorm);
+    s->stats.solve_seconds += hfdea_wall_clock() - t0; /* part of the solve */
+    s->stats.final_residual = fnorm;
+  }
   if (!converged)
     HFDEA_ERROR(HFDEA_ERR_SOLVER, "static equilibrium not found: %s (KINSOL flag %d, %ld iterations, residual %.3g)",
                 kin_flag_text(flag), flag, iters, fnorm);
-  memcpy(x, xv, sizeof(double) * (size_t)n);
+  memcpy(x, N_VGetArrayPointer(s->x), sizeof(double) * (size_t)s->model->n);
+  /* from now on factors exist: the next call may start on them */
+  if (!s->have_factors && KINSetNoInitSetup(s->kin, SUNTRUE) == KIN_SUCCESS) s->have_factors = 1;
   return HFDEA_OK;
 }
 
 void hfdea_static_solver_stats(const hfdea_static_solver *s, hfdea_static_stats *st) {
   *st = s->stats;
+  hfdea_klu_linsol_stats(s->LS, &st->klu);
 }
 
 void hfdea_static_solver_free(hfdea_static_solver **ps) {
@@ -152,6 +226,8 @@ void hfdea_static_solver_free(hfdea_static_solver **ps) {
   if (s->J) SUNMatDestroy(s->J);
   if (s->x) N_VDestroy(s->x);
   if (s->scale) N_VDestroy(s->scale);
+  if (s->r) N_VDestroy(s->r);
+  if (s->dx) N_VDestroy(s->dx);
   if (s->ctx) SUNContext_Free(&s->ctx);
   free(s);
   *ps = NULL;

@@ -4,6 +4,7 @@
 #define HFDEA_STATIC_SOLVER_H
 
 #include "model/model.h"
+#include "solver/klu_linsol.h"
 
 typedef struct hfdea_static_stats {
   long newton_iterations;   /* of the last solve                       */
@@ -12,8 +13,13 @@ typedef struct hfdea_static_stats {
   long jacobian_evals;      /* cumulative                              */
   double residual_seconds;  /* cumulative wall time in residuals        */
   double jacobian_seconds;  /* cumulative wall time in Jacobians        */
-  double solve_seconds;     /* cumulative wall time in KINSol           */
+  double solve_seconds;     /* cumulative wall time in KINSol and the
+                               final exact step                         */
   double final_residual;    /* max-norm of the residual at the end      */
+  long polish_steps;        /* final corrections on the kept factors     */
+  long exact_retries;       /* solves redone by exact Newton after the
+                               modified Newton failed (cumulative)      */
+  hfdea_klu_stats klu;      /* KLU analyses, factorizations, solves, times */
 } hfdea_static_stats;
 
 typedef struct hfdea_static_solver hfdea_static_solver;

@@ -6,6 +6,7 @@
 #include "output/output.h"
 #include "study/compare.h"
 #include "study/source.h"
+#include "study/distribute.h"
 #include "study/study_impl.h"
 
 #ifndef HFDEA_VERSION_STRING
@@ -35,6 +36,8 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
     HFDEA_CALL(hfdea_source_create(&s->protocol, &src));
     hfdea_source_free(&src);
   }
+  /* under mpirun only a sweep shares its points; other studies run on rank 0 */
+  if (s->study != HFDEA_STUDY_SWEEP && hfdea_distribute_rank() != 0) return HFDEA_OK;
   /* a resumed run continues in an existing directory (its checkpoint says) */
   if (!opt->resume) HFDEA_CALL(hfdea_output_mkdir(dir));
   switch (s->study) {
