@@ -38,6 +38,7 @@
 #include "output/plot.h"
 #include "solver/harmonic.h"
 #include "solver/transient.h"
+#include "study/distribute.h"
 #include "study/study_impl.h"
 
 /* Relative state step of the first-difference output derivatives (1). */
@@ -371,11 +372,23 @@ static int time_outputs(hfdea_transient *tr, const hfdea_reference *ref, double 
   return HFDEA_OK;
 }
 
-/* Run frequency f until the response is periodic; harmonics of the last
- * cycle in h[k][out] (k = 0..MAX_HARMONIC-1 for harmonics 1..3). */
-static int time_domain_at(fr_run *r, double f, double complex h[MAX_HARMONIC][N_OUT],
-                          int *cycles_run, int *converged) {
+/* The result of one frequency: plain data, so that a rank can send it. */
+typedef struct ss_result {
+  double complex o1[N_OUT], o2[N_OUT]; /* harmonics 1 and 2 */
+} ss_result;
+
+typedef struct td_result {
+  double complex h[MAX_HARMONIC][N_OUT]; /* harmonics 1..3 of the last cycle */
+  int cycles, converged;
+  long steps, residual_evals, jacobian_evals;
+  double wall;
+} td_result;
+
+/* Run frequency f until the response is periodic (or `cycles` cycles). */
+static int time_domain_at(fr_run *r, double f, td_result *res) {
   const double t_wall = hfdea_wall_clock();
+  double complex(*h)[N_OUT] = res->h;
+  int *converged = &res->converged;
   sine_source src = {.dc = r->dc, .a = r->a, .omega = HFDEA_TWO_PI * f};
   hfdea_transient_params prm = r->prm;
   prm.source = sine_voltage;
@@ -422,15 +435,14 @@ static int time_domain_at(fr_run *r, double f, double complex h[MAX_HARMONIC][N_
     prev[0] = cur[0];
     prev[1] = cur[1];
   }
-  *cycles_run = c;
+  res->cycles = c;
   hfdea_transient_stats st;
   hfdea_transient_get_stats(tr, &st);
-  r->td_steps += st.steps;
-  r->td_res += st.residual_evals;
-  r->td_jac += st.jacobian_evals;
-  r->td_cycles += c;
+  res->steps = st.steps;
+  res->residual_evals = st.residual_evals;
+  res->jacobian_evals = st.jacobian_evals;
   hfdea_transient_free(&tr);
-  r->td_wall += hfdea_wall_clock() - t_wall;
+  res->wall = hfdea_wall_clock() - t_wall;
   return rc;
 }
 
@@ -479,50 +491,108 @@ static void progress(fr_run *r, int method, int i, int cycles) {
   fflush(stderr);
 }
 
-static int run_small_signal(fr_run *r) {
-  HFDEA_CALL(small_signal_setup(r));
-  for (int i = 0; i < r->nf; i++) {
-    double complex o1[N_OUT], o2[N_OUT];
-    const int rc = small_signal_at(r, HFDEA_TWO_PI * r->freq[i], o1, o2);
-    if (rc != HFDEA_OK) {
-      r->event_frequency = r->freq[i];
-      return rc;
-    }
-    for (int k = 0; k < N_OUT; k++) {
-      r->series[METHOD_SMALL_SIGNAL][0].out[k][i] = o1[k];
-      r->series[METHOD_SMALL_SIGNAL][1].out[k][i] = o2[k];
-    }
-    r->done[METHOD_SMALL_SIGNAL] = i + 1;
-    HFDEA_CALL(bode_row(r, METHOD_SMALL_SIGNAL, 1, i, cabs(o2[OUT_AXIAL]) / cabs(o1[OUT_AXIAL]),
-                        0, 1));
-    HFDEA_CALL(bode_row(r, METHOD_SMALL_SIGNAL, 2, i, NAN, 0, 1));
-    progress(r, METHOD_SMALL_SIGNAL, i, 0);
+/* Store the result of frequency i and write its bode.csv rows (rank 0). */
+static int record_small_signal(fr_run *r, int i, const ss_result *res) {
+  for (int k = 0; k < N_OUT; k++) {
+    r->series[METHOD_SMALL_SIGNAL][0].out[k][i] = res->o1[k];
+    r->series[METHOD_SMALL_SIGNAL][1].out[k][i] = res->o2[k];
   }
+  r->done[METHOD_SMALL_SIGNAL] = i + 1;
+  HFDEA_CALL(bode_row(r, METHOD_SMALL_SIGNAL, 1, i,
+                      cabs(res->o2[OUT_AXIAL]) / cabs(res->o1[OUT_AXIAL]), 0, 1));
+  HFDEA_CALL(bode_row(r, METHOD_SMALL_SIGNAL, 2, i, NAN, 0, 1));
+  progress(r, METHOD_SMALL_SIGNAL, i, 0);
   return HFDEA_OK;
 }
 
-static int run_time_domain(fr_run *r) {
-  for (int i = 0; i < r->nf; i++) {
-    double complex h[MAX_HARMONIC][N_OUT] = {{0}};
-    int cycles = 0, converged = 0;
-    const int rc = time_domain_at(r, r->freq[i], h, &cycles, &converged);
-    if (rc != HFDEA_OK) {
-      r->event_frequency = r->freq[i];
-      return rc;
-    }
-    for (int k = 0; k < MAX_HARMONIC; k++)
-      for (int q = 0; q < N_OUT; q++) r->series[METHOD_TIME_DOMAIN][k].out[q][i] = h[k][q];
-    const double a1 = cabs(h[0][OUT_AXIAL]);
-    r->distortion[i] =
-        a1 > 0.0 ? hypot(cabs(h[1][OUT_AXIAL]), cabs(h[2][OUT_AXIAL])) / a1 : INFINITY;
-    if (!converged) r->td_unconverged++;
-    r->done[METHOD_TIME_DOMAIN] = i + 1;
-    for (int k = 1; k <= MAX_HARMONIC; k++)
-      HFDEA_CALL(bode_row(r, METHOD_TIME_DOMAIN, k, i, k == 1 ? r->distortion[i] : NAN, cycles,
-                          converged));
-    progress(r, METHOD_TIME_DOMAIN, i, cycles);
-  }
+static int record_time_domain(fr_run *r, int i, const td_result *res) {
+  for (int k = 0; k < MAX_HARMONIC; k++)
+    for (int q = 0; q < N_OUT; q++) r->series[METHOD_TIME_DOMAIN][k].out[q][i] = res->h[k][q];
+  const double a1 = cabs(res->h[0][OUT_AXIAL]);
+  r->distortion[i] =
+      a1 > 0.0 ? hypot(cabs(res->h[1][OUT_AXIAL]), cabs(res->h[2][OUT_AXIAL])) / a1 : INFINITY;
+  if (!res->converged) r->td_unconverged++;
+  r->td_steps += res->steps;
+  r->td_res += res->residual_evals;
+  r->td_jac += res->jacobian_evals;
+  r->td_cycles += res->cycles;
+  r->td_wall += res->wall;
+  r->done[METHOD_TIME_DOMAIN] = i + 1;
+  for (int k = 1; k <= MAX_HARMONIC; k++)
+    HFDEA_CALL(bode_row(r, METHOD_TIME_DOMAIN, k, i, k == 1 ? r->distortion[i] : NAN,
+                        res->cycles, res->converged));
+  progress(r, METHOD_TIME_DOMAIN, i, res->cycles);
   return HFDEA_OK;
+}
+
+/* One frequency of one method, for hfdea_distribute_points. */
+typedef struct fr_point_ctx {
+  fr_run *r;
+  int method;
+} fr_point_ctx;
+
+static int frequency_point(void *ctx, int i, void **data, size_t *size) {
+  const fr_point_ctx *pc = ctx;
+  fr_run *r = pc->r;
+  const size_t bytes = pc->method == METHOD_SMALL_SIGNAL ? sizeof(ss_result) : sizeof(td_result);
+  void *res = calloc(1, bytes);
+  if (!res) HFDEA_ERROR(HFDEA_ERR_MEMORY, "frequency point");
+  int rc;
+  if (pc->method == METHOD_SMALL_SIGNAL) {
+    ss_result *ss = res;
+    rc = small_signal_at(r, HFDEA_TWO_PI * r->freq[i], ss->o1, ss->o2);
+  } else {
+    rc = time_domain_at(r, r->freq[i], res);
+  }
+  *data = res;
+  *size = bytes;
+  return rc;
+}
+
+/* Every frequency of one method.  Serial: frequency by frequency, each row
+ * written and flushed as it comes.  Under mpirun: the frequencies shared
+ * over the ranks (hfdea_distribute_points), rank 0 writing the gathered
+ * rows in frequency order up to the first failure, the same bytes as the
+ * serial run (every frequency starts from the same operating point). */
+static int run_method(fr_run *r, int method) {
+  fr_point_ctx pc = {r, method};
+  int rc = HFDEA_OK;
+  if (hfdea_distribute_size() == 1) {
+    for (int i = 0; i < r->nf && rc == HFDEA_OK; i++) {
+      void *data = NULL;
+      size_t size = 0;
+      rc = frequency_point(&pc, i, &data, &size);
+      if (rc == HFDEA_OK)
+        rc = method == METHOD_SMALL_SIGNAL ? record_small_signal(r, i, data)
+                                           : record_time_domain(r, i, data);
+      else r->event_frequency = r->freq[i];
+      free(data);
+    }
+    return rc;
+  }
+  hfdea_point_result *res = calloc((size_t)r->nf, sizeof *res);
+  if (!res) HFDEA_ERROR(HFDEA_ERR_MEMORY, "frequency results");
+  rc = hfdea_distribute_points(r->nf, frequency_point, &pc, res);
+  for (int i = 0; i < r->nf && rc == HFDEA_OK && hfdea_distribute_rank() == 0; i++) {
+    const hfdea_point_result *p = &res[i];
+    if (!p->ran) break; /* after a failure on its rank */
+    if (p->status != HFDEA_OK) {
+      r->event_frequency = r->freq[i];
+      if (p->rank == 0) rc = p->status; /* its trace is this process's */
+      else {
+        hfdea_error_clear();
+        rc = hfdea_error_push(p->status, __FILE__, __LINE__, __func__,
+                              "frequency %.9g Hz (rank %d): %s", r->freq[i], p->rank,
+                              p->message);
+      }
+      break;
+    }
+    rc = method == METHOD_SMALL_SIGNAL ? record_small_signal(r, i, p->data)
+                                       : record_time_domain(r, i, p->data);
+  }
+  hfdea_point_results_free(res, r->nf);
+  free(res);
+  return rc;
 }
 
 /* ---- resonance and bandwidth -------------------------------------------- */
@@ -991,9 +1061,11 @@ static int run(fr_run *r) {
                 "model 'analytic' is quasi-static: a frequency response needs model "
                 "'axisymmetric' or 'long-fiber'");
   HFDEA_CALL(allocate(r));
-  char path[HFDEA_PATH_LEN + 32];
-  HFDEA_CALL(hfdea_output_path(path, sizeof path, r->dir, "bode.csv"));
-  HFDEA_CALL(hfdea_csv_open(path, bode_columns, N_BODE, &r->bode));
+  if (hfdea_distribute_rank() == 0) { /* the only rank that writes */
+    char path[HFDEA_PATH_LEN + 32];
+    HFDEA_CALL(hfdea_output_path(path, sizeof path, r->dir, "bode.csv"));
+    HFDEA_CALL(hfdea_csv_open(path, bode_columns, N_BODE, &r->bode));
+  }
   HFDEA_CALL(operating_point(r));
   r->prm = (hfdea_transient_params){
       .control = r->ref.control,
@@ -1006,8 +1078,11 @@ static int run(fr_run *r) {
       .source = constant_voltage,
       .source_ctx = &r->dc};
   r->prm.control.voltage = r->dc;
-  if (fr->method != HFDEA_FR_TIME_DOMAIN) HFDEA_CALL(run_small_signal(r));
-  if (fr->method != HFDEA_FR_SMALL_SIGNAL) HFDEA_CALL(run_time_domain(r));
+  if (fr->method != HFDEA_FR_TIME_DOMAIN) {
+    HFDEA_CALL(small_signal_setup(r));
+    HFDEA_CALL(run_method(r, METHOD_SMALL_SIGNAL));
+  }
+  if (fr->method != HFDEA_FR_SMALL_SIGNAL) HFDEA_CALL(run_method(r, METHOD_TIME_DOMAIN));
   return HFDEA_OK;
 }
 
@@ -1019,6 +1094,10 @@ int hfdea_study_frequency(const hfdea_scenario *s, const char *dir, const hfdea_
   r.leak = s->electrodes.leakage_conductivity /
            (HFDEA_EPSILON0 * s->material.relative_permittivity);
   int rc = run(&r);
+  if (hfdea_distribute_rank() != 0) { /* rank 0 reports and writes */
+    release(&r);
+    return rc;
+  }
   if (rc == HFDEA_ERR_PHYSICS || rc == HFDEA_ERR_SOLVER) {
     /* a physical event or solver failure: the rows so far are kept */
     r.event = rc;

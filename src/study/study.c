@@ -36,8 +36,11 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
     HFDEA_CALL(hfdea_source_create(&s->protocol, &src));
     hfdea_source_free(&src);
   }
-  /* under mpirun only a sweep shares its points; other studies run on rank 0 */
-  if (s->study != HFDEA_STUDY_SWEEP && hfdea_distribute_rank() != 0) return HFDEA_OK;
+  /* under mpirun a sweep and a frequency response share their points; other
+   * studies run on rank 0 */
+  if (s->study != HFDEA_STUDY_SWEEP && s->study != HFDEA_STUDY_FREQUENCY_RESPONSE &&
+      hfdea_distribute_rank() != 0)
+    return HFDEA_OK;
   /* a resumed run continues in an existing directory (its checkpoint says) */
   if (!opt->resume) HFDEA_CALL(hfdea_output_mkdir(dir));
   switch (s->study) {
