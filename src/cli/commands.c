@@ -134,6 +134,8 @@ void cli_help_run(FILE *out) {
           "Examples:\n"
           "  hfdea run scenarios/fiber1-staircase.yaml\n"
           "  hfdea run scenarios/fiber1-staircase.yaml -o out/f1 --set load.prestretch=1.2\n"
+          "  hfdea run scenarios/fiber1-frequency.yaml --set frequency_response.method=both\n"
+          "  mpirun -np 2 hfdea run scenarios/fiber-inner-diameter.yaml   (points over 2 ranks)\n"
           "  hfdea run fiber.yaml -o out/f1 --set output.checkpoint_interval=\"10 s\"\n"
           "  hfdea run fiber.yaml --resume out/f1 --set output.checkpoint_interval=\"10 s\"\n"
           "\n"
