@@ -154,38 +154,33 @@ static double max_abs(const double *v, hfdea_index n) {
   return m;
 }
 
-/* Do·u for a real direction u (central difference). */
-static int output_derivative(fr_run *r, const double *u, double d[N_STATE_OUT]) {
+/* A central difference of the outputs along a real direction u: the first
+ * (Do·u) or the second (D²o[u, u]) derivative.  The step is relative to the
+ * state for the first, absolute in scaled units for the second. */
+static int output_difference(fr_run *r, const double *u, int second, double d[N_STATE_OUT]) {
   const double un = max_abs(u, r->N);
   if (un == 0.0) {
     for (int k = 0; k < N_STATE_OUT; k++) d[k] = 0.0;
     return HFDEA_OK;
   }
-  const double h = OUTPUT_FD_STEP * fmax(1.0, max_abs(r->y0, r->N)) / un;
+  const double h = second ? SECOND_FD_STEP / un
+                          : OUTPUT_FD_STEP * fmax(1.0, max_abs(r->y0, r->N)) / un;
   double op[N_STATE_OUT], om[N_STATE_OUT];
   for (hfdea_index i = 0; i < r->N; i++) r->yw[i] = r->y0[i] + h * u[i];
   HFDEA_CALL(state_outputs(r, r->yw, op));
   for (hfdea_index i = 0; i < r->N; i++) r->yw[i] = r->y0[i] - h * u[i];
   HFDEA_CALL(state_outputs(r, r->yw, om));
-  for (int k = 0; k < N_STATE_OUT; k++) d[k] = (op[k] - om[k]) / (2.0 * h);
+  for (int k = 0; k < N_STATE_OUT; k++)
+    d[k] = second ? (op[k] - 2.0 * r->out0[k] + om[k]) / (h * h) : (op[k] - om[k]) / (2.0 * h);
   return HFDEA_OK;
 }
 
-/* D²o[u, u] for a real direction u (second difference). */
+static int output_derivative(fr_run *r, const double *u, double d[N_STATE_OUT]) {
+  return output_difference(r, u, 0, d);
+}
+
 static int output_quadratic(fr_run *r, const double *u, double q[N_STATE_OUT]) {
-  const double un = max_abs(u, r->N);
-  if (un == 0.0) {
-    for (int k = 0; k < N_STATE_OUT; k++) q[k] = 0.0;
-    return HFDEA_OK;
-  }
-  const double h = SECOND_FD_STEP / un;
-  double op[N_STATE_OUT], om[N_STATE_OUT];
-  for (hfdea_index i = 0; i < r->N; i++) r->yw[i] = r->y0[i] + h * u[i];
-  HFDEA_CALL(state_outputs(r, r->yw, op));
-  for (hfdea_index i = 0; i < r->N; i++) r->yw[i] = r->y0[i] - h * u[i];
-  HFDEA_CALL(state_outputs(r, r->yw, om));
-  for (int k = 0; k < N_STATE_OUT; k++) q[k] = (op[k] - 2.0 * r->out0[k] + om[k]) / (h * h);
-  return HFDEA_OK;
+  return output_difference(r, u, 1, q);
 }
 
 /* y ← J(y0 + h u) w = J0 w_y + J1 w_yp on the linearization pattern. */

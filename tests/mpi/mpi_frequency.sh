@@ -2,17 +2,7 @@
 # usage: mpi_frequency.sh HFDEA HAVE_MPI MPIRUN SCENARIO WORKDIR
 # A frequency response (both methods) run by `mpirun -np 2` against the serial
 # run: bode.csv identical byte for byte.  Skipped (77) without MPI or mpirun.
-hfdea=$1 have_mpi=$2 mpirun=$3 scenario=$4 work=$5
-case "$have_mpi" in
-  ON|on|1|TRUE|true) ;;
-  *) echo "SKIP: hfdea was built without MPI (HFDEA_MPI=OFF or no MPI found)"; exit 77 ;;
-esac
-if [ -z "$mpirun" ] || ! command -v "$mpirun" >/dev/null 2>&1; then
-  echo "SKIP: mpirun not found (install openmpi-bin to run this test)"; exit 77
-fi
-launch="$mpirun -np 2 --oversubscribe --allow-run-as-root"
-rm -rf "$work" && mkdir -p "$work" || exit 1
-fail=0
+. "$(dirname "$0")/mpi_common.sh"
 "$hfdea" run "$scenario" -q -o "$work/serial"; s_rc=$?
 $launch "$hfdea" run "$scenario" -q -o "$work/mpi"; p_rc=$?
 echo "serial exit $s_rc, 2 ranks exit $p_rc"
