@@ -69,6 +69,28 @@ int hfdea_fields_snapshot(hfdea_fields *f, const hfdea_scenario *s, const char *
   return HFDEA_OK;
 }
 
+int hfdea_fields_restore(hfdea_fields *f, const hfdea_scenario *s, const char *dir, int n,
+                         const double *stamps) {
+  if (n == 0) return HFDEA_OK;
+  f->stamps = malloc(sizeof(double) * (size_t)n);
+  f->files = calloc((size_t)n, sizeof(char *));
+  if (!f->stamps || !f->files) HFDEA_ERROR(HFDEA_ERR_MEMORY, "field list");
+  f->cap = n;
+  for (int k = 0; k < n; k++) {
+    char rel[FIELD_NAME_LEN + 8];
+    snprintf(rel, sizeof rel, "fields/%04d.vtu", k);
+    f->files[k] = strdup(rel);
+    if (!f->files[k]) HFDEA_ERROR(HFDEA_ERR_MEMORY, "field list");
+    f->stamps[k] = stamps[k];
+    f->n++;
+  }
+  char path[HFDEA_PATH_LEN + 32];
+  HFDEA_CALL(hfdea_output_path(path, sizeof path, dir, "fields.pvd"));
+  HFDEA_CALL(hfdea_pvd_write(path, f->stamps, (const char *const *)f->files, f->n));
+  if (s->output.revolve > 0) HFDEA_CALL(write_revolved_collection(f, dir));
+  return HFDEA_OK;
+}
+
 void hfdea_fields_release(hfdea_fields *f) {
   for (int k = 0; k < f->n; k++) free(f->files[k]);
   free(f->files);

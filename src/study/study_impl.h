@@ -118,6 +118,11 @@ typedef struct hfdea_fields {
  * when output.fields is none) and rewrite fields.pvd. */
 int hfdea_fields_snapshot(hfdea_fields *f, const hfdea_scenario *s, const char *dir,
                           hfdea_model *m, const double *x, double stamp);
+/* The list of the first n snapshots of an interrupted run (resume), named as
+ * hfdea_fields_snapshot names them, and its collections rewritten.
+ *   stamps  in  n stamps (copied) */
+int hfdea_fields_restore(hfdea_fields *f, const hfdea_scenario *s, const char *dir, int n,
+                         const double *stamps);
 void hfdea_fields_release(hfdea_fields *f);
 
 /* Static study: every protocol level, steady.csv and summary.json in `dir`. */

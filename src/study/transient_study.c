@@ -315,28 +315,11 @@ static int write_summary(FILE *f, void *ctx) {
   return rc == HFDEA_OK && !ferror(f) ? HFDEA_OK : HFDEA_ERR_IO;
 }
 
-/* The field snapshots written before the checkpoint, named as fields.c
- * names them (fields/NNNN.vtu in order), and fields.pvd listing just those. */
+/* The field snapshots written before the checkpoint, and the collections
+ * listing just those. */
 static int resume_fields(transient_run *r) {
-  const long n = r->resume.n_fields;
-  if (n == 0) return HFDEA_OK;
-  hfdea_fields *f = &r->fields;
-  f->stamps = malloc(sizeof(double) * (size_t)n);
-  f->files = calloc((size_t)n, sizeof(char *));
-  if (!f->stamps || !f->files) HFDEA_ERROR(HFDEA_ERR_MEMORY, "field list");
-  f->cap = (int)n;
-  for (long k = 0; k < n; k++) {
-    char rel[32];
-    snprintf(rel, sizeof rel, "fields/%04ld.vtu", k);
-    f->files[k] = strdup(rel);
-    if (!f->files[k]) HFDEA_ERROR(HFDEA_ERR_MEMORY, "field list");
-    f->stamps[k] = r->resume.field_stamps[k];
-    f->n++;
-  }
-  char path[HFDEA_PATH_LEN + 32];
-  HFDEA_CALL(hfdea_output_path(path, sizeof path, r->dir, "fields.pvd"));
-  HFDEA_CALL(hfdea_pvd_write(path, f->stamps, (const char *const *)f->files, f->n));
-  return HFDEA_OK;
+  return hfdea_fields_restore(&r->fields, r->s, r->dir, (int)r->resume.n_fields,
+                              r->resume.field_stamps);
 }
 
 /* Put the checkpointed state and position into the run. */
