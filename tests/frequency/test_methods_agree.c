@@ -4,7 +4,9 @@
  * small-signal run refined): harmonic 1 of every output (axial, inner and
  * outer radial strain, charge, current) within 1 % in amplitude and 1° in
  * phase, and harmonic 2 (the small-signal second-order response) within 1 %
- * and 1° too.  Also the summary's `agreement` block says the same.  Then
+ * and 1° too.  Also the summary's `agreement` block says the same.  With a
+ * series resistance (an RC circuit) too, and there the admittance tends to
+ * 1/R_s at high frequency.  Then
  * the axisymmetric FEM model on a coarse mesh, below, near and above the
  * resonance (harmonic 1 within 1 % and 1°; harmonic 2 within 5 % and 5°,
  * the time-domain run's accuracy at rtol 1e-7). */
@@ -78,6 +80,25 @@ int main(int argc, char **argv) {
   /* the peak is a true maximum: the phase passes near -90° there */
   const fr_row *s = fr_find(&t, 0, 1, 0);
   CHECK(s && s->phase[FR_AXIAL] < -60.0 && s->phase[FR_AXIAL] > -90.0);
+
+  /* a series resistance (the charge is a state, V_s enters through the RC
+   * row): R_s C ≈ 0.14 s, so the current rolls over to V̂/R_s at high
+   * frequency, in phase with the voltage */
+  char rc_dir[4096];
+  snprintf(rc_dir, sizeof rc_dir, "%s/agree-rc", dir);
+  const hfdea_override series[] = {{"electrodes.series_resistance", "2e10 ohm"},
+                                   {"frequency_response.frequencies.to", "100 Hz"},
+                                   {"frequency_response.frequencies.points", "4"}};
+  CHECK(fr_run(FR_BASE, series, 3, rc_dir, NULL) == HFDEA_OK);
+  CHECK(fr_read_bode(rc_dir, &t) == 0);
+  compare(&t, 1, &a1, &p1);
+  const fr_row *top = fr_find(&t, 0, 1, 3);
+  printf("series resistance: harmonic 1 %.2e in amplitude, %.2e deg; at %.0f Hz the "
+         "admittance is %.6e S against 1/R_s = %.6e S, current phase %.3f deg\n",
+         a1, p1, top ? top->f : 0.0, top ? top->admittance : 0.0, 1.0 / 2e10,
+         top ? top->phase[FR_CURRENT] : 0.0);
+  CHECK(a1 < 0.01 && p1 < 1.0);
+  CHECK(top && fabs(top->admittance * 2e10 - 1.0) < 0.01 && fabs(top->phase[FR_CURRENT]) < 1.0);
 
   /* the axisymmetric FEM model (2 x 4 Q2 elements): below, at and above the
    * resonance */
