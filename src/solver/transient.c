@@ -66,6 +66,9 @@ struct hfdea_transient {
   N_Vector y, yp, atol, id;
   SUNMatrix J;
   SUNLinearSolver LS;
+  /* linearization workspace (hfdea_transient_linearize), made on first use */
+  SUNMatrix lin_J;
+  N_Vector lin_y, lin_yp, lin_r;
   double t;
   double residual_seconds, jacobian_seconds, wall_seconds;
   /* IDA counters of the integrators before the last (re)initialization:
@@ -644,6 +647,10 @@ void hfdea_transient_free(hfdea_transient **ptr) {
   if (tr->yp) N_VDestroy(tr->yp);
   if (tr->atol) N_VDestroy(tr->atol);
   if (tr->id) N_VDestroy(tr->id);
+  if (tr->lin_J) SUNMatDestroy(tr->lin_J);
+  if (tr->lin_y) N_VDestroy(tr->lin_y);
+  if (tr->lin_yp) N_VDestroy(tr->lin_yp);
+  if (tr->lin_r) N_VDestroy(tr->lin_r);
   if (tr->ctx) SUNContext_Free(&tr->ctx);
   hfdea_csc_pattern_release(&tr->pattern);
   free(tr->vel_of);
@@ -744,21 +751,18 @@ static void release_source(hfdea_transient *tr, const held_source *h) {
   tr->prm.source_ctx = h->ctx;
 }
 
-/* Wrap the caller's y, ẏ as serial N_Vectors without copying; R is new. */
-static int wrap_vectors(hfdea_transient *tr, const double *y, const double *yp, N_Vector *Y,
-                        N_Vector *YP, N_Vector *R) {
-  *Y = N_VMake_Serial(tr->N, (double *)y, tr->ctx);
-  *YP = N_VMake_Serial(tr->N, (double *)yp, tr->ctx);
-  *R = N_VNew_Serial(tr->N, tr->ctx);
-  if (!*Y || !*YP || !*R) HFDEA_ERROR(HFDEA_ERR_MEMORY, "linearization vectors");
+/* The linearization's workspace, made on first use and kept (a frequency
+ * sweep linearizes once per frequency): y, ẏ wrap the caller's arrays. */
+static int linearization_workspace(hfdea_transient *tr, const double *y, const double *yp) {
+  if (!tr->lin_y) tr->lin_y = N_VNewEmpty_Serial(tr->N, tr->ctx);
+  if (!tr->lin_yp) tr->lin_yp = N_VNewEmpty_Serial(tr->N, tr->ctx);
+  if (!tr->lin_r) tr->lin_r = N_VNew_Serial(tr->N, tr->ctx);
+  if (!tr->lin_J) tr->lin_J = SUNSparseMatrix(tr->N, tr->N, tr->pattern.nnz, CSC_MAT, tr->ctx);
+  if (!tr->lin_y || !tr->lin_yp || !tr->lin_r || !tr->lin_J)
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "linearization workspace");
+  N_VSetArrayPointer((double *)y, tr->lin_y);
+  N_VSetArrayPointer((double *)yp, tr->lin_yp);
   return HFDEA_OK;
-}
-
-static void unwrap_vectors(N_Vector *Y, N_Vector *YP, N_Vector *R) {
-  if (*Y) N_VDestroy(*Y);
-  if (*YP) N_VDestroy(*YP);
-  if (*R) N_VDestroy(*R);
-  *Y = *YP = *R = NULL;
 }
 
 /* Relative step of the V_s difference quotient (F is affine in V_s: only
@@ -773,16 +777,15 @@ int hfdea_transient_linearize(hfdea_transient *tr, double V, const double *y, co
   *rowval = P->rowval;
   *nnz = P->nnz;
   if (!J0 && !J1 && !dF_dV) return HFDEA_OK;
-  N_Vector Y = NULL, YP = NULL, R = NULL;
-  SUNMatrix J = NULL;
+  HFDEA_CALL(linearization_workspace(tr, y, yp));
+  N_Vector Y = tr->lin_y, YP = tr->lin_yp, R = tr->lin_r;
+  SUNMatrix J = tr->lin_J;
   held_source h;
   hold_source(tr, &h, V);
-  int rc = wrap_vectors(tr, y, yp, &Y, &YP, &R);
-  if (rc == HFDEA_OK && (J0 || J1)) {
-    J = SUNSparseMatrix(tr->N, tr->N, P->nnz, CSC_MAT, tr->ctx);
-    if (!J) rc = hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "Jacobian");
+  int rc = HFDEA_OK;
+  if (J0 || J1) {
     /* the iteration matrix is affine in cj: J0 at cj = 0, J1 from cj = 1 */
-    const double *val = J ? SUNSparseMatrix_Data(J) : NULL;
+    const double *val = SUNSparseMatrix_Data(J);
     if (rc == HFDEA_OK && dae_jacobian(tr->t, 0.0, Y, YP, R, J, tr, NULL, NULL, NULL) != 0)
       rc = hfdea_error_push(HFDEA_ERR_PHYSICS, __FILE__, __LINE__, __func__,
                             "the linearization state has an inverted element");
@@ -811,8 +814,6 @@ int hfdea_transient_linearize(hfdea_transient *tr, double V, const double *y, co
                             "the residual failed near the linearization state");
   }
   release_source(tr, &h);
-  if (J) SUNMatDestroy(J);
-  unwrap_vectors(&Y, &YP, &R);
   return rc;
 }
 

@@ -39,6 +39,7 @@
 #include "solver/harmonic.h"
 #include "solver/transient.h"
 #include "study/distribute.h"
+#include "study/source.h"
 #include "study/study_impl.h"
 
 /* Relative state step of the first-difference output derivatives (1). */
@@ -344,15 +345,6 @@ static double constant_voltage(void *ctx, double t) {
   return *(const double *)ctx;
 }
 
-typedef struct sine_source {
-  double dc, a, omega;
-} sine_source;
-
-static double sine_voltage(void *ctx, double t) {
-  const sine_source *s = ctx;
-  return s->dc + s->a * sin(s->omega * t);
-}
-
 static int time_outputs(hfdea_transient *tr, const hfdea_reference *ref, double out[N_OUT]) {
   hfdea_transient_observables o;
   HFDEA_CALL(hfdea_transient_observe(tr, &o));
@@ -384,17 +376,25 @@ static int time_domain_at(fr_run *r, double f, td_result *res) {
   const double t_wall = hfdea_wall_clock();
   double complex(*h)[N_OUT] = res->h;
   int *converged = &res->converged;
-  sine_source src = {.dc = r->dc, .a = r->a, .omega = HFDEA_TWO_PI * f};
+  const int max_cycles = r->s->frequency_response.cycles;
+  /* the sine protocol of the transient study: V_s = dc + a sin(2πft) */
+  const hfdea_protocol sine = {.type = HFDEA_PROTOCOL_SINE, .dc = r->dc, .amplitude = r->a,
+                               .frequency = f, .cycles = max_cycles};
+  hfdea_source *src = NULL;
+  HFDEA_CALL(hfdea_source_create(&sine, &src));
   hfdea_transient_params prm = r->prm;
-  prm.source = sine_voltage;
-  prm.source_ctx = &src;
+  prm.source = hfdea_source_callback;
+  prm.source_ctx = src;
   const double T = 1.0 / f;
   const double cap = MAX_STEP_PER_PERIOD * T;
   prm.max_step = prm.max_step > 0.0 ? fmin(prm.max_step, cap) : cap;
   hfdea_transient *tr = NULL;
-  HFDEA_CALL(hfdea_transient_create(r->m, r->x0, 0.0, &prm, &tr));
+  const int crc = hfdea_transient_create(r->m, r->x0, 0.0, &prm, &tr);
+  if (crc != HFDEA_OK) {
+    hfdea_source_free(&src);
+    return crc;
+  }
   const double tol = r->s->frequency_response.tolerance;
-  const int max_cycles = r->s->frequency_response.cycles;
   double complex prev[2] = {0}, cur[2];
   double change_prev = -1.0;
   int rc = HFDEA_OK;
@@ -437,6 +437,7 @@ static int time_domain_at(fr_run *r, double f, td_result *res) {
   res->residual_evals = st.residual_evals;
   res->jacobian_evals = st.jacobian_evals;
   hfdea_transient_free(&tr);
+  hfdea_source_free(&src);
   res->wall = hfdea_wall_clock() - t_wall;
   return rc;
 }

@@ -178,6 +178,10 @@ int hfdea_source_create(const hfdea_protocol *p, hfdea_source **out) {
   return HFDEA_OK;
 }
 
+double hfdea_source_callback(void *ctx, double t) {
+  return hfdea_source_voltage((const hfdea_source *)ctx, t);
+}
+
 double hfdea_source_voltage(const hfdea_source *s, double t) {
   if (s->type == HFDEA_PROTOCOL_SINE) return s->dc + s->amplitude * sin(s->omega * t);
   if (t <= s->t[0]) return s->v[0];

@@ -25,6 +25,9 @@ int hfdea_source_create(const hfdea_protocol *p, hfdea_source **out);
 /* V_s(t) in V; right-continuous at jumps. */
 double hfdea_source_voltage(const hfdea_source *s, double t);
 
+/* V_s(t) as the transient solver's source callback (ctx: the hfdea_source). */
+double hfdea_source_callback(void *ctx, double t);
+
 /* End of the protocol (s). */
 double hfdea_source_end(const hfdea_source *s);
 

@@ -63,9 +63,6 @@ typedef struct transient_run {
   long checkpoints_written;
 } transient_run;
 
-static double source_voltage(void *ctx, double t) {
-  return hfdea_source_voltage((const hfdea_source *)ctx, t);
-}
 
 static double capacitance_of(const transient_run *r, const hfdea_observables *o) {
   return fabs(o->voltage) > 0.0 ? o->charge / o->voltage : r->ref.capacitance;
@@ -380,7 +377,7 @@ static int run(transient_run *r, const char *dir) {
       .leakage_rate = s->electrodes.leakage_conductivity /
                       (HFDEA_EPSILON0 * s->material.relative_permittivity),
       .breakdown_field = s->material.breakdown_field,
-      .source = source_voltage,
+      .source = hfdea_source_callback,
       .source_ctx = r->source};
   r->x_ref = malloc(sizeof(double) * (size_t)m->n);
   if (!r->x_ref) HFDEA_ERROR(HFDEA_ERR_MEMORY, "initial state");
