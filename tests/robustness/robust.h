@@ -18,6 +18,30 @@
 
 #include "cli/spawn.h"
 
+enum { ROBUST_PATH = 2100, ROBUST_MAX_ARGS = 32 };
+
+/* argv for `HFDEA run SRC/SCENARIO <mode> DIR --quiet [--set S]...` (mode
+ * "-o" or "--resume"); `file` (ROBUST_PATH chars) holds the scenario path.
+ * Returns the argument count. */
+static inline int robust_run_args(char **av, char *file, char *hfdea, const char *src,
+                                  const char *scenario, const char *mode, const char *dir,
+                                  const char *const *sets, int n_sets) {
+  snprintf(file, ROBUST_PATH, "%s/%s", src, scenario);
+  int k = 0;
+  av[k++] = hfdea;
+  av[k++] = "run";
+  av[k++] = file;
+  av[k++] = (char *)mode;
+  av[k++] = (char *)dir;
+  av[k++] = "--quiet";
+  for (int i = 0; i < n_sets && k + 3 < ROBUST_MAX_ARGS; i++) {
+    av[k++] = "--set";
+    av[k++] = (char *)sets[i];
+  }
+  av[k] = NULL;
+  return k;
+}
+
 /* Polling period while waiting for a child's output (s). */
 #define ROBUST_POLL_SECONDS 0.002
 

@@ -23,21 +23,8 @@ static char *hfdea, *src, *bin;
 /* argv for `hfdea run FILE <mode> DIR --quiet [--set ...]`. */
 static int args(char **av, const char *scenario, const char *mode, const char *dir,
                 const char *const *sets, int n_sets) {
-  static char file[2100];
-  snprintf(file, sizeof file, "%s/%s", src, scenario);
-  int k = 0;
-  av[k++] = hfdea;
-  av[k++] = "run";
-  av[k++] = file;
-  av[k++] = (char *)mode;
-  av[k++] = (char *)dir;
-  av[k++] = "--quiet";
-  for (int i = 0; i < n_sets; i++) {
-    av[k++] = "--set";
-    av[k++] = (char *)sets[i];
-  }
-  av[k] = NULL;
-  return k;
+  static char file[ROBUST_PATH];
+  return robust_run_args(av, file, hfdea, src, scenario, mode, dir, sets, n_sets);
 }
 
 static int run(const char *scenario, const char *mode, const char *dir, const char *const *sets,

@@ -13,21 +13,9 @@
 static char *hfdea, *src, *bin;
 
 static int run(const char *scenario, const char *dir, const char *const *sets, int n_sets) {
-  char file[2100], scratch[2200], *av[32];
-  snprintf(file, sizeof file, "%s/%s", src, scenario);
+  char file[ROBUST_PATH], scratch[2200], *av[ROBUST_MAX_ARGS];
   snprintf(scratch, sizeof scratch, "%s.spawn", dir);
-  int k = 0;
-  av[k++] = hfdea;
-  av[k++] = "run";
-  av[k++] = file;
-  av[k++] = "-o";
-  av[k++] = (char *)dir;
-  av[k++] = "--quiet";
-  for (int i = 0; i < n_sets; i++) {
-    av[k++] = "--set";
-    av[k++] = (char *)sets[i];
-  }
-  av[k] = NULL;
+  robust_run_args(av, file, hfdea, src, scenario, "-o", dir, sets, n_sets);
   spawn_result r;
   const int code = spawn_run(av, scratch, &r);
   if (code) fprintf(stderr, "%s", r.err);

@@ -35,22 +35,10 @@ typedef struct outcome {
  * a positive `address_limit` caps the child's address space. */
 static void run(const char *tag, const char *scenario, const char *const *sets, int n_sets,
                 long address_limit, outcome *o) {
-  char file[2100], errpath[2200], *av[32];
-  snprintf(file, sizeof file, "%s/%s", src, scenario);
+  char file[ROBUST_PATH], errpath[2200], *av[ROBUST_MAX_ARGS];
   snprintf(o->dir, sizeof o->dir, "%s/%s", bin, tag);
   snprintf(errpath, sizeof errpath, "%s.stderr", o->dir);
-  int k = 0;
-  av[k++] = hfdea;
-  av[k++] = "run";
-  av[k++] = file;
-  av[k++] = "-o";
-  av[k++] = o->dir;
-  av[k++] = "--quiet";
-  for (int i = 0; i < n_sets; i++) {
-    av[k++] = "--set";
-    av[k++] = (char *)sets[i];
-  }
-  av[k] = NULL;
+  robust_run_args(av, file, hfdea, src, scenario, "-o", o->dir, sets, n_sets);
   fflush(NULL);
   const pid_t pid = fork();
   if (pid == 0) {

@@ -23,22 +23,10 @@ static char *hfdea, *src, *bin;
  * Returns 1 if the kill ended it while running. */
 static int run_killed(const char *scenario, const char *dir, const char *const *sets, int n_sets,
                       long rows) {
-  char file[2100], hist[2200], *av[32];
-  snprintf(file, sizeof file, "%s/%s", src, scenario);
+  char file[ROBUST_PATH], hist[2200], *av[ROBUST_MAX_ARGS];
   snprintf(hist, sizeof hist, "%s/history.csv", dir);
   remove(hist);
-  int k = 0;
-  av[k++] = hfdea;
-  av[k++] = "run";
-  av[k++] = file;
-  av[k++] = "-o";
-  av[k++] = (char *)dir;
-  av[k++] = "--quiet";
-  for (int i = 0; i < n_sets; i++) {
-    av[k++] = "--set";
-    av[k++] = (char *)sets[i];
-  }
-  av[k] = NULL;
+  robust_run_args(av, file, hfdea, src, scenario, "-o", dir, sets, n_sets);
   const pid_t pid = robust_start(av);
   if (pid < 0) return 0;
   int status;
