@@ -51,6 +51,7 @@ static int run_case(const hfdea_scenario *base, hfdea_model_type model, int nr, 
   char why[512] = "";
   const double t0 = hfdea_wall_clock();
   HFDEA_CALL(hfdea_equilibrium_create(&s, &eq));
+  hfdea_equilibrium_set_polish(eq, 0); /* as the static study runs it */
   const double t1 = hfdea_wall_clock();
   int rc = hfdea_loaded_reference(eq, &s, &ref);
   hfdea_equilibrium_get_stats(eq, &st0);

@@ -118,6 +118,7 @@ static int run_case(const hfdea_scenario *base, bench_case *bc, int n_levels_max
   double s_good, s_bad;
   char why[512] = "";
   int rc = hfdea_equilibrium_create(&s, &eq);
+  if (rc == HFDEA_OK) hfdea_equilibrium_set_polish(eq, 0); /* as the static study runs it */
   if (rc == HFDEA_OK) rc = hfdea_loaded_reference(eq, &s, &ref);
   if (rc != HFDEA_OK) goto fail;
   hfdea_equilibrium_get_stats(eq, &st0);

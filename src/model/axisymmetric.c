@@ -359,6 +359,7 @@ static void axi_destroy(hfdea_model *m) {
   free(am->int_row);
   free(am->int_col);
   free(m->unknown_scale);
+  free(m->is_potential);
   hfdea_csc_pattern_release(&am->pattern);
   free(am);
 }
@@ -516,8 +517,12 @@ static int axi_build(axi_model *am, const hfdea_scenario *s) {
   am->ve_diag_slot = hfdea_csc_slot(&am->pattern, am->base.ve_index, am->base.ve_index);
   am->work_residual = malloc(sizeof(double) * (size_t)n);
   am->base.unknown_scale = malloc(sizeof(double) * (size_t)n);
-  if (!am->work_residual || !am->base.unknown_scale) HFDEA_ERROR(HFDEA_ERR_MEMORY, "work");
+  am->base.is_potential = calloc((size_t)n, 1);
+  if (!am->work_residual || !am->base.unknown_scale || !am->base.is_potential)
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "work");
   for (hfdea_index k = 0; k < n; k++) am->base.unknown_scale[k] = 1.0;
+  for (int nd = 0; nd < mesh->n_nodes; nd++)
+    if (am->node_dof[nd][2] >= 0) am->base.is_potential[am->node_dof[nd][2]] = 1;
   return HFDEA_OK;
 }
 

@@ -217,6 +217,7 @@ static void lf_destroy(hfdea_model *m) {
   free(lm->int_row);
   free(lm->int_col);
   free(m->unknown_scale);
+  free(m->is_potential);
   hfdea_csc_pattern_release(&lm->pattern);
   free(lm);
 }
@@ -326,8 +327,12 @@ static int lf_build(lf_model *lm) {
   lm->ve_diag_slot = hfdea_csc_slot(&lm->pattern, which[1], which[1]);
   lm->work_residual = malloc(sizeof(double) * (size_t)n);
   lm->base.unknown_scale = malloc(sizeof(double) * (size_t)n);
-  if (!lm->work_residual || !lm->base.unknown_scale) HFDEA_ERROR(HFDEA_ERR_MEMORY, "work");
+  lm->base.is_potential = calloc((size_t)n, 1);
+  if (!lm->work_residual || !lm->base.unknown_scale || !lm->base.is_potential)
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "work");
   for (hfdea_index k = 0; k < n; k++) lm->base.unknown_scale[k] = 1.0;
+  for (int i = 0; i < lm->n_nodes; i++)
+    if (lm->node_dof[i][1] >= 0) lm->base.is_potential[lm->node_dof[i][1]] = 1;
   return HFDEA_OK;
 }
 

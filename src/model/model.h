@@ -109,6 +109,8 @@ struct hfdea_model {
   double bulk_damping_time; /* s   η_bulk / κ of the wall (0: none)      */
   double wall_damping_time; /* s   Kelvin-Voigt η / μ0 of the wall (0: none) */
   double *unknown_scale;    /* n: typical magnitude of each unknown (KINSOL uscale) */
+  unsigned char *is_potential; /* n: 1 for the potentials (φ, V_e), which change
+                                  sign with the voltage; the rest is even in it */
   hfdea_index w_index;      /* row/column of w                          */
   hfdea_index ve_index;     /* row/column of V_e                        */
 };

@@ -35,6 +35,12 @@ enum { STATIC_MAX_NEWTON = 60 };
  * to that tolerance, for a fraction of the factorizations. */
 enum { STATIC_MAX_SETUP_CALLS = 10 };
 
+/* Accelerated modified Newton (see accelerated_solve): Anderson depth, the
+ * iteration limit before KINSOL takes over, and the growth of the residual
+ * over the best so far that counts as divergence. */
+enum { ANDERSON_DEPTH = 4, ANDERSON_MAX_ITERATIONS = 20 };
+#define ANDERSON_DIVERGENCE 10.0
+
 struct hfdea_static_solver {
   hfdea_model *model;
   SUNContext ctx;
@@ -43,7 +49,11 @@ struct hfdea_static_solver {
   SUNMatrix J;
   SUNLinearSolver LS;
   N_Vector r, dx;    /* work of the final corrections */
+  double *aa_dx, *aa_df, *aa_q; /* n x ANDERSON_DEPTH: differences of x and of
+                                   the steps, QR work of the latter */
+  double *aa_x0, *aa_f0;        /* n: previous iterate and step */
   int have_factors;  /* a solve succeeded: KLU holds factors to start from */
+  int polish_on;     /* finish each converged solve by polish() */
   hfdea_static_stats stats;
 };
 
@@ -87,6 +97,15 @@ int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out) {
   if (ok) ok = (s->r = N_VNew_Serial(m->n, s->ctx)) != NULL;
   if (ok) ok = (s->dx = N_VNew_Serial(m->n, s->ctx)) != NULL;
   if (ok) ok = (s->J = SUNSparseMatrix(m->n, m->n, m->nnz, CSC_MAT, s->ctx)) != NULL;
+  if (ok) {
+    const size_t nd = (size_t)m->n * ANDERSON_DEPTH;
+    s->aa_dx = malloc(sizeof(double) * nd);
+    s->aa_df = malloc(sizeof(double) * nd);
+    s->aa_q = malloc(sizeof(double) * nd);
+    s->aa_x0 = malloc(sizeof(double) * (size_t)m->n);
+    s->aa_f0 = malloc(sizeof(double) * (size_t)m->n);
+    ok = s->aa_dx && s->aa_df && s->aa_q && s->aa_x0 && s->aa_f0;
+  }
   /* hfdea's KLU solver (AMD + BTF) keeps the ordering and the pivots across
    * KINSol calls: one analysis for all continuation levels. */
   if (ok) ok = hfdea_klu_linsol_create(s->ctx, &s->LS) == HFDEA_OK;
@@ -109,6 +128,7 @@ int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out) {
   }
   double *sc = N_VGetArrayPointer(s->scale);
   for (hfdea_index i = 0; i < m->n; i++) sc[i] = 1.0 / m->unknown_scale[i];
+  s->polish_on = 1;
   *out = s;
   return HFDEA_OK;
 }
@@ -180,12 +200,111 @@ static void polish(hfdea_static_solver *s, double *fnorm) {
   }
 }
 
+/* Least squares min |f - DF γ|₂ over the m columns of DF (n x m, column
+ * stride n) by modified Gram-Schmidt into Q; γ out.  Columns that are
+ * (numerically) dependent on the earlier ones get γ = 0. */
+static void anderson_gamma(hfdea_index n, int m, const double *DF, double *Q, const double *f,
+                           double *gamma) {
+  double R[ANDERSON_DEPTH][ANDERSON_DEPTH] = {{0}}, qf[ANDERSON_DEPTH] = {0};
+  int keep[ANDERSON_DEPTH];
+  for (int j = 0; j < m; j++) {
+    double *qj = Q + (size_t)j * (size_t)n;
+    memcpy(qj, DF + (size_t)j * (size_t)n, sizeof(double) * (size_t)n);
+    double norm0 = 0.0;
+    for (hfdea_index i = 0; i < n; i++) norm0 += qj[i] * qj[i];
+    for (int k = 0; k < j; k++) {
+      if (!keep[k]) continue;
+      const double *qk = Q + (size_t)k * (size_t)n;
+      double d = 0.0;
+      for (hfdea_index i = 0; i < n; i++) d += qk[i] * qj[i];
+      R[k][j] = d;
+      for (hfdea_index i = 0; i < n; i++) qj[i] -= d * qk[i];
+    }
+    double norm = 0.0;
+    for (hfdea_index i = 0; i < n; i++) norm += qj[i] * qj[i];
+    /* dependent column: drop it */
+    keep[j] = norm > 1e-20 * norm0 && norm > 0.0;
+    if (!keep[j]) continue;
+    norm = sqrt(norm);
+    R[j][j] = norm;
+    for (hfdea_index i = 0; i < n; i++) qj[i] /= norm;
+    double d = 0.0;
+    for (hfdea_index i = 0; i < n; i++) d += qj[i] * f[i];
+    qf[j] = d;
+  }
+  for (int j = m - 1; j >= 0; j--) {
+    gamma[j] = 0.0;
+    if (!keep[j]) continue;
+    double v = qf[j];
+    for (int k = j + 1; k < m; k++) v -= R[j][k] * gamma[k];
+    gamma[j] = v / R[j][j];
+  }
+}
+
+/* Modified Newton on the factors KLU holds, accelerated by Anderson mixing
+ * (depth ANDERSON_DEPTH) of its steps f(x) = -J⁻¹ r(x): the stale Jacobian
+ * alone contracts the error only linearly, and at a fraction of the cost of
+ * a refactorization the mixing recovers most of a fresh Jacobian's rate.  No
+ * line search: from a predicted start it is not needed, and any trouble
+ * (an inverted element, a growing residual, the iteration limit) returns 0
+ * with s->x undefined, and the caller starts over with KINSOL.  1 if the
+ * residual met the tolerance; *fnorm, *iters: the final residual and the
+ * iterations. */
+static int accelerated_solve(hfdea_static_solver *s, const double *x_start, double *fnorm,
+                             long *iters) {
+  const hfdea_index n = s->model->n;
+  double *x = N_VGetArrayPointer(s->x), *f = N_VGetArrayPointer(s->dx);
+  memcpy(x, x_start, sizeof(double) * (size_t)n);
+  double best = INFINITY;
+  int m = 0, head = 0; /* stored differences, and the slot of the next one */
+  for (*iters = 0; *iters <= ANDERSON_MAX_ITERATIONS; (*iters)++) {
+    const double fn = scaled_residual(s); /* r in s->r */
+    if (!(fn >= 0.0) || fn > ANDERSON_DIVERGENCE * best) return 0;
+    *fnorm = fn;
+    if (fn <= STATIC_FNORM_TOL) return 1;
+    best = fmin(best, fn);
+    if (*iters == ANDERSON_MAX_ITERATIONS) return 0;
+    if (SUNLinSolSolve(s->LS, s->J, s->dx, s->r, 0.0) != SUNLS_SUCCESS) return 0;
+    for (hfdea_index i = 0; i < n; i++) f[i] = -f[i];
+    double gamma[ANDERSON_DEPTH];
+    if (*iters > 0) {
+      double *dxk = s->aa_dx + (size_t)head * (size_t)n, *dfk = s->aa_df + (size_t)head * (size_t)n;
+      for (hfdea_index i = 0; i < n; i++) {
+        dxk[i] = x[i] - s->aa_x0[i];
+        dfk[i] = f[i] - s->aa_f0[i];
+      }
+      head = (head + 1) % ANDERSON_DEPTH;
+      if (m < ANDERSON_DEPTH) m++;
+      anderson_gamma(n, m, s->aa_df, s->aa_q, f, gamma);
+    }
+    memcpy(s->aa_x0, x, sizeof(double) * (size_t)n);
+    memcpy(s->aa_f0, f, sizeof(double) * (size_t)n);
+    for (hfdea_index i = 0; i < n; i++) x[i] += f[i];
+    for (int j = 0; j < m; j++) {
+      const double *dxj = s->aa_dx + (size_t)j * (size_t)n, *dfj = s->aa_df + (size_t)j * (size_t)n;
+      for (hfdea_index i = 0; i < n; i++) x[i] -= gamma[j] * (dxj[i] + dfj[i]);
+    }
+  }
+  return 0;
+}
+
 int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
   int flag;
   long iters;
   double fnorm;
   s->stats.newton_iterations = 0;
-  int converged = kinsol_from(s, x, &flag, &iters, &fnorm);
+  int converged = 0;
+  flag = KIN_SUCCESS;
+  if (s->have_factors) {
+    const double t0 = hfdea_wall_clock();
+    converged = accelerated_solve(s, x, &fnorm, &iters);
+    s->stats.solve_seconds += hfdea_wall_clock() - t0;
+    s->stats.newton_iterations += iters;
+    s->stats.newton_iterations_total += iters;
+    s->stats.accelerated_iterations += iters;
+    s->stats.final_residual = fnorm;
+  }
+  if (!converged) converged = kinsol_from(s, x, &flag, &iters, &fnorm);
   if (!converged && s->have_factors) {
     /* Where the modified Newton fails (near a limit point a stale Jacobian
      * can step into an inverted element), exact Newton from the same guess
@@ -198,7 +317,7 @@ int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
     KINSetNoInitSetup(s->kin, SUNTRUE);
     s->stats.exact_retries++;
   }
-  if (converged) {
+  if (converged && s->polish_on) {
     const double t0 = hfdea_wall_clock();
     polish(s, &fnorm);
     s->stats.solve_seconds += hfdea_wall_clock() - t0; /* part of the solve */
@@ -212,6 +331,8 @@ int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
   if (!s->have_factors && KINSetNoInitSetup(s->kin, SUNTRUE) == KIN_SUCCESS) s->have_factors = 1;
   return HFDEA_OK;
 }
+
+void hfdea_static_solver_set_polish(hfdea_static_solver *s, int on) { s->polish_on = on != 0; }
 
 void hfdea_static_solver_stats(const hfdea_static_solver *s, hfdea_static_stats *st) {
   *st = s->stats;
@@ -229,6 +350,11 @@ void hfdea_static_solver_free(hfdea_static_solver **ps) {
   if (s->r) N_VDestroy(s->r);
   if (s->dx) N_VDestroy(s->dx);
   if (s->ctx) SUNContext_Free(&s->ctx);
+  free(s->aa_dx);
+  free(s->aa_df);
+  free(s->aa_q);
+  free(s->aa_x0);
+  free(s->aa_f0);
   free(s);
   *ps = NULL;
 }

@@ -17,6 +17,9 @@ typedef struct hfdea_static_stats {
                                final exact step                         */
   double final_residual;    /* max-norm of the residual at the end      */
   long polish_steps;        /* final corrections on the kept factors     */
+  long accelerated_iterations; /* of the Anderson-accelerated modified
+                               Newton on kept factors (cumulative; part
+                               of newton_iterations_total)               */
   long exact_retries;       /* solves redone by exact Newton after the
                                modified Newton failed (cumulative)      */
   hfdea_klu_stats klu;      /* KLU analyses, factorizations, solves, times */
@@ -32,6 +35,14 @@ int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out);
  *   x  in/out  initial guess; on HFDEA_OK the solution, else unchanged
  * Returns HFDEA_OK, or HFDEA_ERR_SOLVER (no convergence: message recorded). */
 int hfdea_static_solver_solve(hfdea_static_solver *s, double *x);
+
+/* Whether a converged solve is finished by one exact Newton step and
+ * corrections down to round-off (default on).  Off, a solve stops where the
+ * residual meets the tolerance (max-norm 1e-10): enough for static results,
+ * and one Jacobian and one refactorization cheaper per solve; a transient or
+ * small-signal study started from the state needs it on.
+ *   on  in  nonzero: polish */
+void hfdea_static_solver_set_polish(hfdea_static_solver *s, int on);
 
 /* Statistics so far. */
 void hfdea_static_solver_stats(const hfdea_static_solver *s, hfdea_static_stats *st);

@@ -40,6 +40,9 @@ struct hfdea_transient {
   hfdea_model *model;
   hfdea_dynamics dyn;
   hfdea_transient_params prm;
+  /* the stop time of the segment being integrated (+inf once a jump there
+   * has been taken): the source is left-continuous at it (source_at) */
+  double t_segment_end;
   hfdea_index n, nv, na, nq, N; /* static, velocities, internal, charge, total */
   hfdea_index *vel_of;          /* n: velocity index or -1                     */
   hfdea_index *disp_of;         /* nv: static index of velocity k              */
@@ -89,6 +92,17 @@ static hfdea_index ext_row(const hfdea_transient *tr, hfdea_index r) {
   return tr->vel_of[r] >= 0 ? tr->n + tr->vel_of[r] : r;
 }
 
+/* The source voltage at t.  The protocol is right-continuous at a jump, but
+ * the segment that ends there is the dwell before it: up to and at its stop
+ * time the source takes its left limit, so the state IDA returns at the stop
+ * (and the steady row written from it) belongs to the old level whether IDA
+ * solved there or interpolated to it; hfdea_transient_reinit_jump then
+ * switches to the new level. */
+static double source_at(const hfdea_transient *tr, double t) {
+  if (t >= tr->t_segment_end) t = nextafter(tr->t_segment_end, -INFINITY);
+  return tr->prm.source(tr->prm.source_ctx, t);
+}
+
 /* The control at time t and state y (charge comes from the circuit). */
 static hfdea_control control_at(const hfdea_transient *tr, double t, const double *y) {
   hfdea_control c = tr->prm.control;
@@ -97,7 +111,7 @@ static hfdea_control control_at(const hfdea_transient *tr, double t, const doubl
     c.charge = y[tr->q_index] * tr->charge_scale;
   } else {
     c.charge_control = 0;
-    c.voltage = tr->prm.source(tr->prm.source_ctx, t);
+    c.voltage = source_at(tr, t);
   }
   return c;
 }
@@ -139,7 +153,7 @@ static int dae_residual(double t, N_Vector yy, N_Vector ypv, N_Vector rr, void *
   }
   if (tr->nq) {
     const hfdea_index q = tr->q_index;
-    const double Vs = tr->prm.source(tr->prm.source_ctx, t) / m->voltage_scale;
+    const double Vs = source_at(tr, t) / m->voltage_scale;
     r[q] = tr->R_hat * yp[q] - (Vs - y[m->ve_index]) + tr->R_hat * tr->prm.leakage_rate * y[q];
   }
   tr->residual_seconds += hfdea_wall_clock() - t0;
@@ -395,6 +409,7 @@ int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
   if (!tr) HFDEA_ERROR(HFDEA_ERR_MEMORY, "transient solver");
   tr->model = m;
   tr->prm = *prm;
+  tr->t_segment_end = INFINITY;
   tr->t = t0;
   int rc = m->ops->set_control(m, &prm->control);
   if (rc == HFDEA_OK) rc = m->ops->dynamics(m, &tr->dyn);
@@ -440,6 +455,7 @@ int hfdea_transient_set_stop(hfdea_transient *tr, double t_stop) {
   if (IDASetStopTime(tr->ida, t_stop) != IDA_SUCCESS)
     HFDEA_ERROR(HFDEA_ERR_INTERNAL, "stop time %g s is behind the integrator (%g s)", t_stop,
                 tr->t);
+  tr->t_segment_end = t_stop;
   return HFDEA_OK;
 }
 
@@ -522,6 +538,7 @@ int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached
 
 int hfdea_transient_reinit_jump(hfdea_transient *tr) {
   accumulate_counters(tr);
+  tr->t_segment_end = INFINITY; /* the jump is taken: the new level from now */
   if (IDAReInit(tr->ida, tr->t, tr->y, tr->yp) != IDA_SUCCESS)
     HFDEA_ERROR(HFDEA_ERR_INTERNAL, "IDAReInit failed at t = %g s", tr->t);
   /* look ahead a short time for the consistent algebraic state after the jump */
@@ -543,7 +560,7 @@ int hfdea_transient_observe(hfdea_transient *tr, hfdea_transient_observables *ou
   HFDEA_CALL(m->ops->set_control(m, &c));
   HFDEA_CALL(m->ops->observe(m, y, &out->o));
   out->time = tr->t;
-  out->source_voltage = tr->prm.source(tr->prm.source_ctx, tr->t);
+  out->source_voltage = source_at(tr, tr->t);
   out->mass_velocity = -yp[m->w_index] * m->length_scale;
   if (tr->nq) {
     /* the source current feeds the electrode charge and the leakage */

@@ -10,16 +10,20 @@
 #include "solver/static_solver.h"
 #include "study/study_impl.h"
 
+/* Accepted states kept for the voltage predictor besides the last one: the
+ * start of a level is a polynomial in V² of degree up to this. */
+enum { PREDICTOR_HISTORY = 4 };
+
 struct hfdea_equilibrium {
   const hfdea_scenario *scenario;
   /* FEM */
   hfdea_model *model;
   hfdea_static_solver *solver;
   double *x, *x_trial;
-  /* the accepted states before x (x_hist[0] the newer) and their voltages,
+  /* the accepted states before x (x_hist[0] the newest) and their voltages,
    * while only the voltage changed: the start of the next voltage level is
    * extrapolated from them (n_hist of them are valid) */
-  double *x_hist[2], v_hist[2], v_last;
+  double *x_hist[PREDICTOR_HISTORY], v_hist[PREDICTOR_HISTORY], v_last;
   int n_hist, have_last; /* have_last: x was solved under c_last, v_last */
   hfdea_control c_last;
   /* analytic */
@@ -60,9 +64,9 @@ int hfdea_equilibrium_create(const hfdea_scenario *s, hfdea_equilibrium **out) {
   if (rc == HFDEA_OK) {
     e->x = malloc(sizeof(double) * (size_t)e->model->n);
     e->x_trial = malloc(sizeof(double) * (size_t)e->model->n);
-    e->x_hist[0] = malloc(sizeof(double) * (size_t)e->model->n);
-    e->x_hist[1] = malloc(sizeof(double) * (size_t)e->model->n);
-    if (!e->x || !e->x_trial || !e->x_hist[0] || !e->x_hist[1]) rc = HFDEA_ERR_MEMORY;
+    if (!e->x || !e->x_trial) rc = HFDEA_ERR_MEMORY;
+    for (int k = 0; k < PREDICTOR_HISTORY; k++)
+      if (!(e->x_hist[k] = malloc(sizeof(double) * (size_t)e->model->n))) rc = HFDEA_ERR_MEMORY;
   }
   if (rc != HFDEA_OK) {
     hfdea_equilibrium_free(&e);
@@ -72,6 +76,10 @@ int hfdea_equilibrium_create(const hfdea_scenario *s, hfdea_equilibrium **out) {
   e->voltage_scale = e->model->voltage_scale;
   *out = e;
   return HFDEA_OK;
+}
+
+void hfdea_equilibrium_set_polish(hfdea_equilibrium *e, int on) {
+  if (e->solver) hfdea_static_solver_set_polish(e->solver, on);
 }
 
 double hfdea_equilibrium_voltage_scale(const hfdea_equilibrium *e) { return e->voltage_scale; }
@@ -121,8 +129,12 @@ static int analytic_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_ob
   return HFDEA_OK;
 }
 
-/* The voltage is extrapolated at most this many last steps ahead (1). */
-#define MAX_EXTRAPOLATION_STEPS 2.0
+/* The new s = V² is extrapolated at most this many times the spread of the
+ * states' s values beyond the newest (1). */
+#define MAX_EXTRAPOLATION_SPREAD 4.0
+/* States whose s differ by less than this fraction of the distance to the
+ * new s count as one (1): a 0 V state and the capacitance probe's, say. */
+#define MIN_NODE_SEPARATION 1e-3
 
 /* Same control apart from the voltage (voltage control on both). */
 static int voltage_only_change(const hfdea_control *a, const hfdea_control *b) {
@@ -130,27 +142,75 @@ static int voltage_only_change(const hfdea_control *a, const hfdea_control *b) {
          a->hanging_mass == b->hanging_mass && a->length == b->length;
 }
 
-/* Start of a voltage level: the polynomial through the last accepted states
- * in V (quadratic with two earlier states, linear with one), evaluated at the
- * new voltage.  The static response goes as V², so the quadratic start is
- * nearly the answer and Newton needs fewer iterations.  0 if not applicable. */
+/* Lagrange weights w[k] at t of the nodes t_k (k < n, distinct). */
+static void lagrange_weights(const double *tk, int n, double t, double *w) {
+  for (int k = 0; k < n; k++) {
+    w[k] = 1.0;
+    for (int j = 0; j < n; j++)
+      if (j != k) w[k] *= (t - tk[j]) / (tk[k] - tk[j]);
+  }
+}
+
+/* Interpolation nodes among the accepted states (newest first): those whose
+ * s is apart from the nodes already taken and, if `nonzero`, whose V is not
+ * 0.  Returns how many (at most n_states): their state index and s. */
+static int predictor_nodes(const double *vs, int n_states, double s_new, int nonzero, int *idx,
+                           double *sk) {
+  int n = 0;
+  for (int k = 0; k < n_states; k++) {
+    const double s = vs[k] * vs[k];
+    if (nonzero && vs[k] == 0.0) continue;
+    int apart = 1;
+    for (int j = 0; j < n; j++)
+      apart &= fabs(s - sk[j]) > MIN_NODE_SEPARATION * fabs(s_new - sk[j]);
+    if (!apart) continue;
+    idx[n] = k;
+    sk[n++] = s;
+  }
+  return n;
+}
+
+/* Start of a voltage level, extrapolated from the last accepted states
+ * (up to 1 + PREDICTOR_HISTORY).  The equations are invariant under V -> -V with the
+ * potentials' signs flipped, so the displacements and pressures are smooth
+ * functions of s = V² and a potential is V times one: both are extrapolated
+ * as polynomials in s (for the potentials through states of nonzero V, so a
+ * 0 V state followed by the capacitance probe already gives the field's
+ * shape).  The static response is nearly linear in s, so the start is close
+ * to the answer.  0 if not applicable (then the level starts from the last
+ * state). */
 static int extrapolated_start(const hfdea_equilibrium *e, const hfdea_control *c, double *xt) {
-  if (!e->have_last || e->n_hist < 1 || !voltage_only_change(c, &e->c_last)) return 0;
-  const double V = c->voltage, V2 = e->v_last, V1 = e->v_hist[0];
-  if (V2 == V1 || !((V - V2) / (V2 - V1) > 0.0) ||
-      (V - V2) / (V2 - V1) > MAX_EXTRAPOLATION_STEPS)
-    return 0;
+  if (!e->have_last || !voltage_only_change(c, &e->c_last)) return 0;
+  const double *xs[1 + PREDICTOR_HISTORY] = {e->x};
+  double vs[1 + PREDICTOR_HISTORY] = {e->v_last};
+  for (int k = 0; k < e->n_hist; k++) {
+    xs[1 + k] = e->x_hist[k];
+    vs[1 + k] = e->v_hist[k];
+  }
+  const int n_states = 1 + e->n_hist;
+  const double V = c->voltage, s_new = V * V;
+  int ie[1 + PREDICTOR_HISTORY], io[1 + PREDICTOR_HISTORY];
+  double se[1 + PREDICTOR_HISTORY], so[1 + PREDICTOR_HISTORY], we[1 + PREDICTOR_HISTORY],
+      wo[1 + PREDICTOR_HISTORY];
+  const int ne = predictor_nodes(vs, n_states, s_new, 0, ie, se);
+  const int no = predictor_nodes(vs, n_states, s_new, 1, io, so);
+  if (ne < 2 && no < 1) return 0;
+  /* no far extrapolation beyond the states' spread of s */
+  double spread = 0.0;
+  for (int k = 1; k < ne; k++) spread = fmax(spread, fabs(se[k] - se[0]));
+  if (ne >= 2 && fabs(s_new - se[0]) > MAX_EXTRAPOLATION_SPREAD * spread) return 0;
+  lagrange_weights(se, ne, s_new, we);
+  lagrange_weights(so, no, s_new, wo);
+  for (int k = 0; k < no; k++) wo[k] *= V / vs[io[k]]; /* φ = V ψ(s), ψ_k = φ_k / V_k */
   const hfdea_index n = e->model->n;
-  const double *x2 = e->x, *x1 = e->x_hist[0], *x0 = e->x_hist[1];
-  if (e->n_hist >= 2 && e->v_hist[1] != V1 && e->v_hist[1] != V2) {
-    const double V0 = e->v_hist[1];
-    const double w2 = (V - V0) * (V - V1) / ((V2 - V0) * (V2 - V1));
-    const double w1 = (V - V0) * (V - V2) / ((V1 - V0) * (V1 - V2));
-    const double w0 = (V - V1) * (V - V2) / ((V0 - V1) * (V0 - V2));
-    for (hfdea_index i = 0; i < n; i++) xt[i] = w2 * x2[i] + w1 * x1[i] + w0 * x0[i];
-  } else {
-    const double w = (V - V2) / (V2 - V1);
-    for (hfdea_index i = 0; i < n; i++) xt[i] = x2[i] + w * (x2[i] - x1[i]);
+  const unsigned char *odd = e->model->is_potential;
+  for (hfdea_index i = 0; i < n; i++) {
+    double v = 0.0;
+    if (odd[i])
+      for (int k = 0; k < no; k++) v += wo[k] * xs[io[k]][i];
+    else
+      for (int k = 0; k < ne; k++) v += we[k] * xs[ie[k]][i];
+    xt[i] = odd[i] && no == 0 ? xs[0][i] : v;
   }
   return 1;
 }
@@ -178,13 +238,15 @@ int hfdea_equilibrium_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_
     HFDEA_CALL(m->ops->observe(m, e->x_trial, o));
   }
   if (e->have_last && voltage_only_change(c, &e->c_last)) {
-    double *oldest = e->x_hist[1];
-    e->x_hist[1] = e->x_hist[0];
+    double *oldest = e->x_hist[PREDICTOR_HISTORY - 1];
+    for (int k = PREDICTOR_HISTORY - 1; k > 0; k--) {
+      e->x_hist[k] = e->x_hist[k - 1];
+      e->v_hist[k] = e->v_hist[k - 1];
+    }
     e->x_hist[0] = oldest;
-    e->v_hist[1] = e->v_hist[0];
     memcpy(e->x_hist[0], e->x, bytes);
     e->v_hist[0] = e->v_last;
-    e->n_hist = e->n_hist < 2 ? e->n_hist + 1 : 2;
+    e->n_hist = e->n_hist < PREDICTOR_HISTORY ? e->n_hist + 1 : PREDICTOR_HISTORY;
   } else {
     e->n_hist = 0;
   }
@@ -221,8 +283,7 @@ void hfdea_equilibrium_free(hfdea_equilibrium **pe) {
   hfdea_model_free(&e->model);
   free(e->x);
   free(e->x_trial);
-  free(e->x_hist[0]);
-  free(e->x_hist[1]);
+  for (int k = 0; k < PREDICTOR_HISTORY; k++) free(e->x_hist[k]);
   free(e);
   *pe = NULL;
 }

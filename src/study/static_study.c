@@ -250,6 +250,8 @@ int hfdea_study_static(const hfdea_scenario *s, const char *dir, const hfdea_run
   const double t0 = hfdea_wall_clock();
   char path_buf[HFDEA_PATH_LEN + 32];
   HFDEA_CALL(hfdea_equilibrium_create(s, &r.eq));
+  /* static results need the residual tolerance, not round-off */
+  hfdea_equilibrium_set_polish(r.eq, 0);
   hfdea_csv *csv = NULL;
   int rc = hfdea_output_path(path_buf, sizeof path_buf, dir, "steady.csv");
   if (rc == HFDEA_OK) rc = hfdea_csv_open(path_buf, hfdea_steady_columns, HFDEA_STEADY_COLUMNS, &csv);

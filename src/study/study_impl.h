@@ -29,6 +29,11 @@ int hfdea_equilibrium_create(const hfdea_scenario *s, hfdea_equilibrium **out);
  * accepted state is kept.  HFDEA_ERR_SOLVER when no equilibrium was found. */
 int hfdea_equilibrium_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_observables *obs);
 
+/* Polish each converged FEM solve to round-off (default on: the transient
+ * and frequency studies start from the state); the static study and the
+ * benches turn it off (hfdea_static_solver_set_polish). */
+void hfdea_equilibrium_set_polish(hfdea_equilibrium *e, int on);
+
 /* Voltage scale of the model (V): probes and step sizes are set against it. */
 double hfdea_equilibrium_voltage_scale(const hfdea_equilibrium *e);
 

@@ -63,8 +63,10 @@ static double staircase(double t) {
 }
 static double ramp(double t) { return fmin(1000.0 * t, 200.0); }
 static double sine(double t) { return 300.0 + 100.0 * sin(2.0 * 3.14159265358979323846 * 20.0 * t); }
+/* The row at the jump time (0.05 s) is the state just before the jump, so
+ * its source voltage is the left limit. */
 static double table(double t) {
-  if (t < 0.05) return 6000.0 * t;
+  if (t <= 0.05) return 6000.0 * t;
   if (t < 0.1) return 600.0;
   if (t < 0.15) return 600.0 - 12000.0 * (t - 0.1);
   return 0.0;
