@@ -212,3 +212,13 @@ void hfdea_point_kelvin_voigt(double eta, const double x[HFDEA_PT_NVAR],
     }
   }
 }
+
+double hfdea_tube_pressure(const hfdea_point_params *prm, double lambda_z, double R, double r) {
+  const double x[HFDEA_PT_NVAR] = {[HFDEA_PT_FRR] = R / (lambda_z * r),
+                                   [HFDEA_PT_FZZ] = lambda_z,
+                                   [HFDEA_PT_FTT] = r / R};
+  hfdea_point_eval ev;
+  if (hfdea_point_enthalpy(prm, x, 0.0, 0, &ev) != HFDEA_OK || ev.d2psi_dxdp[HFDEA_PT_FRR] == 0.0)
+    return 0.0;
+  return -ev.dpsi[HFDEA_PT_FRR] / ev.d2psi_dxdp[HFDEA_PT_FRR];
+}

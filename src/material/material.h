@@ -85,6 +85,13 @@ typedef struct hfdea_point_eval {
 int hfdea_point_enthalpy(const hfdea_point_params *prm, const double x[HFDEA_PT_NVAR], double p,
                          int want_hessian, hfdea_point_eval *out);
 
+/* Pressure p at a point of a tube stretched uniformly by lambda_z, with
+ * reference radius R now at r (no field): the one that makes the radial
+ * stress vanish, P_rr(p) = P_rr(0) + p ∂J/∂F_rr = 0 (exact for the uniform
+ * stretch of a tube under an axial force alone).  A start for Newton; 0 if
+ * the point cannot be evaluated. */
+double hfdea_tube_pressure(const hfdea_point_params *prm, double lambda_z, double R, double r);
+
 /* ==== viscoelasticity: generalized-Maxwell branch at a point (physics.md §4) ====
  *
  * A branch has shear modulus G, relaxation time τ and a symmetric internal

@@ -246,6 +246,27 @@ static void axi_reference_state(const hfdea_model *m, double *x) {
   memset(x, 0, sizeof(double) * (size_t)m->n);
 }
 
+static void axi_tube_state(const hfdea_model *m, double lambda_z, double a, double voltage,
+                           double *x) {
+  const axi_model *am = (const axi_model *)m;
+  const hfdea_mesh *mesh = am->mesh;
+  const double H = m->length_scale, as = a / H, A = am->A, Bs = mesh->R[mesh->nodes_r - 1];
+  const double b = sqrt(as * as + (Bs * Bs - A * A) / lambda_z);
+  const double phi_in = voltage / m->voltage_scale;
+  memset(x, 0, sizeof(double) * (size_t)m->n);
+  for (int nd = 0; nd < mesh->n_nodes; nd++) {
+    const double R = mesh->R[nd], Z = mesh->Z[nd];
+    const double r = sqrt(as * as + (R * R - A * A) / lambda_z);
+    const hfdea_index *d = am->node_dof[nd];
+    if (d[0] >= 0) x[d[0]] = r - R;
+    if (d[1] >= 0) x[d[1]] = (lambda_z - 1.0) * (Z - am->L0);
+    if (d[2] >= 0) x[d[2]] = phi_in * log(b / r) / log(b / as);
+    if (d[3] >= 0) x[d[3]] = hfdea_tube_pressure(&am->prm, lambda_z, R, r);
+  }
+  x[m->w_index] = am->L0 * (1.0 - lambda_z);
+  x[m->ve_index] = phi_in;
+}
+
 /* Element and local point holding node (i, j) of the mesh; i is 0 or the last
  * radial node. */
 static void locate_node(const hfdea_mesh *mesh, int i, int j, int *elem, double *xi, double *eta) {
@@ -377,6 +398,7 @@ static const hfdea_model_ops axi_ops = {
     .name = "axisymmetric",
     .set_control = axi_set_control,
     .reference_state = axi_reference_state,
+    .tube_state = axi_tube_state,
     .residual = axi_residual,
     .jacobian = axi_jacobian,
     .observe = axi_observe,

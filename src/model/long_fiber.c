@@ -152,6 +152,24 @@ static void lf_reference_state(const hfdea_model *m, double *x) {
   memset(x, 0, sizeof(double) * (size_t)m->n);
 }
 
+static void lf_tube_state(const hfdea_model *m, double lambda_z, double a, double voltage,
+                          double *x) {
+  const lf_model *lm = (const lf_model *)m;
+  const double as = a / m->length_scale, A = lm->A;
+  const double b = sqrt(as * as + (lm->B * lm->B - A * A) / lambda_z);
+  const double phi_in = voltage / m->voltage_scale;
+  memset(x, 0, sizeof(double) * (size_t)m->n);
+  for (int i = 0; i < lm->n_nodes; i++) {
+    const double R = lm->Rn[i], r = sqrt(as * as + (R * R - A * A) / lambda_z);
+    x[lm->node_dof[i][0]] = r - R;
+    if (lm->node_dof[i][1] >= 0) x[lm->node_dof[i][1]] = phi_in * log(b / r) / log(b / as);
+    if (lm->node_dof[i][2] >= 0)
+      x[lm->node_dof[i][2]] = hfdea_tube_pressure(&lm->prm, lambda_z, R, r);
+  }
+  x[m->w_index] = lm->L0 * (1.0 - lambda_z);
+  x[m->ve_index] = phi_in;
+}
+
 static int lf_point(const lf_model *lm, const double *x, int e, double xi,
                     double pt[HFDEA_PT_NVAR], hfdea_point_eval *ev) {
   hfdea_radial_qp q;
@@ -235,6 +253,7 @@ static const hfdea_model_ops lf_ops = {
     .name = "long-fiber",
     .set_control = lf_set_control,
     .reference_state = lf_reference_state,
+    .tube_state = lf_tube_state,
     .residual = lf_residual,
     .jacobian = lf_jacobian,
     .observe = lf_observe,

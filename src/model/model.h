@@ -70,6 +70,12 @@ typedef struct hfdea_model_ops {
   int (*set_control)(hfdea_model *m, const hfdea_control *c);
   /* Unknowns of the reference (undeformed, 0 V) state. */
   void (*reference_state)(const hfdea_model *m, double *x);
+  /* Unknowns of the incompressible long-tube deformation: uniform axial
+   * stretch lambda_z (the top end held), current radius r² = a² + (R² -
+   * A²)/lambda_z, the potential logarithmic in r from `voltage` (V) at the
+   * bore to 0 outside, pressures 0.  A start for Newton far from the
+   * reference state; a (m) is the current inner radius.  NULL: none. */
+  void (*tube_state)(const hfdea_model *m, double lambda_z, double a, double voltage, double *x);
   /* Residual r(x) of the static equations; > 0 return: inverted element. */
   int (*residual)(hfdea_model *m, const double *x, double *r);
   /* Jacobian dr/dx in CSC on the model's fixed pattern: writes colptr, rowval

@@ -6,7 +6,7 @@
  * KINSol call, IDA after every IDAReInit.  hfdea's matrices keep one sparsity
  * pattern for the lifetime of a solver (fixed at model setup), so the
  * ordering (AMD + BTF) is computed once, the first factorization once, and
- * every later setup is a klu_l_refactor on the same pivot sequence; a full
+ * every later setup is a klu_refactor on the same pivot sequence; a full
  * factorization (new pivots) is redone only when the refactorization loses
  * too much accuracy (reciprocal pivot growth below a threshold) or fails.
  *
@@ -19,10 +19,10 @@
 
 /* Counts and wall times of the KLU work (cumulative). */
 typedef struct hfdea_klu_stats {
-  long analyses;            /* klu_l_analyze calls (1 for a fixed pattern)          */
-  long factorizations;      /* klu_l_factor calls (first one + re-pivoting)          */
-  long refactorizations;    /* klu_l_refactor calls                                 */
-  long solves;              /* klu_l_solve calls                                    */
+  long analyses;            /* klu_analyze calls (1 for a fixed pattern)          */
+  long factorizations;      /* klu_factor calls   (first one + re-pivoting)          */
+  long refactorizations;    /* klu_refactor calls                                   */
+  long solves;              /* klu_solve calls                                      */
   double analyze_seconds, factor_seconds, refactor_seconds, solve_seconds;
   long n, nnz;              /* order and nonzeros of the matrix                      */
   long nnz_factors;         /* nnz(L) + nnz(U) + off-diagonal blocks, last factor    */

@@ -39,6 +39,12 @@ enum { STATIC_MAX_SETUP_CALLS = 10 };
  * iteration limit before KINSOL takes over, and the growth of the residual
  * over the best so far that counts as divergence. */
 enum { ANDERSON_DEPTH = 4, ANDERSON_MAX_ITERATIONS = 20 };
+/* A solve that needed more iterations than this on the kept factors leaves
+ * fresh ones (Jacobian at its solution) for the solves after it, which start
+ * near there.  A Jacobian and its refactorization cost about ten accelerated
+ * iterations on every mesh measured (bench/README.md), and fresh factors
+ * bring a level down to about three: below this count they do not pay. */
+enum { ANDERSON_STALE_ITERATIONS = 8 };
 #define ANDERSON_DIVERGENCE 10.0
 
 struct hfdea_static_solver {
@@ -295,6 +301,13 @@ int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
   s->stats.newton_iterations = 0;
   int converged = 0;
   flag = KIN_SUCCESS;
+  if (!s->have_factors) {
+    /* the first solve: factors of the Jacobian at the start */
+    memcpy(N_VGetArrayPointer(s->x), x, sizeof(double) * (size_t)s->model->n);
+    if (kin_jacobian(s->x, s->r, s->J, s, NULL, NULL) == 0 &&
+        SUNLinSolSetup(s->LS, s->J) == SUNLS_SUCCESS)
+      s->have_factors = 1;
+  }
   if (s->have_factors) {
     const double t0 = hfdea_wall_clock();
     converged = accelerated_solve(s, x, &fnorm, &iters);
@@ -303,6 +316,11 @@ int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
     s->stats.newton_iterations_total += iters;
     s->stats.accelerated_iterations += iters;
     s->stats.final_residual = fnorm;
+    if (converged && iters > ANDERSON_STALE_ITERATIONS && !s->polish_on) {
+      const double t1 = hfdea_wall_clock();
+      if (kin_jacobian(s->x, s->r, s->J, s, NULL, NULL) == 0) SUNLinSolSetup(s->LS, s->J);
+      s->stats.solve_seconds += hfdea_wall_clock() - t1;
+    }
   }
   if (!converged) converged = kinsol_from(s, x, &flag, &iters, &fnorm);
   if (!converged && s->have_factors) {
@@ -327,8 +345,8 @@ int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
     HFDEA_ERROR(HFDEA_ERR_SOLVER, "static equilibrium not found: %s (KINSOL flag %d, %ld iterations, residual %.3g)",
                 kin_flag_text(flag), flag, iters, fnorm);
   memcpy(x, N_VGetArrayPointer(s->x), sizeof(double) * (size_t)s->model->n);
-  /* from now on factors exist: the next call may start on them */
-  if (!s->have_factors && KINSetNoInitSetup(s->kin, SUNTRUE) == KIN_SUCCESS) s->have_factors = 1;
+  /* from now on KINSOL may start on the factors KLU holds */
+  KINSetNoInitSetup(s->kin, SUNTRUE);
   return HFDEA_OK;
 }
 

@@ -29,36 +29,45 @@ struct hfdea_equilibrium {
   /* analytic */
   int analytic;
   hfdea_longtube_params tube;
+  int tube_start; /* FEM: the first solve may start from the long tube's state */
   hfdea_longtube_state state;
   int have_state;
   long analytic_iterations;
   double voltage_scale;
 };
 
+/* The analytic long tube of the scenario (the analytic model itself, and
+ * the start of a FEM model's first solve). */
+static hfdea_longtube_params tube_params(const hfdea_scenario *s) {
+  return (hfdea_longtube_params){.hyper = s->material.hyperelastic,
+                                 .A = s->geometry.inner_radius,
+                                 .B = s->geometry.outer_radius,
+                                 .permittivity =
+                                     HFDEA_EPSILON0 * s->material.relative_permittivity,
+                                 .sealed = s->core.type == HFDEA_CORE_SEALED,
+                                 .sealed_a2lz = 0.0};
+}
+
 int hfdea_equilibrium_create(const hfdea_scenario *s, hfdea_equilibrium **out) {
   *out = NULL;
   hfdea_equilibrium *e = calloc(1, sizeof *e);
   if (!e) HFDEA_ERROR(HFDEA_ERR_MEMORY, "equilibrium");
   e->scenario = s;
-  const double eps = HFDEA_EPSILON0 * s->material.relative_permittivity;
+  e->tube = tube_params(s);
+  const int tube_rc = hfdea_longtube_check(&e->tube);
   if (s->model == HFDEA_MODEL_ANALYTIC) {
     e->analytic = 1;
-    e->tube = (hfdea_longtube_params){.hyper = s->material.hyperelastic,
-                                      .A = s->geometry.inner_radius,
-                                      .B = s->geometry.outer_radius,
-                                      .permittivity = eps,
-                                      .sealed = s->core.type == HFDEA_CORE_SEALED,
-                                      .sealed_a2lz = 0.0};
-    int rc = hfdea_longtube_check(&e->tube);
-    if (rc != HFDEA_OK) {
+    if (tube_rc != HFDEA_OK) {
       free(e);
-      HFDEA_CALL(rc);
+      HFDEA_CALL(tube_rc);
     }
     e->voltage_scale = (s->geometry.outer_radius - s->geometry.inner_radius) *
-                       sqrt(hfdea_material_mu0(&s->material.hyperelastic) / eps);
+                       sqrt(hfdea_material_mu0(&s->material.hyperelastic) / e->tube.permittivity);
     *out = e;
     return HFDEA_OK;
   }
+  if (tube_rc != HFDEA_OK) hfdea_error_clear(); /* no tube start, that is all */
+  e->tube_start = tube_rc == HFDEA_OK;
   int rc = hfdea_model_create(s, &e->model);
   if (rc == HFDEA_OK) rc = hfdea_static_solver_create(e->model, &e->solver);
   if (rc == HFDEA_OK) {
@@ -92,7 +101,11 @@ static double wall_weight(const hfdea_scenario *s) {
          (g->outer_radius * g->outer_radius - g->inner_radius * g->inner_radius) * g->length;
 }
 
-static int analytic_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_observables *o) {
+/* The long tube under control c.
+ *   guess  in   an earlier state to continue from, or NULL
+ *   st     out  the state */
+static int tube_solve(const hfdea_equilibrium *e, const hfdea_control *c,
+                      const hfdea_longtube_state *guess, hfdea_longtube_state *st) {
   const hfdea_scenario *s = e->scenario;
   const double L0 = s->geometry.length, Ww = wall_weight(s);
   double F = c->hanging_mass * s->load.gravity + 0.5 * Ww;
@@ -100,16 +113,18 @@ static int analytic_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_ob
     F += s->core.liquid_density * s->load.gravity * HFDEA_PI * s->geometry.inner_radius *
          s->geometry.inner_radius * L0;
   const double lz = c->length / L0, Q = c->charge / L0;
-  const hfdea_longtube_state *guess = e->have_state ? &e->state : NULL;
-  hfdea_longtube_state st;
-  int rc;
   if (c->charge_control)
-    rc = c->length_control ? hfdea_longtube_solve_length_charge(&e->tube, Q, lz, guess, &st)
-                           : hfdea_longtube_solve_force_charge(&e->tube, Q, F, guess, &st);
-  else
-    rc = c->length_control ? hfdea_longtube_solve_length(&e->tube, c->voltage, lz, guess, &st)
-                           : hfdea_longtube_solve_force(&e->tube, c->voltage, F, guess, &st);
-  if (rc != HFDEA_OK) HFDEA_CALL(rc);
+    return c->length_control ? hfdea_longtube_solve_length_charge(&e->tube, Q, lz, guess, st)
+                             : hfdea_longtube_solve_force_charge(&e->tube, Q, F, guess, st);
+  return c->length_control ? hfdea_longtube_solve_length(&e->tube, c->voltage, lz, guess, st)
+                           : hfdea_longtube_solve_force(&e->tube, c->voltage, F, guess, st);
+}
+
+static int analytic_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_observables *o) {
+  const hfdea_scenario *s = e->scenario;
+  const double L0 = s->geometry.length, Ww = wall_weight(s);
+  hfdea_longtube_state st;
+  HFDEA_CALL(tube_solve(e, c, e->have_state ? &e->state : NULL, &st));
   e->state = st;
   e->have_state = 1;
   e->analytic_iterations += st.newton_iterations;
@@ -215,13 +230,31 @@ static int extrapolated_start(const hfdea_equilibrium *e, const hfdea_control *c
   return 1;
 }
 
+/* Start of the first solve: the incompressible long tube under the same
+ * control, mapped onto the model.  Away from clamped ends and electrode
+ * edges it is close to the answer (at 0 V under the hanging mass, the
+ * uniform uniaxial stretch is nearly exact), where the reference state is a
+ * large deformation away, so Newton needs a few iterations instead of a line
+ * search, and its first Jacobian is already the loaded fiber's.  0 if not
+ * applicable (then the solve starts from the reference state). */
+static int tube_start(const hfdea_equilibrium *e, const hfdea_control *c, double *xt) {
+  if (e->have_last || !e->tube_start || !e->model->ops->tube_state || c->charge_control) return 0;
+  hfdea_longtube_state st;
+  if (tube_solve(e, c, NULL, &st) != HFDEA_OK) {
+    hfdea_error_clear();
+    return 0;
+  }
+  e->model->ops->tube_state(e->model, st.lambda_z, st.a, c->voltage, xt);
+  return 1;
+}
+
 int hfdea_equilibrium_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_observables *o) {
   if (e->analytic) return analytic_solve(e, c, o);
   hfdea_model *m = e->model;
   HFDEA_CALL(m->ops->set_control(m, c));
   const size_t bytes = sizeof(double) * (size_t)m->n;
   int rc = HFDEA_ERR_SOLVER;
-  if (extrapolated_start(e, c, e->x_trial)) {
+  if (extrapolated_start(e, c, e->x_trial) || tube_start(e, c, e->x_trial)) {
     e->x_trial[m->ve_index] = c->voltage / m->voltage_scale;
     rc = hfdea_static_solver_solve(e->solver, e->x_trial);
     if (rc == HFDEA_OK) rc = m->ops->observe(m, e->x_trial, o);

@@ -86,10 +86,14 @@ int main(int argc, char **argv) {
    * frequency, in phase with the voltage */
   char rc_dir[4096];
   snprintf(rc_dir, sizeof rc_dir, "%s/agree-rc", dir);
+  /* periodic to 1e-5: at 100 Hz the axial response is so small that 1e-6
+   * lies at the noise of IDA's rtol 1e-8 (whether 300 cycles reach it
+   * changed with a 1e-14 relative change of the operating point) */
   const hfdea_override series[] = {{"electrodes.series_resistance", "2e10 ohm"},
                                    {"frequency_response.frequencies.to", "100 Hz"},
-                                   {"frequency_response.frequencies.points", "4"}};
-  CHECK(fr_run(FR_BASE, series, 3, rc_dir, NULL) == HFDEA_OK);
+                                   {"frequency_response.frequencies.points", "4"},
+                                   {"frequency_response.tolerance", "1e-5"}};
+  CHECK(fr_run(FR_BASE, series, 4, rc_dir, NULL) == HFDEA_OK);
   CHECK(fr_read_bode(rc_dir, &t) == 0);
   compare(&t, 1, &a1, &p1);
   const fr_row *top = fr_find(&t, 0, 1, 3);
