@@ -8,19 +8,22 @@ the nearly incompressible problem (kappa = 1000 mu0), whose own exact answer
 differs from the incompressible tube by ~5e-4: that model error, the same for
 both codes, dominates `error` and even grows under refinement (the coarse mesh
 is "closer" to the incompressible answer).  So the table also gives
-disc.error, the same measure against the FEniCSx solution on the finest mesh
-(the other code, not hfdea's own): the discretization error.  "Equal error"
-below uses disc.error (differences under DISC_FLOOR count as equal: the
-solvers stop at a 1e-10 residual).  The fastest of the repeated runs of a case
-is kept.
+disc.error, the same measure against a reference solution: FEniCSx on a mesh
+twice as fine in both directions as the finest matched one (the `code=reference`
+line run.sh writes; the other code, not hfdea's own), or, without it, FEniCSx
+on the finest matched mesh: the discretization error.  "Equal error" below
+uses disc.error; errors that differ by less than DISC_FLOOR count as equal
+(both solvers stop at a max-norm residual of 1e-10, which leaves the strains
+uncertain at about that level).  The fastest of the repeated runs of a case is
+kept.
 
 Usage: /usr/bin/python3 compare.py HFDEA.txt FENICSX.txt
 """
 import sys
 
 KEYS = ("axial", "inner", "outer")
-# errors within this relative margin count as equal (the two codes agree to ~1e-9)
-EQUAL_ERROR_MARGIN = 1e-6
+# disc.errors that differ by less than this count as equal (relative strain;
+# the solvers' 1e-10 residual tolerance leaves ~1e-10 in the strains)
 DISC_FLOOR = 1e-8
 
 
@@ -36,9 +39,10 @@ def read(path):
 def main(hfdea_path, fenicsx_path):
     rows = read(hfdea_path) + read(fenicsx_path)
     analytic = next(r for r in rows if r["code"] == "analytic")
+    reference = next((r for r in rows if r["code"] == "reference"), None)
     best = {}
     for r in rows:
-        if r["code"] == "analytic":
+        if r["code"] in ("analytic", "reference"):
             continue
         for k in ("setup_s", "solve_s", "assembly_s", "lu_s"):
             r[k] = float(r[k])
@@ -48,7 +52,7 @@ def main(hfdea_path, fenicsx_path):
         if key not in best or r["solve_s"] < best[key]["solve_s"]:
             best[key] = r
     fx = [r for (c, m), r in best.items() if c == "fenicsx"]
-    ref = max(fx, key=lambda r: int(r["dofs"])) if fx else None
+    ref = reference or (max(fx, key=lambda r: int(r["dofs"])) if fx else None)
     for r in best.values():
         r["disc"] = (max(abs(float(r[k]) - float(ref[k])) / abs(float(ref[k])) for k in KEYS)
                      if ref else float("nan"))
@@ -58,6 +62,9 @@ def main(hfdea_path, fenicsx_path):
             meshes.append(mesh)
     print("analytic long tube at 2 kV: axial %s, inner %s, outer %s" %
           tuple(analytic[k] for k in KEYS))
+    if ref is not None:
+        print("disc.error against FEniCSx %s (%s unknowns): axial %s, inner %s, outer %s" %
+              ((ref["mesh"], ref["dofs"]) + tuple(ref[k] for k in KEYS)))
     hdr = ("mesh", "code", "dofs", "Newton", "per level", "setup s", "solve s", "assembly s",
            "LU s", "error", "disc.error", "solve ratio", "total ratio")
     print("%-6s %-8s %6s %6s %-28s %8s %8s %10s %8s %10s %10s %11s %11s" % hdr)
@@ -75,7 +82,7 @@ def main(hfdea_path, fenicsx_path):
                 mesh, r["code"], r["dofs"], r["newton"], r["per_level"], r["setup_s"],
                 r["solve_s"], r["assembly_s"], r["lu_s"], r["error"], r["disc"], ratio, tot))
     def as_good(h, f):
-        return h["disc"] <= max(f["disc"] * (1 + EQUAL_ERROR_MARGIN), DISC_FLOOR)
+        return h["disc"] <= f["disc"] + DISC_FLOOR
 
     print("\nspeed ratio at equal error (FEniCSx solve time / solve time of the cheapest hfdea "
           "mesh\nwhose disc.error is equal or better):")

@@ -37,5 +37,12 @@ while [ "$k" -lt "$repeat" ]; do
   done
   k=$((k + 1))
 done
+# The reference of disc.error: FEniCSx once on a mesh twice as fine in both
+# directions as the finest matched one (REFERENCE= to skip it).
+reference=${REFERENCE-"16x640"}
+if [ -n "$reference" ]; then
+  /usr/bin/python3 bench/peer/fenicsx_fiber.py "${reference%x*}" "${reference#*x}" 2>/dev/null \
+    | grep '^code=' | sed 's/^code=fenicsx/code=reference/' >> "$out/fenicsx.txt"
+fi
 echo "machine: $(getconf _NPROCESSORS_ONLN) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 /usr/bin/python3 bench/peer/compare.py "$out/hfdea.txt" "$out/fenicsx.txt"

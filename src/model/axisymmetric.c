@@ -278,9 +278,9 @@ static void locate_node(const hfdea_mesh *mesh, int i, int j, int *elem, double 
   *eta = (double)(j - 2 * ez) - 1.0;
 }
 
-/* Point state (F, E0) and enthalpy evaluation at local (ξ, η) of element e. */
-static int eval_at(axi_model *am, const double *x, int e, double xi, double eta,
-                   double pt[HFDEA_PT_NVAR], hfdea_point_eval *ev) {
+/* Point state (F, E0) and pressure at local (ξ, η) of element e. */
+static int state_at(const axi_model *am, const double *x, int e, double xi, double eta,
+                    double pt[HFDEA_PT_NVAR], double *p) {
   const hfdea_mesh *mesh = am->mesh;
   double Rn[9], Zn[9];
   for (int k = 0; k < 9; k++) {
@@ -289,9 +289,17 @@ static int eval_at(axi_model *am, const double *x, int e, double xi, double eta,
   }
   hfdea_wall_qp q;
   HFDEA_CALL(hfdea_wall_point_geometry(Rn, Zn, xi, eta, &q));
-  double ue[WALL_NLOC], p;
+  double ue[WALL_NLOC];
   gather(am->ldof[e], WALL_NLOC, x, ue);
-  hfdea_wall_point_state(&q, ue, pt, &p);
+  hfdea_wall_point_state(&q, ue, pt, p);
+  return HFDEA_OK;
+}
+
+/* ... and the enthalpy there. */
+static int eval_at(axi_model *am, const double *x, int e, double xi, double eta,
+                   double pt[HFDEA_PT_NVAR], hfdea_point_eval *ev) {
+  double p;
+  HFDEA_CALL(state_at(am, x, e, xi, eta, pt, &p));
   int rc = hfdea_point_enthalpy(&am->prm, pt, p, 0, ev);
   if (rc != HFDEA_OK) HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element %d", e);
   return HFDEA_OK;
@@ -352,7 +360,8 @@ static int axi_observe(hfdea_model *m, const double *x, hfdea_observables *o) {
   for (int el = 0; el < mesh->n_elements; el++)
     for (int kz = 0; kz < 3 && boundary_element(mesh, el); kz++)
       for (int kr = 0; kr < 3; kr++) {
-        HFDEA_CALL(eval_at(am, x, el, kr - 1.0, kz - 1.0, pt, &ev));
+        double p;
+        HFDEA_CALL(state_at(am, x, el, kr - 1.0, kz - 1.0, pt, &p));
         const double f = true_field(pt);
         if (f > emax) emax = f;
       }

@@ -46,6 +46,10 @@ enum { ANDERSON_DEPTH = 4, ANDERSON_MAX_ITERATIONS = 20 };
  * bring a level down to about three: below this count they do not pay. */
 enum { ANDERSON_STALE_ITERATIONS = 8 };
 #define ANDERSON_DIVERGENCE 10.0
+/* A difference column whose part orthogonal to the earlier ones has less
+ * than this fraction of its squared norm is dropped from the mixing (it
+ * carries only round-off). */
+#define ANDERSON_DEPENDENT 1e-20
 
 struct hfdea_static_solver {
   hfdea_model *model;
@@ -228,8 +232,7 @@ static void anderson_gamma(hfdea_index n, int m, const double *DF, double *Q, co
     }
     double norm = 0.0;
     for (hfdea_index i = 0; i < n; i++) norm += qj[i] * qj[i];
-    /* dependent column: drop it */
-    keep[j] = norm > 1e-20 * norm0 && norm > 0.0;
+    keep[j] = norm > ANDERSON_DEPENDENT * norm0 && norm > 0.0;
     if (!keep[j]) continue;
     norm = sqrt(norm);
     R[j][j] = norm;

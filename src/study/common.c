@@ -10,8 +10,13 @@
 #include "study/study_impl.h"
 
 enum { MAX_STEP_CUTS = 12 }; /* halvings of a continuation step before giving up */
-/* Voltage probe for the capacitance at 0 V, relative to V_ref (1). */
-#define CAPACITANCE_PROBE 1e-6
+/* Voltage probe for the capacitance at 0 V, relative to V_ref (1).  Q(V) is
+ * odd, so Q / V of the probe is C(0) to O(probe²): fiber I's C rises by 9e-4
+ * from 0 to 250 V, so 1e-4 V_ref (0.76 V) is off by 8e-11.  Smaller probes
+ * are no better: the solver's absolute residual tolerance then leaves the
+ * probe's potential, which also starts the first voltage level, relatively
+ * inexact (~1e-5 at 1e-6 V_ref). */
+#define CAPACITANCE_PROBE 1e-4
 
 const char *const hfdea_steady_columns[HFDEA_STEADY_COLUMNS] = {
     "voltage_V", "axial_strain", "inner_radial_strain", "outer_radial_strain",
@@ -105,15 +110,14 @@ int hfdea_capacitance(hfdea_equilibrium *eq, const hfdea_control *c, const hfdea
     *C = o->charge / o->voltage;
     return HFDEA_OK;
   }
-  /* at 0 V: a tiny voltage about the same state (mechanically unchanged to
-   * O(probe²)), then back */
+  /* at 0 V: a small voltage about the same state (mechanically unchanged to
+   * O(probe²)), and back to the state as it was */
   hfdea_control probe = *c;
   probe.charge_control = 0;
   probe.voltage = CAPACITANCE_PROBE * hfdea_equilibrium_voltage_scale(eq);
   hfdea_observables po;
-  HFDEA_CALL(hfdea_equilibrium_solve(eq, &probe, &po));
+  HFDEA_CALL(hfdea_equilibrium_probe(eq, &probe, &po));
   *C = po.charge / po.voltage;
-  HFDEA_CALL(hfdea_equilibrium_solve(eq, c, &po));
   return HFDEA_OK;
 }
 

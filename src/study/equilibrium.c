@@ -166,22 +166,32 @@ static void lagrange_weights(const double *tk, int n, double t, double *w) {
   }
 }
 
+/* A potential is known only to the solver's absolute tolerance, so its
+ * shape ψ = φ / V from a state at |V| below this fraction of the new |V| is
+ * used only when no other state has one (1). */
+#define MIN_POTENTIAL_FRACTION 1e-3
+
 /* Interpolation nodes among the accepted states (newest first): those whose
- * s is apart from the nodes already taken and, if `nonzero`, whose V is not
- * 0.  Returns how many (at most n_states): their state index and s. */
-static int predictor_nodes(const double *vs, int n_states, double s_new, int nonzero, int *idx,
+ * s is apart from the nodes already taken and, for the potentials
+ * (`potential`), whose V is not 0 nor, unless nothing else is, small.
+ * Returns how many (at most n_states): their state index and s. */
+static int predictor_nodes(const double *vs, int n_states, double V_new, int potential, int *idx,
                            double *sk) {
+  const double s_new = V_new * V_new;
   int n = 0;
-  for (int k = 0; k < n_states; k++) {
-    const double s = vs[k] * vs[k];
-    if (nonzero && vs[k] == 0.0) continue;
-    int apart = 1;
-    for (int j = 0; j < n; j++)
-      apart &= fabs(s - sk[j]) > MIN_NODE_SEPARATION * fabs(s_new - sk[j]);
-    if (!apart) continue;
-    idx[n] = k;
-    sk[n++] = s;
-  }
+  for (int pass = 0; pass < 2 && n == 0; pass++)
+    for (int k = 0; k < n_states; k++) {
+      const double s = vs[k] * vs[k];
+      if (potential &&
+          (vs[k] == 0.0 || (pass == 0 && fabs(vs[k]) < MIN_POTENTIAL_FRACTION * fabs(V_new))))
+        continue;
+      int apart = 1;
+      for (int j = 0; j < n; j++)
+        apart &= fabs(s - sk[j]) > MIN_NODE_SEPARATION * fabs(s_new - sk[j]);
+      if (!apart) continue;
+      idx[n] = k;
+      sk[n++] = s;
+    }
   return n;
 }
 
@@ -207,8 +217,8 @@ static int extrapolated_start(const hfdea_equilibrium *e, const hfdea_control *c
   int ie[1 + PREDICTOR_HISTORY], io[1 + PREDICTOR_HISTORY];
   double se[1 + PREDICTOR_HISTORY], so[1 + PREDICTOR_HISTORY], we[1 + PREDICTOR_HISTORY],
       wo[1 + PREDICTOR_HISTORY];
-  const int ne = predictor_nodes(vs, n_states, s_new, 0, ie, se);
-  const int no = predictor_nodes(vs, n_states, s_new, 1, io, so);
+  const int ne = predictor_nodes(vs, n_states, V, 0, ie, se);
+  const int no = predictor_nodes(vs, n_states, V, 1, io, so);
   if (ne < 2 && no < 1) return 0;
   /* no far extrapolation beyond the states' spread of s */
   double spread = 0.0;
@@ -288,6 +298,34 @@ int hfdea_equilibrium_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_
   e->c_last = *c;
   e->have_last = 1;
   return HFDEA_OK;
+}
+
+int hfdea_equilibrium_probe(hfdea_equilibrium *e, const hfdea_control *c, hfdea_observables *o) {
+  if (e->analytic) {
+    const hfdea_longtube_state saved = e->state;
+    const int had = e->have_state;
+    const int rc = analytic_solve(e, c, o);
+    e->state = saved;
+    e->have_state = had;
+    return rc;
+  }
+  if (!e->have_last) HFDEA_ERROR(HFDEA_ERR_INTERNAL, "a probe needs an accepted state");
+  const hfdea_control back = e->c_last;
+  HFDEA_CALL(hfdea_equilibrium_solve(e, c, o));
+  if (e->n_hist > 0 && voltage_only_change(c, &back)) {
+    /* the state before the probe is the newest of the history: swap it
+     * back, and the probe takes its place there */
+    double *x = e->x;
+    e->x = e->x_hist[0];
+    e->x_hist[0] = x;
+    const double v = e->v_last;
+    e->v_last = e->v_hist[0];
+    e->v_hist[0] = v;
+    e->c_last = back;
+    return e->model->ops->set_control(e->model, &back);
+  }
+  hfdea_observables ob;
+  return hfdea_equilibrium_solve(e, &back, &ob);
 }
 
 void hfdea_equilibrium_get_stats(const hfdea_equilibrium *e, hfdea_equilibrium_stats *st) {

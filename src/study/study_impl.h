@@ -29,6 +29,12 @@ int hfdea_equilibrium_create(const hfdea_scenario *s, hfdea_equilibrium **out);
  * accepted state is kept.  HFDEA_ERR_SOLVER when no equilibrium was found. */
 int hfdea_equilibrium_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_observables *obs);
 
+/* Solve under `c` (a small change of the last accepted control, such as
+ * the capacitance probe's voltage) and return to the last accepted state
+ * exactly; the probe's state still informs the next solve's start.  On
+ * failure the accepted state is kept (HFDEA_ERR_SOLVER). */
+int hfdea_equilibrium_probe(hfdea_equilibrium *e, const hfdea_control *c, hfdea_observables *obs);
+
 /* Polish each converged FEM solve to round-off (default on: the transient
  * and frequency studies start from the state); the static study and the
  * benches turn it off (hfdea_static_solver_set_polish). */
