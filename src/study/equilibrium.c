@@ -12,7 +12,7 @@
 
 /* Accepted states kept for the voltage predictor besides the last one: the
  * start of a level is a polynomial in V² of degree up to this. */
-enum { PREDICTOR_HISTORY = 4 };
+enum { PREDICTOR_HISTORY = 5 };
 
 struct hfdea_equilibrium {
   const hfdea_scenario *scenario;
