@@ -1,1 +1,2 @@
 hfdea_add_test(solver_dae_jacobian SOURCES test_dae_jacobian.c LABELS solver verification)
+hfdea_add_test(solver_continuation SOURCES test_continuation.c LABELS solver verification)
