@@ -85,12 +85,17 @@ typedef struct hfdea_point_eval {
 int hfdea_point_enthalpy(const hfdea_point_params *prm, const double x[HFDEA_PT_NVAR], double p,
                          int want_hessian, hfdea_point_eval *out);
 
-/* Pressure p at a point of a tube stretched uniformly by lambda_z, with
- * reference radius R now at r (no field): the one that makes the radial
- * stress vanish, P_rr(p) = P_rr(0) + p ∂J/∂F_rr = 0 (exact for the uniform
- * stretch of a tube under an axial force alone).  A start for Newton; 0 if
- * the point cannot be evaluated. */
-double hfdea_tube_pressure(const hfdea_point_params *prm, double lambda_z, double R, double r);
+/* Pressures of the incompressible long tube stretched by lambda_z, bore
+ * radius A now a, outer B, bore potential phi_in (logarithmic in r): at
+ * each of the n reference radii R (ascending, A <= R <= B) the p for which
+ * the point's radial stress is the tube's, σ_rr = ∫_A^R (σ_θθ - σ_rr)/r dr
+ * from σ_rr(A) = 0 (p cancels in the difference).  Under an axial force
+ * alone this is zero radial stress.  A start for Newton: points that cannot
+ * be evaluated give a plausible value, not an error.  Consistent units
+ * (the models' scaled ones).
+ *   p  out  n pressures */
+void hfdea_tube_pressures(const hfdea_point_params *prm, double lambda_z, double A, double a,
+                          double B, double phi_in, int n, const double *R, double *p);
 
 /* ==== viscoelasticity: generalized-Maxwell branch at a point (physics.md §4) ====
  *

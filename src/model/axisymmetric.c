@@ -246,6 +246,9 @@ static void axi_reference_state(const hfdea_model *m, double *x) {
   memset(x, 0, sizeof(double) * (size_t)m->n);
 }
 
+/* Radial node positions at most (a tube start's pressures are per radius). */
+enum { TUBE_MAX_RADIAL_NODES = 1025 };
+
 static void axi_tube_state(const hfdea_model *m, double lambda_z, double a, double voltage,
                            double *x) {
   const axi_model *am = (const axi_model *)m;
@@ -253,16 +256,22 @@ static void axi_tube_state(const hfdea_model *m, double lambda_z, double a, doub
   const double H = m->length_scale, as = a / H, A = am->A, Bs = mesh->R[mesh->nodes_r - 1];
   const double b = sqrt(as * as + (Bs * Bs - A * A) / lambda_z);
   const double phi_in = voltage / m->voltage_scale;
+  double Ri[TUBE_MAX_RADIAL_NODES], pi[TUBE_MAX_RADIAL_NODES];
+  const int nr = mesh->nodes_r < TUBE_MAX_RADIAL_NODES ? mesh->nodes_r : TUBE_MAX_RADIAL_NODES;
+  for (int i = 0; i < nr; i++) Ri[i] = mesh->R[hfdea_mesh_node(mesh, i, 0)];
+  hfdea_tube_pressures(&am->prm, lambda_z, A, as, Bs, phi_in, nr, Ri, pi);
   memset(x, 0, sizeof(double) * (size_t)m->n);
-  for (int nd = 0; nd < mesh->n_nodes; nd++) {
-    const double R = mesh->R[nd], Z = mesh->Z[nd];
-    const double r = sqrt(as * as + (R * R - A * A) / lambda_z);
-    const hfdea_index *d = am->node_dof[nd];
-    if (d[0] >= 0) x[d[0]] = r - R;
-    if (d[1] >= 0) x[d[1]] = (lambda_z - 1.0) * (Z - am->L0);
-    if (d[2] >= 0) x[d[2]] = phi_in * log(b / r) / log(b / as);
-    if (d[3] >= 0) x[d[3]] = hfdea_tube_pressure(&am->prm, lambda_z, R, r);
-  }
+  for (int j = 0; j < mesh->nodes_z; j++)
+    for (int i = 0; i < mesh->nodes_r; i++) {
+      const int nd = hfdea_mesh_node(mesh, i, j);
+      const double R = mesh->R[nd], Z = mesh->Z[nd];
+      const double r = sqrt(as * as + (R * R - A * A) / lambda_z);
+      const hfdea_index *d = am->node_dof[nd];
+      if (d[0] >= 0) x[d[0]] = r - R;
+      if (d[1] >= 0) x[d[1]] = (lambda_z - 1.0) * (Z - am->L0);
+      if (d[2] >= 0) x[d[2]] = phi_in * log(b / r) / log(b / as);
+      if (d[3] >= 0) x[d[3]] = i < nr ? pi[i] : 0.0;
+    }
   x[m->w_index] = am->L0 * (1.0 - lambda_z);
   x[m->ve_index] = phi_in;
 }

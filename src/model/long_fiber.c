@@ -152,6 +152,9 @@ static void lf_reference_state(const hfdea_model *m, double *x) {
   memset(x, 0, sizeof(double) * (size_t)m->n);
 }
 
+/* Radial nodes at most whose tube-start pressure is computed. */
+enum { LF_TUBE_MAX_NODES = 1025 };
+
 static void lf_tube_state(const hfdea_model *m, double lambda_z, double a, double voltage,
                           double *x) {
   const lf_model *lm = (const lf_model *)m;
@@ -159,12 +162,14 @@ static void lf_tube_state(const hfdea_model *m, double lambda_z, double a, doubl
   const double b = sqrt(as * as + (lm->B * lm->B - A * A) / lambda_z);
   const double phi_in = voltage / m->voltage_scale;
   memset(x, 0, sizeof(double) * (size_t)m->n);
+  double p[LF_TUBE_MAX_NODES];
+  const int np = lm->n_nodes < LF_TUBE_MAX_NODES ? lm->n_nodes : LF_TUBE_MAX_NODES;
+  hfdea_tube_pressures(&lm->prm, lambda_z, A, as, lm->B, phi_in, np, lm->Rn, p);
   for (int i = 0; i < lm->n_nodes; i++) {
     const double R = lm->Rn[i], r = sqrt(as * as + (R * R - A * A) / lambda_z);
     x[lm->node_dof[i][0]] = r - R;
     if (lm->node_dof[i][1] >= 0) x[lm->node_dof[i][1]] = phi_in * log(b / r) / log(b / as);
-    if (lm->node_dof[i][2] >= 0)
-      x[lm->node_dof[i][2]] = hfdea_tube_pressure(&lm->prm, lambda_z, R, r);
+    if (lm->node_dof[i][2] >= 0) x[lm->node_dof[i][2]] = i < np ? p[i] : 0.0;
   }
   x[m->w_index] = lm->L0 * (1.0 - lambda_z);
   x[m->ve_index] = phi_in;

@@ -25,6 +25,12 @@ struct hfdea_equilibrium {
    * extrapolated from them (n_hist of them are valid) */
   double *x_hist[PREDICTOR_HISTORY], v_hist[PREDICTOR_HISTORY], v_last;
   int n_hist, have_last; /* have_last: x was solved under c_last, v_last */
+  /* the long tube's state mapped onto the model (tube_vector) under the
+   * control of x (t_last), of each x_hist (t_hist) and of the next solve
+   * (t_trial), and whether it exists: the predictor extrapolates the FEM
+   * state's difference from it */
+  double *t_last, *t_hist[PREDICTOR_HISTORY], *t_trial;
+  int t_last_ok, t_hist_ok[PREDICTOR_HISTORY];
   hfdea_control c_last;
   /* analytic */
   int analytic;
@@ -73,9 +79,13 @@ int hfdea_equilibrium_create(const hfdea_scenario *s, hfdea_equilibrium **out) {
   if (rc == HFDEA_OK) {
     e->x = malloc(sizeof(double) * (size_t)e->model->n);
     e->x_trial = malloc(sizeof(double) * (size_t)e->model->n);
-    if (!e->x || !e->x_trial) rc = HFDEA_ERR_MEMORY;
-    for (int k = 0; k < PREDICTOR_HISTORY; k++)
+    e->t_last = malloc(sizeof(double) * (size_t)e->model->n);
+    e->t_trial = malloc(sizeof(double) * (size_t)e->model->n);
+    if (!e->x || !e->x_trial || !e->t_last || !e->t_trial) rc = HFDEA_ERR_MEMORY;
+    for (int k = 0; k < PREDICTOR_HISTORY; k++) {
       if (!(e->x_hist[k] = malloc(sizeof(double) * (size_t)e->model->n))) rc = HFDEA_ERR_MEMORY;
+      if (!(e->t_hist[k] = malloc(sizeof(double) * (size_t)e->model->n))) rc = HFDEA_ERR_MEMORY;
+    }
   }
   if (rc != HFDEA_OK) {
     hfdea_equilibrium_free(&e);
@@ -195,22 +205,42 @@ static int predictor_nodes(const double *vs, int n_states, double V_new, int pot
   return n;
 }
 
+/* The long tube under control c (voltage control), mapped onto the model
+ * (model op tube_state) into out.  1 if it exists, 0 if not (charge control,
+ * no tube solution, a model without the op). */
+static int tube_vector(const hfdea_equilibrium *e, const hfdea_control *c, double *out) {
+  if (!e->tube_start || !e->model->ops->tube_state || c->charge_control) return 0;
+  hfdea_longtube_state st;
+  if (tube_solve(e, c, NULL, &st) != HFDEA_OK) {
+    hfdea_error_clear();
+    return 0;
+  }
+  e->model->ops->tube_state(e->model, st.lambda_z, st.a, c->voltage, out);
+  return 1;
+}
+
 /* Start of a voltage level, extrapolated from the last accepted states
- * (up to 1 + PREDICTOR_HISTORY).  The equations are invariant under V -> -V with the
- * potentials' signs flipped, so the displacements and pressures are smooth
- * functions of s = V² and a potential is V times one: both are extrapolated
- * as polynomials in s (for the potentials through states of nonzero V, so a
- * 0 V state followed by the capacitance probe already gives the field's
- * shape).  The static response is nearly linear in s, so the start is close
- * to the answer.  0 if not applicable (then the level starts from the last
- * state). */
-static int extrapolated_start(const hfdea_equilibrium *e, const hfdea_control *c, double *xt) {
+ * (up to 1 + PREDICTOR_HISTORY).  The equations are invariant under V -> -V
+ * with the potentials' signs flipped, so the displacements and pressures are
+ * smooth functions of s = V² and a potential is V times one: both are
+ * extrapolated as polynomials in s (for the potentials through states of
+ * nonzero V, so a 0 V state followed by the capacitance probe already gives
+ * the field's shape).  What is extrapolated is the difference from the long
+ * tube's state under the same control (t_*, when it exists for every state
+ * used): near-uniform fibers differ from it by little and smoothly, so the
+ * start is close to the answer even with a single earlier state, and the
+ * tube's own response to the new voltage comes exactly.  0 if not applicable
+ * (then the level starts from the last state). */
+static int extrapolated_start(hfdea_equilibrium *e, const hfdea_control *c, double *xt) {
   if (!e->have_last || !voltage_only_change(c, &e->c_last)) return 0;
-  const double *xs[1 + PREDICTOR_HISTORY] = {e->x};
+  const double *xs[1 + PREDICTOR_HISTORY] = {e->x}, *ts[1 + PREDICTOR_HISTORY] = {e->t_last};
   double vs[1 + PREDICTOR_HISTORY] = {e->v_last};
+  int tube = e->t_last_ok;
   for (int k = 0; k < e->n_hist; k++) {
     xs[1 + k] = e->x_hist[k];
+    ts[1 + k] = e->t_hist[k];
     vs[1 + k] = e->v_hist[k];
+    tube &= e->t_hist_ok[k];
   }
   const int n_states = 1 + e->n_hist;
   const double V = c->voltage, s_new = V * V;
@@ -219,7 +249,8 @@ static int extrapolated_start(const hfdea_equilibrium *e, const hfdea_control *c
       wo[1 + PREDICTOR_HISTORY];
   const int ne = predictor_nodes(vs, n_states, V, 0, ie, se);
   const int no = predictor_nodes(vs, n_states, V, 1, io, so);
-  if (ne < 2 && no < 1) return 0;
+  tube = tube && tube_vector(e, c, e->t_trial);
+  if (!tube && ne < 2 && no < 1) return 0;
   /* no far extrapolation beyond the states' spread of s */
   double spread = 0.0;
   for (int k = 1; k < ne; k++) spread = fmax(spread, fabs(se[k] - se[0]));
@@ -230,12 +261,16 @@ static int extrapolated_start(const hfdea_equilibrium *e, const hfdea_control *c
   const hfdea_index n = e->model->n;
   const unsigned char *odd = e->model->is_potential;
   for (hfdea_index i = 0; i < n; i++) {
-    double v = 0.0;
-    if (odd[i])
-      for (int k = 0; k < no; k++) v += wo[k] * xs[io[k]][i];
-    else
-      for (int k = 0; k < ne; k++) v += we[k] * xs[ie[k]][i];
-    xt[i] = odd[i] && no == 0 ? xs[0][i] : v;
+    const double t_new = tube ? e->t_trial[i] : 0.0;
+    double v = t_new;
+    if (odd[i] && no == 0) {
+      if (!tube) v = xs[0][i]; /* no field shape known: the last state's */
+    } else if (odd[i]) {
+      for (int k = 0; k < no; k++) v += wo[k] * (xs[io[k]][i] - (tube ? ts[io[k]][i] : 0.0));
+    } else {
+      for (int k = 0; k < ne; k++) v += we[k] * (xs[ie[k]][i] - (tube ? ts[ie[k]][i] : 0.0));
+    }
+    xt[i] = v;
   }
   return 1;
 }
@@ -248,14 +283,7 @@ static int extrapolated_start(const hfdea_equilibrium *e, const hfdea_control *c
  * search, and its first Jacobian is already the loaded fiber's.  0 if not
  * applicable (then the solve starts from the reference state). */
 static int tube_start(const hfdea_equilibrium *e, const hfdea_control *c, double *xt) {
-  if (e->have_last || !e->tube_start || !e->model->ops->tube_state || c->charge_control) return 0;
-  hfdea_longtube_state st;
-  if (tube_solve(e, c, NULL, &st) != HFDEA_OK) {
-    hfdea_error_clear();
-    return 0;
-  }
-  e->model->ops->tube_state(e->model, st.lambda_z, st.a, c->voltage, xt);
-  return 1;
+  return !e->have_last && tube_vector(e, c, xt);
 }
 
 int hfdea_equilibrium_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_observables *o) {
@@ -282,18 +310,25 @@ int hfdea_equilibrium_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_
   }
   if (e->have_last && voltage_only_change(c, &e->c_last)) {
     double *oldest = e->x_hist[PREDICTOR_HISTORY - 1];
+    double *oldest_t = e->t_hist[PREDICTOR_HISTORY - 1];
     for (int k = PREDICTOR_HISTORY - 1; k > 0; k--) {
       e->x_hist[k] = e->x_hist[k - 1];
+      e->t_hist[k] = e->t_hist[k - 1];
+      e->t_hist_ok[k] = e->t_hist_ok[k - 1];
       e->v_hist[k] = e->v_hist[k - 1];
     }
     e->x_hist[0] = oldest;
     memcpy(e->x_hist[0], e->x, bytes);
+    e->t_hist[0] = oldest_t;
+    memcpy(e->t_hist[0], e->t_last, bytes);
+    e->t_hist_ok[0] = e->t_last_ok;
     e->v_hist[0] = e->v_last;
     e->n_hist = e->n_hist < PREDICTOR_HISTORY ? e->n_hist + 1 : PREDICTOR_HISTORY;
   } else {
     e->n_hist = 0;
   }
   memcpy(e->x, e->x_trial, bytes);
+  e->t_last_ok = tube_vector(e, c, e->t_last);
   e->v_last = c->voltage;
   e->c_last = *c;
   e->have_last = 1;
@@ -315,9 +350,14 @@ int hfdea_equilibrium_probe(hfdea_equilibrium *e, const hfdea_control *c, hfdea_
   if (e->n_hist > 0 && voltage_only_change(c, &back)) {
     /* the state before the probe is the newest of the history: swap it
      * back, and the probe takes its place there */
-    double *x = e->x;
+    double *x = e->x, *t = e->t_last;
     e->x = e->x_hist[0];
     e->x_hist[0] = x;
+    e->t_last = e->t_hist[0];
+    e->t_hist[0] = t;
+    const int t_ok = e->t_last_ok;
+    e->t_last_ok = e->t_hist_ok[0];
+    e->t_hist_ok[0] = t_ok;
     const double v = e->v_last;
     e->v_last = e->v_hist[0];
     e->v_hist[0] = v;
@@ -354,7 +394,12 @@ void hfdea_equilibrium_free(hfdea_equilibrium **pe) {
   hfdea_model_free(&e->model);
   free(e->x);
   free(e->x_trial);
-  for (int k = 0; k < PREDICTOR_HISTORY; k++) free(e->x_hist[k]);
+  for (int k = 0; k < PREDICTOR_HISTORY; k++) {
+    free(e->x_hist[k]);
+    free(e->t_hist[k]);
+  }
+  free(e->t_last);
+  free(e->t_trial);
   free(e);
   *pe = NULL;
 }

@@ -3,11 +3,10 @@
  * hanging mass and sliding ends, the uniform stretch is the exact solution
  * of the incompressible problem, so the nearly incompressible FEM
  * equilibrium (κ = 1000 μ0) must lie within O(μ0/κ) of the start in every
- * field: displacements, pressures (the zero-radial-stress pressure) and, at
- * a voltage, the logarithmic potential; the start's pressure leaves out the
- * Maxwell stress, so at a voltage only displacements and potential are held
- * to it (its pressure is 13 % off at 1 kV).  And Newton from there must need
- * only the few iterations of a start that close. */
+ * field: displacements, pressures (from the tube's radial stress, Maxwell
+ * stress included: 13 % off at 1 kV if it is left out) and, at a voltage,
+ * the logarithmic potential.  And Newton from there must need only the few
+ * iterations of a start that close. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -20,7 +19,7 @@
  * largest magnitude: a few μ0/κ = 1e-3 */
 #define FIELD_TOLERANCE 5e-3
 /* iterations of the first solve from the tube start */
-enum { MAX_FIRST_ITERATIONS = 4 };
+enum { MAX_FIRST_ITERATIONS = 3 };
 
 static void run_case(const char *label, hfdea_model_type model, double V) {
   hfdea_scenario s;
@@ -60,7 +59,7 @@ static void run_case(const char *label, hfdea_model_type model, double V) {
          label, st.newton_iterations, diff[0] / size[0], size[1] > 0 ? diff[1] / size[1] : 0.0,
          diff[2] / size[2]);
   CHECK(st.newton_iterations <= MAX_FIRST_ITERATIONS);
-  for (int f = 0; f < (V == 0.0 ? 3 : 2); f++)
+  for (int f = 0; f < 3; f++)
     if (size[f] > 0.0) CHECK(diff[f] <= FIELD_TOLERANCE * size[f]);
   /* a wrong start is noticed: the reference state is far from it */
   double far = 0.0;

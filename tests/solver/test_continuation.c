@@ -5,9 +5,9 @@
  *   - the whole staircase (loaded reference, capacitance probe, 0 .. 2 kV in
  *     250 V) costs one KLU analysis and one factorization, no refactorization;
  *   - the levels from 750 V to 2 kV (three or more earlier levels to
- *     extrapolate from) together need at most max_iterations: measured 29
- *     (long-fiber) and 23 (axisymmetric 4x8) with the predictor in V², 36 and
- *     33 with the same polynomials in V (5-7 per level);
+ *     extrapolate from) together need at most MAX_ITERATIONS: measured 23
+ *     (long-fiber) and 23 (axisymmetric 4x8) with the predictor in V², 32 and
+ *     30 with the same polynomials in V (4-7 per level);
  *   - the answers are those of the analytic long tube to the FEM's accuracy
  *     (relative 2e-3: the model error of κ = 1000 μ0), the 0 V level exactly
  *     the reference (strain 0) and the capacitance at 0 V continuous with
@@ -19,11 +19,11 @@
 #include "hfdea/status.h"
 #include "study/study_impl.h"
 
-enum { N_LEVELS = 9, FIRST_COUNTED = 3 /* 750 V */ };
+enum { N_LEVELS = 9, FIRST_COUNTED = 3 /* 750 V */, MAX_ITERATIONS = 27 };
 #define ANALYTIC_TOLERANCE 2e-3
 #define CAPACITANCE_CHANGE 1e-3
 
-static void run_case(const char *label, hfdea_model_type model, long max_iterations) {
+static void run_case(const char *label, hfdea_model_type model) {
   hfdea_scenario s;
   fixture_fiber1(&s);
   s.model = model;
@@ -63,12 +63,12 @@ static void run_case(const char *label, hfdea_model_type model, long max_iterati
     for (int q = 0; q < 3 && k > 0; q++) worst = fmax(worst, fabs(e[q] / ea4[q] - 1.0));
   }
   hfdea_equilibrium_get_stats(eq, &st1);
-  printf(" (%ld from 750 V, at most %ld)\n  KLU: %ld analysis, %ld factorization, %ld refactorizations; worst strain against "
-         "the long tube %.2e; C(0) %.6e F, Q/V at 250 V %.6e F\n",
-         counted, max_iterations, st1.klu.analyses, st1.klu.factorizations,
-         st1.klu.refactorizations, worst,
-         ref.capacitance, C1);
-  CHECK(counted <= max_iterations);
+  printf(" (%ld from 750 V, at most %ld)\n  KLU: %ld analysis, %ld factorization, %ld "
+         "refactorizations; worst strain against the long tube %.2e; C(0) %.6e F, Q/V at "
+         "250 V %.6e F\n",
+         counted, (long)MAX_ITERATIONS, st1.klu.analyses, st1.klu.factorizations,
+         st1.klu.refactorizations, worst, ref.capacitance, C1);
+  CHECK(counted <= MAX_ITERATIONS);
   CHECK(st1.klu.analyses == 1 && st1.klu.factorizations == 1 && st1.klu.refactorizations == 0);
   CHECK(worst < ANALYTIC_TOLERANCE);
   CHECK(C1 > ref.capacitance && C1 < ref.capacitance * (1.0 + CAPACITANCE_CHANGE));
@@ -77,7 +77,7 @@ static void run_case(const char *label, hfdea_model_type model, long max_iterati
 }
 
 int main(void) {
-  run_case("long-fiber", HFDEA_MODEL_LONG_FIBER, 32);
-  run_case("axisymmetric 4x8", HFDEA_MODEL_AXISYMMETRIC, 26);
+  run_case("long-fiber", HFDEA_MODEL_LONG_FIBER);
+  run_case("axisymmetric 4x8", HFDEA_MODEL_AXISYMMETRIC);
   CHECK_DONE();
 }
