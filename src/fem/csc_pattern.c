@@ -5,21 +5,33 @@
 #include "hfdea/status.h"
 
 enum { PAIR_LIST_INITIAL = 1024 };
+/* Keys pack (col, row) as col << KEY_SHIFT | row: unpacked by a shift and a
+ * mask instead of the divisions by n of col * n + row, which dominated the
+ * sort; indices below 2^32 (checked). */
+enum { KEY_SHIFT = 32 };
+#define KEY_ROW_MASK ((hfdea_index)0xffffffff)
+#define KEY_COL(k) ((k) >> KEY_SHIFT)
+#define KEY_ROW(k) ((k) & KEY_ROW_MASK)
 
 void hfdea_pair_list_init(hfdea_pair_list *l, hfdea_index n) {
   *l = (hfdea_pair_list){0, 0, NULL, n};
 }
 
+int hfdea_pair_list_reserve(hfdea_pair_list *l, size_t count) {
+  if (count <= l->capacity) return HFDEA_OK;
+  hfdea_index *k = realloc(l->key, count * sizeof *k);
+  if (!k) HFDEA_ERROR(HFDEA_ERR_MEMORY, "pattern pairs (%zu)", count);
+  l->key = k;
+  l->capacity = count;
+  return HFDEA_OK;
+}
+
 int hfdea_pair_list_add(hfdea_pair_list *l, hfdea_index row, hfdea_index col) {
   if (row < 0 || col < 0) return HFDEA_OK;
-  if (l->count == l->capacity) {
-    size_t cap = l->capacity ? 2 * l->capacity : PAIR_LIST_INITIAL;
-    hfdea_index *k = realloc(l->key, cap * sizeof *k);
-    if (!k) HFDEA_ERROR(HFDEA_ERR_MEMORY, "pattern pairs (%zu)", cap);
-    l->key = k;
-    l->capacity = cap;
-  }
-  l->key[l->count++] = col * l->n + row;
+  if (l->n > KEY_ROW_MASK) HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED, "%lld unknowns", (long long)l->n);
+  if (l->count == l->capacity)
+    HFDEA_CALL(hfdea_pair_list_reserve(l, l->capacity ? 2 * l->capacity : PAIR_LIST_INITIAL));
+  l->key[l->count++] = col << KEY_SHIFT | row;
   return HFDEA_OK;
 }
 
@@ -46,12 +58,12 @@ static int sort_keys(hfdea_pair_list *l) {
     hfdea_index *dst = pass == 0 ? tmp : l->key;
     for (hfdea_index j = 0; j <= n; j++) start[j] = 0;
     for (size_t i = 0; i < count; i++) {
-      const hfdea_index d = pass == 0 ? src[i] % n : src[i] / n;
+      const hfdea_index d = pass == 0 ? KEY_ROW(src[i]) : KEY_COL(src[i]);
       start[d + 1]++;
     }
     for (hfdea_index j = 0; j < n; j++) start[j + 1] += start[j];
     for (size_t i = 0; i < count; i++) {
-      const hfdea_index d = pass == 0 ? src[i] % n : src[i] / n;
+      const hfdea_index d = pass == 0 ? KEY_ROW(src[i]) : KEY_COL(src[i]);
       dst[start[d]++] = src[i];
     }
   }
@@ -76,8 +88,8 @@ int hfdea_csc_pattern_build(hfdea_pair_list *l, hfdea_csc_pattern *out) {
     HFDEA_ERROR(HFDEA_ERR_MEMORY, "pattern with %zu entries", unique);
   }
   for (size_t i = 0; i < unique; i++) {
-    const hfdea_index col = l->key[i] / n;
-    out->rowval[i] = l->key[i] % n;
+    const hfdea_index col = KEY_COL(l->key[i]);
+    out->rowval[i] = KEY_ROW(l->key[i]);
     out->colptr[col + 1]++;
   }
   for (hfdea_index j = 0; j < n; j++) out->colptr[j + 1] += out->colptr[j];

@@ -18,11 +18,14 @@ typedef struct hfdea_csc_pattern {
 /* A growable list of (row, col) pairs, duplicates allowed. */
 typedef struct hfdea_pair_list {
   size_t count, capacity;
-  hfdea_index *key; /* col * n + row */
+  hfdea_index *key; /* col << 32 | row: ordered by (col, row), unpacked by shifts */
   hfdea_index n;
 } hfdea_pair_list;
 
 void hfdea_pair_list_init(hfdea_pair_list *l, hfdea_index n);
+/* Make room for `count` pairs in all (the list still grows beyond).
+ * HFDEA_ERR_MEMORY on failure. */
+int hfdea_pair_list_reserve(hfdea_pair_list *l, size_t count);
 /* Add pair (row, col); negative indices are ignored.  HFDEA_ERR_MEMORY on failure. */
 int hfdea_pair_list_add(hfdea_pair_list *l, hfdea_index row, hfdea_index col);
 void hfdea_pair_list_release(hfdea_pair_list *l);

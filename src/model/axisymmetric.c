@@ -517,7 +517,9 @@ static int axi_build(axi_model *am, const hfdea_scenario *s) {
   /* pattern */
   hfdea_pair_list pairs;
   hfdea_pair_list_init(&pairs, n);
-  int rc = HFDEA_OK;
+  int rc = hfdea_pair_list_reserve(
+      &pairs, (size_t)mesh->n_elements * WALL_NLOC * WALL_NLOC +
+                  (am->sealed ? (size_t)mesh->nz * EDGE_NLOC * EDGE_NLOC : 0) + 2);
   for (int e = 0; e < mesh->n_elements && rc == HFDEA_OK; e++)
     for (int i = 0; i < WALL_NLOC && rc == HFDEA_OK; i++)
       for (int j = 0; j < WALL_NLOC && rc == HFDEA_OK; j++)
