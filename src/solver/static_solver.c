@@ -39,13 +39,13 @@ enum { STATIC_MAX_SETUP_CALLS = 10 };
  * iteration limit before KINSOL takes over, and the growth of the residual
  * over the best so far that counts as divergence. */
 enum { ANDERSON_DEPTH = 4, ANDERSON_MAX_ITERATIONS = 20 };
+#define ANDERSON_DIVERGENCE 10.0
 /* A solve that needed more iterations than this on the kept factors leaves
  * fresh ones (Jacobian at its solution) for the solves after it, which start
  * near there.  A Jacobian and its refactorization cost about ten accelerated
  * iterations on every mesh measured (bench/README.md), and fresh factors
  * bring a level down to about three: below this count they do not pay. */
 enum { ANDERSON_STALE_ITERATIONS = 8 };
-#define ANDERSON_DIVERGENCE 10.0
 /* A difference column whose part orthogonal to the earlier ones has less
  * than this fraction of its squared norm is dropped from the mixing (it
  * carries only round-off). */

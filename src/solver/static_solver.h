@@ -1,5 +1,8 @@
-/* Static equilibrium of a model: KINSOL Newton with line search, the model's
- * analytic sparse Jacobian and KLU. */
+/* Static equilibrium of a model with the model's analytic sparse Jacobian
+ * and KLU: the first solve factors the Jacobian at its start, and every
+ * solve iterates on the kept factors (modified Newton, Anderson-accelerated);
+ * where that fails, KINSOL's Newton with line search takes over from the
+ * same start (modified, then exact). */
 #ifndef HFDEA_STATIC_SOLVER_H
 #define HFDEA_STATIC_SOLVER_H
 

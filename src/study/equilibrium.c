@@ -346,7 +346,11 @@ int hfdea_equilibrium_probe(hfdea_equilibrium *e, const hfdea_control *c, hfdea_
   }
   if (!e->have_last) HFDEA_ERROR(HFDEA_ERR_INTERNAL, "a probe needs an accepted state");
   const hfdea_control back = e->c_last;
-  HFDEA_CALL(hfdea_equilibrium_solve(e, c, o));
+  const int rc = hfdea_equilibrium_solve(e, c, o);
+  if (rc != HFDEA_OK) {
+    e->model->ops->set_control(e->model, &back); /* the accepted state's loads */
+    HFDEA_CALL(rc);
+  }
   if (e->n_hist > 0 && voltage_only_change(c, &back)) {
     /* the state before the probe is the newest of the history: swap it
      * back, and the probe takes its place there */
