@@ -35,21 +35,17 @@ enum { STATIC_MAX_NEWTON = 60 };
  * to that tolerance, for a fraction of the factorizations. */
 enum { STATIC_MAX_SETUP_CALLS = 10 };
 
-/* Accelerated modified Newton (see accelerated_solve): Anderson depth, the
+/* Modified Newton on the kept factors (see kept_factors_solve): the
  * iteration limit before KINSOL takes over, and the growth of the residual
  * over the best so far that counts as divergence. */
-enum { ANDERSON_DEPTH = 4, ANDERSON_MAX_ITERATIONS = 20 };
-#define ANDERSON_DIVERGENCE 10.0
+enum { KEPT_FACTORS_MAX_ITERATIONS = 20 };
+#define KEPT_FACTORS_DIVERGENCE 10.0
 /* A solve that needed more iterations than this on the kept factors leaves
  * fresh ones (Jacobian at its solution) for the solves after it, which start
- * near there.  A Jacobian and its refactorization cost about ten accelerated
+ * near there.  A Jacobian and its refactorization cost about ten such
  * iterations on every mesh measured (bench/README.md), and fresh factors
  * bring a level down to about three: below this count they do not pay. */
-enum { ANDERSON_STALE_ITERATIONS = 8 };
-/* A difference column whose part orthogonal to the earlier ones has less
- * than this fraction of its squared norm is dropped from the mixing (it
- * carries only round-off). */
-#define ANDERSON_DEPENDENT 1e-20
+enum { KEPT_FACTORS_STALE_ITERATIONS = 8 };
 
 struct hfdea_static_solver {
   hfdea_model *model;
@@ -59,9 +55,6 @@ struct hfdea_static_solver {
   SUNMatrix J;
   SUNLinearSolver LS;
   N_Vector r, dx;    /* work of the final corrections */
-  double *aa_dx, *aa_df, *aa_q; /* n x ANDERSON_DEPTH: differences of x and of
-                                   the steps, QR work of the latter */
-  double *aa_x0, *aa_f0;        /* n: previous iterate and step */
   int have_factors;  /* a solve succeeded: KLU holds factors to start from */
   int polish_on;     /* finish each converged solve by polish() */
   hfdea_static_stats stats;
@@ -107,15 +100,6 @@ int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out) {
   if (ok) ok = (s->r = N_VNew_Serial(m->n, s->ctx)) != NULL;
   if (ok) ok = (s->dx = N_VNew_Serial(m->n, s->ctx)) != NULL;
   if (ok) ok = (s->J = SUNSparseMatrix(m->n, m->n, m->nnz, CSC_MAT, s->ctx)) != NULL;
-  if (ok) {
-    const size_t nd = (size_t)m->n * ANDERSON_DEPTH;
-    s->aa_dx = malloc(sizeof(double) * nd);
-    s->aa_df = malloc(sizeof(double) * nd);
-    s->aa_q = malloc(sizeof(double) * nd);
-    s->aa_x0 = malloc(sizeof(double) * (size_t)m->n);
-    s->aa_f0 = malloc(sizeof(double) * (size_t)m->n);
-    ok = s->aa_dx && s->aa_df && s->aa_q && s->aa_x0 && s->aa_f0;
-  }
   /* hfdea's KLU solver (AMD + BTF) keeps the ordering and the pivots across
    * KINSol calls: one analysis for all continuation levels. */
   if (ok) ok = hfdea_klu_linsol_create(s->ctx, &s->LS) == HFDEA_OK;
@@ -210,89 +194,31 @@ static void polish(hfdea_static_solver *s, double *fnorm) {
   }
 }
 
-/* Least squares min |f - DF γ|₂ over the m columns of DF (n x m, column
- * stride n) by modified Gram-Schmidt into Q; γ out.  Columns that are
- * (numerically) dependent on the earlier ones get γ = 0. */
-static void anderson_gamma(hfdea_index n, int m, const double *DF, double *Q, const double *f,
-                           double *gamma) {
-  double R[ANDERSON_DEPTH][ANDERSON_DEPTH] = {{0}}, qf[ANDERSON_DEPTH] = {0};
-  int keep[ANDERSON_DEPTH];
-  for (int j = 0; j < m; j++) {
-    double *qj = Q + (size_t)j * (size_t)n;
-    memcpy(qj, DF + (size_t)j * (size_t)n, sizeof(double) * (size_t)n);
-    double norm0 = 0.0;
-    for (hfdea_index i = 0; i < n; i++) norm0 += qj[i] * qj[i];
-    for (int k = 0; k < j; k++) {
-      if (!keep[k]) continue;
-      const double *qk = Q + (size_t)k * (size_t)n;
-      double d = 0.0;
-      for (hfdea_index i = 0; i < n; i++) d += qk[i] * qj[i];
-      R[k][j] = d;
-      for (hfdea_index i = 0; i < n; i++) qj[i] -= d * qk[i];
-    }
-    double norm = 0.0;
-    for (hfdea_index i = 0; i < n; i++) norm += qj[i] * qj[i];
-    keep[j] = norm > ANDERSON_DEPENDENT * norm0 && norm > 0.0;
-    if (!keep[j]) continue;
-    norm = sqrt(norm);
-    R[j][j] = norm;
-    for (hfdea_index i = 0; i < n; i++) qj[i] /= norm;
-    double d = 0.0;
-    for (hfdea_index i = 0; i < n; i++) d += qj[i] * f[i];
-    qf[j] = d;
-  }
-  for (int j = m - 1; j >= 0; j--) {
-    gamma[j] = 0.0;
-    if (!keep[j]) continue;
-    double v = qf[j];
-    for (int k = j + 1; k < m; k++) v -= R[j][k] * gamma[k];
-    gamma[j] = v / R[j][j];
-  }
-}
-
-/* Modified Newton on the factors KLU holds, accelerated by Anderson mixing
- * (depth ANDERSON_DEPTH) of its steps f(x) = -J⁻¹ r(x): the stale Jacobian
- * alone contracts the error only linearly, and at a fraction of the cost of
- * a refactorization the mixing recovers most of a fresh Jacobian's rate.  No
- * line search: from a predicted start it is not needed, and any trouble
- * (an inverted element, a growing residual, the iteration limit) returns 0
- * with s->x undefined, and the caller starts over with KINSOL.  1 if the
- * residual met the tolerance; *fnorm, *iters: the final residual and the
- * iterations. */
-static int accelerated_solve(hfdea_static_solver *s, const double *x_start, double *fnorm,
-                             long *iters) {
+/* Modified Newton on the factors KLU holds: x -= J⁻¹ r(x) with the
+ * Jacobian of an earlier state.  From a predicted start its linear
+ * contraction needs 2-5 iterations to the tolerance, each a residual and a
+ * triangular solve, where a fresh Jacobian costs a refactorization (about
+ * ten such iterations).  Anderson mixing of the steps was tried: depths 2, 4
+ * and 6 gave the counts of none (fiber I's staircase), the stale Jacobian's
+ * error being broadband.  No line search: from a predicted start it is not
+ * needed, and any trouble (an inverted element, a growing residual, the
+ * iteration limit) returns 0 with s->x undefined, and the caller starts over
+ * with KINSOL.  1 if the residual met the tolerance; *fnorm, *iters: the
+ * final residual and the iterations. */
+static int kept_factors_solve(hfdea_static_solver *s, const double *x_start, double *fnorm,
+                              long *iters) {
   const hfdea_index n = s->model->n;
-  double *x = N_VGetArrayPointer(s->x), *f = N_VGetArrayPointer(s->dx);
-  memcpy(x, x_start, sizeof(double) * (size_t)n);
+  memcpy(N_VGetArrayPointer(s->x), x_start, sizeof(double) * (size_t)n);
   double best = INFINITY;
-  int m = 0, head = 0; /* stored differences, and the slot of the next one */
-  for (*iters = 0; *iters <= ANDERSON_MAX_ITERATIONS; (*iters)++) {
+  for (*iters = 0; *iters <= KEPT_FACTORS_MAX_ITERATIONS; (*iters)++) {
     const double fn = scaled_residual(s); /* r in s->r */
-    if (!(fn >= 0.0) || fn > ANDERSON_DIVERGENCE * best) return 0;
+    if (!(fn >= 0.0) || fn > KEPT_FACTORS_DIVERGENCE * best) return 0;
     *fnorm = fn;
     if (fn <= STATIC_FNORM_TOL) return 1;
     best = fmin(best, fn);
-    if (*iters == ANDERSON_MAX_ITERATIONS) return 0;
+    if (*iters == KEPT_FACTORS_MAX_ITERATIONS) return 0;
     if (SUNLinSolSolve(s->LS, s->J, s->dx, s->r, 0.0) != SUNLS_SUCCESS) return 0;
-    for (hfdea_index i = 0; i < n; i++) f[i] = -f[i];
-    double gamma[ANDERSON_DEPTH];
-    if (*iters > 0) {
-      double *dxk = s->aa_dx + (size_t)head * (size_t)n, *dfk = s->aa_df + (size_t)head * (size_t)n;
-      for (hfdea_index i = 0; i < n; i++) {
-        dxk[i] = x[i] - s->aa_x0[i];
-        dfk[i] = f[i] - s->aa_f0[i];
-      }
-      head = (head + 1) % ANDERSON_DEPTH;
-      if (m < ANDERSON_DEPTH) m++;
-      anderson_gamma(n, m, s->aa_df, s->aa_q, f, gamma);
-    }
-    memcpy(s->aa_x0, x, sizeof(double) * (size_t)n);
-    memcpy(s->aa_f0, f, sizeof(double) * (size_t)n);
-    for (hfdea_index i = 0; i < n; i++) x[i] += f[i];
-    for (int j = 0; j < m; j++) {
-      const double *dxj = s->aa_dx + (size_t)j * (size_t)n, *dfj = s->aa_df + (size_t)j * (size_t)n;
-      for (hfdea_index i = 0; i < n; i++) x[i] -= gamma[j] * (dxj[i] + dfj[i]);
-    }
+    N_VLinearSum(1.0, s->x, -1.0, s->dx, s->x);
   }
   return 0;
 }
@@ -306,20 +232,22 @@ int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
   flag = KIN_SUCCESS;
   if (!s->have_factors) {
     /* the first solve: factors of the Jacobian at the start */
+    const double t0 = hfdea_wall_clock();
     memcpy(N_VGetArrayPointer(s->x), x, sizeof(double) * (size_t)s->model->n);
     if (kin_jacobian(s->x, s->r, s->J, s, NULL, NULL) == 0 &&
         SUNLinSolSetup(s->LS, s->J) == SUNLS_SUCCESS)
       s->have_factors = 1;
+    s->stats.solve_seconds += hfdea_wall_clock() - t0;
   }
   if (s->have_factors) {
     const double t0 = hfdea_wall_clock();
-    converged = accelerated_solve(s, x, &fnorm, &iters);
+    converged = kept_factors_solve(s, x, &fnorm, &iters);
     s->stats.solve_seconds += hfdea_wall_clock() - t0;
     s->stats.newton_iterations += iters;
     s->stats.newton_iterations_total += iters;
-    s->stats.accelerated_iterations += iters;
+    s->stats.kept_factor_iterations += iters;
     s->stats.final_residual = fnorm;
-    if (converged && iters > ANDERSON_STALE_ITERATIONS && !s->polish_on) {
+    if (converged && iters > KEPT_FACTORS_STALE_ITERATIONS && !s->polish_on) {
       const double t1 = hfdea_wall_clock();
       if (kin_jacobian(s->x, s->r, s->J, s, NULL, NULL) == 0) SUNLinSolSetup(s->LS, s->J);
       s->stats.solve_seconds += hfdea_wall_clock() - t1;
@@ -371,11 +299,6 @@ void hfdea_static_solver_free(hfdea_static_solver **ps) {
   if (s->r) N_VDestroy(s->r);
   if (s->dx) N_VDestroy(s->dx);
   if (s->ctx) SUNContext_Free(&s->ctx);
-  free(s->aa_dx);
-  free(s->aa_df);
-  free(s->aa_q);
-  free(s->aa_x0);
-  free(s->aa_f0);
   free(s);
   *ps = NULL;
 }

@@ -1,6 +1,6 @@
 /* Static equilibrium of a model with the model's analytic sparse Jacobian
  * and KLU: the first solve factors the Jacobian at its start, and every
- * solve iterates on the kept factors (modified Newton, Anderson-accelerated);
+ * solve iterates on the kept factors (modified Newton);
  * where that fails, KINSOL's Newton with line search takes over from the
  * same start (modified, then exact). */
 #ifndef HFDEA_STATIC_SOLVER_H
@@ -20,9 +20,9 @@ typedef struct hfdea_static_stats {
                                final exact step                         */
   double final_residual;    /* max-norm of the residual at the end      */
   long polish_steps;        /* final corrections on the kept factors     */
-  long accelerated_iterations; /* of the Anderson-accelerated modified
-                               Newton on kept factors (cumulative; part
-                               of newton_iterations_total)               */
+  long kept_factor_iterations; /* of the modified Newton on the kept
+                               factors (cumulative; part of
+                               newton_iterations_total)                  */
   long exact_retries;       /* solves redone by exact Newton after the
                                modified Newton failed (cumulative)      */
   hfdea_klu_stats klu;      /* KLU analyses, factorizations, solves, times */
