@@ -4,11 +4,11 @@
  * For each mesh: the loaded 0 V equilibrium and the 250 V level (the static
  * study's reference and first level) are solved once, and the time per
  * Newton iteration of those solves as the static solver ran them (one
- * analysis and factorization, then accelerated iterations on the kept
+ * analysis and factorization, then modified Newton iterations on the kept
  * factors) is reported ("as run").  At that state the pieces of an iteration
  * are timed: residual, Jacobian (assembly), KLU refactorization on the kept
  * ordering and pivots, KLU solve; a full Newton iteration is all four, the
- * static solver's iteration (an "accelerated" one) the residual and the
+ * static solver's iteration (on kept factors) the residual and the
  * solve.  Each piece is repeated (--repeat, default 5) and the fastest kept.
  * Then a transient step (IDA + KLU, the DAE with velocities) is timed:
  * from that state the source rises to 500 V in 1 ms and holds, and the wall
@@ -227,7 +227,7 @@ int main(int argc, char **argv) {
   }
   hfdea_diagnostics_free(&diag);
   row rows[MAX_MESHES];
-  double nx[MAX_MESHES], full[MAX_MESHES], accel[MAX_MESHES], asmb[MAX_MESHES];
+  double nx[MAX_MESHES], full[MAX_MESHES], kept[MAX_MESHES], asmb[MAX_MESHES];
   double lin[MAX_MESHES], run[MAX_MESHES], nt[MAX_MESHES], step[MAX_MESHES];
   int nrow = 0, ntr = 0;
   printf("bench_scaling: static Newton iteration at %g V (pieces fastest of %d); transient "
@@ -235,7 +235,7 @@ int main(int argc, char **argv) {
          STATE_VOLTAGE, repeat, TRANSIENT_LEVEL, 1e3 * span);
   printf("%-8s %8s %10s %10s %9s %9s %9s %9s %9s %9s %5s %14s %8s %6s %9s\n", "mesh",
          "unknowns", "nnz(J)", "nnz(LU)", "residual", "Jacobian", "refactor", "solve", "full it",
-         "accel it", "asm%", "as run", "state", "steps", "per step");
+         "kept it", "asm%", "as run", "state", "steps", "per step");
   printf("%-8s %8s %10s %10s %9s %9s %9s %9s %9s %9s %5s %14s %8s %6s %9s\n", "RxA", "", "", "",
          "ms", "ms", "ms", "ms", "ms", "ms", "", "ms (it/J)", "", "", "ms");
   for (int k = 0; k < n_meshes; k++) {
@@ -248,7 +248,7 @@ int main(int argc, char **argv) {
     }
     nx[nrow] = (double)w->n;
     full[nrow] = w->t_res + w->t_jac + w->t_refactor + w->t_solve;
-    accel[nrow] = w->t_res + w->t_solve;
+    kept[nrow] = w->t_res + w->t_solve;
     asmb[nrow] = w->t_res + w->t_jac;
     lin[nrow] = w->t_refactor + w->t_solve;
     run[nrow] = w->t_as_run;
@@ -261,7 +261,7 @@ int main(int argc, char **argv) {
     printf("%-8s %8ld %10ld %10ld %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %4.0f%% %7.3f (%ld/%ld) "
            "%8ld %6ld %9.3f\n",
            mesh, w->n, w->nnz, w->nnz_lu, 1e3 * w->t_res, 1e3 * w->t_jac, 1e3 * w->t_refactor,
-           1e3 * w->t_solve, 1e3 * full[nrow], 1e3 * accel[nrow], 100.0 * asmb[nrow] / full[nrow],
+           1e3 * w->t_solve, 1e3 * full[nrow], 1e3 * kept[nrow], 100.0 * asmb[nrow] / full[nrow],
            1e3 * w->t_as_run, w->iterations, w->setups, w->n_state, w->steps, 1e3 * w->t_step);
     fflush(stdout);
     nrow++;
@@ -270,7 +270,7 @@ int main(int argc, char **argv) {
     printf("\nfitted exponents (cost ~ n^p, least squares on all rows):\n");
     printf("  full Newton iteration p = %.3f (assembly p = %.3f, KLU refactor + solve p = %.3f)\n",
            slope(nx, full, nrow), slope(nx, asmb, nrow), slope(nx, lin, nrow));
-    printf("  accelerated iteration (residual + solve) p = %.3f\n", slope(nx, accel, nrow));
+    printf("  kept-factor iteration (residual + solve) p = %.3f\n", slope(nx, kept, nrow));
     printf("  static iteration as run p = %.3f\n", slope(nx, run, nrow));
   }
   if (ntr >= 2) printf("  transient step as run (against the state size) p = %.3f\n",

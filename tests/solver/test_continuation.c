@@ -1,6 +1,6 @@
 /* The static staircase's continuation, as the static study runs it (no
  * polish): the voltage predictor (polynomials in V², potentials odd in V)
- * and the accelerated modified Newton on the factors of the first solve.
+ * and the modified Newton on the factors of the first solve.
  * What must hold:
  *   - the whole staircase (loaded reference, capacitance probe, 0 .. 2 kV in
  *     250 V) costs one KLU analysis and one factorization, no refactorization;
