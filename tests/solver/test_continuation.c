@@ -6,8 +6,8 @@
  *     250 V) costs one KLU analysis and one factorization, no refactorization;
  *   - the levels from 750 V to 2 kV (three or more earlier levels to
  *     extrapolate from) together need at most MAX_ITERATIONS: measured 23
- *     (long-fiber) and 23 (axisymmetric 4x8) with the predictor in V², 32 and
- *     30 with the same polynomials in V (4-7 per level);
+ *     (long-fiber) and 24 (axisymmetric 4x8) with the predictor in V², 33 and
+ *     28 with the same polynomials in V (4-7 per level);
  *   - the answers are those of the analytic long tube to the FEM's accuracy
  *     (relative 2e-3: the model error of κ = 1000 μ0), the 0 V level exactly
  *     the reference (strain 0) and the capacitance at 0 V continuous with
