@@ -213,53 +213,47 @@ void hfdea_point_kelvin_voigt(double eta, const double x[HFDEA_PT_NVAR],
   }
 }
 
-/* Cauchy radial and hoop stress of the long-tube point at reference radius
- * R (current r) with pressure 0, and field E0_R. */
-static int tube_point_stress(const hfdea_point_params *prm, double lambda_z, double R, double r,
-                             double E0R, double *srr, double *stt) {
-  const double x[HFDEA_PT_NVAR] = {[HFDEA_PT_FRR] = R / (lambda_z * r),
+/* At reference radius R of the long tube (stretch lambda_z, bore A now a,
+ * bore potential phi_in over ln(b/a) = lba): the Cauchy radial stress with
+ * pressure 0 (*srr) and the integrand of dσ_rr/dR = (σ_θθ - σ_rr)/r · dr/dR
+ * (*f).  A point that cannot be evaluated gives 0 for both. */
+static void tube_point(const hfdea_point_params *prm, double lambda_z, double A, double a,
+                       double phi_in, double lba, double R, double *srr, double *f) {
+  const double r = sqrt(a * a + (R * R - A * A) / lambda_z), drdR = R / (lambda_z * r);
+  const double x[HFDEA_PT_NVAR] = {[HFDEA_PT_FRR] = drdR,
                                    [HFDEA_PT_FZZ] = lambda_z,
                                    [HFDEA_PT_FTT] = r / R,
-                                   [HFDEA_PT_ER] = E0R};
+                                   [HFDEA_PT_ER] = phi_in * drdR / (r * lba)};
   hfdea_point_eval ev;
-  const int rc = hfdea_point_enthalpy(prm, x, 0.0, 0, &ev);
-  if (rc != HFDEA_OK) return rc;
-  /* σ = P Fᵀ / J, J = 1 on the incompressible tube */
+  *srr = *f = 0.0;
+  if (hfdea_point_enthalpy(prm, x, 0.0, 0, &ev) != HFDEA_OK) return;
+  /* σ = P Fᵀ / J */
   *srr = ev.dpsi[HFDEA_PT_FRR] * x[HFDEA_PT_FRR] / ev.J;
-  *stt = ev.dpsi[HFDEA_PT_FTT] * x[HFDEA_PT_FTT] / ev.J;
-  return HFDEA_OK;
+  const double stt = ev.dpsi[HFDEA_PT_FTT] * x[HFDEA_PT_FTT] / ev.J;
+  *f = (stt - *srr) / r * drdR;
 }
 
-/* Substeps of the radial integration between two given radii. */
+/* Simpson panels of the radial integration between two given radii. */
 enum { TUBE_SUBSTEPS = 8 };
 
 void hfdea_tube_pressures(const hfdea_point_params *prm, double lambda_z, double A, double a,
                           double B, double phi_in, int n, const double *R, double *p) {
   const double b = sqrt(a * a + (B * B - A * A) / lambda_z), lba = log(b / a);
-  /* the integrand of dσ_rr/dR = (σ_θθ - σ_rr) / r · dr/dR, dr/dR = R / (λz r) */
   double sigma = 0.0, R_prev = A; /* σ_rr(A) = 0: the open bore */
+  double srr, f_prev;
+  tube_point(prm, lambda_z, A, a, phi_in, lba, A, &srr, &f_prev);
   for (int i = 0; i < n; i++) {
     const double h = (R[i] - R_prev) / TUBE_SUBSTEPS;
-    for (int k = 0; k < TUBE_SUBSTEPS && h > 0.0; k++) {
-      /* Simpson on [R0, R0 + h] */
-      double f[3];
-      for (int q = 0; q < 3; q++) {
-        const double Rq = R_prev + (k + 0.5 * q) * h;
-        const double rq = sqrt(a * a + (Rq * Rq - A * A) / lambda_z);
-        const double E0R = phi_in * Rq / (lambda_z * rq * rq * lba);
-        double srr, stt;
-        f[q] = tube_point_stress(prm, lambda_z, Rq, rq, E0R, &srr, &stt) == HFDEA_OK
-                   ? (stt - srr) / rq * Rq / (lambda_z * rq)
-                   : 0.0;
+    if (h > 0.0)
+      for (int k = 0; k < TUBE_SUBSTEPS; k++) {
+        const double R0 = R_prev + k * h;
+        double f_mid, f_end, s_mid;
+        tube_point(prm, lambda_z, A, a, phi_in, lba, R0 + 0.5 * h, &s_mid, &f_mid);
+        tube_point(prm, lambda_z, A, a, phi_in, lba, R0 + h, &srr, &f_end);
+        sigma += h / 6.0 * (f_prev + 4.0 * f_mid + f_end);
+        f_prev = f_end;
       }
-      sigma += h / 6.0 * (f[0] + 4.0 * f[1] + f[2]);
-    }
     R_prev = R[i];
-    const double r = sqrt(a * a + (R[i] * R[i] - A * A) / lambda_z);
-    double srr = 0.0, stt;
-    if (tube_point_stress(prm, lambda_z, R[i], r, phi_in * R[i] / (lambda_z * r * r * lba), &srr,
-                          &stt) != HFDEA_OK)
-      srr = sigma;
-    p[i] = sigma - srr; /* σ_rr(p) = σ_rr(0) + p */
+    p[i] = sigma - srr; /* σ_rr(p) = σ_rr(0) + p; srr is the point's at R[i] */
   }
 }

@@ -231,7 +231,8 @@ static int tube_vector(const hfdea_equilibrium *e, const hfdea_control *c, doubl
  * start is close to the answer even with a single earlier state, and the
  * tube's own response to the new voltage comes exactly.  0 if not applicable
  * (then the level starts from the last state). */
-static int extrapolated_start(hfdea_equilibrium *e, const hfdea_control *c, double *xt) {
+static int extrapolated_start(const hfdea_equilibrium *e, const hfdea_control *c, int t_ok,
+                              double *xt) {
   if (!e->have_last || !voltage_only_change(c, &e->c_last)) return 0;
   const double *xs[1 + PREDICTOR_HISTORY] = {e->x}, *ts[1 + PREDICTOR_HISTORY] = {e->t_last};
   double vs[1 + PREDICTOR_HISTORY] = {e->v_last};
@@ -249,7 +250,7 @@ static int extrapolated_start(hfdea_equilibrium *e, const hfdea_control *c, doub
       wo[1 + PREDICTOR_HISTORY];
   const int ne = predictor_nodes(vs, n_states, V, 0, ie, se);
   const int no = predictor_nodes(vs, n_states, V, 1, io, so);
-  tube = tube && tube_vector(e, c, e->t_trial);
+  tube = tube && t_ok;
   if (!tube && ne < 2 && no < 1) return 0;
   /* no far extrapolation beyond the states' spread of s */
   double spread = 0.0;
@@ -282,8 +283,10 @@ static int extrapolated_start(hfdea_equilibrium *e, const hfdea_control *c, doub
  * large deformation away, so Newton needs a few iterations instead of a line
  * search, and its first Jacobian is already the loaded fiber's.  0 if not
  * applicable (then the solve starts from the reference state). */
-static int tube_start(const hfdea_equilibrium *e, const hfdea_control *c, double *xt) {
-  return !e->have_last && tube_vector(e, c, xt);
+static int tube_start(const hfdea_equilibrium *e, int t_ok, double *xt) {
+  if (e->have_last || !t_ok) return 0;
+  memcpy(xt, e->t_trial, sizeof(double) * (size_t)e->model->n);
+  return 1;
 }
 
 int hfdea_equilibrium_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_observables *o) {
@@ -292,7 +295,9 @@ int hfdea_equilibrium_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_
   HFDEA_CALL(m->ops->set_control(m, c));
   const size_t bytes = sizeof(double) * (size_t)m->n;
   int rc = HFDEA_ERR_SOLVER;
-  if (extrapolated_start(e, c, e->x_trial) || tube_start(e, c, e->x_trial)) {
+  /* the long tube under c, once per solve: the start, and kept with the state */
+  const int t_ok = tube_vector(e, c, e->t_trial);
+  if (extrapolated_start(e, c, t_ok, e->x_trial) || tube_start(e, t_ok, e->x_trial)) {
     e->x_trial[m->ve_index] = c->voltage / m->voltage_scale;
     rc = hfdea_static_solver_solve(e->solver, e->x_trial);
     if (rc == HFDEA_OK) rc = m->ops->observe(m, e->x_trial, o);
@@ -328,7 +333,10 @@ int hfdea_equilibrium_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_
     e->n_hist = 0;
   }
   memcpy(e->x, e->x_trial, bytes);
-  e->t_last_ok = tube_vector(e, c, e->t_last);
+  double *t = e->t_last;
+  e->t_last = e->t_trial;
+  e->t_trial = t;
+  e->t_last_ok = t_ok;
   e->v_last = c->voltage;
   e->c_last = *c;
   e->have_last = 1;

@@ -45,7 +45,12 @@ static void run_case(const char *label, hfdea_model_type model, double V) {
   double *xt = malloc(sizeof(double) * (size_t)m->n);
   hfdea_dynamics dyn;
   CHECK(xt && m->ops->tube_state && m->ops->dynamics(m, &dyn) == HFDEA_OK);
-  if (!xt || !m->ops->tube_state) return;
+  if (!xt || !m->ops->tube_state) {
+    free(xt);
+    hfdea_equilibrium_free(&ef);
+    hfdea_equilibrium_free(&ea);
+    return;
+  }
   m->ops->tube_state(m, oa.length / s.geometry.length, oa.inner_radius, V, xt);
   /* field by field: 0 displacement, 1 potential, 2 pressure */
   double diff[3] = {0}, size[3] = {0};
