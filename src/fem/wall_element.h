@@ -49,4 +49,24 @@ int hfdea_wall_element(const hfdea_point_params *prm, const hfdea_wall_qp qp[HFD
                        double body_force, const double ue[WALL_NLOC], double re[WALL_NLOC],
                        double *Ke);
 
+/* The wall's damping (model.h: bulk_damping_time, wall_damping_time). */
+typedef struct hfdea_wall_damping {
+  double tau_b;  /* s, bulk viscosity η_bulk / κ (0: none)        */
+  double tau_v;  /* s, Kelvin-Voigt viscosity η / μ0 (0: none)    */
+} hfdea_wall_damping;
+
+/* The element of the transient: the static residual with the viscous rate
+ * terms at (ue, ue_dot) — the Kelvin-Voigt stress in the momentum rows and
+ * κ τ_b J̇ in the pressure rows — and (Ke) its derivative ∂r/∂ue + cj ∂r/∂ue_dot,
+ * in one pass (the point state is shared).  Arguments as hfdea_wall_element,
+ * and
+ *   damp     in   the viscosities
+ *   ue_dot   in   element dof rates
+ *   cj       in   the rates' weight in Ke (IDA's α/h)
+ * Returns HFDEA_OK or HFDEA_RECOVERABLE_INVERTED (> 0). */
+int hfdea_wall_element_rate(const hfdea_point_params *prm, const hfdea_wall_qp qp[HFDEA_GAUSS_2D],
+                            double body_force, const hfdea_wall_damping *damp,
+                            const double ue[WALL_NLOC], const double ue_dot[WALL_NLOC],
+                            double cj, double re[WALL_NLOC], double *Ke);
+
 #endif

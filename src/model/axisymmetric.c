@@ -72,17 +72,32 @@ double hfdea_axi_bore_edge(double A, const double Z[3], const double ue[EDGE_NLO
   return G;
 }
 
+/* The element at (x, xdot): with the wall's viscous rate terms when xdot
+ * is given and the wall is damped (Ke: their derivative at cj), the static
+ * element otherwise. */
+static int element(axi_model *am, int e, const double *x, const double *xdot, double cj,
+                   double *Ke) {
+  gather(am->ldof[e], WALL_NLOC, x, am->ue);
+  const hfdea_wall_damping damp = {am->base.bulk_damping_time, am->base.wall_damping_time};
+  if (!xdot || (!(damp.tau_b > 0.0) && !(damp.tau_v > 0.0)))
+    return hfdea_wall_element(&am->prm, am->qp[e], am->body_force, am->ue, am->re, Ke);
+  double ue_dot[WALL_NLOC];
+  gather(am->ldof[e], WALL_NLOC, xdot, ue_dot);
+  return hfdea_wall_element_rate(&am->prm, am->qp[e], am->body_force, &damp, am->ue, ue_dot, cj,
+                                 am->re, Ke);
+}
+
 /* Free residual: element and edge sums without the rows' load or
- * replacement terms.  Also returns the clamp reaction (scaled). */
-static int assemble_free_residual(axi_model *am, const double *x, double *r, double *clamp,
-                                  double *bore_G) {
+ * replacement terms, with the rate terms at xdot (NULL: static).  Also
+ * returns the clamp reaction (scaled). */
+static int assemble_free_residual(axi_model *am, const double *x, const double *xdot, double *r,
+                                  double *clamp, double *bore_G) {
   const hfdea_mesh *mesh = am->mesh;
   memset(r, 0, sizeof(double) * (size_t)am->base.n);
   double reaction = 0.0;
   for (int e = 0; e < mesh->n_elements; e++) {
     const hfdea_index *ld = am->ldof[e];
-    gather(ld, WALL_NLOC, x, am->ue);
-    int rc = hfdea_wall_element(&am->prm, am->qp[e], am->body_force, am->ue, am->re, NULL);
+    int rc = element(am, e, x, xdot, 0.0, NULL);
     if (rc != HFDEA_OK) return rc;
     for (int i = 0; i < WALL_NLOC; i++) {
       if (ld[i] >= 0) r[ld[i]] += am->re[i];
@@ -104,10 +119,12 @@ static int assemble_free_residual(axi_model *am, const double *x, double *r, dou
   return HFDEA_OK;
 }
 
-static int axi_residual(hfdea_model *m, const double *x, double *r) {
+/* The residual r(x) (xdot NULL) or with the rate terms at xdot: the free
+ * sums, then the rows of w, V_e and P get their loads or replacements. */
+static int residual_at(hfdea_model *m, const double *x, const double *xdot, double *r) {
   axi_model *am = (axi_model *)m;
   double G;
-  int rc = assemble_free_residual(am, x, r, NULL, &G);
+  int rc = assemble_free_residual(am, x, xdot, r, NULL, &G);
   if (rc != HFDEA_OK) return rc;
   const hfdea_index w = m->w_index, ve = m->ve_index;
   r[w] = am->control.length_control ? x[w] - am->w_target
@@ -120,8 +137,17 @@ static int axi_residual(hfdea_model *m, const double *x, double *r) {
   return HFDEA_OK;
 }
 
-static int axi_jacobian(hfdea_model *m, const double *x, hfdea_index *colptr,
-                        hfdea_index *rowval, double *val) {
+static int axi_residual(hfdea_model *m, const double *x, double *r) {
+  return residual_at(m, x, NULL, r);
+}
+
+static int axi_rate_residual(hfdea_model *m, const double *x, const double *xdot, double *r) {
+  return residual_at(m, x, xdot, r);
+}
+
+/* The Jacobian ∂r/∂x (xdot NULL) or ∂r/∂x + cj ∂r/∂ẋ with the rate terms. */
+static int jacobian_at(hfdea_model *m, const double *x, const double *xdot, double cj,
+                       hfdea_index *colptr, hfdea_index *rowval, double *val) {
   axi_model *am = (axi_model *)m;
   const hfdea_mesh *mesh = am->mesh;
   const hfdea_csc_pattern *P = &am->pattern;
@@ -129,8 +155,7 @@ static int axi_jacobian(hfdea_model *m, const double *x, hfdea_index *colptr,
   memcpy(rowval, P->rowval, sizeof(hfdea_index) * (size_t)P->nnz);
   memset(val, 0, sizeof(double) * (size_t)P->nnz);
   for (int e = 0; e < mesh->n_elements; e++) {
-    gather(am->ldof[e], WALL_NLOC, x, am->ue);
-    int rc = hfdea_wall_element(&am->prm, am->qp[e], am->body_force, am->ue, am->re, am->Ke);
+    int rc = element(am, e, x, xdot, cj, am->Ke);
     if (rc != HFDEA_OK) return rc;
     const hfdea_index *slot = am->slot + (size_t)e * WALL_NLOC * WALL_NLOC;
     for (int k = 0; k < WALL_NLOC * WALL_NLOC; k++)
@@ -157,6 +182,16 @@ static int axi_jacobian(hfdea_model *m, const double *x, hfdea_index *colptr,
     val[am->ve_diag_slot] = 1.0;
   }
   return HFDEA_OK;
+}
+
+static int axi_jacobian(hfdea_model *m, const double *x, hfdea_index *colptr,
+                        hfdea_index *rowval, double *val) {
+  return jacobian_at(m, x, NULL, 0.0, colptr, rowval, val);
+}
+
+static int axi_rate_jacobian(hfdea_model *m, const double *x, const double *xdot, double cj,
+                             hfdea_index *colptr, hfdea_index *rowval, double *val) {
+  return jacobian_at(m, x, xdot, cj, colptr, rowval, val);
 }
 
 static int axi_set_control(hfdea_model *m, const hfdea_control *c) {
@@ -234,8 +269,6 @@ static int axi_dynamics(hfdea_model *m, hfdea_dynamics *d);
 static int axi_internal_relaxed(hfdea_model *m, const double *x, double *A);
 static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, double *r,
                              double *gA, double *jac);
-static int axi_rate_eval(hfdea_model *m, const double *x, const double *xdot, double *r,
-                         double *Jx, double *Jxdot);
 
 static int axi_energy(hfdea_model *m, const double *x, double *potential);
 static int axi_internal_energy(hfdea_model *m, const double *x, const double *A,
@@ -253,7 +286,8 @@ static const hfdea_model_ops axi_ops = {
     .dynamics = axi_dynamics,
     .internal_relaxed = axi_internal_relaxed,
     .internal_eval = axi_internal_eval,
-    .rate_eval = axi_rate_eval,
+    .rate_residual = axi_rate_residual,
+    .rate_jacobian = axi_rate_jacobian,
     .energy = axi_energy,
     .internal_energy = axi_internal_energy,
     .destroy = axi_destroy,
@@ -499,28 +533,6 @@ static void axi_ucols(const hfdea_wall_qp *q, hfdea_bcol B[AXI_NU]) {
   }
 }
 
-/* K = Bᵀ H B over the 18 displacement dofs of a point, for a point matrix H
- * (not necessarily symmetric) of which only the F rows and columns matter:
- * H B first (5 x 18), then Bᵀ (H B), with B's few coefficients per dof
- * written out (see the wall element) instead of looped over. */
-static void axi_btb_u(const hfdea_wall_qp *q, const double H[HFDEA_PT_NVAR][HFDEA_PT_NVAR],
-                      double K[AXI_NU][AXI_NU]) {
-  enum { NF = HFDEA_PT_FTT + 1 }; /* the five F variables come first */
-  double HB[NF][AXI_NU];
-  for (int v = 0; v < NF; v++)
-    for (int k = 0; k < 9; k++) {
-      HB[v][k] = H[v][HFDEA_PT_FRR] * q->dNdR[k] + H[v][HFDEA_PT_FRZ] * q->dNdZ[k] +
-                 H[v][HFDEA_PT_FTT] * q->NoR[k];
-      HB[v][9 + k] = H[v][HFDEA_PT_FZR] * q->dNdR[k] + H[v][HFDEA_PT_FZZ] * q->dNdZ[k];
-    }
-  for (int k = 0; k < 9; k++)
-    for (int j = 0; j < AXI_NU; j++) {
-      K[k][j] = q->dNdR[k] * HB[HFDEA_PT_FRR][j] + q->dNdZ[k] * HB[HFDEA_PT_FRZ][j] +
-                q->NoR[k] * HB[HFDEA_PT_FTT][j];
-      K[9 + k][j] = q->dNdR[k] * HB[HFDEA_PT_FZR][j] + q->dNdZ[k] * HB[HFDEA_PT_FZZ][j];
-    }
-}
-
 /* Internal-variable index of (element, Gauss point, branch, component). */
 static hfdea_index axi_aidx(const axi_model *am, int e, int g, int k, int c) {
   return (((hfdea_index)e * HFDEA_GAUSS_2D + g) * am->n_branches + k) * HFDEA_SYM4_N + c;
@@ -661,77 +673,6 @@ static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, d
     for (int i = 0; i < AXI_NU; i++) {
       const hfdea_index gi = am->ldof[e][axi_udof(i)];
       if (gi >= 0) r[gi] += r_u[i];
-    }
-  }
-  return HFDEA_OK;
-}
-
-/* ---- bulk viscosity: p rows gain τ_b J̇ (p = κ (J - 1 + τ_b J̇)) ---------- */
-
-static int axi_rate_eval(hfdea_model *m, const double *x, const double *xdot, double *r,
-                         double *Jx, double *Jxdot) {
-  axi_model *mm = (axi_model *)m;
-  const double tau_b = m->bulk_damping_time, tau_v = m->wall_damping_time;
-  if (!(tau_b > 0.0) && !(tau_v > 0.0)) return HFDEA_OK;
-  const size_t per = (size_t)WALL_NLOC * WALL_NLOC;
-  double ue_dot[WALL_NLOC];
-  for (int e = 0; e < mm->mesh->n_elements; e++) {
-    gather(mm->ldof[e], WALL_NLOC, x, mm->ue);
-    gather(mm->ldof[e], WALL_NLOC, xdot, ue_dot);
-    const hfdea_index *slot = mm->slot + (size_t)e * per;
-    for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
-      const hfdea_wall_qp *q = &mm->qp[e][g];
-      double pt[HFDEA_PT_NVAR], rate[HFDEA_PT_NVAR];
-      hfdea_wall_point_state(q, mm->ue, pt, NULL);
-      hfdea_wall_point_state(q, ue_dot, rate, NULL);
-      rate[HFDEA_PT_FRR] -= 1.0; /* Ḟ has no identity part */
-      rate[HFDEA_PT_FZZ] -= 1.0;
-      rate[HFDEA_PT_FTT] -= 1.0;
-      hfdea_bcol B[AXI_NU];
-      axi_ucols(q, B);
-      const double w = q->weight;
-      /* bulk viscosity in the pressure rows: p = κ (J - 1 + τ_b J̇) */
-      double Jdot, dJ[HFDEA_PT_NVAR], dJdot[HFDEA_PT_NVAR];
-      hfdea_point_jdot(pt, rate, &Jdot, dJ, dJdot);
-      for (int k = 0; k < HFDEA_Q1_NODES; k++) {
-        const hfdea_index row = mm->ldof[e][WALL_P + k];
-        if (row >= 0) r[row] += w * tau_b * q->Np[k] * Jdot;
-      }
-      /* Kelvin-Voigt viscosity in the momentum rows */
-      double P[HFDEA_PT_NVAR], dPdx[HFDEA_PT_NVAR][HFDEA_PT_NVAR], dPdxd[HFDEA_PT_NVAR][HFDEA_PT_NVAR];
-      hfdea_point_kelvin_voigt(tau_v, pt, rate, P, Jx ? dPdx : NULL, dPdxd);
-      for (int i = 0; i < AXI_NU; i++) {
-        const hfdea_index gi = mm->ldof[e][axi_udof(i)];
-        double s = 0;
-        for (int a = 0; a < B[i].n; a++) s += B[i].coef[a] * P[B[i].var[a]];
-        if (gi >= 0) r[gi] += w * s;
-      }
-      if (!Jx) continue;
-      for (int j = 0; j < AXI_NU; j++) {
-        double cx = 0, cxd = 0;
-        for (int a = 0; a < B[j].n; a++) {
-          cx += dJdot[B[j].var[a]] * B[j].coef[a];
-          cxd += dJ[B[j].var[a]] * B[j].coef[a];
-        }
-        for (int k = 0; k < HFDEA_Q1_NODES; k++) {
-          const hfdea_index sl = slot[(size_t)(WALL_P + k) * WALL_NLOC + axi_udof(j)];
-          if (sl < 0) continue;
-          Jx[sl] += w * tau_b * q->Np[k] * cx;
-          Jxdot[sl] += w * tau_b * q->Np[k] * cxd;
-        }
-      }
-      double Kx[AXI_NU][AXI_NU], Kxd[AXI_NU][AXI_NU];
-      axi_btb_u(q, dPdx, Kx);
-      axi_btb_u(q, dPdxd, Kxd);
-      for (int i = 0; i < AXI_NU; i++) {
-        const hfdea_index *srow = slot + (size_t)axi_udof(i) * WALL_NLOC;
-        for (int j = 0; j < AXI_NU; j++) {
-          const hfdea_index sl = srow[axi_udof(j)];
-          if (sl < 0) continue;
-          Jx[sl] += w * Kx[i][j];
-          Jxdot[sl] += w * Kxd[i][j];
-        }
-      }
     }
   }
   return HFDEA_OK;

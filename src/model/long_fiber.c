@@ -249,8 +249,9 @@ static int lf_dynamics(hfdea_model *m, hfdea_dynamics *d);
 static int lf_internal_relaxed(hfdea_model *m, const double *x, double *A);
 static int lf_internal_eval(hfdea_model *m, const double *x, const double *A, double *r,
                             double *gA, double *jac);
-static int lf_rate_eval(hfdea_model *m, const double *x, const double *xdot, double *r,
-                         double *Jx, double *Jxdot);
+static int lf_rate_residual(hfdea_model *m, const double *x, const double *xdot, double *r);
+static int lf_rate_jacobian(hfdea_model *m, const double *x, const double *xdot, double cj,
+                            hfdea_index *colptr, hfdea_index *rowval, double *val);
 
 static int lf_energy(hfdea_model *m, const double *x, double *potential);
 static int lf_internal_energy(hfdea_model *m, const double *x, const double *A,
@@ -267,7 +268,8 @@ static const hfdea_model_ops lf_ops = {
     .dynamics = lf_dynamics,
     .internal_relaxed = lf_internal_relaxed,
     .internal_eval = lf_internal_eval,
-    .rate_eval = lf_rate_eval,
+    .rate_residual = lf_rate_residual,
+    .rate_jacobian = lf_rate_jacobian,
     .energy = lf_energy,
     .internal_energy = lf_internal_energy,
     .destroy = lf_destroy,
@@ -565,8 +567,10 @@ static int lf_internal_eval(hfdea_model *m, const double *x, const double *A, do
 
 /* ---- bulk viscosity: p rows gain τ_b J̇ ------------------------------------ */
 
-static int lf_rate_eval(hfdea_model *m, const double *x, const double *xdot, double *r,
-                         double *Jx, double *Jxdot) {
+/* r += the rate terms at (x, ẋ); J (NULL: skip) += their ∂/∂x + cj ∂/∂ẋ on
+ * the static pattern. */
+static int lf_rate_terms(hfdea_model *m, const double *x, const double *xdot, double cj,
+                         double *r, double *J) {
   lf_model *mm = (lf_model *)m;
   const double tau_b = m->bulk_damping_time, tau_v = m->wall_damping_time;
   if (!(tau_b > 0.0) && !(tau_v > 0.0)) return HFDEA_OK;
@@ -596,14 +600,14 @@ static int lf_rate_eval(hfdea_model *m, const double *x, const double *xdot, dou
       }
       /* Kelvin-Voigt viscosity in the momentum rows */
       double P[HFDEA_PT_NVAR], dPdx[HFDEA_PT_NVAR][HFDEA_PT_NVAR], dPdxd[HFDEA_PT_NVAR][HFDEA_PT_NVAR];
-      hfdea_point_kelvin_voigt(tau_v, pt, rate, P, Jx ? dPdx : NULL, dPdxd);
+      hfdea_point_kelvin_voigt(tau_v, pt, rate, P, J ? dPdx : NULL, dPdxd);
       for (int i = 0; i < LF_NU; i++) {
         const hfdea_index gi = mm->ldof[e][lf_udof(i)];
         double s = 0;
         for (int a = 0; a < B[i].n; a++) s += B[i].coef[a] * P[B[i].var[a]];
         if (gi >= 0) r[gi] += w * s;
       }
-      if (!Jx) continue;
+      if (!J) continue;
       for (int j = 0; j < LF_NU; j++) {
         double cx = 0, cxd = 0;
         for (int a = 0; a < B[j].n; a++) {
@@ -613,8 +617,7 @@ static int lf_rate_eval(hfdea_model *m, const double *x, const double *xdot, dou
         for (int k = 0; k < 2; k++) {
           const hfdea_index sl = slot[(size_t)(RAD_P + k) * RAD_NLOC + lf_udof(j)];
           if (sl < 0) continue;
-          Jx[sl] += w * tau_b * q->Np[k] * cx;
-          Jxdot[sl] += w * tau_b * q->Np[k] * cxd;
+          J[sl] += w * tau_b * q->Np[k] * (cx + cj * cxd);
         }
         for (int i = 0; i < LF_NU; i++) {
           const hfdea_index sl = slot[(size_t)lf_udof(i) * RAD_NLOC + lf_udof(j)];
@@ -626,8 +629,7 @@ static int lf_rate_eval(hfdea_model *m, const double *x, const double *xdot, dou
               hx += cc * dPdx[B[i].var[a]][B[j].var[b]];
               hxd += cc * dPdxd[B[i].var[a]][B[j].var[b]];
             }
-          Jx[sl] += w * hx;
-          Jxdot[sl] += w * hxd;
+          J[sl] += w * (hx + cj * hxd);
         }
       }
     }
@@ -656,6 +658,19 @@ static int lf_internal_energy(hfdea_model *m, const double *x, const double *A,
   *stored = scale * e2[0];
   *dissipation = scale * e2[1];
   return HFDEA_OK;
+}
+
+static int lf_rate_residual(hfdea_model *m, const double *x, const double *xdot, double *r) {
+  const int rc = lf_residual(m, x, r); /* > 0: an inverted element, passed on */
+  return rc != HFDEA_OK ? rc : lf_rate_terms(m, x, xdot, 0.0, r, NULL);
+}
+
+static int lf_rate_jacobian(hfdea_model *m, const double *x, const double *xdot, double cj,
+                            hfdea_index *colptr, hfdea_index *rowval, double *val) {
+  lf_model *lm = (lf_model *)m;
+  const int rc = lf_jacobian(m, x, colptr, rowval, val);
+  /* the residual part is not needed: the work array takes it */
+  return rc != HFDEA_OK ? rc : lf_rate_terms(m, x, xdot, cj, lm->work_residual, val);
 }
 
 /* ---- the potential whose gradient is the residual ------------------------- */

@@ -102,11 +102,15 @@ typedef struct hfdea_model_ops {
    * dissipates (both 0 without branches).  > 0 return: inverted element. */
   int (*internal_energy)(hfdea_model *m, const double *x, const double *A, double *stored,
                          double *dissipation);
-  /* Rate terms (the wall's bulk viscosity, in the pressure rows) at (x, ẋ):
-   * r += their residual (n); Jx, Jxdot += their derivatives by x and ẋ as
-   * values on the static Jacobian pattern (nnz; NULL: skip). */
-  int (*rate_eval)(hfdea_model *m, const double *x, const double *xdot, double *r, double *Jx,
-                   double *Jxdot);
+  /* The transient's static rows: the residual with the wall's viscous rate
+   * terms at (x, ẋ) (the Kelvin-Voigt stress in the momentum rows, the bulk
+   * viscosity κ τ_b J̇ in the pressure rows), rows' loads and replacements as
+   * in residual.  > 0 return: inverted element. */
+  int (*rate_residual)(hfdea_model *m, const double *x, const double *xdot, double *r);
+  /* Its iteration matrix ∂r/∂x + cj ∂r/∂ẋ on the static pattern (writes
+   * colptr, rowval and values as jacobian). */
+  int (*rate_jacobian)(hfdea_model *m, const double *x, const double *xdot, double cj,
+                       hfdea_index *colptr, hfdea_index *rowval, double *values);
   /* The potential Π(x) whose gradient is the static residual (mass and
    * voltage control): strain energy, -(ε/2)|E|² enthalpy, weights; in J. */
   int (*energy)(hfdea_model *m, const double *x, double *potential);

@@ -203,13 +203,11 @@ int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
     tr->s_colptr = malloc(sizeof(hfdea_index) * (size_t)(m->n + 1));
     tr->s_rowval = malloc(sizeof(hfdea_index) * (size_t)m->nnz);
     tr->s_val = malloc(sizeof(double) * (size_t)m->nnz);
-    tr->rate_x = malloc(sizeof(double) * (size_t)m->nnz);
-    tr->rate_xdot = malloc(sizeof(double) * (size_t)m->nnz);
     tr->internal_val = malloc(sizeof(double) * (size_t)(tr->dyn.n_internal_pairs + 1));
     tr->r_static = malloc(sizeof(double) * (size_t)m->n);
     tr->gA = malloc(sizeof(double) * (size_t)(tr->na + 1));
     tr->x_work = malloc(sizeof(double) * (size_t)tr->N);
-    if (!tr->s_colptr || !tr->s_rowval || !tr->s_val || !tr->rate_x || !tr->rate_xdot || !tr->internal_val || !tr->r_static ||
+    if (!tr->s_colptr || !tr->s_rowval || !tr->s_val || !tr->internal_val || !tr->r_static ||
         !tr->gA || !tr->x_work)
       rc = hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "work arrays");
   }
@@ -485,8 +483,6 @@ void hfdea_transient_free(hfdea_transient **ptr) {
   free(tr->s_colptr);
   free(tr->s_rowval);
   free(tr->s_val);
-  free(tr->rate_x);
-  free(tr->rate_xdot);
   free(tr->internal_val);
   free(tr->r_static);
   free(tr->gA);

@@ -72,10 +72,9 @@ int hfdea_tr_residual(double t, N_Vector yy, N_Vector ypv, N_Vector rr, void *us
   hfdea_model *m = tr->model;
   const hfdea_control c = hfdea_tr_control_at(tr, t, y);
   m->ops->set_control(m, &c);
-  int rc = m->ops->residual(m, y, tr->r_static);
+  int rc = m->ops->rate_residual(m, y, yp, tr->r_static);
   if (rc == HFDEA_OK && tr->na)
     rc = m->ops->internal_eval(m, y, y + tr->n + tr->nv, tr->r_static, tr->gA, NULL);
-  if (rc == HFDEA_OK) rc = m->ops->rate_eval(m, y, yp, tr->r_static, NULL, NULL);
   if (rc != HFDEA_OK) {
     tr->residual_seconds += hfdea_wall_clock() - t0;
     return rc > 0 ? 1 : -1;
@@ -108,30 +107,26 @@ int hfdea_tr_residual(double t, N_Vector yy, N_Vector ypv, N_Vector rr, void *us
   return 0;
 }
 
-/* The model's Jacobian pieces at (t, y, ẏ): the static Jacobian, the
- * internal variables' pairs and the rate terms' derivatives.  Returns 0, or
- * the IDA convention (> 0 recoverable, < 0 not) on failure. */
-static int jacobian_pieces(hfdea_transient *tr, double t, const double *y, const double *yp) {
+/* The model's Jacobian pieces at (t, y, ẏ, cj): the static rows' matrix
+ * with the rate terms at cj, and the internal variables' pairs.  Returns 0,
+ * or the IDA convention (> 0 recoverable, < 0 not) on failure. */
+static int jacobian_pieces(hfdea_transient *tr, double t, double cj, const double *y,
+                           const double *yp) {
   hfdea_model *m = tr->model;
   const hfdea_control c = hfdea_tr_control_at(tr, t, y);
   m->ops->set_control(m, &c);
-  int rc = m->ops->jacobian(m, y, tr->s_colptr, tr->s_rowval, tr->s_val);
+  int rc = m->ops->rate_jacobian(m, y, yp, cj, tr->s_colptr, tr->s_rowval, tr->s_val);
   if (rc == HFDEA_OK && tr->na)
     rc = m->ops->internal_eval(m, y, y + tr->n + tr->nv, tr->r_static, tr->gA, tr->internal_val);
-  if (rc == HFDEA_OK) {
-    memset(tr->rate_x, 0, sizeof(double) * (size_t)tr->s_nnz);
-    memset(tr->rate_xdot, 0, sizeof(double) * (size_t)tr->s_nnz);
-    rc = m->ops->rate_eval(m, y, yp, tr->r_static, tr->rate_x, tr->rate_xdot);
-  }
   return rc == HFDEA_OK ? 0 : rc > 0 ? 1 : -1;
 }
 
-/* Values common to both matrices: the static, internal and rate pieces,
- * the internal variables' cj and the circuit's row. */
+/* Values common to both matrices: the static rows with their rate terms,
+ * the internal pieces, the internal variables' cj and the circuit's row. */
 static void add_common(const hfdea_transient *tr, const hfdea_slot_map *s, double cj,
                        double *val) {
   for (hfdea_index k = 0; k < tr->s_nnz; k++)
-    val[s->static_slot[k]] += tr->s_val[k] + tr->rate_x[k] + cj * tr->rate_xdot[k];
+    val[s->static_slot[k]] += tr->s_val[k];
   for (hfdea_index k = 0; k < tr->dyn.n_internal_pairs; k++)
     if (s->internal_slot[k] >= 0) val[s->internal_slot[k]] += tr->internal_val[k];
   for (hfdea_index k = 0; k < tr->na; k++) val[s->a_diag[k]] += cj;
@@ -159,7 +154,7 @@ int hfdea_tr_full_jacobian(double t, double cj, N_Vector yy, N_Vector ypv, N_Vec
   const double t0 = hfdea_wall_clock();
   const hfdea_slot_map *s = &tr->full;
   double *val = reset_matrix(Jm, &s->pattern);
-  const int rc = jacobian_pieces(tr, t, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv));
+  const int rc = jacobian_pieces(tr, t, cj, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv));
   if (rc == 0) {
     add_common(tr, s, cj, val);
     for (hfdea_index k = 0; k < tr->nv; k++) {
@@ -182,7 +177,7 @@ int hfdea_tr_condensed_jacobian(double t, double cj, N_Vector yy, N_Vector ypv, 
   const double t0 = hfdea_wall_clock();
   const hfdea_slot_map *s = &tr->cond;
   double *val = reset_matrix(Jm, &s->pattern);
-  const int rc = jacobian_pieces(tr, t, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv));
+  const int rc = jacobian_pieces(tr, t, cj, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv));
   if (rc == 0) {
     add_common(tr, s, cj, val);
     /* the eliminated velocities: cj (cj M + C) on the momentum rows */

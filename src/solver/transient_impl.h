@@ -40,8 +40,7 @@ struct hfdea_transient {
   double charge_scale;          /* C per unit q̂: 2π ε V_ref H                  */
   /* the model's Jacobian pieces at the last evaluation (transient_dae.c) */
   hfdea_index s_nnz, *s_colptr, *s_rowval;  /* static Jacobian scratch        */
-  double *s_val;
-  double *rate_x, *rate_xdot;   /* s_nnz: bulk-viscosity derivatives        */
+  double *s_val;                /* with the rate terms at the matrix's cj      */
   double *internal_val;         /* n_internal_pairs                            */
   /* the full iteration matrix on y (linearization, Jacobian check), built on
    * first use: its pattern and the slot of every piece */
