@@ -660,17 +660,27 @@ static int lf_internal_energy(hfdea_model *m, const double *x, const double *A,
   return HFDEA_OK;
 }
 
+/* The rate terms add to the w row (its dof is a displacement): under
+ * length control that row stays the replacement w - target. */
 static int lf_rate_residual(hfdea_model *m, const double *x, const double *xdot, double *r) {
-  const int rc = lf_residual(m, x, r); /* > 0: an inverted element, passed on */
-  return rc != HFDEA_OK ? rc : lf_rate_terms(m, x, xdot, 0.0, r, NULL);
+  lf_model *lm = (lf_model *)m;
+  int rc = lf_residual(m, x, r); /* > 0: an inverted element, passed on */
+  if (rc == HFDEA_OK) rc = lf_rate_terms(m, x, xdot, 0.0, r, NULL);
+  if (rc == HFDEA_OK && lm->control.length_control) r[m->w_index] = x[m->w_index] - lm->w_target;
+  return rc;
 }
 
 static int lf_rate_jacobian(hfdea_model *m, const double *x, const double *xdot, double cj,
                             hfdea_index *colptr, hfdea_index *rowval, double *val) {
   lf_model *lm = (lf_model *)m;
-  const int rc = lf_jacobian(m, x, colptr, rowval, val);
+  int rc = lf_jacobian(m, x, colptr, rowval, val);
   /* the residual part is not needed: the work array takes it */
-  return rc != HFDEA_OK ? rc : lf_rate_terms(m, x, xdot, cj, lm->work_residual, val);
+  if (rc == HFDEA_OK) rc = lf_rate_terms(m, x, xdot, cj, lm->work_residual, val);
+  if (rc == HFDEA_OK && lm->control.length_control) {
+    for (hfdea_index k = 0; k < lm->n_w_row_slots; k++) val[lm->w_row_slots[k]] = 0.0;
+    val[lm->w_diag_slot] = 1.0;
+  }
+  return rc;
 }
 
 /* ---- the potential whose gradient is the residual ------------------------- */
