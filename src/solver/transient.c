@@ -41,8 +41,12 @@
  * still converges them on this scale: a millisecond scale made the error
  * test, and a much looser one Newton, chase the microsecond modes' noise. */
 #define WALL_VELOCITY_TIME_SCALE 1e-6
-/* Relative step of the directional derivative that gives the current (1). */
-#define CURRENT_FD_STEP 1e-6
+/* Relative step of the forward difference that gives the current (1): the
+ * largest unknown moves by this fraction.  √ε balances the difference's
+ * truncation (~ the step, relative) against round-off in the charge (~ ε
+ * over the step): both ~1e-8 of the current, far below the integration's
+ * error in it (~1e-4). */
+#define CURRENT_FD_STEP 1e-8
 enum { IDA_MAX_STEPS = 1000000 };
 /* IDA is called for at most this many steps at a time, so that a stalled
  * integration is seen long before IDA_MAX_STEPS: continuing a call that ran
@@ -370,7 +374,8 @@ int hfdea_transient_observe(hfdea_transient *tr, hfdea_transient_observables *ou
     out->current = (yp[tr->q_index] + tr->prm.leakage_rate * y[tr->q_index]) * tr->charge_scale;
     return HFDEA_OK;
   }
-  /* dq/dt = ∇q · ẋ by a central directional difference */
+  /* dq/dt = ∇q · ẋ by a forward directional difference from the state's own
+   * charge: one more charge per history row instead of two */
   double norm = 0.0, xnorm = 0.0;
   for (hfdea_index i = 0; i < tr->n; i++) {
     norm = fmax(norm, fabs(yp[i]));
@@ -379,12 +384,10 @@ int hfdea_transient_observe(hfdea_transient *tr, hfdea_transient_observables *ou
   double dqdt = 0.0;
   if (norm > 0.0) {
     const double h = CURRENT_FD_STEP * fmax(1.0, xnorm) / norm;
-    double qp, qm;
+    double qp;
     for (hfdea_index i = 0; i < tr->n; i++) tr->x_work[i] = y[i] + h * yp[i];
     HFDEA_CALL(charge_of(m, tr->x_work, &qp));
-    for (hfdea_index i = 0; i < tr->n; i++) tr->x_work[i] = y[i] - h * yp[i];
-    HFDEA_CALL(charge_of(m, tr->x_work, &qm));
-    dqdt = (qp - qm) / (2.0 * h);
+    dqdt = (qp - out->o.charge) / h;
   }
   out->current = dqdt + tr->prm.leakage_rate * out->o.charge;
   return HFDEA_OK;
