@@ -209,14 +209,30 @@ static int kept_factors_solve(hfdea_static_solver *s, const double *x_start, dou
                               long *iters) {
   const hfdea_index n = s->model->n;
   memcpy(N_VGetArrayPointer(s->x), x_start, sizeof(double) * (size_t)n);
-  double best = INFINITY;
+  double best = INFINITY, prev = INFINITY;
+  int refreshed = 0;
   for (*iters = 0; *iters <= KEPT_FACTORS_MAX_ITERATIONS; (*iters)++) {
     const double fn = scaled_residual(s); /* r in s->r */
-    if (!(fn >= 0.0) || fn > KEPT_FACTORS_DIVERGENCE * best) return 0;
+    if (!(fn >= 0.0)) return 0;
+    const int diverging = fn > KEPT_FACTORS_DIVERGENCE * best;
+    if (diverging && refreshed) return 0;
     *fnorm = fn;
     if (fn <= STATIC_FNORM_TOL) return 1;
     best = fmin(best, fn);
     if (*iters == KEPT_FACTORS_MAX_ITERATIONS) return 0;
+    /* a growing residual, or a contraction too slow to reach the tolerance
+     * in a fresh Jacobian's worth of iterations (factors of another state
+     * or another control, a poor start): refactor here, once, and go on */
+    const double rho = fn / prev;
+    if (!refreshed && (diverging || (*iters >= 2 && (!(rho < 1.0) ||
+                       log(STATIC_FNORM_TOL / fn) / log(rho) > KEPT_FACTORS_STALE_ITERATIONS)))) {
+      refreshed = 1;
+      if (kin_jacobian(s->x, s->r, s->J, s, NULL, NULL) != 0 ||
+          SUNLinSolSetup(s->LS, s->J) != SUNLS_SUCCESS || scaled_residual(s) < 0.0)
+        return 0;
+      s->stats.kept_factor_refreshes++;
+    }
+    prev = fn;
     if (SUNLinSolSolve(s->LS, s->J, s->dx, s->r, 0.0) != SUNLS_SUCCESS) return 0;
     N_VLinearSum(1.0, s->x, -1.0, s->dx, s->x);
   }

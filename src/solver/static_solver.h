@@ -23,6 +23,8 @@ typedef struct hfdea_static_stats {
   long kept_factor_iterations; /* of the modified Newton on the kept
                                factors (cumulative; part of
                                newton_iterations_total)                  */
+  long kept_factor_refreshes; /* fresh factors inside the modified Newton,
+                               its contraction being too slow (cumulative) */
   long exact_retries;       /* solves redone by exact Newton after the
                                modified Newton failed (cumulative)      */
   hfdea_klu_stats klu;      /* KLU analyses, factorizations, solves, times */
