@@ -12,6 +12,16 @@ same problem that hfdea solves (../shared/design/physics.md):
 * the loaded 0 V state, then 0 .. 2 kV in 250 V steps, each level's Newton
   starting from the previous level; exact Newton (UFL derivative), LU.
 
+With --held LAMBDA (the issue-16 cases, bench/peer/run_held.sh) the bottom cap
+is instead held at the prestretch LAMBDA (every bottom u_z = (1 - LAMBDA) L0,
+one Newton solve from the reference state with backtracking, as hfdea's
+loaded reference), and the levels run at that length; --ends clamped fixes u_r
+at both ends, --coverage C0 C1 grounds the outer surface only for C0 L0 <= Z
+<= C1 L0 (hfdea's outer_coverage: the same Q2 nodes), --eps-r and --kappa set
+the permittivity and the bulk modulus (in units of mu0).  It then prints the
+hold force on the bottom cap at 0 V and at the top level (the sum of the
+residual's bottom u_z rows, as hfdea's hold_force_N) and the blocked force.
+
 The rigid cap is a multi-point constraint, which dolfinx 0.5 has no built-in
 for: the reduced system is T^T K T, T the 0/1 matrix that maps the free unknowns
 and w to all dofs (PETSc MatPtAP, symbolic product reused), so the unknowns are
@@ -20,6 +30,7 @@ modulus mu0, potential H sqrt(mu0/eps)), as in hfdea.
 
 Prints one line per run, `key=value` pairs, for bench/peer/compare.py.
 Usage: /usr/bin/python3 fenicsx_fiber.py NR NZ [--lu mumps|klu|superlu|umfpack|petsc]
+           [--held LAMBDA [--ends sliding|clamped] [--coverage C0 C1] [--eps-r E] [--kappa K]]
 """
 import argparse
 import sys
@@ -39,7 +50,6 @@ A, B, L0 = 142e-6, 235e-6, 20e-3          # m
 C10, C01 = 64.5e3, 17.3e3                 # Pa
 KAPPA = 163.6e6                           # Pa
 RHO, GRAV, MASS = 1000.0, 9.81, 0.6e-3    # kg/m^3, m/s^2, kg
-EPS = 2.8 * 8.8541878128e-12              # F/m
 LEVELS = [250.0 * k for k in range(9)]    # V
 FNORM_TOL = 1e-10                         # max-norm of the scaled residual
 MAX_NEWTON = 60
@@ -48,7 +58,16 @@ ap = argparse.ArgumentParser()
 ap.add_argument("nr", type=int)
 ap.add_argument("nz", type=int)
 ap.add_argument("--lu", default="mumps")
+ap.add_argument("--held", type=float, default=0.0)
+ap.add_argument("--ends", default="sliding", choices=("sliding", "clamped"))
+ap.add_argument("--coverage", type=float, nargs=2, default=(0.0, 1.0))
+ap.add_argument("--eps-r", type=float, default=2.8)
+ap.add_argument("--kappa", type=float, default=0.0)
 args = ap.parse_args()
+EPS = args.eps_r * 8.8541878128e-12
+if args.kappa > 0.0:
+    KAPPA = args.kappa * 2.0 * (C10 + C01)
+COVERAGE_TOL = 1e-9                       # relative: hfdea's node selection
 
 t_setup0 = time.perf_counter()
 H = B - A
@@ -100,18 +119,29 @@ outer = facets(lambda x: np.isclose(x[0], B / H))
 uz_top = fem.locate_dofs_topological(W.sub(0).sub(1), fdim, top)
 uz_bot = fem.locate_dofs_topological(W.sub(0).sub(1), fdim, bottom)
 phi_in = fem.locate_dofs_topological(W.sub(2), fdim, inner)
-phi_out = fem.locate_dofs_topological(W.sub(2), fdim, outer)
+c0, c1 = args.coverage[0] * L0 / H, args.coverage[1] * L0 / H
+ctol = COVERAGE_TOL * L0 / H
+phi_out = fem.locate_dofs_geometrical(
+    (W.sub(2), W.sub(2).collapse()[0]),
+    lambda x: np.isclose(x[0], B / H) & (x[1] >= c0 - ctol) & (x[1] <= c1 + ctol))[0]
 n_full = W.dofmap.index_map.size_local * W.dofmap.index_map_bs
 fixed = np.zeros(n_full, dtype=bool)
 fixed[uz_top] = fixed[phi_in] = fixed[phi_out] = True
+ur_clamped = np.zeros(0, dtype=np.int32)
+if args.ends == "clamped":
+    ur_clamped = np.concatenate([fem.locate_dofs_topological(W.sub(0).sub(0), fdim, top),
+                                 fem.locate_dofs_topological(W.sub(0).sub(0), fdim, bottom)])
+    fixed[ur_clamped] = True
 tied = np.zeros(n_full, dtype=bool)
 tied[uz_bot] = True
 free = np.flatnonzero(~fixed & ~tied)
-n_red = free.size + 1                     # + w
+held = args.held > 0.0                    # w prescribed: not an unknown
+n_red = free.size + (0 if held else 1)    # + w
 w_col = n_red - 1
 # T: n_full x n_red, T[free[k], k] = 1, T[bottom u_z, w] = 1
-rows = np.concatenate([free, uz_bot]).astype(PETSc.IntType)
-cols = np.concatenate([np.arange(free.size), np.full(uz_bot.size, w_col)]).astype(PETSc.IntType)
+rows = np.concatenate([free, [] if held else uz_bot]).astype(PETSc.IntType)
+cols = np.concatenate([np.arange(free.size),
+                       [] if held else np.full(uz_bot.size, w_col)]).astype(PETSc.IntType)
 order = np.argsort(rows)
 rows, cols = rows[order], cols[order]
 indptr = np.zeros(n_full + 1, dtype=PETSc.IntType)
@@ -141,7 +171,8 @@ def residual_reduced():
         loc.set(0.0)
     assemble_vector(rvec, res_c)
     T.multTranspose(rvec, r_red)
-    r_red.setValue(w_col, r_red.getValue(w_col) + F_mass)
+    if not held:
+        r_red.setValue(w_col, r_red.getValue(w_col) + F_mass)
     r_red.assemble()
     stats["assembly"] += time.perf_counter() - t0
     return r_red.norm(PETSc.NormType.INFINITY)
@@ -174,8 +205,11 @@ def newton(label):
         step, f_new = 1.0, np.inf
         while step > 1e-4:
             xa[:] = x_old
-            xa[free] -= step * d[:-1]
-            xa[uz_bot] -= step * d[-1]
+            if held:
+                xa[free] -= step * d
+            else:
+                xa[free] -= step * d[:-1]
+                xa[uz_bot] -= step * d[-1]
             try:
                 f_new = residual_reduced()
             except Exception:
@@ -206,18 +240,41 @@ def set_voltage(V):
     xa[phi_in] = V / V0
     xa[phi_out] = 0.0
 
+def hold_force():
+    """Force on the bottom cap (N): the free residual's bottom u_z rows, as
+    hfdea's hold_force_N (2*pi mu0 H^2 per unit of the scaled residual)."""
+    with rvec.localForm() as loc:
+        loc.set(0.0)
+    assemble_vector(rvec, res_c)
+    return -float(np.sum(rvec.getArray()[uz_bot])) * 2.0 * np.pi * MU0 * H * H
+
 t_solve0 = time.perf_counter()
 set_voltage(0.0)
+if held:
+    # start from the uniform incompressible stretch (u_z = (lambda - 1)(Z - L0),
+    # u_r = R (lambda^-1/2 - 1)), as hfdea starts from the long tube
+    lam = args.held
+    for sub, f in ((0, lambda x: x[0] * (lam ** -0.5 - 1.0)),
+                   (1, lambda x: (lam - 1.0) * (x[1] - L0 / H))):
+        Vs, dofs = W.sub(0).sub(sub).collapse()
+        g = fem.Function(Vs)
+        g.interpolate(f)
+        sol.x.array[np.asarray(dofs)] = g.x.array
+    sol.x.array[uz_bot] = (1.0 - lam) * L0 / H
+    sol.x.array[ur_clamped] = 0.0         # clamped: the ends keep their radius
 per_level = [newton("reference")]
 l0, a0, b0 = probe()
+f0 = hold_force() if held else 0.0
 for V in LEVELS[1:]:
     set_voltage(V)
     per_level.append(newton("%g V" % V))
 t_solve = time.perf_counter() - t_solve0
 l, a, b = probe()
+f1 = hold_force() if held else 0.0
 print("code=fenicsx mesh=%dx%d dofs=%d newton=%d per_level=%s setup_s=%.4f jit_s=%.4f "
       "import_s=%.4f solve_s=%.4f assembly_s=%.4f lu_s=%.4f lu=%s axial=%.10e inner=%.10e "
-      "outer=%.10e" % (args.nr, args.nz, n_red, stats["newton"], ",".join(map(str, per_level)),
-                       t_setup, t_jit, t_import, t_solve, stats["assembly"], stats["lu"], args.lu,
-                       l / l0 - 1, a / a0 - 1, b / b0 - 1))
+      "outer=%.10e hold0=%.10e blocked=%.10e" % (
+          args.nr, args.nz, n_red, stats["newton"], ",".join(map(str, per_level)), t_setup, t_jit,
+          t_import, t_solve, stats["assembly"], stats["lu"], args.lu, l / l0 - 1, a / a0 - 1,
+          b / b0 - 1, f0, f0 - f1))
 sys.stdout.flush()

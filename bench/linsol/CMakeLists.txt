@@ -1,0 +1,11 @@
+# bench_linsol: sparse direct solvers on the static Jacobian (not a ctest test).
+find_library(UMFPACK_LIBRARY umfpack)
+find_library(CHOLMOD_LIBRARY cholmod)
+if(UMFPACK_LIBRARY AND CHOLMOD_LIBRARY)
+  add_executable(bench_linsol bench_linsol.c)
+  target_include_directories(bench_linsol PRIVATE ${PROJECT_SOURCE_DIR}/src ${KLU_INCLUDE_DIR})
+  target_compile_definitions(bench_linsol PRIVATE
+                             HFDEA_BENCH_SCENARIO="${PROJECT_SOURCE_DIR}/bench/peer/fiber1-held.yaml")
+  target_link_libraries(bench_linsol PRIVATE hfdea ${UMFPACK_LIBRARY} ${CHOLMOD_LIBRARY}
+                        ${KLU_LIBRARY} ${MATH_LIBRARY})
+endif()
