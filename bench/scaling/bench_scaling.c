@@ -10,7 +10,7 @@
  * ordering and pivots, KLU solve; a full Newton iteration is all four, the
  * static solver's iteration (on kept factors) the residual and the
  * solve.  Each piece is repeated (--repeat, default 5) and the fastest kept.
- * Then a transient step (IDA + KLU, the DAE with velocities) is timed:
+ * Then a transient step (IDA + KLU on the condensed Newton system) is timed:
  * from that state the source rises to 500 V in 1 ms and holds, and the wall
  * time of the integration to --span (default 10 ms) over IDA's step count
  * is the cost per step as IDA runs it (with its Jacobian reuse).  The fits
