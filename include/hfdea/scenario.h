@@ -21,7 +21,10 @@ HFDEA_PUBLIC_BEGIN
 enum {
   HFDEA_MAX_BRANCHES = 8,      /* viscoelastic Maxwell branches              */
   HFDEA_MAX_OGDEN_TERMS = 3,   /* terms of an Ogden strain energy            */
-  HFDEA_MAX_SWEEP_VALUES = 256,
+  HFDEA_MAX_SWEEP_POINTS = 100000, /* points of a sweep (any form)            */
+  HFDEA_MAX_SWEEP_KEYS = 8,    /* keys a sweep varies at once                */
+  HFDEA_MAX_REPORT_AT = 16,    /* sweep.report_at voltages                   */
+  HFDEA_MAX_SWEEP_MAPS = 8,    /* sweep.map quantities                       */
   HFDEA_MAX_FIELD_TIMES = 64,  /* explicit VTK snapshot times               */
   HFDEA_MAX_EXPECT = 64,
   HFDEA_KEY_LEN = 96,          /* a dotted key path such as geometry.length */
@@ -180,12 +183,32 @@ typedef struct hfdea_frequency_response {
                          response, relative, is below this (1)              */
 } hfdea_frequency_response;
 
+/* How a sweep's points are given (the sweep: section holds one of them). */
+typedef enum { HFDEA_SWEEP_VALUES,  /* parameter + values: one key          */
+               HFDEA_SWEEP_GRID,    /* grid: the cartesian product of lists */
+               HFDEA_SWEEP_POINTS,  /* points: an explicit list of maps     */
+               HFDEA_SWEEP_SAMPLE   /* sample: a Latin hypercube            */
+} hfdea_sweep_form;
+
+/* The points of a sweep: their keys and values (SI), and how they were
+ * written (for messages, the resolved scenario and the console).  Opaque:
+ * read it with hfdea_sweep_point_count and the functions below. */
+typedef struct hfdea_sweep_space hfdea_sweep_space;
+
 typedef struct hfdea_sweep {
-  char parameter[HFDEA_KEY_LEN]; /* a numeric key path, e.g. geometry.inner_radius */
-  int n_values;
-  double values[HFDEA_MAX_SWEEP_VALUES];  /* SI, in the parameter's dimension */
-  char hold[HFDEA_KEY_LEN];      /* "" or a key kept fixed while the parameter varies */
+  char parameter[HFDEA_KEY_LEN]; /* one-key form: a numeric key path, e.g.
+                                    geometry.inner_radius; "" for the others */
+  char hold[HFDEA_KEY_LEN];      /* "" or a radius kept fixed while another varies */
   hfdea_study_type inner_study;  /* static or transient                     */
+  double pullin_tolerance;       /* 1  relative tolerance of each point's
+                                    located pull-in voltage (static)        */
+  int n_report_at;
+  double report_at[HFDEA_MAX_REPORT_AT]; /* V  levels reported per point    */
+  int n_maps;
+  char maps[HFDEA_MAX_SWEEP_MAPS][HFDEA_KEY_LEN]; /* points.csv columns drawn */
+  hfdea_sweep_space *space;      /* the points; owned by the scenario that
+                                    hfdea_scenario_load returned (a copy of
+                                    the struct shares it and must not free it) */
 } hfdea_sweep;
 
 /* A trend expectation: the values must rise (or fall) strictly. */
@@ -307,8 +330,37 @@ void hfdea_scenario_free(hfdea_scenario **s);
 int hfdea_scenario_set_number(hfdea_scenario *s, const char *key, double value,
                               const char *hold, hfdea_diagnostics *diag);
 
-/* 1 if `key` names a numeric scalar key (sweepable), else 0. */
+/* Set n numeric keys at once (each as hfdea_scenario_set_number), then re-run
+ * every cross-field check once: a sweep point that changes two radii is
+ * judged as a whole, not through an invalid intermediate.
+ *   keys, values  in  n key paths and their SI values (n <= HFDEA_MAX_SWEEP_KEYS)
+ *   hold          in  as hfdea_scenario_set_number
+ * Returns HFDEA_OK or HFDEA_ERR_INPUT (see diag); s is unchanged on error. */
+int hfdea_scenario_set_numbers(hfdea_scenario *s, int n, const char *const *keys,
+                               const double *values, const char *hold,
+                               hfdea_diagnostics *diag);
+
+/* 1 if `key` names a numeric key a sweep or hfdea_scenario_set_number can set,
+ * else 0: a numeric scalar key ("geometry.inner_radius") or one number of a
+ * list key ("electrodes.outer_coverage[1]", "material.viscoelastic[0].
+ * shear_modulus", "material.hyperelastic.mu[1]" of an Ogden solid).  Whether
+ * the element exists in a given scenario is checked when it is set. */
 int hfdea_scenario_key_is_numeric(const char *key);
+
+/* ---- a sweep's points (study sweep; 0 / NULL without a sweep) ------------- */
+
+/* The form the points were given in. */
+hfdea_sweep_form hfdea_sweep_get_form(const hfdea_scenario *s);
+/* Number of points, and of keys each point sets. */
+int hfdea_sweep_point_count(const hfdea_scenario *s);
+int hfdea_sweep_key_count(const hfdea_scenario *s);
+/* Key k's path (static storage of the scenario), or NULL. */
+const char *hfdea_sweep_key(const hfdea_scenario *s, int k);
+/* The SI value of key k at point i (0-based). */
+double hfdea_sweep_value(const hfdea_scenario *s, int i, int k);
+/* "25 um": the value of key k at point i in the unit the file wrote that key's
+ * values in (SI when it wrote plain numbers), into buf (size n). */
+void hfdea_sweep_format_value(const hfdea_scenario *s, int i, int k, char *buf, size_t n);
 
 /* Write the resolved scenario as a YAML scenario file that loads back to an
  * identical struct (every value in SI, each number in the fewest digits that

@@ -18,12 +18,16 @@ typedef struct hfdea_run_options {
                                    line per level, dwell or frequency and the summary
                                    of the run on stdout, warnings on stderr           */
   int progress;                 /* 1: progress bar on stderr (CLI: when a terminal)   */
-  int resume;                   /* 1: continue the interrupted transient run in the
-                                   output directory from its checkpoint file          */
+  int resume;                   /* 1: continue the interrupted run in the output
+                                   directory: a transient run from its checkpoint
+                                   file, a sweep with the points not yet done        */
   int force;                    /* 1: write into a non-empty directory that no hfdea
                                    run wrote (overwriting files of the same names,
                                    deleting nothing); 0: refuse it (HFDEA_ERR_INPUT)  */
   int debug;                    /* 1: warnings carry the whole error trace            */
+  int jobs;                     /* sweep: worker processes on this machine (0: one
+                                   per processor online, 1: this process alone);
+                                   not used under MPI (one process per rank)          */
 } hfdea_run_options;
 
 /* Every check `hfdea run` makes before it computes, beyond the scenario's

@@ -24,6 +24,7 @@ typedef struct cli_args {
   const char *resume; /* --resume DIR */
   int quiet;
   int force;          /* --force: write into a directory no hfdea run wrote */
+  int jobs;           /* --jobs N: a sweep's worker processes (0: one per core) */
   int drop_unused;    /* --drop-unused: unset (and name) the given keys the
                          model or study does not use, instead of refusing them */
   int help;
@@ -88,11 +89,27 @@ static int option_value(int argc, char **argv, int *i, const char *name, const c
   return 0;
 }
 
+enum { CLI_MAX_JOBS = 1024 }; /* --jobs: more processes than any one machine runs well */
+
+/* --jobs N: 1 .. CLI_MAX_JOBS worker processes.  0, or 1 after a message. */
+static int parse_jobs(const char *cmd, const char *value, int *jobs) {
+  char *end = NULL;
+  const long n = value ? strtol(value, &end, 10) : 0;
+  if (!value || end == value || *end || n < 1 || n > CLI_MAX_JOBS) {
+    fprintf(stderr, "hfdea %s: --jobs: not a process count (found '%s'; expected a whole "
+            "number from 1 to %d, e.g. --jobs 4)\n", cmd, value ? value : "", CLI_MAX_JOBS);
+    return 1;
+  }
+  *jobs = (int)n;
+  return 0;
+}
+
 /* Parse argv (argv[0] is the subcommand).  `with_run` enables -o and --quiet. */
 static int parse_args(int argc, char **argv, int with_run, cli_args *a) {
   static const char *const run_opts[] = {"--set",   "--unset", "--drop-unused", "--output",
                                          "-o",      "--quiet", "-q",            "--resume",
-                                         "--force", "--debug", "--help",        NULL};
+                                         "--force", "--jobs",  "-j",            "--debug",
+                                         "--help",  NULL};
   static const char *const validate_opts[] = {"--set",   "--unset", "--drop-unused",
                                               "--debug", "--help",  NULL};
   const char *cmd = argv[0];
@@ -142,6 +159,10 @@ static int parse_args(int argc, char **argv, int with_run, cli_args *a) {
       a->quiet = 1;
     } else if (with_run && !strcmp(arg, "--force")) {
       a->force = 1;
+    } else if (with_run && option_value(argc, argv, &i, "--jobs", &value)) {
+      if (parse_jobs(cmd, value, &a->jobs)) return HFDEA_EXIT_BAD_INPUT;
+    } else if (with_run && option_value(argc, argv, &i, "-j", &value)) {
+      if (parse_jobs(cmd, value, &a->jobs)) return HFDEA_EXIT_BAD_INPUT;
     } else {
       return cli_unknown_option(cmd, arg, with_run ? run_opts : validate_opts);
     }
@@ -155,7 +176,7 @@ void cli_help_run(FILE *out) {
           "\n"
           "Usage:\n"
           "  hfdea run FILE [-o DIR] [--set KEY=VALUE]... [--unset KEY]...\n"
-          "            [--drop-unused] [--quiet] [--force] [--debug]\n"
+          "            [--drop-unused] [--quiet] [--force] [--jobs N] [--debug]\n"
           "  hfdea run FILE --resume DIR [--set KEY=VALUE]... [--quiet] [--debug]\n"
           "\n"
           "The whole scenario (with every override) is checked before anything is written:\n"
@@ -196,10 +217,14 @@ void cli_help_run(FILE *out) {
           "                       model or study does not use, naming each on stderr,\n"
           "                       instead of refusing them: switch study in one step,\n"
           "                       e.g. --set study=static --drop-unused\n"
+          "  -j, --jobs N         a sweep runs its points in N worker processes (default:\n"
+          "                       one per processor; under mpirun one per rank)\n"
           "  --resume DIR         continue the interrupted transient run in DIR from\n"
           "                       DIR/checkpoint (written every output.checkpoint_interval);\n"
           "                       FILE and --set must give the same scenario; the run ends\n"
-          "                       with the outputs an uninterrupted run writes\n"
+          "                       with the outputs an uninterrupted run writes; or the\n"
+          "                       interrupted sweep in DIR: the points whose folder\n"
+          "                       finished are kept, the others run\n"
           "  --force              write into a non-empty directory that no hfdea run wrote:\n"
           "                       files of the same names are overwritten, nothing else is\n"
           "                       deleted\n"
@@ -374,6 +399,7 @@ int cli_run(int argc, char **argv, const cli_context *ctx) {
       opt.progress = isatty(fileno(stderr)) && !a.quiet;
       opt.force = a.force;
       opt.debug = ctx->debug;
+      opt.jobs = a.jobs;
       int st = hfdea_study_run(s, &opt);
       if (st != HFDEA_OK) {
         hfdea_error_report(stderr, ctx->debug);

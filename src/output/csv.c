@@ -54,6 +54,7 @@ struct hfdea_csv {
   char *header;        /* the header line (with its newline), for the
                           first row after a long header                  */
   size_t header_length;
+  int blank_nan;       /* 1: a NaN is an empty cell, else "nan"           */
 };
 
 int hfdea_output_mkdir(const char *path) {
@@ -304,7 +305,7 @@ static int csv_emit(hfdea_csv *c, const double *v, int text_column, const char *
       c->row[len++] = '0'; /* also -0: a sign on zero is round-off, not data */
     } else if (isfinite(v[i])) {
       len += (size_t)snprintf(c->row + len, c->row_capacity - len, "%.17g", v[i]);
-    } else {
+    } else if (!(c->blank_nan && isnan(v[i]))) {
       len += (size_t)snprintf(c->row + len, c->row_capacity - len, "nan");
     }
   }
@@ -319,6 +320,8 @@ int hfdea_csv_row(hfdea_csv *c, const double *values) { return csv_emit(c, value
 int hfdea_csv_row_text(hfdea_csv *c, const double *values, int text_column, const char *text) {
   return csv_emit(c, values, text_column, text);
 }
+
+void hfdea_csv_blank_nan(hfdea_csv *c) { c->blank_nan = 1; }
 
 int hfdea_csv_close(hfdea_csv **pc) {
   if (!pc || !*pc) return HFDEA_OK;

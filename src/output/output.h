@@ -33,6 +33,10 @@ int hfdea_csv_row(hfdea_csv *c, const double *values);
 /* Append one row whose `text_column` is a string and the others numbers. */
 int hfdea_csv_row_text(hfdea_csv *c, const double *values, int text_column, const char *text);
 
+/* From now on write a NaN as an empty cell instead of "nan" (a table where
+ * empty means "not reached", such as a sweep's points.csv). */
+void hfdea_csv_blank_nan(hfdea_csv *c);
+
 /* Close and free `*c` (may be NULL); sets it to NULL. HFDEA_ERR_IO if the close fails. */
 int hfdea_csv_close(hfdea_csv **c);
 

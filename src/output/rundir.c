@@ -445,6 +445,37 @@ int hfdea_rundir_add_run(hfdea_rundir *rd, const char *rel) {
   return HFDEA_OK;
 }
 
+int hfdea_rundir_add_runs(hfdea_rundir *rd, const char *const *rel, int n) {
+  if (!rd->writer || n <= 0) return HFDEA_OK;
+  for (int i = 0; i < n; i++) {
+    if (!valid_rel(rel[i]) || strchr(rel[i], '/'))
+      HFDEA_ERROR(HFDEA_ERR_INTERNAL, "'%s' is not a folder name", rel[i]);
+    if (manifest_find(&rd->m, ENTRY_RUN, rel[i]) < 0)
+      HFDEA_CALL(manifest_append(&rd->m, ENTRY_RUN, rel[i]));
+  }
+  return save(rd);
+}
+
+int hfdea_rundir_run_finished(const hfdea_rundir *rd, const char *rel, int *exit_status) {
+  char sub[RUNDIR_PATH];
+  *exit_status = 0;
+  if (!valid_rel(rel) || join(sub, sizeof sub, rd->dir, rel, "") != HFDEA_OK) {
+    hfdea_error_clear();
+    return 0;
+  }
+  manifest m;
+  int exists = 0;
+  if (read_manifest(sub, &m, &exists) != HFDEA_OK) {
+    hfdea_error_clear(); /* not a finished run of ours */
+    return 0;
+  }
+  const char *exit_word = strstr(m.finished, " exit ");
+  const int finished = exists && m.finished[0] && exit_word;
+  if (finished) *exit_status = atoi(exit_word + strlen(" exit "));
+  manifest_release(&m);
+  return finished;
+}
+
 int hfdea_rundir_writes(const hfdea_rundir *rd) { return rd->writer; }
 
 const char *hfdea_rundir_dir(const hfdea_rundir *rd) { return rd->dir; }

@@ -97,6 +97,17 @@ int hfdea_rundir_open_run(hfdea_rundir *parent, const char *rel, const hfdea_run
  * MPI rank).  A no-op unless rd is the writer. */
 int hfdea_rundir_add_run(hfdea_rundir *rd, const char *rel);
 
+/* List n sub-runs at once (one manifest rewrite), before any of them is
+ * created: a sweep lists all its point folders first, whoever then writes
+ * them (a worker process, another MPI rank).  Names already listed are kept
+ * once.  A no-op unless rd is the writer. */
+int hfdea_rundir_add_runs(hfdea_rundir *rd, const char *const *rel, int n);
+
+/* 1 if DIR/rel is a sub-run whose own manifest says it finished (a
+ * `finished` line), else 0 (no folder, no manifest, not hfdea's, killed
+ * before its end); *exit_status gets the exit code it finished with. */
+int hfdea_rundir_run_finished(const hfdea_rundir *rd, const char *rel, int *exit_status);
+
 /* 1 if this process writes the directory. */
 int hfdea_rundir_writes(const hfdea_rundir *rd);
 

@@ -11,6 +11,10 @@
 #define HFDEA_FILE_STEADY "steady.csv"   /* one row per level / end of a dwell   */
 #define HFDEA_FILE_BODE "bode.csv"       /* frequency response                   */
 #define HFDEA_FILE_SWEEP "sweep.csv"     /* a sweep's gathered steady rows       */
+#define HFDEA_FILE_POINTS "points.csv"   /* a sweep: one row per point, its outcome
+                                            and design quantities               */
+#define HFDEA_FILE_POINT "point.csv"     /* inside a point's folder: its status
+                                            and located pull-in (one row)       */
 
 /* The run's report (JSON). */
 #define HFDEA_FILE_SUMMARY "summary.json"

@@ -199,6 +199,34 @@ static void check_coverage(const hfdea_scenario *s, check_ctx *c) {
                        cv[0], cv[1]);
 }
 
+/* The numbers of the list keys the loader checks item by item (with their
+ * locations), again for a scenario changed by hfdea_scenario_set_number: a
+ * sweep point's branch modulus or Ogden term. */
+static void check_list_items(const hfdea_scenario *s, check_ctx *c) {
+  const int kb = K("material.viscoelastic");
+  for (int i = 0; usable(c, kb) && hfdea_key_used(s, kb) && i < s->material.n_branches; i++) {
+    const hfdea_maxwell_branch *b = &s->material.branch[i];
+    if (!(b->shear_modulus > 0 && b->shear_modulus <= HFDEA_MAX_BRANCH_MODULUS))
+      hfdea_check_report(c, kb, "branch %d: shear_modulus out of range (found %g Pa; expected "
+                         "0 < value <= %g Pa)", i, b->shear_modulus, HFDEA_MAX_BRANCH_MODULUS);
+    if (!(b->relaxation_time > 0 && b->relaxation_time <= HFDEA_MAX_BRANCH_TIME))
+      hfdea_check_report(c, kb, "branch %d: relaxation_time out of range (found %g s; expected "
+                         "0 < value <= %g s)", i, b->relaxation_time, HFDEA_MAX_BRANCH_TIME);
+  }
+  const hfdea_hyperelastic *h = &s->material.hyperelastic;
+  if (h->model != HFDEA_HYPER_OGDEN) return;
+  const int km = K("material.hyperelastic.mu"), ka = K("material.hyperelastic.alpha");
+  const key_info *im = hfdea_key_get(km), *ia = hfdea_key_get(ka);
+  for (int p = 0; p < h->n_terms; p++) {
+    if (usable(c, km) && !(h->mu_p[p] > im->lo && h->mu_p[p] <= im->hi))
+      hfdea_check_report(c, km, "term %d: out of range (found %g Pa; expected 0 < mu_p <= %g "
+                         "Pa)", p, h->mu_p[p], im->hi);
+    if (usable(c, ka) && !(h->alpha_p[p] != 0.0 && fabs(h->alpha_p[p]) <= ia->hi))
+      hfdea_check_report(c, ka, "term %d: out of range (found %g; expected 0 < |alpha_p| <= "
+                         "%g)", p, h->alpha_p[p], ia->hi);
+  }
+}
+
 static void check_protocol(const hfdea_scenario *s, check_ctx *c) {
   const hfdea_protocol *p = &s->protocol;
   int kstart = K("protocol.start"), kstep = K("protocol.step"), kmax = K("protocol.max");
@@ -267,41 +295,6 @@ static void check_keyname(const hfdea_scenario *s, check_ctx *c, int k) {
                      "geometry.inner_radius)%s", name, h);
 }
 
-/* 1 if `key` is one of the three radii keys a sweep can hold. */
-static int is_radius_key(const char *key) {
-  return !strcmp(key, "geometry.inner_radius") || !strcmp(key, "geometry.outer_radius") ||
-         !strcmp(key, "geometry.wall_thickness");
-}
-
-/* The swept key must change what the model and the inner study compute. */
-static void check_swept_key_used(const hfdea_scenario *s, check_ctx *c, int kp) {
-  int k = hfdea_key_find(s->sweep.parameter);
-  if (k < 0 || hfdea_key_used(s, k)) return;
-  const key_info *ki = hfdea_key_get(k);
-  const int model_ok = (ki->use.models >> s->model) & 1u;
-  char need[TEXT_LEN], study[TEXT_LEN];
-  hfdea_use_describe(&ki->use, !model_ok, need, sizeof need);
-  hfdea_scenario_study_text(s, study, sizeof study);
-  hfdea_check_report(c, kp, "sweeps a key the run does not use (found '%s' with model %s and "
-                     "study %s; expected a key that %s uses)", s->sweep.parameter,
-                     hfdea_model_name(s->model), study, need);
-}
-
-/* `hold` keeps one radius fixed while another one is swept; it means nothing
- * for any other pair, so anything else is refused rather than ignored. */
-static void check_hold(const hfdea_scenario *s, check_ctx *c, int kh) {
-  const char *h = s->sweep.hold, *p = s->sweep.parameter;
-  if (!h[0] || !hfdea_scenario_key_is_numeric(h)) return;
-  if (!strcmp(h, p))
-    hfdea_check_report(c, kh, "cannot hold the swept parameter itself (found '%s'; expected "
-                       "another key, e.g. geometry.wall_thickness)", h);
-  else if (!is_radius_key(h) || !is_radius_key(p))
-    hfdea_check_report(c, kh, "holds a key only while a radius is swept (found hold '%s' "
-                       "with parameter '%s'; expected parameter and hold among "
-                       "geometry.inner_radius, geometry.outer_radius and "
-                       "geometry.wall_thickness, or no hold)", h, p);
-}
-
 static void check_sweep(const hfdea_scenario *s, check_ctx *c) {
   int kstudy = K("study");
   if (s->study == HFDEA_STUDY_SWEEP && !s->has_sweep) {
@@ -311,15 +304,10 @@ static void check_sweep(const hfdea_scenario *s, check_ctx *c) {
   }
   if (!s->has_sweep || s->study != HFDEA_STUDY_SWEEP) return;
   int kp = K("sweep.parameter"), kh = K("sweep.hold"), ki = K("sweep.inner_study");
-  if (usable(c, kp)) {
-    check_keyname(s, c, kp);
-    if (hfdea_scenario_key_is_numeric(s->sweep.parameter) && usable(c, ki))
-      check_swept_key_used(s, c, kp);
-  }
-  if (usable(c, kh)) {
-    check_keyname(s, c, kh);
-    if (usable(c, kp)) check_hold(s, c, kh);
-  }
+  /* the swept keys against the scenario, the hold rule and the points:
+   * sweep_finish.c, with the locations of the keys and points */
+  if (usable(c, kp)) check_keyname(s, c, kp);
+  if (usable(c, kh)) check_keyname(s, c, kh);
   if (usable(c, ki) && s->sweep.inner_study != HFDEA_STUDY_STATIC &&
       s->sweep.inner_study != HFDEA_STUDY_TRANSIENT)
     hfdea_check_report(c, ki, "not a study a sweep can repeat (found %s; expected static or "
@@ -360,6 +348,7 @@ int hfdea_check_scenario(const hfdea_scenario *s, check_ctx *c) {
   check_ranges(s, c);
   check_geometry(s, c);
   check_coverage(s, c);
+  check_list_items(s, c);
   check_protocol(s, c);
   check_frequency_response(s, c);
   check_sweep(s, c);

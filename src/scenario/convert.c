@@ -1,7 +1,7 @@
 /* Converting one key's value, as the YAML tree holds it, into its typed SI
  * member of the scenario: scalars (numbers with units, integers, booleans,
  * enums, strings, paths) and the list-valued keys (coverage, field times,
- * sweep values, viscoelastic branches, expectations).  Each converter reports
+ * viscoelastic branches, expectations; a sweep's keys are sweep_convert.c's).  Each converter reports
  * every problem of its value with the value's own location. */
 #define _XOPEN_SOURCE 700
 
@@ -21,8 +21,6 @@
 #pragma GCC diagnostic ignored "-Wformat-truncation"
 #endif
 
-#define MAX_BRANCH_MODULUS 1e10   /* Pa                                              */
-#define MAX_BRANCH_TIME 1e9       /* s                                               */
 
 /* What key k expects, for messages. */
 void hfdea_ld_expected_text(const hfdea_scenario *s, int k, char *buf, size_t size) {
@@ -109,8 +107,7 @@ static int convert_path(loader *L, int k, const char *text) {
   return set_string(L, k, resolved);
 }
 
-/* One number item of a list (coverage, fields, values, ...). */
-static int item_number(loader *L, const key_src *o, const ynode *n, const char *path,
+int hfdea_ld_item_number(loader *L, const key_src *o, const ynode *n, const char *path,
                        hfdea_dimension d, double *v) {
   char why[WHY_LEN];
   if (n->type != YN_SCALAR) {
@@ -139,7 +136,7 @@ static int convert_coverage(loader *L, int k) {
   for (int i = 0; i < 2; i++) {
     char p[FULL_KEY];
     snprintf(p, sizeof p, "%s[%d]", path, i);
-    if (item_number(L, o, n->kid[i], p, HFDEA_DIM_FRACTION, &c[i])) return HFDEA_ERR_INPUT;
+    if (hfdea_ld_item_number(L, o, n->kid[i], p, HFDEA_DIM_FRACTION, &c[i])) return HFDEA_ERR_INPUT;
   }
   L->s->electrodes.outer_coverage[0] = c[0];
   L->s->electrodes.outer_coverage[1] = c[1];
@@ -172,7 +169,7 @@ static int convert_fields(loader *L, int k) {
       none = 1;
     } else {
       double t;
-      if (item_number(L, o, it, p, HFDEA_DIM_TIME, &t)) {
+      if (hfdea_ld_item_number(L, o, it, p, HFDEA_DIM_TIME, &t)) {
         rc = HFDEA_ERR_INPUT;
         continue;
       }
@@ -210,40 +207,10 @@ static int convert_fields(loader *L, int k) {
   return HFDEA_OK;
 }
 
-static int convert_values(loader *L, int k) {
-  const key_src *o = &L->src[k];
-  const ynode *n = o->node;
-  const char *path = hfdea_key_get(k)->path;
-  int kp = hfdea_key_find("sweep.parameter");
-  if (L->bad[kp] || !hfdea_scenario_key_is_numeric(L->s->sweep.parameter))
-    return HFDEA_ERR_INPUT; /* the parameter's error says it all */
-  hfdea_dimension d = hfdea_key_dimension(L->s, hfdea_key_find(L->s->sweep.parameter));
-  if (n->type != YN_SEQ || n->n_kids == 0) {
-    hfdea_ld_error(L, o, n, path, "must be a non-empty list (found %s; expected e.g. [50 um, "
-                   "100 um])", n->type == YN_SEQ ? "an empty list" : hfdea_ld_node_kind(n));
-    return HFDEA_ERR_INPUT;
-  }
-  if (n->n_kids > HFDEA_MAX_SWEEP_VALUES) {
-    hfdea_ld_error(L, o, n, path, "too many values (found %d; expected at most %d)", n->n_kids,
-                   HFDEA_MAX_SWEEP_VALUES);
-    return HFDEA_ERR_INPUT;
-  }
-  int rc = HFDEA_OK;
-  for (int i = 0; i < n->n_kids; i++) {
-    char p[FULL_KEY];
-    snprintf(p, sizeof p, "%s[%d]", path, i);
-    if (item_number(L, o, n->kid[i], p, d, &L->s->sweep.values[i])) rc = HFDEA_ERR_INPUT;
-    L->value_loc[i].line = n->kid[i]->line;
-    L->value_loc[i].column = n->kid[i]->column;
-  }
-  L->s->sweep.n_values = n->n_kids;
-  return rc;
-}
-
 /* Check the members of one list-item mapping against `names`; returns -1 and
  * reports on an unknown or duplicate member, else fills idx[] per pair. */
-static int item_members(loader *L, const key_src *o, const ynode *map, const char *path,
-                        const char *const *names, int n_names, const ynode **val) {
+int hfdea_ld_item_members(loader *L, const key_src *o, const ynode *map, const char *path,
+                          const char *const *names, int n_names, const ynode **val) {
   int rc = HFDEA_OK;
   for (int j = 0; j < n_names; j++) val[j] = NULL;
   for (int i = 0; i + 1 < map->n_kids; i += 2) {
@@ -301,9 +268,9 @@ static int convert_branches(loader *L, int k) {
       continue;
     }
     const ynode *val[2];
-    if (item_members(L, o, it, p, names, 2, val)) rc = HFDEA_ERR_INPUT;
+    if (hfdea_ld_item_members(L, o, it, p, names, 2, val)) rc = HFDEA_ERR_INPUT;
     static const hfdea_dimension dims[2] = {HFDEA_DIM_PRESSURE, HFDEA_DIM_TIME};
-    static const double maxima[2] = {MAX_BRANCH_MODULUS, MAX_BRANCH_TIME};
+    static const double maxima[2] = {HFDEA_MAX_BRANCH_MODULUS, HFDEA_MAX_BRANCH_TIME};
     double v[2] = {0, 0};
     for (int j = 0; j < 2; j++) {
       char q[FULL_KEY];
@@ -314,7 +281,7 @@ static int convert_branches(loader *L, int k) {
         rc = HFDEA_ERR_INPUT;
         continue;
       }
-      if (item_number(L, o, val[j], q, dims[j], &v[j])) {
+      if (hfdea_ld_item_number(L, o, val[j], q, dims[j], &v[j])) {
         rc = HFDEA_ERR_INPUT;
         continue;
       }
@@ -366,7 +333,7 @@ static int convert_terms(loader *L, int k) {
   for (int i = 0; i < count; i++) {
     char p[FULL_KEY], lo[64], hi[64];
     snprintf(p, sizeof p, "%s[%d]", ki->path, i);
-    if (item_number(L, o, items[i], p, ki->dim, &v[i])) {
+    if (hfdea_ld_item_number(L, o, items[i], p, ki->dim, &v[i])) {
       rc = HFDEA_ERR_INPUT;
       continue;
     }
@@ -415,7 +382,7 @@ static int convert_expect(loader *L, int k) {
       continue;
     }
     const ynode *val[E_COUNT];
-    if (item_members(L, o, it, p, names, E_COUNT, val)) rc = HFDEA_ERR_INPUT;
+    if (hfdea_ld_item_members(L, o, it, p, names, E_COUNT, val)) rc = HFDEA_ERR_INPUT;
     e->loc.line = it->line;
     e->loc.column = it->column;
     e->rel_tol = -1;
@@ -530,7 +497,7 @@ static int convert_expect(loader *L, int k) {
       if (!val[j]) continue;
       snprintf(q, sizeof q, "%s.%s", p, names[j]);
       double t;
-      if (item_number(L, o, val[j], q, HFDEA_DIM_FRACTION, &t)) {
+      if (hfdea_ld_item_number(L, o, val[j], q, HFDEA_DIM_FRACTION, &t)) {
         rc = HFDEA_ERR_INPUT;
         continue;
       }
@@ -558,7 +525,12 @@ int hfdea_ld_convert(loader *L, int k) {
   switch (ki->kind) {
     case KEY_COVERAGE: return convert_coverage(L, k);
     case KEY_FIELDS: return convert_fields(L, k);
-    case KEY_VALUES: return convert_values(L, k);
+    case KEY_VALUES:
+    case KEY_GRID:
+    case KEY_POINTS:
+    case KEY_SAMPLE:
+    case KEY_VOLTAGES:
+    case KEY_COLUMNS: return hfdea_ld_convert_sweep(L, k);
     case KEY_BRANCHES: return convert_branches(L, k);
     case KEY_EXPECT: return convert_expect(L, k);
     case KEY_TERMS: return convert_terms(L, k);
@@ -638,6 +610,10 @@ void hfdea_ld_set_default(loader *L, int k) {
     case KEY_FIELDS:
       s->output.fields = HFDEA_FIELDS_END;
       s->output.fields_end = 1;
+      return;
+    case KEY_COLUMNS:
+      s->sweep.n_maps = 1;
+      snprintf(s->sweep.maps[0], sizeof s->sweep.maps[0], "%s", HFDEA_SWEEP_DEFAULT_MAP);
       return;
     default: return; /* strings "", lists empty */
   }

@@ -107,6 +107,9 @@ static const char *const spacing_names_[] = {"log", "linear", NULL};
 #define DEF_FR_CYCLES 20
 #define DEF_FR_TOLERANCE 1e-4
 #define MAX_FR_TOLERANCE 0.1
+#define DEF_PULLIN_TOL 1e-4     /* 1: relative, of each sweep point's pull-in V */
+#define MIN_PULLIN_TOL 1e-9     /* 1: the equilibrium solves resolve V to ~1e-10 */
+#define MAX_PULLIN_TOL 0.1
 
 enum {
   H_NH = 1u << HFDEA_HYPER_NEO_HOOKEAN, H_MR = 1u << HFDEA_HYPER_MOONEY_RIVLIN,
@@ -483,27 +486,70 @@ static const key_info keys_[] = {
      .doc = "time-domain: periodic when the extrapolated cycle-to-cycle change is below "
             "this"},
 
-    {STR("sweep.parameter", KEY_KEYNAME, sweep.parameter), .flags = REQ, .when = WHEN_SWEEP,
+    {STR("sweep.parameter", KEY_KEYNAME, sweep.parameter), .flags = CUSTOM, .when = WHEN_SWEEP,
      .use = {KEY_M_ALL, KEY_S_SWEEP}, .example = "geometry.outer_radius",
      .context = "study=sweep;sweep.values=[250 um, 300 um]",
-     .doc = "the numeric key to vary", .default_text = "(required in sweep:)",
-     .rule_text = "a numeric key the model and inner study use"},
-    {SPECIAL("sweep.values", KEY_VALUES), .when = WHEN_SWEEP, .use = {KEY_M_ALL, KEY_S_SWEEP},
-     .example = "[150 um, 160 um]", .context = "study=sweep;sweep.parameter=geometry.inner_radius",
-     .doc = "the values, in the parameter's dimension", .default_text = "(required in sweep:)",
-     .rule_text = "1..256 values; each must give a valid scenario"},
+     .doc = "one key to vary (with values), instead of grid, points or sample",
+     .default_text = "(one of parameter + values, grid, points, sample)",
+     .rule_text = "a numeric key (or one number of a list key, e.g. "
+                  "electrodes.outer_coverage[1]) the model and inner study use"},
+    {SPECIAL("sweep.values", KEY_VALUES), .flags = CUSTOM, .when = WHEN_SWEEP,
+     .use = {KEY_M_ALL, KEY_S_SWEEP}, .example = "[150 um, 160 um]",
+     .context = "study=sweep;sweep.parameter=geometry.inner_radius",
+     .doc = "the values of parameter, in its dimension", .default_text = "(with parameter)",
+     .rule_text = "1..100000 values; each must give a valid scenario"},
+    {SPECIAL("sweep.grid", KEY_GRID), .flags = CUSTOM, .when = WHEN_SWEEP,
+     .use = {KEY_M_ALL, KEY_S_SWEEP},
+     .example = "{geometry.inner_radius: [100 um, 200 um], load.prestretch: [1.1, 1.2]}",
+     .context = "study=sweep", .doc = "the cartesian product of each key's values (the first "
+                                      "key varies slowest, the last fastest)",
+     .default_text = "(one of parameter + values, grid, points, sample)",
+     .rule_text = "1..8 sweepable keys, each with a list of values; at most 100000 points, each "
+                  "a valid scenario"},
+    {SPECIAL("sweep.points", KEY_POINTS), .flags = CUSTOM, .when = WHEN_SWEEP,
+     .use = {KEY_M_ALL, KEY_S_SWEEP},
+     .example = "[{geometry.inner_radius: 100 um, load.prestretch: 1.1}, "
+                "{geometry.inner_radius: 200 um, load.prestretch: 1.3}]",
+     .context = "study=sweep", .doc = "an explicit list of points, each a map key -> value",
+     .default_text = "(one of parameter + values, grid, points, sample)",
+     .rule_text = "1..100000 maps of the same 1..8 keys"},
+    {SPECIAL("sweep.sample", KEY_SAMPLE), .flags = CUSTOM, .when = WHEN_SWEEP,
+     .use = {KEY_M_ALL, KEY_S_SWEEP},
+     .example = "{n: 20, seed: 1, geometry.inner_radius: {min: 50 um, max: 300 um, log: true}}",
+     .context = "study=sweep",
+     .doc = "n points of a Latin hypercube over each key's [min, max] (log: true spaces a "
+            "key logarithmically), the same points for the same seed",
+     .default_text = "(one of parameter + values, grid, points, sample)",
+     .rule_text = "n 1..100000, seed 0..1e9 (default 0); per key min < max (log: 0 < min); "
+                  "real-valued keys only"},
     {STR("sweep.hold", KEY_KEYNAME, sweep.hold), .when = WHEN_SWEEP,
      .use = {KEY_M_ALL, KEY_S_SWEEP}, .example = "geometry.wall_thickness",
      .context = SWEEP_CTX,
      .doc = "sweeping one radius or the wall, keep this other one fixed (by default the "
             "outer radius stays, or for the wall the inner radius)",
      .default_text = "\"\"",
-     .rule_text = "another of inner_radius, outer_radius, wall_thickness"},
+     .rule_text = "another of inner_radius, outer_radius, wall_thickness, not swept itself"},
     {ENUM("sweep.inner_study", sweep.inner_study, study_names_), .def = HFDEA_STUDY_STATIC,
      .when = WHEN_SWEEP, .use = {KEY_M_ALL, KEY_S_SWEEP}, .value_use = inner_use_,
      .value_why = study_why_,
-     .example = "transient", .context = SWEEP_CTX, .doc = "the study run at every value",
+     .example = "transient", .context = SWEEP_CTX, .doc = "the study run at every point",
      .rule_text = "static | transient"},
+    {NUM("sweep.pullin_tolerance", sweep.pullin_tolerance, HFDEA_DIM_FRACTION),
+     .def = DEF_PULLIN_TOL, .lo = MIN_PULLIN_TOL, .hi = MAX_PULLIN_TOL, .when = WHEN_SWEEP,
+     .use = {KEY_M_ALL, KEY_S_STATIC | KEY_S_SWEEP}, .example = "1e-5", .context = SWEEP_CTX,
+     .doc = "relative tolerance of each point's pull-in voltage, the peak of V along the "
+            "equilibrium path, located by charge control (static inner study)"},
+    {SPECIAL("sweep.report_at", KEY_VOLTAGES), .when = WHEN_SWEEP,
+     .use = {KEY_M_ALL, KEY_S_STATIC | KEY_S_TRANSIENT | KEY_S_SWEEP}, .example = "[1 kV, 2 kV]",
+     .context = SWEEP_CTX,
+     .doc = "voltages at which points.csv gives every point's design quantities (besides "
+            "its top level)", .default_text = "[]",
+     .rule_text = "at most 16 distinct levels of a staircase protocol"},
+    {SPECIAL("sweep.map", KEY_COLUMNS), .when = WHEN_SWEEP, .use = {KEY_M_ALL, KEY_S_SWEEP},
+     .example = "[pullin_voltage_V, axial_strain_top]", .context = SWEEP_CTX,
+     .doc = "points.csv columns to draw over the swept keys: a map over a grid of two keys, "
+            "lines over one key", .default_text = "[pullin_voltage_V]",
+     .rule_text = "1..8 numeric columns of points.csv"},
 
     {SPECIAL("expect", KEY_EXPECT), .use = ALL,
      .example = "[{quantity: steady.axial_strain, at: 2 kV, value: 0.015, rel_tol: 0.02}]",
@@ -657,12 +703,4 @@ const char *hfdea_study_name(hfdea_study_type s) { return name_at(study_names_, 
 const char *hfdea_model_name(hfdea_model_type m) { return name_at(model_names_, (int)m); }
 const char *hfdea_protocol_name(hfdea_protocol_type p) {
   return name_at(protocol_names_, (int)p);
-}
-
-int hfdea_scenario_key_is_numeric(const char *key) {
-  if (!key) return 0;
-  int i = hfdea_key_find(key);
-  if (i < 0) return 0;
-  if (keys_[i].kind != KEY_NUMBER && keys_[i].kind != KEY_INT) return 0;
-  return strcmp(key, "hfdea") != 0;
 }

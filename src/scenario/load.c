@@ -19,7 +19,8 @@
  *      model and study;
  *   6. geometry (two of three radii), derived defaults (bulk modulus, output
  *      directory), then hfdea_check_scenario (ranges, cross-field rules), then
- *      the sweep values against the resolved scenario. */
+ *      the sweep's own rules and its points against the resolved scenario
+ *      (sweep_finish.c). */
 #define _XOPEN_SOURCE 700
 
 #include <math.h>
@@ -31,6 +32,7 @@
 #include "hfdea/status.h"
 #include "material/material.h"
 #include "scenario/loader.h"
+#include "scenario/sweep_space.h"
 #include "study/history_interval.h"
 
 /* Messages are built in bounded buffers and truncated on purpose when a user
@@ -377,7 +379,7 @@ static void resolve_key(loader *L, int k) {
   }
   if (!active) return;
   if (ki->flags & KEYF_CUSTOM) return;
-  if (((ki->flags & KEYF_REQUIRED) || ki->kind == KEY_VALUES) && used(L, k)) {
+  if ((ki->flags & KEYF_REQUIRED) && used(L, k)) {
     required_missing(L, k);
     return;
   }
@@ -466,41 +468,6 @@ static void resolve_custom(loader *L) {
   }
 }
 
-/* Each sweep value applied to the resolved scenario must give a valid one. */
-static int check_sweep_values(loader *L) {
-  hfdea_scenario *s = L->s;
-  if (!s->has_sweep || !hfdea_scenario_key_is_numeric(s->sweep.parameter)) return HFDEA_OK;
-  hfdea_scenario *copy = malloc(sizeof *copy);
-  hfdea_diagnostics *d = hfdea_diagnostics_create();
-  if (!copy || !d) {
-    free(copy);
-    hfdea_diagnostics_free(&d);
-    return HFDEA_ERR_MEMORY;
-  }
-  int kv = hfdea_key_find("sweep.values");
-  for (int i = 0; i < s->sweep.n_values; i++) {
-    memcpy(copy, s, sizeof *copy);
-    if (hfdea_scenario_set_number(copy, s->sweep.parameter, s->sweep.values[i], s->sweep.hold,
-                                  d) == HFDEA_OK)
-      continue;
-    char p[FULL_KEY], v[64];
-    snprintf(p, sizeof p, "sweep.values[%d]", i);
-    hfdea_format_quantity(s->sweep.values[i],
-                          hfdea_key_dimension(s, hfdea_key_find(s->sweep.parameter)), v,
-                          sizeof v);
-    ynode at = {YN_SCALAR, L->value_loc[i].line, L->value_loc[i].column, 0, NULL, NULL, 0, 0};
-    hfdea_ld_error(L, &L->src[kv], &at, p, "%s = %s gives an invalid scenario: %s",
-                   s->sweep.parameter, v,
-                   hfdea_diagnostics_count(d) ? hfdea_diagnostics_message(d, 0) : "?");
-    hfdea_diagnostics_free(&d);
-    d = hfdea_diagnostics_create();
-    if (!d) break;
-  }
-  hfdea_diagnostics_free(&d);
-  free(copy);
-  return HFDEA_OK;
-}
-
 /* ---- the driver --------------------------------------------------------------------- */
 
 static void loader_free(loader *L) {
@@ -563,7 +530,7 @@ static int run_loader(loader *L, const ynode *root, const hfdea_override *ov, in
   if (!L->selectors_bad) hfdea_check_capabilities(s, &L->c, L->bad);
   resolve_custom(L);
   hfdea_check_scenario(s, &L->c);
-  if (L->c.n_errors == 0) HFDEA_CALL(check_sweep_values(L));
+  HFDEA_CALL(hfdea_ld_finish_sweep(L));
   return HFDEA_OK;
 }
 
@@ -589,7 +556,7 @@ static int load_text(const char *text, size_t length, const char *name, const ch
   L.c.bad = L.bad;
   if (!L.src || !L.sec || !L.bad || !L.s) {
     loader_free(&L);
-    free(L.s);
+    hfdea_scenario_free(&L.s);
     HFDEA_ERROR(HFDEA_ERR_MEMORY, "out of memory loading %s", name);
   }
   ynode *root = NULL;
@@ -612,11 +579,11 @@ static int load_text(const char *text, size_t length, const char *name, const ch
   int errors = L.c.n_errors;
   loader_free(&L);
   if (rc) {
-    free(L.s);
+    hfdea_scenario_free(&L.s);
     HFDEA_ERROR(rc, "loading %s failed", name);
   }
   if (errors) {
-    free(L.s);
+    hfdea_scenario_free(&L.s);
     HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: %d error%s in the scenario", name, errors,
                 errors == 1 ? "" : "s");
   }
@@ -705,6 +672,7 @@ int hfdea_scenario_unused(const char *path, const hfdea_override *overrides, int
 
 void hfdea_scenario_free(hfdea_scenario **s) {
   if (!s) return;
+  if (*s) hfdea_sweep_space_free(&(*s)->sweep.space);
   free(*s);
   *s = NULL;
 }

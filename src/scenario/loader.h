@@ -21,7 +21,6 @@ typedef struct loader {
   ynode **trees;                /* parsed --set values (owned)                     */
   int n_trees, cap_trees;
   hfdea_scenario *s;            /* the scenario being built (owned until returned)  */
-  hfdea_source_loc value_loc[HFDEA_MAX_SWEEP_VALUES];
   int selectors_bad;            /* model, study, method or inner study failed: which
                                    keys are used cannot be judged                   */
 } loader;
@@ -50,5 +49,28 @@ int hfdea_ld_convert(loader *L, int k);
 
 /* Store the default of key k (keys without custom rules). */
 void hfdea_ld_set_default(loader *L, int k);
+
+/* One number of a list value (node n of the value from o) in dimension d,
+ * reported under `path` on error.  Returns HFDEA_OK or HFDEA_ERR_INPUT. */
+int hfdea_ld_item_number(loader *L, const key_src *o, const ynode *n, const char *path,
+                         hfdea_dimension d, double *v);
+
+/* The members of one list-item mapping: val[j] gets the value of names[j]
+ * (NULL if absent); an unknown or duplicate member is reported.  Returns
+ * HFDEA_OK or HFDEA_ERR_INPUT. */
+int hfdea_ld_item_members(loader *L, const key_src *o, const ynode *map, const char *path,
+                          const char *const *names, int n_names, const ynode **val);
+
+/* ---- a sweep's keys (sweep_convert.c) ---------------------------------------- */
+
+/* Convert sweep.values, .grid, .points, .sample, .report_at or .map (key k). */
+int hfdea_ld_convert_sweep(loader *L, int k);
+
+/* After every key is converted: exactly one form of points, each swept key
+ * settable in the scenario (used by the model and inner study, an element
+ * that exists), the hold rule, the report_at levels and map columns; then
+ * every point applied to the scenario must give a valid one.  Reports with
+ * the locations of the keys and points.  Returns HFDEA_OK or HFDEA_ERR_MEMORY. */
+int hfdea_ld_finish_sweep(loader *L);
 
 #endif /* HFDEA_SCENARIO_LOADER_H */

@@ -127,6 +127,11 @@ static void kind_text(const key_info *k, char *buf, size_t size) {
     case KEY_COVERAGE: snprintf(buf, size, "[c0, c1], fractions (or %%)"); return;
     case KEY_FIELDS: snprintf(buf, size, "word or list of times"); return;
     case KEY_VALUES: snprintf(buf, size, "list of numbers"); return;
+    case KEY_GRID: snprintf(buf, size, "mapping key -> list of values"); return;
+    case KEY_POINTS: snprintf(buf, size, "list of mappings key -> value"); return;
+    case KEY_SAMPLE: snprintf(buf, size, "mapping"); return;
+    case KEY_VOLTAGES: snprintf(buf, size, "list of voltages (V)"); return;
+    case KEY_COLUMNS: snprintf(buf, size, "column name or list of them"); return;
     case KEY_BRANCHES: snprintf(buf, size, "list of mappings"); return;
     case KEY_TERMS: snprintf(buf, size, "list of numbers, one per term"); return;
     case KEY_EXPECT: snprintf(buf, size, "list of mappings"); return;

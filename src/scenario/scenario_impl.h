@@ -22,6 +22,10 @@ enum {
   HFDEA_MAX_LEVELS = 100000               /* protocol levels / sweep points          */
 };
 
+/* Bounds of a viscoelastic branch (its list items have no key-table entry). */
+#define HFDEA_MAX_BRANCH_MODULUS 1e10 /* Pa */
+#define HFDEA_MAX_BRANCH_TIME 1e9     /* s  */
+
 /* ---- diagnostics ------------------------------------------------------------ */
 
 /* Append one formatted message to `d` (may be NULL: dropped). */
@@ -108,6 +112,11 @@ typedef enum {
   KEY_COVERAGE,  /* electrodes.outer_coverage: [c0, c1]              */
   KEY_FIELDS,    /* output.fields                                    */
   KEY_VALUES,    /* sweep.values                                     */
+  KEY_GRID,      /* sweep.grid: {key: [values], ...}                 */
+  KEY_POINTS,    /* sweep.points: [{key: value, ...}, ...]           */
+  KEY_SAMPLE,    /* sweep.sample: {n, seed, key: {min, max, log}}    */
+  KEY_VOLTAGES,  /* sweep.report_at: [voltages]                      */
+  KEY_COLUMNS,   /* sweep.map: [points.csv column names]             */
   KEY_BRANCHES,  /* material.viscoelastic                            */
   KEY_TERMS,     /* material.hyperelastic.alpha: 1..3 numbers (ogden) */
   KEY_EXPECT     /* expect                                           */
@@ -315,5 +324,43 @@ void hfdea_format_quantity(double v, hfdea_dimension d, char *buf, size_t size);
  * HFDEA_ERR_IO if the stream failed. */
 struct hfdea_json;
 int hfdea_scenario_json(const hfdea_scenario *s, struct hfdea_json *j);
+
+/* ---- a sweep's table of points (points.csv; sweep_columns.c) ---------------- */
+
+/* The design quantities points.csv gives per point at its top level and at
+ * each sweep.report_at voltage, in this order (blocked force only with
+ * load.fixed_length: the only case where the study gives it). */
+typedef enum {
+  HFDEA_SWEEP_Q_AXIAL, HFDEA_SWEEP_Q_INNER, HFDEA_SWEEP_Q_OUTER, HFDEA_SWEEP_Q_BLOCKED,
+  HFDEA_SWEEP_Q_CAPACITANCE, HFDEA_SWEEP_Q_FIELD, HFDEA_SWEEP_Q_ENERGY, HFDEA_SWEEP_Q_COUNT
+} hfdea_sweep_quantity;
+
+/* What a result column of points.csv holds. */
+typedef enum {
+  HFDEA_SWEEP_COL_PULLIN_VOLTAGE, /* the located pull-in voltage (V)            */
+  HFDEA_SWEEP_COL_PULLIN_STRAIN,  /* a strain at the pull-in (quantity 0..2)    */
+  HFDEA_SWEEP_COL_TOP_VOLTAGE,    /* the highest level reached (V)              */
+  HFDEA_SWEEP_COL_LEVEL           /* a quantity at the top (level -1) or at
+                                     report_at[level]                          */
+} hfdea_sweep_column_kind;
+
+typedef struct hfdea_sweep_column {
+  char name[HFDEA_KEY_LEN];       /* e.g. axial_strain_at_2000V, capacitance_F_top */
+  hfdea_sweep_column_kind kind;
+  int level;                      /* LEVEL: -1 top, else the report_at index     */
+  hfdea_sweep_quantity quantity;  /* LEVEL, PULLIN_STRAIN                        */
+} hfdea_sweep_column;
+
+/* The default of sweep.map. */
+#define HFDEA_SWEEP_DEFAULT_MAP "pullin_voltage_V"
+/* Most result columns: the pull-in's 4, top voltage, and a block per level. */
+enum { HFDEA_SWEEP_MAX_COLUMNS = 5 + (HFDEA_MAX_REPORT_AT + 1) * HFDEA_SWEEP_Q_COUNT };
+
+/* The result columns of points.csv for scenario s (after `point`, the swept
+ * keys and `status`), in order.  Returns how many (<= max) were written. */
+int hfdea_sweep_columns(const hfdea_scenario *s, hfdea_sweep_column *cols, int max);
+
+/* Name of a design quantity as in points.csv ("energy_density_J_m3"). */
+const char *hfdea_sweep_quantity_name(hfdea_sweep_quantity q);
 
 #endif /* HFDEA_SCENARIO_IMPL_H */

@@ -13,6 +13,7 @@
 #include "hfdea/status.h"
 #include "output/output.h"
 #include "scenario/scenario_impl.h"
+#include "scenario/sweep_space.h"
 
 enum { INDENT_STEP = 2, SECTION_NAME = 2 * HFDEA_KEY_LEN };
 
@@ -126,7 +127,19 @@ static void write_value(const emitter *E, const hfdea_scenario *s, int k) {
       fputc(']', o);
       return;
     }
-    case KEY_VALUES: write_numbers(E, s->sweep.values, s->sweep.n_values); return;
+    case KEY_VALUES:
+    case KEY_GRID:
+    case KEY_POINTS:
+    case KEY_SAMPLE: hfdea_sweep_space_write_yaml(s->sweep.space, o); return;
+    case KEY_VOLTAGES: write_numbers(E, s->sweep.report_at, s->sweep.n_report_at); return;
+    case KEY_COLUMNS:
+      fputc('[', o);
+      for (int i = 0; i < s->sweep.n_maps; i++) {
+        if (i) fputs(", ", o);
+        write_string(E, s->sweep.maps[i]);
+      }
+      fputc(']', o);
+      return;
     case KEY_BRANCHES:
       fputc('[', o);
       for (int i = 0; i < s->material.n_branches; i++) {
@@ -175,9 +188,21 @@ static void write_value(const emitter *E, const hfdea_scenario *s, int k) {
   }
 }
 
+/* 1 if key k gives the sweep's points in the form they were given in (the
+ * other forms' keys are not written: each excludes the others). */
+static int sweep_form_wanted(const hfdea_scenario *s, const key_info *ki) {
+  static const key_kind forms[] = {KEY_VALUES, KEY_GRID, KEY_POINTS, KEY_SAMPLE};
+  const hfdea_sweep_space *sp = s->sweep.space;
+  if (!strcmp(ki->path, "sweep.parameter")) return sp && sp->form == HFDEA_SWEEP_VALUES;
+  for (size_t f = 0; f < sizeof forms / sizeof forms[0]; f++)
+    if (ki->kind == forms[f]) return sp && sp->form == (hfdea_sweep_form)f;
+  return 1;
+}
+
 static int key_wanted(const emitter *E, const hfdea_scenario *s, int k) {
   const key_info *ki = hfdea_key_get(k);
   if (!hfdea_key_active(s, k)) return 0;
+  if (!sweep_form_wanted(s, ki)) return 0;
   /* an unused key is left out -- but `output.fields: none`, the one off value
    * that differs from its default, must be written to load back the same */
   const int off_not_default = ki->kind == KEY_FIELDS && hfdea_key_is_off(s, k);
@@ -303,7 +328,16 @@ static void json_value(hfdea_json *j, const hfdea_scenario *s, int k) {
       hfdea_json_close_array(j);
       return;
     case KEY_FIELDS: json_fields(j, &s->output); return;
-    case KEY_VALUES: json_numbers(j, s->sweep.values, s->sweep.n_values); return;
+    case KEY_VALUES:
+    case KEY_GRID:
+    case KEY_POINTS:
+    case KEY_SAMPLE: hfdea_sweep_space_write_json(s->sweep.space, j); return;
+    case KEY_VOLTAGES: json_numbers(j, s->sweep.report_at, s->sweep.n_report_at); return;
+    case KEY_COLUMNS:
+      hfdea_json_array(j);
+      for (int i = 0; i < s->sweep.n_maps; i++) hfdea_json_string(j, s->sweep.maps[i]);
+      hfdea_json_close_array(j);
+      return;
     case KEY_BRANCHES:
       hfdea_json_array(j);
       for (int i = 0; i < s->material.n_branches; i++) {

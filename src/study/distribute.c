@@ -61,13 +61,17 @@ int hfdea_distribute_size(void) { return 1; }
 int hfdea_distribute_rank(void) { return 0; }
 #endif
 
-static void run_one(int i, int rank, hfdea_point_fn run, void *ctx, hfdea_point_result *r) {
+/* keep_trace: leave a failed point's error trace (the study reports up to
+ * it); else clear it, the message kept, for the next point. */
+static void run_one(int i, int rank, hfdea_point_fn run, void *ctx, hfdea_point_result *r,
+                    int keep_trace) {
   memset(r, 0, sizeof *r);
   r->ran = 1;
   r->rank = rank;
   r->status = run(ctx, i, &r->data, &r->size);
   if (!r->data) r->size = 0;
   if (r->status < 0) snprintf(r->message, sizeof r->message, "%s", hfdea_error_message());
+  if (!keep_trace) hfdea_error_clear();
 }
 
 int hfdea_distribute_share_status(int status) {
@@ -91,14 +95,15 @@ void hfdea_point_results_free(hfdea_point_result *results, int n) {
   }
 }
 
-int hfdea_distribute_points(int n, hfdea_point_fn run, void *ctx, hfdea_point_result *results) {
+static int distribute(int n, hfdea_point_fn run, void *ctx, hfdea_point_result *results,
+                      int stop_on_failure) {
   memset(results, 0, sizeof *results * (size_t)(n > 0 ? n : 0));
   const int size = hfdea_distribute_size(), rank = hfdea_distribute_rank();
   int count = 0; /* points this rank ran */
   for (int i = rank; i < n; i += size) {
-    run_one(i, rank, run, ctx, &results[i]);
+    run_one(i, rank, run, ctx, &results[i], stop_on_failure);
     count++;
-    if (results[i].status < 0) break;
+    if (stop_on_failure && results[i].status < 0) break;
   }
   if (size == 1) return HFDEA_OK;
 #ifdef HFDEA_HAVE_MPI
@@ -160,4 +165,13 @@ int hfdea_distribute_points(int n, hfdea_point_fn run, void *ctx, hfdea_point_re
 #else
   return HFDEA_OK;
 #endif
+}
+
+int hfdea_distribute_points(int n, hfdea_point_fn run, void *ctx, hfdea_point_result *results) {
+  return distribute(n, run, ctx, results, 1);
+}
+
+int hfdea_distribute_points_all(int n, hfdea_point_fn run, void *ctx,
+                                hfdea_point_result *results) {
+  return distribute(n, run, ctx, results, 0);
 }

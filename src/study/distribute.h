@@ -51,6 +51,13 @@ int hfdea_distribute_rank(void);
  * Returns HFDEA_OK, or HFDEA_ERR_MEMORY / HFDEA_ERR_INTERNAL (communication). */
 int hfdea_distribute_points(int n, hfdea_point_fn run, void *ctx, hfdea_point_result *results);
 
+/* As hfdea_distribute_points, but every rank runs all of its points, also
+ * after a failed one (a failure is a result: the sweep study records it and
+ * goes on), and the error trace is cleared after each point (its message is
+ * in the result). */
+int hfdea_distribute_points_all(int n, hfdea_point_fn run, void *ctx,
+                                hfdea_point_result *results);
+
 /* Rank 0's status, on every rank: a collective call (every rank of a
  * distributed study must make it), which also means that no rank goes on
  * before rank 0 has made the call -- the run directory is ready then.

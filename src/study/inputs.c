@@ -18,6 +18,9 @@
 #include "study/compare.h"
 #include "study/source.h"
 #include "study/study_impl.h"
+#include "study/sweep_impl.h"
+
+enum { MAX_SWEEP_ERRORS = 10 }; /* sweep points reported before the check stops */
 
 int hfdea_study_can_run(const hfdea_scenario *s, hfdea_study_type study) {
   const char *file = s->source_path;
@@ -78,23 +81,24 @@ static void collect(int rc, const char *suffix, hfdea_diagnostics *diag, found *
   f->memory |= rc == HFDEA_ERR_MEMORY;
 }
 
-/* Every value of a sweep makes a scenario its inner study can run. */
+/* Every point of a sweep makes a scenario its inner study can run. */
 static void check_sweep(const hfdea_scenario *s, hfdea_diagnostics *diag, found *f) {
   hfdea_scenario *run = malloc(sizeof *run);
   hfdea_diagnostics *why = hfdea_diagnostics_create();
   if (!run || !why) f->memory = 1;
-  for (int i = 0; run && why && i < s->sweep.n_values; i++) {
-    char at[HFDEA_KEY_LEN + 64];
-    snprintf(at, sizeof at, " (at sweep value %d: %s = %.17g)", i + 1, s->sweep.parameter,
-             s->sweep.values[i]);
+  for (int i = 0; run && why && i < hfdea_sweep_point_count(s); i++) {
+    char at[HFDEA_KEY_LEN + 512], text[512];
+    hfdea_sweep_point_text(s, i, text, sizeof text);
+    snprintf(at, sizeof at, " (at sweep point %d: %s)", i + 1, text);
     const int rc = hfdea_sweep_point_scenario(s, i, run, why);
     collect(rc, "", diag, f);
     if (rc != HFDEA_OK) continue;
     const int rs = hfdea_study_can_run(run, run->study);
     collect(rs, at, diag, f);
-    /* the table is the same file at every value: read once */
+    /* the table is the same file at every point: read once */
     if (rs == HFDEA_OK && i == 0 && run->study == HFDEA_STUDY_TRANSIENT)
       collect(check_table(run), "", diag, f);
+    if (f->n >= MAX_SWEEP_ERRORS) break; /* one reason is the same for many points */
   }
   hfdea_diagnostics_free(&why);
   free(run);

@@ -73,10 +73,11 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
     return rc;
   }
   hfdea_diagnostics_free(&diag);
-  if (opt->resume && s->study != HFDEA_STUDY_TRANSIENT) /* exit2: resume-study */
+  if (opt->resume && s->study != HFDEA_STUDY_TRANSIENT &&
+      s->study != HFDEA_STUDY_SWEEP) /* exit2: resume-study */
     HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED, "--resume continues a transient study from its "
-                "checkpoint (found study %s; expected study transient)",
-                hfdea_study_name(s->study));
+                "checkpoint or a sweep with its points not yet done (found study %s; "
+                "expected study transient or sweep)", hfdea_study_name(s->study));
   /* under mpirun a sweep and a frequency response share their points; other
    * studies run on rank 0 */
   const int rank0 = hfdea_distribute_rank() == 0;

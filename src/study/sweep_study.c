@@ -1,258 +1,279 @@
-/* Sweep study: the inner study (static or transient) at every value of one
- * numeric key, optionally holding another key fixed (the paper's inner
- * diameter study holds geometry.wall_thickness).  Each run writes its full
- * outputs into <dir>/sweep-NNN/, a run directory of its own (its manifest
- * there, the folder listed in the sweep's); sweep.csv gathers the swept
- * value and the steady columns of every level of every run and is written
- * whole at the end.  Under mpirun the values are shared among the ranks
- * (study/distribute.h); each rank writes the sweep-NNN/ directories of its
- * own values (one shared output directory, as on one machine), rank 0 alone
- * sweep.csv, the plot and the sweep's manifest. */
-#include <stdint.h>
+/* Sweep study: the inner study (static or transient) at every point of the
+ * sweep's space (one key's values, a grid, a list of points, a Latin
+ * hypercube; src/scenario/sweep_space.h), each in its own folder
+ * <dir>/sweep-NNN/ (a run directory of its own, listed in the sweep's
+ * manifest before any point runs).  A point that pulls in, breaks down or
+ * fails is an outcome like any other (sweep_impl.h): the sweep goes on, and
+ * ends with
+ *   points.csv    one row per point: swept values, status, design quantities
+ *   sweep.csv     every steady row of every point
+ *   summary.json  the sweep's definition, per-status counts, timings, the
+ *                 resolved scenario
+ *   plots/        the sweep's figures
+ * Exit 0 when the sweep ran (whatever its points' statuses); exit 3 only when
+ * no point reached a single level.
+ *
+ * The points run through study/points.h: here one after the other, in a
+ * pool of --jobs worker processes, or on MPI ranks; this process (rank 0)
+ * writes the sweep's own files from the gathered outcomes, in point order,
+ * so they are the same bytes however the points ran.  --resume keeps the
+ * points whose folder finished and runs the others. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/clock.h"
 #include "hfdea/status.h"
 #include "output/output.h"
-#include "output/plot.h"
 #include "output/schema.h"
-#include "study/distribute.h"
-#include "study/study_impl.h"
+#include "study/points.h"
+#include "study/sweep_impl.h"
 
-enum { SWEEP_MAX_COLUMNS = 64 };
+enum { NAME_LEN = 32, TEXT_LEN = 512, FAILED_LISTED = 20 };
 
-/* ---- one point: run the inner study, pack its steady rows ------------------
- *
- * A point's result travels as bytes (from another MPI rank or from this
- * process): a header of int32 [table_status, n_rows, n_columns, names_bytes],
- * the column names (each '\0'-terminated), then the rows as doubles.  The
- * doubles are those read back from the point's steady.csv, exactly as the
- * serial sweep always gathered them, so sweep.csv is the same byte for byte
- * however the points were distributed. */
-enum { PACK_HEADER_INTS = 4 };
-
-typedef struct sweep_ctx {
-  const hfdea_scenario *s;
-  hfdea_rundir *rd;
+/* What the sweep knows while its points come in (progress) and after. */
+typedef struct sweep_run {
+  hfdea_sweep_ctx point;        /* first: the points' context              */
   hfdea_console *con;
-  const hfdea_run_options *opt;
-  hfdea_scenario *run;        /* work copy of the scenario */
-  hfdea_diagnostics *diag;
-} sweep_ctx;
+  int n, done, ran_now;         /* points; arrived; of those, run (not kept) */
+  double start;                 /* s, wall clock                            */
+  int jobs, ranks;
+  double wall_seconds;
+  int count[HFDEA_POINT_STATUSES];
+  int kept, not_located;
+  hfdea_sweep_outcome *out;     /* n outcomes (after the gather)           */
+  int status;                   /* exit status recorded in summary.json    */
+} sweep_run;
 
-static int pack_table(const hfdea_table *t, int table_status, void **data, size_t *size) {
-  size_t names_bytes = 0;
-  for (int c = 0; c < t->n_columns; c++) names_bytes += strlen(t->names[c]) + 1;
-  const size_t values = (size_t)t->n_rows * (size_t)t->n_columns;
-  const size_t head = sizeof(int32_t) * PACK_HEADER_INTS;
-  const size_t bytes = head + names_bytes + sizeof(double) * values;
-  unsigned char *p = malloc(bytes);
-  if (!p) HFDEA_ERROR(HFDEA_ERR_MEMORY, "%zu bytes of sweep results", bytes);
-  const int32_t h[PACK_HEADER_INTS] = {table_status, t->n_rows, t->n_columns,
-                                       (int32_t)names_bytes};
-  memcpy(p, h, head);
-  size_t off = head;
-  for (int c = 0; c < t->n_columns; c++) {
-    const size_t l = strlen(t->names[c]) + 1;
-    memcpy(p + off, t->names[c], l);
-    off += l;
+/* One line per point as it arrives: its values, its outcome, the ETA. */
+static void point_done(void *ctx, int i, const hfdea_point_result *r) {
+  sweep_run *sw = ctx;
+  hfdea_sweep_outcome o;
+  hfdea_sweep_outcome_of(r, &o);
+  sw->done++;
+  if (!o.kept) sw->ran_now++;
+  char values[TEXT_LEN], what[TEXT_LEN], eta[64] = "";
+  hfdea_sweep_point_text(sw->point.s, i, values, sizeof values);
+  const double elapsed = hfdea_wall_clock() - sw->start;
+  if (sw->ran_now > 0 && sw->done < sw->n)
+    snprintf(eta, sizeof eta, "  ETA %.0f s", elapsed / sw->ran_now * (sw->n - sw->done));
+  if (o.kept)
+    snprintf(what, sizeof what, "%s (kept from the interrupted run)",
+             hfdea_point_status_name(o.status));
+  else if (o.status == HFDEA_POINT_PULLIN && o.value[HFDEA_PV_LOCATED] == 1.0)
+    snprintf(what, sizeof what, "pullin at %.6g V", o.value[HFDEA_PV_VOLTAGE]);
+  else if (o.status == HFDEA_POINT_FAILED && o.message[0])
+    snprintf(what, sizeof what, "failed: %.300s", o.message);
+  else
+    snprintf(what, sizeof what, "%s", hfdea_point_status_name(o.status));
+  hfdea_console_line(sw->con, "point %d/%d (%d done)  %s: %s  [%.2f s]%s", i + 1, sw->n,
+                     sw->done, values, what, o.value[HFDEA_PV_SECONDS], eta);
+  hfdea_console_progress(sw->con, (double)sw->done / sw->n, 1, "point %d/%d", sw->done, sw->n);
+}
+
+/* ---- summary.json ---------------------------------------------------------- */
+
+static void write_definition(hfdea_json *j, const hfdea_scenario *s) {
+  static const char *const forms[] = {"values", "grid", "points", "sample"};
+  hfdea_json_key(j, "sweep");
+  hfdea_json_object(j);
+  hfdea_json_key(j, "form");
+  hfdea_json_string(j, forms[hfdea_sweep_get_form(s)]);
+  hfdea_json_key(j, "keys");
+  hfdea_json_array(j);
+  for (int k = 0; k < hfdea_sweep_key_count(s); k++) hfdea_json_string(j, hfdea_sweep_key(s, k));
+  hfdea_json_close_array(j);
+  hfdea_json_key(j, "points");
+  hfdea_json_integer(j, hfdea_sweep_point_count(s));
+  hfdea_json_key(j, "inner_study");
+  hfdea_json_string(j, hfdea_study_name(s->sweep.inner_study));
+  hfdea_json_key(j, "pullin_tolerance");
+  hfdea_json_number(j, s->sweep.pullin_tolerance);
+  hfdea_json_close_object(j);
+}
+
+static void write_statuses(hfdea_json *j, const sweep_run *sw) {
+  hfdea_json_key(j, "statuses");
+  hfdea_json_object(j);
+  for (int st = 0; st < HFDEA_POINT_STATUSES; st++) {
+    hfdea_json_key(j, hfdea_point_status_name((hfdea_point_status)st));
+    hfdea_json_integer(j, sw->count[st]);
   }
-  if (values) memcpy(p + off, t->data, sizeof(double) * values);
-  *data = p;
-  *size = bytes;
-  return HFDEA_OK;
-}
-
-/* The unpacked view of a point's bytes (names point into the bytes). */
-typedef struct packed_rows {
-  int table_status, n_rows, n_columns;
-  const char *names[SWEEP_MAX_COLUMNS];
-  const unsigned char *rows_bytes; /* doubles, maybe unaligned: read with memcpy */
-} packed_rows;
-
-static int unpack_table(const void *data, size_t size, packed_rows *u) {
-  const size_t head = sizeof(int32_t) * PACK_HEADER_INTS;
-  int32_t h[PACK_HEADER_INTS];
-  if (!data || size < head) HFDEA_ERROR(HFDEA_ERR_INTERNAL, "short sweep result (%zu bytes)", size);
-  memcpy(h, data, head);
-  if (h[1] < 0 || h[2] < 0 || h[2] + 1 > SWEEP_MAX_COLUMNS || h[3] < 0 ||
-      head + (size_t)h[3] + sizeof(double) * (size_t)h[1] * (size_t)h[2] != size)
-    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "malformed sweep result (%zu bytes)", size);
-  u->table_status = h[0];
-  u->n_rows = h[1];
-  u->n_columns = h[2];
-  const char *q = (const char *)data + head, *names_end = q + h[3];
-  for (int c = 0; c < u->n_columns; c++) {
-    if (q >= names_end) HFDEA_ERROR(HFDEA_ERR_INTERNAL, "malformed sweep result names");
-    u->names[c] = q;
-    q += strlen(q) + 1;
+  hfdea_json_close_object(j);
+  hfdea_json_key(j, "pullin_not_located");
+  hfdea_json_integer(j, sw->not_located);
+  hfdea_json_key(j, "kept_from_interrupted_run");
+  hfdea_json_integer(j, sw->kept);
+  hfdea_json_key(j, "failed_points");
+  hfdea_json_array(j);
+  for (int i = 0, listed = 0; i < sw->n && listed < FAILED_LISTED; i++) {
+    if (sw->out[i].status != HFDEA_POINT_FAILED) continue;
+    listed++;
+    hfdea_json_object(j);
+    hfdea_json_key(j, "point");
+    hfdea_json_integer(j, i + 1);
+    hfdea_json_key(j, "message");
+    hfdea_json_string(j, sw->out[i].kept ? "(kept from the interrupted run: see its folder)"
+                                         : sw->out[i].message);
+    hfdea_json_close_object(j);
   }
-  u->rows_bytes = (const unsigned char *)names_end;
-  return HFDEA_OK;
+  hfdea_json_close_array(j);
 }
 
-int hfdea_sweep_point_scenario(const hfdea_scenario *s, int i, hfdea_scenario *run,
-                               hfdea_diagnostics *diag) {
-  *run = *s;
-  const int before = hfdea_diagnostics_count(diag);
-  if (hfdea_scenario_set_number(run, s->sweep.parameter, s->sweep.values[i], s->sweep.hold,
-                                diag) != HFDEA_OK) {
-    hfdea_error_clear();
-    /* exit2: sweep-value */
-    HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: sweep.values: value %d (%s = %.17g) makes an invalid "
-                "scenario (found: %s; expected every value to pass the scenario's checks)",
-                s->source_path, i + 1, s->sweep.parameter, s->sweep.values[i],
-                hfdea_diagnostics_count(diag) > before
-                    ? hfdea_diagnostics_message(diag, before)
-                    : "invalid");
+static void write_timings(hfdea_json *j, const sweep_run *sw) {
+  double total = 0.0, longest = 0.0;
+  for (int i = 0; i < sw->n; i++) {
+    const double t = sw->out[i].value[HFDEA_PV_SECONDS];
+    if (sw->out[i].kept || !isfinite(t)) continue;
+    total += t;
+    longest = fmax(longest, t);
   }
-  run->study = s->sweep.inner_study;
-  run->has_sweep = 0;
-  return HFDEA_OK;
+  hfdea_json_key(j, "timings");
+  hfdea_json_object(j);
+  hfdea_json_key(j, "wall_seconds");
+  hfdea_json_number(j, sw->wall_seconds);
+  hfdea_json_key(j, "point_seconds_total");
+  hfdea_json_number(j, total);
+  hfdea_json_key(j, "point_seconds_max");
+  hfdea_json_number(j, longest);
+  hfdea_json_key(j, "jobs");
+  hfdea_json_integer(j, sw->jobs);
+  hfdea_json_key(j, "mpi_ranks");
+  hfdea_json_integer(j, sw->ranks);
+  hfdea_json_close_object(j);
 }
 
-/* The inner study of point i in its own run directory (sweep-NNN/). */
-static int point_run(sweep_ctx *c, int i, hfdea_rundir **child) {
-  const hfdea_scenario *s = c->s;
-  char name[32];
-  snprintf(name, sizeof name, HFDEA_SWEEP_POINT_FORMAT, i + 1);
-  const hfdea_rundir_info info = {hfdea_version(), s->name,
-                                  hfdea_study_name(c->run->study)};
-  HFDEA_CALL(hfdea_rundir_open_run(c->rd, name, &info, child));
-  hfdea_console_line(c->con, "sweep point %d/%d: %s = %.6g", i + 1, s->sweep.n_values,
-                     s->sweep.parameter, s->sweep.values[i]);
-  const int rc = c->run->study == HFDEA_STUDY_STATIC
-                     ? hfdea_study_static(c->run, *child, c->con, c->opt)
-                     : hfdea_study_transient(c->run, *child, c->con, c->opt);
-  const int frc = hfdea_rundir_finish(*child, hfdea_status_exit_code(rc));
-  return rc != HFDEA_OK ? rc : frc;
+static int write_summary(FILE *f, void *ctx) {
+  const sweep_run *sw = ctx;
+  const hfdea_scenario *s = sw->point.s;
+  hfdea_json j;
+  hfdea_json_begin(&j, f);
+  hfdea_json_key(&j, "hfdea_version");
+  hfdea_json_string(&j, hfdea_version());
+  hfdea_json_key(&j, "study");
+  hfdea_json_string(&j, hfdea_study_name(s->study));
+  hfdea_json_key(&j, "model");
+  hfdea_json_string(&j, hfdea_model_name(s->model));
+  hfdea_json_key(&j, "exit_status");
+  hfdea_json_integer(&j, sw->status);
+  write_definition(&j, s);
+  write_statuses(&j, sw);
+  write_timings(&j, sw);
+  hfdea_json_key(&j, "tables");
+  hfdea_json_object(&j);
+  hfdea_json_key(&j, "points");
+  hfdea_json_string(&j, HFDEA_FILE_POINTS);
+  hfdea_json_key(&j, "levels");
+  hfdea_json_string(&j, HFDEA_FILE_SWEEP);
+  hfdea_json_close_object(&j);
+  hfdea_console_json_warnings(&j, sw->con, 0);
+  const int rc = hfdea_summary_scenario(&j, s);
+  hfdea_json_end(&j);
+  return rc == HFDEA_OK && !ferror(f) ? HFDEA_OK : HFDEA_ERR_IO;
 }
 
-/* Point i: the inner study at value i in <dir>/sweep-NNN/, then its steady
- * rows (also from a run that stopped on an event: what converged is kept). */
-static int sweep_point(void *vctx, int i, void **data, size_t *size) {
-  sweep_ctx *c = vctx;
-  const hfdea_scenario *s = c->s;
-  *data = NULL;
-  *size = 0;
-  /* no data on failure: the sweep ends here without rows of this point
-   * (hfdea_study_check_inputs has tried every value before the run) */
-  int rc = hfdea_sweep_point_scenario(s, i, c->run, c->diag);
-  if (rc != HFDEA_OK) return rc;
-  hfdea_rundir *child = NULL;
-  rc = point_run(c, i, &child);
-  hfdea_table t = {0};
-  char path[HFDEA_PATH_LEN + 64];
-  int trc = child ? hfdea_rundir_path(child, HFDEA_FILE_STEADY, path, sizeof path)
-                  : hfdea_error_push(HFDEA_ERR_IO, __FILE__, __LINE__, __func__, "no run folder");
-  if (trc == HFDEA_OK) trc = hfdea_table_read(path, &t);
-  if (trc == HFDEA_OK && t.n_columns + 1 > SWEEP_MAX_COLUMNS)
-    trc = hfdea_error_push(HFDEA_ERR_INTERNAL, __FILE__, __LINE__, __func__,
-                           "steady.csv has %d columns", t.n_columns);
-  hfdea_rundir_free(&child);
-  const hfdea_table none = {0};
-  int prc = pack_table(trc == HFDEA_OK ? &t : &none, trc, data, size);
-  hfdea_table_free(&t);
-  if (rc == HFDEA_OK) rc = trc;
-  if (rc == HFDEA_OK) rc = prc;
+/* ---- the study --------------------------------------------------------------- */
+
+/* Every point's folder listed in the manifest before any is made. */
+static int list_folders(hfdea_rundir *rd, int n) {
+  if (!hfdea_rundir_writes(rd)) return HFDEA_OK;
+  char(*names)[NAME_LEN] = malloc(sizeof *names * (size_t)n);
+  const char **ptr = malloc(sizeof *ptr * (size_t)n);
+  if (!names || !ptr) {
+    free(names);
+    free(ptr);
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "%d point folders", n);
+  }
+  for (int i = 0; i < n; i++) {
+    snprintf(names[i], sizeof names[i], HFDEA_SWEEP_POINT_FORMAT, i + 1);
+    ptr[i] = names[i];
+  }
+  const int rc = hfdea_rundir_add_runs(rd, ptr, n);
+  free(names);
+  free(ptr);
   return rc;
 }
 
-/* Append the rows of one point to sweep.csv (written whole: its temporary),
- * with the value first (the header from the first point that has rows). */
-static int gather_rows(hfdea_rundir *rd, hfdea_csv **csv, const char *parameter, double value,
-                       const packed_rows *u) {
-  int rc = HFDEA_OK;
-  if (!*csv) {
-    const char *names[SWEEP_MAX_COLUMNS];
-    char tmp[HFDEA_PATH_LEN + 64];
-    names[0] = parameter;
-    for (int c = 0; c < u->n_columns; c++) names[c + 1] = u->names[c];
-    rc = hfdea_rundir_begin(rd, HFDEA_FILE_SWEEP, tmp, sizeof tmp);
-    if (rc == HFDEA_OK) rc = hfdea_csv_open(tmp, names, u->n_columns + 1, csv);
+/* Rank 0: the outcomes counted, the tables, the plots, the summary.  The
+ * sweep's status: HFDEA_OK when some point reached a level. */
+static int finish(sweep_run *sw, hfdea_rundir *rd, const hfdea_point_result *res) {
+  const hfdea_scenario *s = sw->point.s;
+  int with_rows = 0, first_failed = -1;
+  for (int i = 0; i < sw->n; i++) {
+    hfdea_sweep_outcome_of(&res[i], &sw->out[i]);
+    const hfdea_sweep_outcome *o = &sw->out[i];
+    sw->count[o->status]++;
+    sw->kept += o->kept;
+    sw->not_located += o->status == HFDEA_POINT_PULLIN && o->value[HFDEA_PV_LOCATED] != 1.0 &&
+                       s->sweep.inner_study == HFDEA_STUDY_STATIC;
+    with_rows += o->n_rows > 0;
+    if (first_failed < 0 && o->n_rows == 0) first_failed = i;
   }
-  double row[SWEEP_MAX_COLUMNS];
-  const size_t row_bytes = sizeof(double) * (size_t)u->n_columns;
-  for (int r = 0; r < u->n_rows && rc == HFDEA_OK; r++) {
-    row[0] = value;
-    memcpy(row + 1, u->rows_bytes + (size_t)r * row_bytes, row_bytes);
-    rc = hfdea_csv_row(*csv, row);
-  }
-  return rc;
-}
-
-/* The status of point i as this rank's trace (rank 0, gathering). */
-static int point_status(const hfdea_point_result *r, int i) {
-  if (r->status == HFDEA_OK || r->rank == 0) return r->status; /* its trace is ours */
-  /* a failure on another rank: its innermost message on this trace */
-  hfdea_error_clear();
-  return hfdea_error_push(r->status, __FILE__, __LINE__, __func__, "sweep point %d (rank %d): %s",
-                          i + 1, r->rank, r->message);
-}
-
-/* Rank 0: sweep.csv from the gathered points, in point order up to the
- * first failed point, as the serial loop did.  *done: runs with rows. */
-static int write_sweep(sweep_ctx *c, hfdea_point_result *res, int *done, long *rows) {
-  const hfdea_scenario *s = c->s;
-  char name[32];
-  hfdea_csv *csv = NULL;
-  int rc = HFDEA_OK;
-  for (int i = 0; i < s->sweep.n_values && rc == HFDEA_OK; i++) {
-    const hfdea_point_result *r = &res[i];
-    if (!r->ran) {
-      rc = hfdea_error_push(HFDEA_ERR_INTERNAL, __FILE__, __LINE__, __func__,
-                            "sweep point %d was not run", i + 1); /* cannot happen */
-      break;
-    }
-    snprintf(name, sizeof name, HFDEA_SWEEP_POINT_FORMAT, i + 1);
-    /* a point of another rank: its folder is the sweep's too */
-    int grc = r->rank != 0 ? hfdea_rundir_add_run(c->rd, name) : HFDEA_OK;
-    packed_rows u = {0};
-    if (grc == HFDEA_OK && r->data) grc = unpack_table(r->data, r->size, &u);
-    if (grc == HFDEA_OK && r->data && u.table_status == HFDEA_OK) {
-      grc = gather_rows(c->rd, &csv, s->sweep.parameter, s->sweep.values[i], &u);
-      if (grc == HFDEA_OK && u.n_rows > 0) (*done)++; /* a run with rows to plot */
-      *rows += u.n_rows;
-    }
-    rc = r->status == HFDEA_OK ? grc : point_status(r, i);
-  }
-  /* no point with rows: no table */
-  const int opened = csv != NULL;
-  int crc = hfdea_csv_close(&csv);
-  if (opened) crc = hfdea_rundir_commit(c->rd, HFDEA_FILE_SWEEP, crc);
-  return rc == HFDEA_OK ? crc : rc;
+  int rc = hfdea_sweep_write_points(s, rd, sw->out, sw->n);
+  if (rc == HFDEA_OK) rc = hfdea_sweep_write_levels(s, rd, sw->out, sw->n);
+  if (rc == HFDEA_OK && s->output.plots && with_rows > 1 && s->sweep.parameter[0])
+    hfdea_study_plot_warn(sw->con, hfdea_study_plot_sweep(s, rd));
+  if (rc == HFDEA_OK && with_rows == 0) /* not one level anywhere */
+    rc = hfdea_error_push(HFDEA_ERR_SOLVER, __FILE__, __LINE__, __func__,
+                          "no point of the sweep reached a level (point %d: %s)",
+                          first_failed + 1, sw->out[first_failed].message[0]
+                                                ? sw->out[first_failed].message : "no levels");
+  sw->wall_seconds = hfdea_wall_clock() - sw->start;
+  sw->status = hfdea_status_exit_code(rc);
+  const int src = hfdea_rundir_write(rd, HFDEA_FILE_SUMMARY, write_summary, sw);
+  hfdea_run_summary *m = &sw->con->summary;
+  m->has_reference = m->has_final = 0;
+  m->pull_in = HFDEA_PULL_IN_UNKNOWN;
+  snprintf(m->note, sizeof m->note, "points            %d: %d ok, %d pullin, %d breakdown, "
+           "%d failed (%s)", sw->n, sw->count[HFDEA_POINT_OK], sw->count[HFDEA_POINT_PULLIN],
+           sw->count[HFDEA_POINT_BREAKDOWN], sw->count[HFDEA_POINT_FAILED], HFDEA_FILE_POINTS);
+  return rc == HFDEA_OK ? src : rc;
 }
 
 int hfdea_study_sweep(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *con,
                       const hfdea_run_options *opt) {
-  const int n = s->sweep.n_values;
-  sweep_ctx ctx = {s, rd, con, opt, malloc(sizeof *ctx.run), hfdea_diagnostics_create()};
+  const int n = hfdea_sweep_point_count(s);
+  sweep_run sw = {.con = con, .n = n, .start = hfdea_wall_clock(),
+                  .ranks = hfdea_distribute_size()};
+  sw.jobs = sw.ranks > 1 ? 1 : opt->jobs > 0 ? opt->jobs : hfdea_points_default_jobs();
+  hfdea_sweep_ctx *c = &sw.point;
+  c->s = s;
+  c->resume = opt->resume;
+  c->point_opt = *opt;
+  c->point_opt.quiet = 1; /* the sweep prints one line per point */
+  c->point_opt.progress = 0;
+  c->point_opt.output_directory = NULL;
+  c->run = malloc(sizeof *c->run);
+  c->diag = hfdea_diagnostics_create();
   hfdea_point_result *res = calloc((size_t)n, sizeof *res);
-  if (!ctx.run || !ctx.diag || !res) {
-    free(ctx.run);
-    free(res);
-    hfdea_diagnostics_free(&ctx.diag);
-    HFDEA_ERROR(HFDEA_ERR_MEMORY, "sweep");
+  sw.out = calloc((size_t)n, sizeof *sw.out);
+  const hfdea_rundir_info info = {hfdea_version(), s->name, hfdea_study_name(s->study)};
+  const hfdea_rundir_mode mode = opt->force ? HFDEA_RUNDIR_FORCE : HFDEA_RUNDIR_NEW;
+  int rc = c->run && c->diag && res && sw.out
+               ? hfdea_rundir_open(hfdea_rundir_dir(rd), mode, &info, 0, &c->view)
+               : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "sweep");
+  if (rc == HFDEA_OK) rc = list_folders(rd, n);
+  /* no rank runs a point before rank 0 has listed the folders */
+  const int shared = hfdea_distribute_share_status(rc);
+  if (rc == HFDEA_OK && shared != HFDEA_OK)
+    rc = hfdea_error_push(shared, __FILE__, __LINE__, __func__, "rank 0 could not list the "
+                          "point folders");
+  if (rc == HFDEA_OK) {
+    hfdea_console_line(con, "sweep: %d points, %s inner study, %d %s", n,
+                       hfdea_study_name(s->sweep.inner_study), sw.ranks > 1 ? sw.ranks : sw.jobs,
+                       sw.ranks > 1 ? "MPI ranks" : sw.jobs == 1 ? "process" : "processes");
+    hfdea_console_task(con);
+    const hfdea_points_plan plan = {n, hfdea_sweep_run_point, &sw, sw.jobs, point_done};
+    rc = hfdea_points_run(&plan, res);
+    hfdea_console_progress_end(con);
   }
-  /* Every rank runs its share of the points (all of them when serial); rank
-   * 0 alone writes sweep.csv and the plot, from the gathered results. */
-  int rc = hfdea_distribute_points(n, sweep_point, &ctx, res);
-  int done = 0;
-  long rows = 0;
-  if (rc == HFDEA_OK && hfdea_rundir_writes(rd)) {
-    rc = write_sweep(&ctx, res, &done, &rows);
-    if (s->output.plots && done > 1) hfdea_study_plot_warn(con, hfdea_study_plot_sweep(s, rd));
-    /* the sweep's summary: its points, not the last point's state */
-    hfdea_run_summary *m = &con->summary;
-    m->has_reference = m->has_final = 0;
-    m->pull_in = HFDEA_PULL_IN_UNKNOWN;
-    snprintf(m->note, sizeof m->note, "points            %d of %d with rows; %s: %ld rows",
-             done, n, HFDEA_FILE_SWEEP, rows);
-  }
+  if (rc == HFDEA_OK && hfdea_rundir_writes(rd)) rc = finish(&sw, rd, res);
   hfdea_point_results_free(res, n);
   free(res);
-  hfdea_diagnostics_free(&ctx.diag);
-  free(ctx.run);
+  free(sw.out);
+  hfdea_rundir_free(&c->view);
+  hfdea_diagnostics_free(&c->diag);
+  free(c->run);
   return rc;
 }

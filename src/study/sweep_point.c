@@ -1,0 +1,289 @@
+/* One point of a sweep (sweep_impl.h): its scenario, its inner study in its
+ * own folder, its status, its pull-in located (pullin.h), point.csv, and the
+ * outcome packed from the folder's files for the process that gathers.
+ *
+ * The packed bytes: int32 [kept, n_rows, n_columns, names_bytes], the
+ * HFDEA_POINT_VALUES doubles of point.csv, the steady column names (each
+ * '\0'-terminated), then the steady rows as doubles -- all read back from
+ * the files, so a point run now, run by a worker or another rank, or kept
+ * from an interrupted run gives the same bytes. */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/clock.h"
+#include "hfdea/status.h"
+#include "output/output.h"
+#include "output/schema.h"
+#include "study/pullin.h"
+#include "study/sweep_impl.h"
+
+enum { PACK_INTS = 4, NAME_LEN = 32, MESSAGE_LEN = 1024 };
+
+const char *const hfdea_point_columns[HFDEA_POINT_VALUES] = {
+    "status_code",      "pullin_located",      "pullin_voltage_V",
+    "pullin_bound_V",   "pullin_charge_C",     "pullin_axial_strain",
+    "pullin_inner_radial_strain", "pullin_outer_radial_strain", "wall_seconds"};
+
+static const char *const status_names[HFDEA_POINT_STATUSES] = {"ok", "pullin", "breakdown",
+                                                               "failed"};
+
+const char *hfdea_point_status_name(hfdea_point_status st) {
+  return st >= 0 && st < HFDEA_POINT_STATUSES ? status_names[st] : "failed";
+}
+
+int hfdea_sweep_point_scenario(const hfdea_scenario *s, int i, hfdea_scenario *run,
+                               hfdea_diagnostics *diag) {
+  *run = *s;
+  const int nk = hfdea_sweep_key_count(s);
+  const char *keys[HFDEA_MAX_SWEEP_KEYS];
+  double values[HFDEA_MAX_SWEEP_KEYS];
+  for (int k = 0; k < nk; k++) {
+    keys[k] = hfdea_sweep_key(s, k);
+    values[k] = hfdea_sweep_value(s, i, k);
+  }
+  const int before = hfdea_diagnostics_count(diag);
+  if (hfdea_scenario_set_numbers(run, nk, keys, values, s->sweep.hold, diag) != HFDEA_OK) {
+    hfdea_error_clear();
+    char text[MESSAGE_LEN];
+    hfdea_sweep_point_text(s, i, text, sizeof text);
+    /* exit2: sweep-value */
+    HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: sweep: point %d (%s) makes an invalid scenario (found: "
+                "%s; expected every point to pass the scenario's checks)", s->source_path,
+                i + 1, text, hfdea_diagnostics_count(diag) > before
+                                 ? hfdea_diagnostics_message(diag, before) : "invalid");
+  }
+  run->study = s->sweep.inner_study;
+  run->has_sweep = 0;
+  return HFDEA_OK;
+}
+
+void hfdea_sweep_point_text(const hfdea_scenario *s, int i, char *buf, size_t n) {
+  size_t used = 0;
+  buf[0] = '\0';
+  for (int k = 0; k < hfdea_sweep_key_count(s) && used < n; k++) {
+    const char *key = hfdea_sweep_key(s, k), *dot = strchr(key, '.');
+    char v[64];
+    hfdea_sweep_format_value(s, i, k, v, sizeof v);
+    const int w = snprintf(buf + used, n - used, "%s%s = %s", k ? ", " : "",
+                           dot ? dot + 1 : key, v);
+    if (w < 0) return;
+    used += (size_t)w;
+  }
+}
+
+/* The point's status from its study's return code and summary.  Both
+ * studies word a breakdown "dielectric breakdown at"; a transient study
+ * that stalls on a physical event other than that is the wall collapsing:
+ * the dynamic pull-in. */
+static hfdea_point_status classify(int rc, const hfdea_run_summary *m, hfdea_study_type study) {
+  if (rc == HFDEA_OK) return m->pull_in == HFDEA_PULL_IN_PEAK ? HFDEA_POINT_PULLIN : HFDEA_POINT_OK;
+  if (rc != HFDEA_ERR_PHYSICS) return HFDEA_POINT_FAILED;
+  if (strstr(m->event, "dielectric breakdown at")) return HFDEA_POINT_BREAKDOWN;
+  if (m->pull_in == HFDEA_PULL_IN_BRACKET || study == HFDEA_STUDY_TRANSIENT)
+    return HFDEA_POINT_PULLIN;
+  return HFDEA_POINT_FAILED;
+}
+
+/* A static point that pulled in: its peak located, into v. */
+static int locate(const hfdea_sweep_ctx *c, const hfdea_scenario *run, const hfdea_run_summary *m,
+                  double v[HFDEA_POINT_VALUES]) {
+  /* past the peak: the first failed level of a staircase, the peak of a
+   * charge protocol (the march's step is set against it) */
+  const double hint = m->pull_in == HFDEA_PULL_IN_BRACKET ? m->pull_in_voltage[1]
+                                                          : m->pull_in_voltage[0];
+  hfdea_pullin p;
+  HFDEA_CALL(hfdea_locate_pullin(run, hint > 0.0 ? hint : run->protocol.max,
+                                 c->s->sweep.pullin_tolerance, &p));
+  if (!p.found) return HFDEA_OK; /* located stays 0: the table leaves it empty */
+  v[HFDEA_PV_LOCATED] = 1.0;
+  v[HFDEA_PV_VOLTAGE] = p.voltage;
+  v[HFDEA_PV_BOUND] = p.bound;
+  v[HFDEA_PV_CHARGE] = p.charge;
+  v[HFDEA_PV_AXIAL] = p.strain[0];
+  v[HFDEA_PV_INNER] = p.strain[1];
+  v[HFDEA_PV_OUTER] = p.strain[2];
+  return HFDEA_OK;
+}
+
+/* point.csv in the point's folder. */
+static int write_point_file(hfdea_rundir *child, const double v[HFDEA_POINT_VALUES]) {
+  char tmp[HFDEA_PATH_LEN + 64];
+  hfdea_csv *csv = NULL;
+  HFDEA_CALL(hfdea_rundir_begin(child, HFDEA_FILE_POINT, tmp, sizeof tmp));
+  int rc = hfdea_csv_open(tmp, hfdea_point_columns, HFDEA_POINT_VALUES, &csv);
+  if (rc == HFDEA_OK) rc = hfdea_csv_row(csv, v);
+  const int crc = hfdea_csv_close(&csv);
+  return hfdea_rundir_commit(child, HFDEA_FILE_POINT, rc == HFDEA_OK ? crc : rc);
+}
+
+/* The inner study of point i in its folder `name`, then point.csv.  Returns
+ * the study's status (its error recorded), or the error that kept the folder
+ * from being written. */
+static int run_fresh(hfdea_sweep_ctx *c, int i, const char *name) {
+  const double t0 = hfdea_wall_clock();
+  HFDEA_CALL(hfdea_sweep_point_scenario(c->s, i, c->run, c->diag));
+  const hfdea_scenario *run = c->run;
+  const hfdea_rundir_info info = {hfdea_version(), c->s->name, hfdea_study_name(run->study)};
+  hfdea_rundir *child = NULL;
+  HFDEA_CALL(hfdea_rundir_open_run(c->view, name, &info, &child));
+  hfdea_console pc;
+  hfdea_console_init(&pc, &c->point_opt, 1);
+  const int rc = run->study == HFDEA_STUDY_STATIC
+                     ? hfdea_study_static(run, child, &pc, &c->point_opt)
+                     : hfdea_study_transient(run, child, &pc, &c->point_opt);
+  /* the study's message, kept while the pull-in is located */
+  char message[MESSAGE_LEN] = "";
+  if (rc != HFDEA_OK) snprintf(message, sizeof message, "%s", hfdea_error_message());
+  hfdea_error_clear();
+  double v[HFDEA_POINT_VALUES];
+  for (int k = 0; k < HFDEA_POINT_VALUES; k++) v[k] = NAN;
+  const hfdea_point_status st = classify(rc, &pc.summary, run->study);
+  v[HFDEA_PV_STATUS] = st;
+  v[HFDEA_PV_LOCATED] = 0.0;
+  int wrc = HFDEA_OK;
+  if (st == HFDEA_POINT_PULLIN && run->study == HFDEA_STUDY_STATIC) {
+    wrc = locate(c, run, &pc.summary, v);
+    if (wrc == HFDEA_ERR_SOLVER || wrc == HFDEA_ERR_PHYSICS) { /* its reference state */
+      hfdea_error_clear();
+      wrc = HFDEA_OK;
+    }
+  }
+  v[HFDEA_PV_SECONDS] = hfdea_wall_clock() - t0;
+  if (wrc == HFDEA_OK) wrc = write_point_file(child, v);
+  const int frc = hfdea_rundir_finish(child, hfdea_status_exit_code(rc != HFDEA_OK ? rc : wrc));
+  hfdea_rundir_free(&child);
+  if (wrc == HFDEA_OK) wrc = frc;
+  if (wrc != HFDEA_OK) return wrc; /* the folder is incomplete: no outcome */
+  if (rc != HFDEA_OK) return hfdea_error_push(rc, __FILE__, __LINE__, __func__, "%s", message);
+  return HFDEA_OK;
+}
+
+/* point.csv of folder `name`: its one row into v.  HFDEA_ERR_IO if it is
+ * missing or not one row of the columns. */
+static int read_point_file(const hfdea_sweep_ctx *c, const char *name,
+                           double v[HFDEA_POINT_VALUES]) {
+  char rel[NAME_LEN + 16], path[HFDEA_PATH_LEN + 64];
+  snprintf(rel, sizeof rel, "%s/%s", name, HFDEA_FILE_POINT);
+  HFDEA_CALL(hfdea_rundir_path(c->view, rel, path, sizeof path));
+  hfdea_table t = {0};
+  HFDEA_CALL(hfdea_table_read(path, &t));
+  int ok = t.n_rows == 1 && t.n_columns == HFDEA_POINT_VALUES;
+  for (int k = 0; ok && k < HFDEA_POINT_VALUES; k++) ok = !strcmp(t.names[k], hfdea_point_columns[k]);
+  if (ok) memcpy(v, t.data, sizeof(double) * HFDEA_POINT_VALUES);
+  hfdea_table_free(&t);
+  if (!ok) HFDEA_ERROR(HFDEA_ERR_IO, "%s: not a point's record (expected the header %s,... and "
+                       "one row)", path, hfdea_point_columns[0]);
+  return HFDEA_OK;
+}
+
+/* Pack folder `name`'s outcome: point.csv and steady.csv (none: no rows). */
+static int collect(const hfdea_sweep_ctx *c, const char *name, int kept, void **data,
+                   size_t *size) {
+  double v[HFDEA_POINT_VALUES];
+  HFDEA_CALL(read_point_file(c, name, v));
+  char rel[NAME_LEN + 16], path[HFDEA_PATH_LEN + 64];
+  snprintf(rel, sizeof rel, "%s/%s", name, HFDEA_FILE_STEADY);
+  HFDEA_CALL(hfdea_rundir_path(c->view, rel, path, sizeof path));
+  hfdea_table t = {0};
+  if (hfdea_table_read(path, &t) != HFDEA_OK) hfdea_error_clear(); /* no levels written */
+  if (t.n_columns > HFDEA_SWEEP_MAX_STEADY) {
+    hfdea_table_free(&t);
+    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "%s has %d columns", path, t.n_columns);
+  }
+  size_t names_bytes = 0;
+  for (int k = 0; k < t.n_columns; k++) names_bytes += strlen(t.names[k]) + 1;
+  const size_t cells = (size_t)t.n_rows * (size_t)t.n_columns;
+  const size_t head = sizeof(int32_t) * PACK_INTS + sizeof(double) * HFDEA_POINT_VALUES;
+  const size_t bytes = head + names_bytes + sizeof(double) * cells;
+  unsigned char *p = malloc(bytes);
+  if (!p) {
+    hfdea_table_free(&t);
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "%zu bytes of a point's outcome", bytes);
+  }
+  const int32_t h[PACK_INTS] = {kept, t.n_rows, t.n_columns, (int32_t)names_bytes};
+  memcpy(p, h, sizeof h);
+  memcpy(p + sizeof h, v, sizeof(double) * HFDEA_POINT_VALUES);
+  size_t off = head;
+  for (int k = 0; k < t.n_columns; k++) {
+    const size_t l = strlen(t.names[k]) + 1;
+    memcpy(p + off, t.names[k], l);
+    off += l;
+  }
+  if (cells) memcpy(p + off, t.data, sizeof(double) * cells);
+  hfdea_table_free(&t);
+  *data = p;
+  *size = bytes;
+  return HFDEA_OK;
+}
+
+int hfdea_sweep_run_point(void *vctx, int i, void **data, size_t *size) {
+  hfdea_sweep_ctx *c = vctx;
+  char name[NAME_LEN];
+  snprintf(name, sizeof name, HFDEA_SWEEP_POINT_FORMAT, i + 1);
+  *data = NULL;
+  *size = 0;
+  int exit_status = 0;
+  if (c->resume && hfdea_rundir_run_finished(c->view, name, &exit_status)) {
+    double v[HFDEA_POINT_VALUES];
+    if (read_point_file(c, name, v) == HFDEA_OK) return collect(c, name, 1, data, size);
+    hfdea_error_clear(); /* finished without its record: run it again */
+  }
+  const int rc = run_fresh(c, i, name);
+  char message[MESSAGE_LEN] = "";
+  if (rc != HFDEA_OK) snprintf(message, sizeof message, "%s", hfdea_error_message());
+  hfdea_error_clear();
+  /* the outcome from the folder's files; a folder that could not be
+   * written has none (the point fails without levels) */
+  const int crc = collect(c, name, 0, data, size);
+  if (crc != HFDEA_OK && rc == HFDEA_OK) return crc;
+  if (crc != HFDEA_OK) hfdea_error_clear();
+  if (rc != HFDEA_OK) return hfdea_error_push(rc, __FILE__, __LINE__, __func__, "%s", message);
+  return HFDEA_OK;
+}
+
+int hfdea_sweep_unpack(const void *data, size_t size, hfdea_sweep_outcome *o) {
+  memset(o, 0, sizeof *o);
+  o->message = "";
+  const size_t head = sizeof(int32_t) * PACK_INTS + sizeof(double) * HFDEA_POINT_VALUES;
+  int32_t h[PACK_INTS];
+  if (!data || size < head) HFDEA_ERROR(HFDEA_ERR_INTERNAL, "short point outcome (%zu bytes)", size);
+  memcpy(h, data, sizeof h);
+  if (h[1] < 0 || h[2] < 0 || h[2] > HFDEA_SWEEP_MAX_STEADY || h[3] < 0 ||
+      head + (size_t)h[3] + sizeof(double) * (size_t)h[1] * (size_t)h[2] != size)
+    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "malformed point outcome (%zu bytes)", size);
+  o->kept = h[0];
+  o->n_rows = h[1];
+  o->n_columns = h[2];
+  memcpy(o->value, (const unsigned char *)data + sizeof h, sizeof(double) * HFDEA_POINT_VALUES);
+  const double code = o->value[HFDEA_PV_STATUS];
+  o->status = code >= 0 && code < HFDEA_POINT_STATUSES ? (hfdea_point_status)code
+                                                       : HFDEA_POINT_FAILED;
+  const char *q = (const char *)data + head, *end = q + h[3];
+  for (int k = 0; k < o->n_columns; k++) {
+    if (q >= end) HFDEA_ERROR(HFDEA_ERR_INTERNAL, "malformed point outcome names");
+    o->names[k] = q;
+    q += strnlen(q, (size_t)(end - q)) + 1;
+  }
+  o->rows = (const unsigned char *)end;
+  return HFDEA_OK;
+}
+
+void hfdea_sweep_outcome_of(const hfdea_point_result *r, hfdea_sweep_outcome *o) {
+  if (!r->data || hfdea_sweep_unpack(r->data, r->size, o) != HFDEA_OK) {
+    hfdea_error_clear();
+    memset(o, 0, sizeof *o);
+    o->status = HFDEA_POINT_FAILED;
+    o->value[HFDEA_PV_STATUS] = HFDEA_POINT_FAILED;
+    for (int k = HFDEA_PV_VOLTAGE; k < HFDEA_POINT_VALUES; k++) o->value[k] = NAN;
+  }
+  o->message = r->status < 0 ? r->message : "";
+}
+
+double hfdea_sweep_cell(const hfdea_sweep_outcome *o, int r, int c) {
+  double v;
+  memcpy(&v, o->rows + sizeof(double) * ((size_t)r * (size_t)o->n_columns + (size_t)c), sizeof v);
+  return v;
+}

@@ -1,0 +1,182 @@
+/* A sweep's tables (sweep_impl.h): points.csv, one row per point with its
+ * swept values, status and design quantities (the columns named by
+ * hfdea_sweep_columns, src/scenario/sweep_columns.c), and sweep.csv, every
+ * steady row of every point.  Both are written whole (a temporary renamed
+ * into place) from the gathered outcomes, in point order.
+ *
+ * What the quantities are, per point: the top level is the steady row of
+ * the highest voltage the point reached (the first such row); a report_at
+ * level is the first row at that voltage (the way up of an up-and-down
+ * staircase); empty when the point did not reach it.  energy_density_J_m3 is
+ * the electrostatic energy Q V / 2 per unit volume of the wall (the
+ * undeformed wall pi (ro^2 - ri^2) L: the volume the material keeps). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/constants.h"
+#include "hfdea/status.h"
+#include "output/output.h"
+#include "output/schema.h"
+#include "study/sweep_impl.h"
+
+#define LEVEL_MATCH_REL 1e-9 /* 1: a row is at a report_at voltage within this, relative */
+#define HALF 0.5             /* the 1/2 of the energy Q V / 2 */
+
+/* The steady columns each design quantity is read from (hfdea_sweep_quantity
+ * order; energy density: the charge, see energy_density). */
+static const char *const quantity_columns[HFDEA_SWEEP_Q_COUNT] = {
+    "axial_strain",  "inner_radial_strain", "outer_radial_strain", "blocked_force_N",
+    "capacitance_F", "max_field_V_m",       "charge_C"};
+
+static int column_of(const hfdea_sweep_outcome *o, const char *name) {
+  for (int c = 0; c < o->n_columns; c++)
+    if (!strcmp(o->names[c], name)) return c;
+  return -1;
+}
+
+/* The row of the top level (-1) or of report_at voltage v, or -1. */
+static int level_row(const hfdea_sweep_outcome *o, int cv, int top, double v) {
+  int best = -1;
+  for (int r = 0; r < o->n_rows && cv >= 0; r++) {
+    const double x = hfdea_sweep_cell(o, r, cv);
+    if (top) {
+      if (best < 0 || x > hfdea_sweep_cell(o, best, cv)) best = r;
+    } else if (fabs(x - v) <= LEVEL_MATCH_REL * fmax(fabs(v), 1.0)) {
+      return r;
+    }
+  }
+  return best;
+}
+
+/* m^3: the wall's volume, which an incompressible wall keeps. */
+static double wall_volume(const hfdea_scenario *run) {
+  const hfdea_geometry *g = &run->geometry;
+  return HFDEA_PI * (g->outer_radius * g->outer_radius - g->inner_radius * g->inner_radius) *
+         g->length;
+}
+
+static double quantity_at(const hfdea_scenario *run, const hfdea_sweep_outcome *o, int row,
+                          hfdea_sweep_quantity q) {
+  if (row < 0) return NAN;
+  const int c = column_of(o, quantity_columns[q]);
+  if (c < 0) return NAN;
+  const double x = hfdea_sweep_cell(o, row, c);
+  if (q != HFDEA_SWEEP_Q_ENERGY) return x;
+  const int cv = column_of(o, "voltage_V");
+  return cv < 0 ? NAN : HALF * x * hfdea_sweep_cell(o, row, cv) / wall_volume(run);
+}
+
+void hfdea_sweep_point_values(const hfdea_scenario *run, const hfdea_sweep_outcome *o,
+                              const hfdea_sweep_column *cols, int n_cols, double *v) {
+  const int cv = column_of(o, "voltage_V");
+  const int top = level_row(o, cv, 1, 0.0);
+  const int located = o->value[HFDEA_PV_LOCATED] == 1.0;
+  static const int pullin_strain[3] = {HFDEA_PV_AXIAL, HFDEA_PV_INNER, HFDEA_PV_OUTER};
+  for (int k = 0; k < n_cols; k++) {
+    const hfdea_sweep_column *c = &cols[k];
+    switch (c->kind) {
+      case HFDEA_SWEEP_COL_PULLIN_VOLTAGE:
+        v[k] = located ? o->value[HFDEA_PV_VOLTAGE] : NAN;
+        break;
+      case HFDEA_SWEEP_COL_PULLIN_STRAIN:
+        v[k] = located && c->quantity <= HFDEA_SWEEP_Q_OUTER
+                   ? o->value[pullin_strain[c->quantity]] : NAN;
+        break;
+      case HFDEA_SWEEP_COL_TOP_VOLTAGE:
+        v[k] = top >= 0 ? hfdea_sweep_cell(o, top, cv) : NAN;
+        break;
+      case HFDEA_SWEEP_COL_LEVEL: {
+        const int row = c->level < 0 ? top
+                                     : level_row(o, cv, 0, run->sweep.report_at[c->level]);
+        v[k] = quantity_at(run, o, row, c->quantity);
+        break;
+      }
+    }
+  }
+}
+
+/* The header of points.csv: point, the keys, status, the result columns. */
+static const char **points_header(const hfdea_scenario *s, const hfdea_sweep_column *cols,
+                                  int n_cols, int *n) {
+  const int nk = hfdea_sweep_key_count(s);
+  *n = 2 + nk + n_cols;
+  const char **names = malloc(sizeof *names * (size_t)*n);
+  if (!names) return NULL;
+  names[0] = "point";
+  for (int k = 0; k < nk; k++) names[1 + k] = hfdea_sweep_key(s, k);
+  names[1 + nk] = "status";
+  for (int c = 0; c < n_cols; c++) names[2 + nk + c] = cols[c].name;
+  return names;
+}
+
+int hfdea_sweep_write_points(const hfdea_scenario *s, hfdea_rundir *rd,
+                             const hfdea_sweep_outcome *o, int n) {
+  hfdea_sweep_column *cols = malloc(sizeof *cols * HFDEA_SWEEP_MAX_COLUMNS);
+  hfdea_scenario *run = malloc(sizeof *run);
+  hfdea_diagnostics *diag = hfdea_diagnostics_create();
+  int n_cols = cols ? hfdea_sweep_columns(s, cols, HFDEA_SWEEP_MAX_COLUMNS) : 0, width = 0;
+  const char **names = cols ? points_header(s, cols, n_cols, &width) : NULL;
+  double *row = names ? malloc(sizeof(double) * (size_t)width) : NULL;
+  int rc = row && run && diag ? HFDEA_OK
+                              : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__,
+                                                 __func__, "points.csv");
+  char tmp[HFDEA_PATH_LEN + 64];
+  hfdea_csv *csv = NULL;
+  if (rc == HFDEA_OK) rc = hfdea_rundir_begin(rd, HFDEA_FILE_POINTS, tmp, sizeof tmp);
+  const int begun = rc == HFDEA_OK;
+  if (rc == HFDEA_OK) rc = hfdea_csv_open(tmp, names, width, &csv);
+  if (rc == HFDEA_OK) hfdea_csv_blank_nan(csv);
+  const int nk = hfdea_sweep_key_count(s);
+  for (int i = 0; i < n && rc == HFDEA_OK; i++) {
+    row[0] = i + 1;
+    for (int k = 0; k < nk; k++) row[1 + k] = hfdea_sweep_value(s, i, k);
+    row[1 + nk] = 0.0; /* the status text */
+    rc = hfdea_sweep_point_scenario(s, i, run, diag);
+    if (rc == HFDEA_OK) hfdea_sweep_point_values(run, &o[i], cols, n_cols, row + 2 + nk);
+    if (rc == HFDEA_OK)
+      rc = hfdea_csv_row_text(csv, row, 1 + nk, hfdea_point_status_name(o[i].status));
+  }
+  const int crc = hfdea_csv_close(&csv);
+  if (begun) rc = hfdea_rundir_commit(rd, HFDEA_FILE_POINTS, rc == HFDEA_OK ? crc : rc);
+  free(row);
+  free(names);
+  free(cols);
+  free(run);
+  hfdea_diagnostics_free(&diag);
+  return rc;
+}
+
+int hfdea_sweep_write_levels(const hfdea_scenario *s, hfdea_rundir *rd,
+                             const hfdea_sweep_outcome *o, int n) {
+  int first = -1;
+  for (int i = 0; i < n && first < 0; i++)
+    if (o[i].n_rows > 0) first = i;
+  if (first < 0) return HFDEA_OK; /* no level anywhere: no table */
+  const int nk = hfdea_sweep_key_count(s), nc = o[first].n_columns;
+  const char *names[HFDEA_MAX_SWEEP_KEYS + HFDEA_SWEEP_MAX_STEADY];
+  double row[HFDEA_MAX_SWEEP_KEYS + HFDEA_SWEEP_MAX_STEADY];
+  for (int k = 0; k < nk; k++) names[k] = hfdea_sweep_key(s, k);
+  for (int c = 0; c < nc; c++) names[nk + c] = o[first].names[c];
+  char tmp[HFDEA_PATH_LEN + 64];
+  hfdea_csv *csv = NULL;
+  HFDEA_CALL(hfdea_rundir_begin(rd, HFDEA_FILE_SWEEP, tmp, sizeof tmp));
+  int rc = hfdea_csv_open(tmp, names, nk + nc, &csv);
+  for (int i = 0; i < n && rc == HFDEA_OK; i++) {
+    if (o[i].n_rows == 0) continue;
+    if (o[i].n_columns != nc) { /* every point's steady.csv has the one layout */
+      rc = hfdea_error_push(HFDEA_ERR_INTERNAL, __FILE__, __LINE__, __func__,
+                            "point %d has %d steady columns, point %d has %d", i + 1,
+                            o[i].n_columns, first + 1, nc);
+      break;
+    }
+    for (int k = 0; k < nk; k++) row[k] = hfdea_sweep_value(s, i, k);
+    for (int r = 0; r < o[i].n_rows && rc == HFDEA_OK; r++) {
+      for (int c = 0; c < nc; c++) row[nk + c] = hfdea_sweep_cell(&o[i], r, c);
+      rc = hfdea_csv_row(csv, row);
+    }
+  }
+  const int crc = hfdea_csv_close(&csv);
+  return hfdea_rundir_commit(rd, HFDEA_FILE_SWEEP, rc == HFDEA_OK ? crc : rc);
+}
