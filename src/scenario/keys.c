@@ -515,7 +515,7 @@ static const key_info keys_[] = {
      .rule_text = "1..100000 maps of the same 1..8 keys"},
     {SPECIAL("sweep.sample", KEY_SAMPLE), .flags = CUSTOM, .when = WHEN_SWEEP,
      .use = {KEY_M_ALL, KEY_S_SWEEP},
-     .example = "{n: 20, seed: 1, geometry.inner_radius: {min: 50 um, max: 300 um, log: true}}",
+     .example = "{n: 20, seed: 1, geometry.inner_radius: {min: 50 um, max: 200 um, log: true}}",
      .context = "study=sweep",
      .doc = "n points of a Latin hypercube over each key's [min, max] (log: true spaces a "
             "key logarithmically), the same points for the same seed",
@@ -536,15 +536,16 @@ static const key_info keys_[] = {
      .rule_text = "static | transient"},
     {NUM("sweep.pullin_tolerance", sweep.pullin_tolerance, HFDEA_DIM_FRACTION),
      .def = DEF_PULLIN_TOL, .lo = MIN_PULLIN_TOL, .hi = MAX_PULLIN_TOL, .when = WHEN_SWEEP,
-     .use = {KEY_M_ALL, KEY_S_STATIC | KEY_S_SWEEP}, .example = "1e-5", .context = SWEEP_CTX,
+     .use = {KEY_M_ALL, KEY_S_SWEEP}, .example = "1e-5", .context = SWEEP_CTX,
      .doc = "relative tolerance of each point's pull-in voltage, the peak of V along the "
-            "equilibrium path, located by charge control (static inner study)"},
+            "equilibrium path, located by charge control (a static inner study; a transient "
+            "one records the pull-in without locating it)"},
     {SPECIAL("sweep.report_at", KEY_VOLTAGES), .when = WHEN_SWEEP,
-     .use = {KEY_M_ALL, KEY_S_STATIC | KEY_S_TRANSIENT | KEY_S_SWEEP}, .example = "[1 kV, 2 kV]",
+     .use = {KEY_M_ALL, KEY_S_SWEEP}, .example = "[1 kV, 2 kV]",
      .context = SWEEP_CTX,
      .doc = "voltages at which points.csv gives every point's design quantities (besides "
             "its top level)", .default_text = "[]",
-     .rule_text = "at most 16 distinct levels of a staircase protocol"},
+     .rule_text = "0..16 distinct levels of a staircase protocol"},
     {SPECIAL("sweep.map", KEY_COLUMNS), .when = WHEN_SWEEP, .use = {KEY_M_ALL, KEY_S_SWEEP},
      .example = "[pullin_voltage_V, axial_strain_top]", .context = SWEEP_CTX,
      .doc = "points.csv columns to draw over the swept keys: a map over a grid of two keys, "

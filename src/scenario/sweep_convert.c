@@ -339,7 +339,7 @@ static int convert_sample(loader *L, int k) {
   const ynode *n = o->node;
   if (n->type != YN_MAP) {
     hfdea_ld_error(L, o, n, "sweep.sample", "must be a mapping (found %s; expected e.g. {n: 20, "
-                   "seed: 1, geometry.inner_radius: {min: 50 um, max: 300 um}})",
+                   "seed: 1, geometry.inner_radius: {min: 50 um, max: 200 um}})",
                    hfdea_ld_node_kind(n));
     return HFDEA_ERR_INPUT;
   }
@@ -375,6 +375,8 @@ static int convert_report_at(loader *L, int k) {
   const key_src *o = &L->src[k];
   hfdea_sweep *sw = &L->s->sweep;
   const ynode *n = o->node;
+  sw->n_report_at = 0;
+  if (n->type == YN_SEQ && n->n_kids == 0) return HFDEA_OK; /* [] : the default, none */
   int rc = number_list(L, o, n, "sweep.report_at", HFDEA_DIM_VOLTAGE, HFDEA_MAX_REPORT_AT,
                        sw->report_at, NULL, 0);
   if (rc != HFDEA_OK) return rc;

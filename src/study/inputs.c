@@ -88,7 +88,7 @@ static void check_sweep(const hfdea_scenario *s, hfdea_diagnostics *diag, found 
   if (!run || !why) f->memory = 1;
   for (int i = 0; run && why && i < hfdea_sweep_point_count(s); i++) {
     char at[HFDEA_KEY_LEN + 512], text[512];
-    hfdea_sweep_point_text(s, i, text, sizeof text);
+    hfdea_sweep_point_text(s, i, 1, text, sizeof text);
     snprintf(at, sizeof at, " (at sweep point %d: %s)", i + 1, text);
     const int rc = hfdea_sweep_point_scenario(s, i, run, why);
     collect(rc, "", diag, f);

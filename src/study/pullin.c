@@ -111,6 +111,9 @@ int hfdea_locate_pullin(const hfdea_scenario *s, double v_hint, double rel_tol,
     HFDEA_ERROR(HFDEA_ERR_INTERNAL, "pull-in search: hint %g V, tolerance %g", v_hint, rel_tol);
   search sr = {0};
   HFDEA_CALL(hfdea_equilibrium_create(s, &sr.eq));
+  /* the residual tolerance, as the static study solves: a polish to
+   * round-off stalls near the peak, where the tangent is nearly singular */
+  hfdea_equilibrium_set_polish(sr.eq, 0);
   int rc = hfdea_loaded_reference(sr.eq, s, &sr.ref);
   if (rc == HFDEA_OK) {
     sr.at = sr.ref.control;

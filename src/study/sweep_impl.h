@@ -31,6 +31,9 @@ typedef enum {
 /* The name of a status in points.csv and summary.json ("pullin"). */
 const char *hfdea_point_status_name(hfdea_point_status st);
 
+/* How the message of a point whose pull-in was not located begins. */
+#define HFDEA_SWEEP_NOT_LOCATED "pull-in not located: "
+
 /* point.csv: its columns, in order. */
 enum {
   HFDEA_PV_STATUS,     /* status code (hfdea_point_status)            */
@@ -88,8 +91,9 @@ void hfdea_sweep_outcome_of(const hfdea_point_result *r, hfdea_sweep_outcome *o)
 double hfdea_sweep_cell(const hfdea_sweep_outcome *o, int r, int c);
 
 /* "inner_radius = 25 um, prestretch = 1.2": point i's values in the units
- * the scenario wrote them in, its keys without their section (buf, size n). */
-void hfdea_sweep_point_text(const hfdea_scenario *s, int i, char *buf, size_t n);
+ * the scenario wrote them in (buf, size n); the keys by their full path
+ * (full = 1: for messages) or without their section (0: progress lines). */
+void hfdea_sweep_point_text(const hfdea_scenario *s, int i, int full, char *buf, size_t n);
 
 /* ---- the tables (sweep_table.c) ------------------------------------------ */
 

@@ -48,7 +48,7 @@ int hfdea_sweep_point_scenario(const hfdea_scenario *s, int i, hfdea_scenario *r
   if (hfdea_scenario_set_numbers(run, nk, keys, values, s->sweep.hold, diag) != HFDEA_OK) {
     hfdea_error_clear();
     char text[MESSAGE_LEN];
-    hfdea_sweep_point_text(s, i, text, sizeof text);
+    hfdea_sweep_point_text(s, i, 1, text, sizeof text);
     /* exit2: sweep-value */
     HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: sweep: point %d (%s) makes an invalid scenario (found: "
                 "%s; expected every point to pass the scenario's checks)", s->source_path,
@@ -60,7 +60,7 @@ int hfdea_sweep_point_scenario(const hfdea_scenario *s, int i, hfdea_scenario *r
   return HFDEA_OK;
 }
 
-void hfdea_sweep_point_text(const hfdea_scenario *s, int i, char *buf, size_t n) {
+void hfdea_sweep_point_text(const hfdea_scenario *s, int i, int full, char *buf, size_t n) {
   size_t used = 0;
   buf[0] = '\0';
   for (int k = 0; k < hfdea_sweep_key_count(s) && used < n; k++) {
@@ -68,7 +68,7 @@ void hfdea_sweep_point_text(const hfdea_scenario *s, int i, char *buf, size_t n)
     char v[64];
     hfdea_sweep_format_value(s, i, k, v, sizeof v);
     const int w = snprintf(buf + used, n - used, "%s%s = %s", k ? ", " : "",
-                           dot ? dot + 1 : key, v);
+                           dot && !full ? dot + 1 : key, v);
     if (w < 0) return;
     used += (size_t)w;
   }
@@ -87,9 +87,10 @@ static hfdea_point_status classify(int rc, const hfdea_run_summary *m, hfdea_stu
   return HFDEA_POINT_FAILED;
 }
 
-/* A static point that pulled in: its peak located, into v. */
+/* A static point that pulled in: its peak located, into v; or why not, in
+ * why (size n). */
 static int locate(const hfdea_sweep_ctx *c, const hfdea_scenario *run, const hfdea_run_summary *m,
-                  double v[HFDEA_POINT_VALUES]) {
+                  double v[HFDEA_POINT_VALUES], char *why, size_t n) {
   /* past the peak: the first failed level of a staircase, the peak of a
    * charge protocol (the march's step is set against it) */
   const double hint = m->pull_in == HFDEA_PULL_IN_BRACKET ? m->pull_in_voltage[1]
@@ -97,7 +98,10 @@ static int locate(const hfdea_sweep_ctx *c, const hfdea_scenario *run, const hfd
   hfdea_pullin p;
   HFDEA_CALL(hfdea_locate_pullin(run, hint > 0.0 ? hint : run->protocol.max,
                                  c->s->sweep.pullin_tolerance, &p));
-  if (!p.found) return HFDEA_OK; /* located stays 0: the table leaves it empty */
+  if (!p.found) { /* located stays 0: the table leaves it empty */
+    snprintf(why, n, "%s", p.message);
+    return HFDEA_OK;
+  }
   v[HFDEA_PV_LOCATED] = 1.0;
   v[HFDEA_PV_VOLTAGE] = p.voltage;
   v[HFDEA_PV_BOUND] = p.bound;
@@ -144,12 +148,20 @@ static int run_fresh(hfdea_sweep_ctx *c, int i, const char *name) {
   v[HFDEA_PV_STATUS] = st;
   v[HFDEA_PV_LOCATED] = 0.0;
   int wrc = HFDEA_OK;
+  char why[MESSAGE_LEN] = "";
   if (st == HFDEA_POINT_PULLIN && run->study == HFDEA_STUDY_STATIC) {
-    wrc = locate(c, run, &pc.summary, v);
+    wrc = locate(c, run, &pc.summary, v, why, sizeof why);
     if (wrc == HFDEA_ERR_SOLVER || wrc == HFDEA_ERR_PHYSICS) { /* its reference state */
+      snprintf(why, sizeof why, "%s", hfdea_error_message());
       hfdea_error_clear();
       wrc = HFDEA_OK;
     }
+  }
+  /* why the pull-in was not located leads the point's message */
+  if (why[0] && rc != HFDEA_OK) {
+    char both[MESSAGE_LEN];
+    snprintf(both, sizeof both, "%s%.400s; %.400s", HFDEA_SWEEP_NOT_LOCATED, why, message);
+    memcpy(message, both, sizeof message);
   }
   v[HFDEA_PV_SECONDS] = hfdea_wall_clock() - t0;
   if (wrc == HFDEA_OK) wrc = write_point_file(child, v);

@@ -54,7 +54,7 @@ static void point_done(void *ctx, int i, const hfdea_point_result *r) {
   sw->done++;
   if (!o.kept) sw->ran_now++;
   char values[TEXT_LEN], what[TEXT_LEN], eta[64] = "";
-  hfdea_sweep_point_text(sw->point.s, i, values, sizeof values);
+  hfdea_sweep_point_text(sw->point.s, i, 0, values, sizeof values);
   const double elapsed = hfdea_wall_clock() - sw->start;
   if (sw->ran_now > 0 && sw->done < sw->n)
     snprintf(eta, sizeof eta, "  ETA %.0f s", elapsed / sw->ran_now * (sw->n - sw->done));
@@ -65,6 +65,8 @@ static void point_done(void *ctx, int i, const hfdea_point_result *r) {
     snprintf(what, sizeof what, "pullin at %.6g V", o.value[HFDEA_PV_VOLTAGE]);
   else if (o.status == HFDEA_POINT_FAILED && o.message[0])
     snprintf(what, sizeof what, "failed: %.300s", o.message);
+  else if (o.status == HFDEA_POINT_PULLIN && strstr(o.message, HFDEA_SWEEP_NOT_LOCATED) == o.message)
+    snprintf(what, sizeof what, "pullin, %.300s", o.message);
   else
     snprintf(what, sizeof what, "%s", hfdea_point_status_name(o.status));
   hfdea_console_line(sw->con, "point %d/%d (%d done)  %s: %s  [%.2f s]%s", i + 1, sw->n,
@@ -93,6 +95,29 @@ static void write_definition(hfdea_json *j, const hfdea_scenario *s) {
   hfdea_json_close_object(j);
 }
 
+/* The points of status st with a message (the first FAILED_LISTED): a
+ * failed point's reason, why a pull-in was not located. */
+static void write_listed(hfdea_json *j, const sweep_run *sw, const char *key,
+                         hfdea_point_status st) {
+  hfdea_json_key(j, key);
+  hfdea_json_array(j);
+  for (int i = 0, listed = 0; i < sw->n && listed < FAILED_LISTED; i++) {
+    const hfdea_sweep_outcome *o = &sw->out[i];
+    if (o->status != st) continue;
+    if (st == HFDEA_POINT_PULLIN && (o->value[HFDEA_PV_LOCATED] == 1.0 || !o->message[0]))
+      continue;
+    listed++;
+    hfdea_json_object(j);
+    hfdea_json_key(j, "point");
+    hfdea_json_integer(j, i + 1);
+    hfdea_json_key(j, "message");
+    hfdea_json_string(j, sw->out[i].kept ? "(kept from the interrupted run: see its folder)"
+                                         : sw->out[i].message);
+    hfdea_json_close_object(j);
+  }
+  hfdea_json_close_array(j);
+}
+
 static void write_statuses(hfdea_json *j, const sweep_run *sw) {
   hfdea_json_key(j, "statuses");
   hfdea_json_object(j);
@@ -105,20 +130,8 @@ static void write_statuses(hfdea_json *j, const sweep_run *sw) {
   hfdea_json_integer(j, sw->not_located);
   hfdea_json_key(j, "kept_from_interrupted_run");
   hfdea_json_integer(j, sw->kept);
-  hfdea_json_key(j, "failed_points");
-  hfdea_json_array(j);
-  for (int i = 0, listed = 0; i < sw->n && listed < FAILED_LISTED; i++) {
-    if (sw->out[i].status != HFDEA_POINT_FAILED) continue;
-    listed++;
-    hfdea_json_object(j);
-    hfdea_json_key(j, "point");
-    hfdea_json_integer(j, i + 1);
-    hfdea_json_key(j, "message");
-    hfdea_json_string(j, sw->out[i].kept ? "(kept from the interrupted run: see its folder)"
-                                         : sw->out[i].message);
-    hfdea_json_close_object(j);
-  }
-  hfdea_json_close_array(j);
+  write_listed(j, sw, "failed_points", HFDEA_POINT_FAILED);
+  write_listed(j, sw, "pullin_not_located_points", HFDEA_POINT_PULLIN);
 }
 
 static void write_timings(hfdea_json *j, const sweep_run *sw) {

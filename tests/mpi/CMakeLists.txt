@@ -1,9 +1,8 @@
-# A sweep run by `mpirun -np 2 hfdea run` against the same sweep run serially
-# (and again into the same directory: rank 0 cleans it, its manifest lists
-# the point folders of both ranks):
-# sweep.csv and every point's steady.csv must be identical byte for byte, and
-# a sweep whose third value is invalid must fail the same way (exit code and
-# the rows gathered before it).  Skipped (exit 77) when hfdea is built without
+# A sweep run by `mpirun -np 2 hfdea run` and with --jobs 2 against the same
+# sweep run in one process (and again into the same directory: rank 0 cleans
+# it, its manifest lists the point folders of both ranks): points.csv,
+# sweep.csv and every point's steady.csv must be identical byte for byte, also
+# for a sweep whose third point pulls in (exit 0, that point's status pullin).  Skipped (exit 77) when hfdea is built without
 # MPI or mpirun is not installed.
 find_program(HFDEA_MPIRUN NAMES mpirun mpiexec)
 if(NOT HFDEA_MPIRUN)

@@ -1,6 +1,6 @@
-# The MPI test's failing sweep: the wall thickness of sweep.yaml, whose third
-# value (10 um) pulls in below 1 kV, so the sweep ends there with exit 3 and
-# keeps the rows gathered so far.
+# The MPI test's sweep with a pull-in: the wall thickness of sweep.yaml, whose
+# third value (17 um) pulls in near 880 V: that point's status is pullin (its
+# pull-in voltage located), and the sweep goes on to the fourth.
 hfdea: 1
 name: mpi-sweep-pullin
 geometry: {inner_radius: 142 um, wall_thickness: 93 um, length: 20 mm}
@@ -17,7 +17,7 @@ model: axisymmetric
 mesh: {radial_elements: 2, axial_elements: 2}
 sweep:
   parameter: geometry.wall_thickness
-  values: [93 um, 60 um, 10 um, 80 um]
+  values: [93 um, 60 um, 17 um, 80 um]
   inner_study: static
 output:
   directory: out/mpi-sweep-pullin

@@ -22,6 +22,7 @@
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
 #include "scenario/scenario_impl.h"
+#include "sweep_same.h"
 #include "workdir.h"
 
 
@@ -186,7 +187,10 @@ static int same(const hfdea_scenario *a, const hfdea_scenario *b) {
   y = *b;
   strip(&x);
   strip(&y);
-  return memcmp(&x, &y, sizeof x) == 0;
+  const int points = sweep_same_points(&x, &y);
+  sweep_same_strip(&x);
+  sweep_same_strip(&y);
+  return points && memcmp(&x, &y, sizeof x) == 0;
 }
 
 /* write_yaml, then load that text: the identical scenario (validate's promise). */
@@ -243,6 +247,14 @@ static void one_case(const char *base, int k, const context *cx, int *cases, int
   hfdea_override ov[MAX_OV];
   char store[MAX_OV][64], buf[CTX_TEXT];
   int n = context_overrides(cx, ov, store);
+  /* a sweep gives its points one way: the grid, points or sample of the
+   * key under test replaces the context's parameter and values */
+  if (ki->kind == KEY_GRID || ki->kind == KEY_POINTS || ki->kind == KEY_SAMPLE) {
+    int m = 0;
+    for (int i = 0; i < n; i++)
+      if (strcmp(ov[i].key, "sweep.parameter") && strcmp(ov[i].key, "sweep.values")) ov[m++] = ov[i];
+    n = m;
+  }
   n += split_context(ki->context, buf, sizeof buf, ov + n, MAX_OV - 1 - n);
   hfdea_scenario *before = load(base, ov, n, NULL);
   ov[n++] = (hfdea_override){ki->path, ki->example};

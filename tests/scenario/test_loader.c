@@ -10,6 +10,7 @@
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
 #include "scenario/scenario_impl.h"
+#include "sweep_same.h"
 #include "workdir.h"
 
 static int failures_ = 0;
@@ -76,7 +77,10 @@ static int same(const hfdea_scenario *a, const hfdea_scenario *b) {
   memcpy(y, b, sizeof *y);
   strip(x);
   strip(y);
-  int eq = memcmp(x, y, sizeof *x) == 0;
+  int eq = sweep_same_points(x, y);
+  sweep_same_strip(x);
+  sweep_same_strip(y);
+  eq = eq && memcmp(x, y, sizeof *x) == 0;
   free(x);
   free(y);
   return eq;

@@ -75,3 +75,9 @@ add_dependencies(study_history_interval hfdea_cli)
 hfdea_add_test(study_section_view SOURCES test_section_view.c LABELS study output
   ARGS $<TARGET_FILE:hfdea_cli> ${PROJECT_SOURCE_DIR}/scenarios/fiber1-staircase.yaml)
 add_dependencies(study_section_view hfdea_cli)
+# Design studies: a grid's pull-in voltages located to sweep.pullin_tolerance
+# against the long tube's own peak (analytic and long-fiber), statuses as
+# data (ok, pullin, breakdown; exit 0), exit 3 when no point reaches a level.
+hfdea_add_test(study_sweep_design SOURCES test_sweep_design.c LABELS study verification
+  ARGS $<TARGET_FILE:hfdea_cli>)
+add_dependencies(study_sweep_design hfdea_cli)

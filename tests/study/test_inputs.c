@@ -157,7 +157,7 @@ static const input_case cases_[] = {
       "sweep.values=[500 V, 0.02 V]", "sweep.inner_study=static", "!load.mass_damping",
       "!output.history_interval"},
      "too many static levels (found 100001; expected 1 to 100000: a larger protocol.step, or a "
-     "transient study) (at sweep value 2: protocol.step = 0.02)"},
+     "transient study) (at sweep point 2: protocol.step = 0.02 V)"},
     {"static-charge-points", BOTH, TRANSIENT, NULL, NULL, 0,
      {"study=static", "protocol.type=charge", "protocol.max=50 nC", "protocol.points=1",
       "!load.mass_damping", "!output.history_interval"},
@@ -172,7 +172,8 @@ static const input_case cases_[] = {
      "geometry.inner_radius: must be smaller than outer_radius"},
     /* run --resume */
     {"resume-study", RESUME, STATIC, NULL, NULL, 0, {NULL},
-     "--resume continues a transient study from its checkpoint (found study static"},
+     "--resume continues a transient study from its checkpoint or a sweep with its points not "
+     "yet done (found study static"},
     {"resume-checkpoint", RESUME, TRANSIENT, NULL, "not a checkpoint\n", 0, {NULL},
      "not an hfdea checkpoint"},
     /* hfdea fit */
