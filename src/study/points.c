@@ -22,6 +22,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 #include <sys/socket.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -109,6 +112,7 @@ static int worker_start(const hfdea_points_plan *p, worker *ws, int w) {
     HFDEA_ERROR(HFDEA_ERR_IO, "cannot create a socket pair for worker %d: %s", w + 1,
                 strerror(errno));
   fflush(NULL); /* nothing buffered is written twice */
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     close(sv[0]);
@@ -116,6 +120,12 @@ static int worker_start(const hfdea_points_plan *p, worker *ws, int w) {
     HFDEA_ERROR(HFDEA_ERR_IO, "cannot start worker process %d: %s", w + 1, strerror(errno));
   }
   if (pid == 0) {
+#ifdef __linux__
+    /* a worker ends with the caller (a killed sweep leaves no point running
+     * that a --resume would run again beside it) */
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(1); /* the caller died before the line above */
+#endif
     close(sv[0]);
     for (int k = 0; k < w; k++)
       if (ws[k].fd >= 0) close(ws[k].fd); /* the other workers' sockets are not ours */
