@@ -361,6 +361,10 @@ double hfdea_sweep_value(const hfdea_scenario *s, int i, int k);
 /* "25 um": the value of key k at point i in the unit the file wrote that key's
  * values in (SI when it wrote plain numbers), into buf (size n). */
 void hfdea_sweep_format_value(const hfdea_scenario *s, int i, int k, char *buf, size_t n);
+/* The unit key k's values are shown in ("um"; the SI unit, or "" for a
+ * dimensionless key, when the file wrote plain numbers), and in *si the SI
+ * value of one such unit (static storage of the scenario). */
+const char *hfdea_sweep_key_unit(const hfdea_scenario *s, int k, double *si);
 
 /* Write the resolved scenario as a YAML scenario file that loads back to an
  * identical struct (every value in SI, each number in the fewest digits that

@@ -638,3 +638,28 @@ int hfdea_plot_lines(const hfdea_plot_spec *spec, const char *png_path) {
   HFDEA_CALL(hfdea_plot_panels(spec, 1, w, h, png_path));
   return HFDEA_OK;
 }
+
+void hfdea_pl_field_colormap(void) {
+  static const PLFLT pos[] = {0.0, 0.25, 0.5, 0.75, 1.0};
+  static const PLFLT red[] = {0.267, 0.231, 0.129, 0.369, 0.993};
+  static const PLFLT green[] = {0.005, 0.322, 0.565, 0.788, 0.906};
+  static const PLFLT blue[] = {0.329, 0.546, 0.551, 0.383, 0.144};
+  plscmap1n(PLOT_CMAP1_COLORS);
+  plscmap1l(1, (PLINT)(sizeof pos / sizeof pos[0]), pos, red, green, blue, NULL);
+}
+
+void hfdea_pl_colorbar(const char *label, const PLFLT *levels) {
+  const PLINT label_opts[] = {PL_COLORBAR_LABEL_RIGHT};
+  const char *labels[] = {label};
+  const char *axis[] = {"bcvtm"};
+  const PLFLT ticks[] = {0.0};
+  const PLINT sub_ticks[] = {0};
+  const PLINT n_values[] = {PLOT_SHADE_LEVELS};
+  const PLFLT *values[] = {levels};
+  PLFLT cbw = 0.0, cbh = 0.0;
+  plcol0(CMAP0_FG);
+  plcolorbar(&cbw, &cbh, PL_COLORBAR_SHADE, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE |
+             PL_POSITION_VIEWPORT, PLOT_CBAR_OFFSET, 0.0, PLOT_CBAR_THICKNESS, 1.0, CMAP0_BG,
+             CMAP0_FG, PLOT_LINE_SOLID, 0.0, 0.0, 0, 0.0, 1, label_opts, labels, 1, axis, ticks,
+             sub_ticks, n_values, values);
+}

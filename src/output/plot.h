@@ -245,6 +245,27 @@ typedef struct hfdea_plot_bode_features {
 int hfdea_plot_bode(const char *title, const hfdea_plot_bode_series *s, int n_series,
                     const hfdea_plot_bode_features *features, const char *png_path);
 
+/* A quantity over a grid of two parameters (a sweep's map): each grid point
+ * a cell coloured by its value (cmap1, viridis; a colour bar on the right),
+ * the cell edges half way between neighbouring grid values (geometric half
+ * way on a log axis), a cell without a value grey, a marked cell (e.g. a
+ * point that pulled in) crossed; on grids of up to HFDEA_PLOT_MAP_LABELLED
+ * cells per side each cell also shows its value.  Displayed units as given. */
+enum { HFDEA_PLOT_MAP_LABELLED = 12 };
+typedef struct hfdea_plot_map_spec {
+  const char *title, *subtitle;   /* subtitle: a smaller line (NULL = none)        */
+  const char *x_label, *y_label, *z_label;
+  int nx, ny;                     /* grid values per axis (>= 1 each)              */
+  const double *x, *y;            /* nx, ny strictly increasing values             */
+  const double *z;                /* nx x ny, z[j nx + i] at (x[i], y[j]); NaN: none */
+  const unsigned char *marked;    /* nx x ny like z, 1 = crossed; or NULL          */
+  const char *marked_text;        /* what a cross means, under the plot; or NULL   */
+  int log_x, log_y;               /* nonzero: logarithmic axis (values > 0)        */
+  int width, height;              /* pixels; <= 0 = HFDEA_PLOT_DEFAULT_*           */
+} hfdea_plot_map_spec;
+
+int hfdea_plot_map(const hfdea_plot_map_spec *m, const char *png_path);
+
 /* The r-z section of the wall coloured by a nodal scalar, in two kinds of
  * panel on one page:
  *

@@ -148,6 +148,14 @@ void hfdea_pl_range_finish(range *r, double fixed_min, double fixed_max, int log
 /* Default a size <= 0 and refuse one above HFDEA_PLOT_MAX_SIDE. */
 int hfdea_pl_check_size(int *w, int *h, int default_w, int default_h);
 
+/* cmap1 as a perceptually uniform map (viridis control points): the section's
+ * field and a sweep's map. */
+void hfdea_pl_field_colormap(void);
+
+/* A colour bar right of the current viewport for PLOT_SHADE_LEVELS level
+ * edges (displayed units), labelled `label`. */
+void hfdea_pl_colorbar(const char *label, const PLFLT *levels);
+
 /* Title (and a smaller subtitle under it, may be NULL) above the current viewport. */
 void hfdea_pl_draw_title(const char *title, const char *subtitle, double text_scale);
 

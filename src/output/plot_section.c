@@ -36,16 +36,6 @@ static const double SECTION_CLAMP_WIDTH = 0.015; /* clamp block, fraction of the
 static const double SECTION_ELECTRODE_WIDTH = 6.0;
 static const double SECTION_CLAMP_TEXT = 0.7; /* "clamped" text relative to labels  */
 
-/* A perceptually uniform map (viridis control points) for the section field. */
-static void set_field_colormap(void) {
-  static const PLFLT pos[] = {0.0, 0.25, 0.5, 0.75, 1.0};
-  static const PLFLT red[] = {0.267, 0.231, 0.129, 0.369, 0.993};
-  static const PLFLT green[] = {0.005, 0.322, 0.565, 0.788, 0.906};
-  static const PLFLT blue[] = {0.329, 0.546, 0.551, 0.383, 0.144};
-  plscmap1n(PLOT_CMAP1_COLORS);
-  plscmap1l(1, (PLINT)(sizeof pos / sizeof pos[0]), pos, red, green, blue, NULL);
-}
-
 /* Fill a shade polygon and stroke its edge in the same colour: antialiased
  * neighbouring polygons otherwise leave faint light seams between them. */
 static void fill_without_seams(PLINT n, PLFLT_VECTOR x, PLFLT_VECTOR y) {
@@ -296,22 +286,6 @@ static void field_levels(const hfdea_plot_section_spec *sp, double vs, PLFLT *le
     levels[q] = lo + (hi - lo) * q / (PLOT_SHADE_LEVELS - 1);
 }
 
-static void draw_colorbar(const char *label, const PLFLT *levels) {
-  const PLINT label_opts[] = {PL_COLORBAR_LABEL_RIGHT};
-  const char *labels[] = {label};
-  const char *axis[] = {"bcvtm"};
-  const PLFLT ticks[] = {0.0};
-  const PLINT sub_ticks[] = {0};
-  const PLINT n_values[] = {PLOT_SHADE_LEVELS};
-  const PLFLT *values[] = {levels};
-  PLFLT cbw = 0.0, cbh = 0.0;
-  plcol0(CMAP0_FG);
-  plcolorbar(&cbw, &cbh, PL_COLORBAR_SHADE, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE |
-             PL_POSITION_VIEWPORT, PLOT_CBAR_OFFSET, 0.0, PLOT_CBAR_THICKNESS, 1.0, CMAP0_BG,
-             CMAP0_FG, PLOT_LINE_SOLID, 0.0, 0.0, 0, 0.0, 1, label_opts, labels, 1, axis, ticks,
-             sub_ticks, n_values, values);
-}
-
 /* Title and the legend lines above the whole-length panel (drawn in its
  * viewport). */
 static void draw_head(const hfdea_plot_section_spec *sp, double text_scale) {
@@ -350,7 +324,7 @@ int hfdea_plot_section(const hfdea_plot_section_spec *sp, const char *png_path) 
   const double vs = sp->value_scale > 0.0 ? sp->value_scale : KILO;
   PLFLT levels[PLOT_SHADE_LEVELS];
   field_levels(sp, vs, levels);
-  set_field_colormap();
+  hfdea_pl_field_colormap();
 
   /* the whole length: z with a margin for the clamps, r stretched */
   range rz = {0};
@@ -372,7 +346,7 @@ int hfdea_plot_section(const hfdea_plot_section_spec *sp, const char *png_path) 
            sp->whole_caption ? sp->whole_caption : "whole length", stretch);
   int rc = draw_panel(sp, &whole, vs, levels, caption, chr);
   draw_head(sp, chr);
-  draw_colorbar(sp->value_label ? sp->value_label : "potential (kV)", levels);
+  hfdea_pl_colorbar(sp->value_label ? sp->value_label : "potential (kV)", levels);
 
   double y1 = whole.vy0 - SECTION_GAP_PX * sy;
   for (int q = 0; q < sp->n_zooms && rc == HFDEA_OK; q++) {

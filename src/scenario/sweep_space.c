@@ -280,20 +280,24 @@ double hfdea_sweep_value(const hfdea_scenario *s, int i, int k) {
   return sp->values[(size_t)i * sp->n_keys + k];
 }
 
-void hfdea_sweep_format_value(const hfdea_scenario *s, int i, int k, char *buf, size_t n) {
+const char *hfdea_sweep_key_unit(const hfdea_scenario *s, int k, double *si) {
   const hfdea_sweep_space *sp = space_of(s);
-  const double v = hfdea_sweep_value(s, i, k);
-  if (!sp || k < 0 || k >= sp->n_keys) {
-    snprintf(buf, n, "%.6g", v);
-  } else if (sp->unit[k][0]) {
-    snprintf(buf, n, "%.6g %s", v / sp->unit_si[k], sp->unit[k]);
-  } else {
-    const hfdea_dimension d = hfdea_sweep_key_dimension(s, sp->key[k]);
-    if (d == HFDEA_DIM_NONE || d == HFDEA_DIM_FRACTION)
-      snprintf(buf, n, "%.6g", v);
-    else
-      snprintf(buf, n, "%.6g %s", v, hfdea_dimension_si_unit(d));
+  *si = 1.0;
+  if (!sp || k < 0 || k >= sp->n_keys) return "";
+  if (sp->unit[k][0]) {
+    *si = sp->unit_si[k];
+    return sp->unit[k];
   }
+  const hfdea_dimension d = hfdea_sweep_key_dimension(s, sp->key[k]);
+  return d == HFDEA_DIM_NONE || d == HFDEA_DIM_FRACTION ? "" : hfdea_dimension_si_unit(d);
+}
+
+void hfdea_sweep_format_value(const hfdea_scenario *s, int i, int k, char *buf, size_t n) {
+  double si = 1.0;
+  const char *unit = hfdea_sweep_key_unit(s, k, &si);
+  const double v = hfdea_sweep_value(s, i, k) / si;
+  if (unit[0]) snprintf(buf, n, "%.6g %s", v, unit);
+  else snprintf(buf, n, "%.6g", v);
 }
 
 /* ---- sweepable keys ----------------------------------------------------------------- */
