@@ -67,6 +67,8 @@ int main(int argc, char **argv) {
     return 2;
   }
   hfdea = argv[1];
+  /* a fresh start: the poll below must not count an earlier run's folders */
+  CHECK(system("rm -rf whole killed") == 0);
   FILE *f = fopen("resume.yaml", "w");
   if (f) fputs(scenario_text, f);
   if (f) fclose(f);
