@@ -249,7 +249,7 @@ int hfdea_plot_bode(const char *title, const hfdea_plot_bode_series *s, int n_se
  * a cell coloured by its value (cmap1, viridis; a colour bar on the right),
  * the cell edges half way between neighbouring grid values (geometric half
  * way on a log axis), a cell without a value grey, a marked cell (e.g. a
- * point that pulled in) crossed; on grids of up to HFDEA_PLOT_MAP_LABELLED
+ * point that pulled in) crossed in its corner; on grids of up to HFDEA_PLOT_MAP_LABELLED
  * cells per side each cell also shows its value.  Displayed units as given. */
 enum { HFDEA_PLOT_MAP_LABELLED = 12 };
 typedef struct hfdea_plot_map_spec {
@@ -259,7 +259,7 @@ typedef struct hfdea_plot_map_spec {
   const double *x, *y;            /* nx, ny strictly increasing values             */
   const double *z;                /* nx x ny, z[j nx + i] at (x[i], y[j]); NaN: none */
   const unsigned char *marked;    /* nx x ny like z, 1 = crossed; or NULL          */
-  const char *marked_text;        /* what a cross means, under the plot; or NULL   */
+  const char *marked_text;        /* what a cross means, after the subtitle; or NULL */
   int log_x, log_y;               /* nonzero: logarithmic axis (values > 0)        */
   int width, height;              /* pixels; <= 0 = HFDEA_PLOT_DEFAULT_*           */
 } hfdea_plot_map_spec;

@@ -15,9 +15,10 @@
 #include "hfdea/status.h"
 #include "output/plot_impl.h"
 
-static const double MAP_CROSS_SCALE = 1.6;   /* the cross of a marked cell, relative to text */
+static const double MAP_CROSS_SCALE = 0.8;   /* the cross of a marked cell, relative to text */
+static const double MAP_CROSS_AT = 0.8;      /* ... at this fraction of the cell from its left
+                                                and bottom edges (out of the value's way) */
 static const double MAP_VALUE_SCALE = 0.75;  /* a cell's printed value, relative to text     */
-static const double MAP_NOTE_DISP = 4.6;     /* the marked note under the x label (char heights) */
 static const double MAP_DARK_LEVEL = 0.55;   /* on cells darker than this (cmap1 position) the
                                                 value is printed in white                     */
 enum { MAP_VALUE_DIGITS = 4 };
@@ -86,13 +87,14 @@ static void draw_cells(const hfdea_plot_map_spec *m, const double *ex, const dou
       plcol0(dark ? CMAP0_BG : CMAP0_FG);
       if (m->marked && m->marked[j * m->nx + i]) {
         plschr(0.0, text_scale * MAP_CROSS_SCALE);
-        plptex(cx, cy, 1.0, 0.0, 0.5, "×");
+        plptex(ex[i] + MAP_CROSS_AT * (ex[i + 1] - ex[i]), ey[j] + MAP_CROSS_AT * (ey[j + 1] - ey[j]),
+               1.0, 0.0, 0.5, "×");
       }
       if (labelled && isfinite(z)) {
         char text[32];
         snprintf(text, sizeof text, "%.*g", MAP_VALUE_DIGITS, z);
         plschr(0.0, text_scale * MAP_VALUE_SCALE);
-        plptex(cx, cy - 0.3 * (ey[j + 1] - ey[j]), 1.0, 0.0, 0.5, text);
+        plptex(cx, cy, 1.0, 0.0, 0.5, text);
       }
     }
   plschr(0.0, text_scale);
@@ -129,9 +131,11 @@ int hfdea_plot_map(const hfdea_plot_map_spec *m, const char *png_path) {
     plbox(m->log_x ? "bcnstl" : "bcnst", 0.0, 0, m->log_y ? "bcnstvl" : "bcnstv", 0.0, 0);
     if (m->x_label) plmtex("b", PLOT_XLABEL_DISP, 0.5, 0.5, m->x_label);
     if (m->y_label) plmtex("l", PLOT_YLABEL_DISP, 0.5, 0.5, m->y_label);
-    if (m->marked_text) plmtex("b", MAP_NOTE_DISP, 0.0, 0.0, m->marked_text);
     if (any) hfdea_pl_colorbar(m->z_label ? m->z_label : "", levels);
-    hfdea_pl_draw_title(m->title, m->subtitle, ps.text_scale);
+    char sub[2 * PLOT_LABEL_LEN];
+    snprintf(sub, sizeof sub, "%s%s%s", m->subtitle ? m->subtitle : "",
+             m->subtitle && m->marked_text ? ";  " : "", m->marked_text ? m->marked_text : "");
+    hfdea_pl_draw_title(m->title, sub[0] ? sub : NULL, ps.text_scale);
     rc = hfdea_pl_session_end(&ps, png_path);
   }
   free(ex);

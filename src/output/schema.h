@@ -36,6 +36,11 @@
 #define HFDEA_PLOT_STEP_RESPONSE "step_response.png" /* transient staircase: creep    */
 #define HFDEA_PLOT_HYSTERESIS "hysteresis.png"       /* transient: strain-voltage loop */
 
+/* A sweep's figures of a points.csv column (sweep.map), inside plots/: the
+ * map over a grid of two keys, the line over one key. */
+#define HFDEA_PLOT_SWEEP_MAP_FORMAT "map_%s.png"
+#define HFDEA_PLOT_SWEEP_LINE_FORMAT "sweep_%s.png"
+
 /* Folder of sweep point i + 1, a run directory of its own. */
 #define HFDEA_SWEEP_POINT_FORMAT "sweep-%03d"
 

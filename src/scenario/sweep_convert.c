@@ -176,8 +176,21 @@ static int convert_grid(loader *L, int k) {
     sp->n_axis[j] = count;
     char p[FULL_KEY];
     snprintf(p, sizeof p, "sweep.grid.%s", sp->key[j]);
-    if (number_list(L, o, list, p, d, HFDEA_MAX_SWEEP_POINTS, sp->axis[j], sp, j))
+    if (number_list(L, o, list, p, d, HFDEA_MAX_SWEEP_POINTS, sp->axis[j], sp, j)) {
       rc = HFDEA_ERR_INPUT;
+      continue;
+    }
+    /* a value twice makes the same points twice */
+    for (int a = 1; a < count; a++)
+      for (int b = 0; b < a; b++)
+        if (sp->axis[j][a] == sp->axis[j][b]) {
+          char q[FULL_KEY + 16];
+          snprintf(q, sizeof q, "%s[%d]", p, a);
+          hfdea_ld_error(L, o, list->kid[a], q, "a value twice (found %s, also item %d; "
+                         "expected each value once)", list->kid[a]->text, b);
+          rc = HFDEA_ERR_INPUT;
+          b = a; /* one message per value */
+        }
   }
   if (rc != HFDEA_OK) return rc;
   rc = hfdea_sweep_space_expand_grid(sp, loc_of(n));

@@ -97,20 +97,34 @@ void hfdea_sweep_point_text(const hfdea_scenario *s, int i, int full, char *buf,
 
 /* ---- the tables (sweep_table.c) ------------------------------------------ */
 
-/* points.csv: one row per point (see hfdea_sweep_columns).  Rank 0. */
+/* The result columns of points.csv and every point's values of them. */
+typedef struct hfdea_sweep_values {
+  hfdea_sweep_column *cols;   /* n_cols (hfdea_sweep_columns)               */
+  int n_cols, n_points;
+  double *v;                  /* n_points x n_cols; NaN: none (empty cell)  */
+} hfdea_sweep_values;
+
+/* Compute them from the n outcomes.  HFDEA_ERR_MEMORY, HFDEA_ERR_INPUT (a
+ * point's scenario, which the load has checked). */
+int hfdea_sweep_values_build(const hfdea_scenario *s, const hfdea_sweep_outcome *o, int n,
+                             hfdea_sweep_values *out);
+void hfdea_sweep_values_free(hfdea_sweep_values *t);
+
+/* points.csv: one row per point: point, the keys, status, the columns.  Rank 0. */
 int hfdea_sweep_write_points(const hfdea_scenario *s, hfdea_rundir *rd,
-                             const hfdea_sweep_outcome *o, int n);
+                             const hfdea_sweep_outcome *o, const hfdea_sweep_values *t);
 
 /* sweep.csv: the swept keys, then every steady row of every point, in point
  * order.  No table when no point has a row.  Rank 0. */
 int hfdea_sweep_write_levels(const hfdea_scenario *s, hfdea_rundir *rd,
                              const hfdea_sweep_outcome *o, int n);
 
-/* The result columns' values of one point (cols from hfdea_sweep_columns,
- * n_cols of them) into v; NaN where the point has none (a level it did not
- * reach, no pull-in).
- *   run  in  the point's scenario (for the wall volume of the energy density) */
-void hfdea_sweep_point_values(const hfdea_scenario *run, const hfdea_sweep_outcome *o,
-                              const hfdea_sweep_column *cols, int n_cols, double *v);
+/* ---- the plots (sweep_plots.c) -------------------------------------------- */
+
+/* For each sweep.map column: over a grid of two keys a map (plots/map_<col>.png),
+ * over one key its line (plots/sweep_<col>.png); points that pulled in marked.
+ * Other spaces (more keys, points or a sample of two) get none.  Rank 0. */
+int hfdea_sweep_plot_maps(const hfdea_scenario *s, hfdea_rundir *rd,
+                          const hfdea_sweep_outcome *o, const hfdea_sweep_values *t);
 
 #endif /* HFDEA_STUDY_SWEEP_IMPL_H */

@@ -129,6 +129,10 @@ static int write_point_file(hfdea_rundir *child, const double v[HFDEA_POINT_VALU
 static int run_fresh(hfdea_sweep_ctx *c, int i, const char *name) {
   const double t0 = hfdea_wall_clock();
   HFDEA_CALL(hfdea_sweep_point_scenario(c->s, i, c->run, c->diag));
+  /* the point's plots and summary name their point */
+  char text[64]; /* of the point's values, as much as the name holds */
+  hfdea_sweep_point_text(c->s, i, 0, text, sizeof text);
+  snprintf(c->run->name, sizeof c->run->name, "%.40s, point %d (%.60s)", c->s->name, i + 1, text);
   const hfdea_scenario *run = c->run;
   const hfdea_rundir_info info = {hfdea_version(), c->s->name, hfdea_study_name(run->study)};
   hfdea_rundir *child = NULL;

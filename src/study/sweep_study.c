@@ -223,10 +223,16 @@ static int finish(sweep_run *sw, hfdea_rundir *rd, const hfdea_point_result *res
     with_rows += o->n_rows > 0;
     if (first_failed < 0 && o->n_rows == 0) first_failed = i;
   }
-  int rc = hfdea_sweep_write_points(s, rd, sw->out, sw->n);
+  hfdea_sweep_values t;
+  int rc = hfdea_sweep_values_build(s, sw->out, sw->n, &t);
+  if (rc == HFDEA_OK) rc = hfdea_sweep_write_points(s, rd, sw->out, &t);
   if (rc == HFDEA_OK) rc = hfdea_sweep_write_levels(s, rd, sw->out, sw->n);
-  if (rc == HFDEA_OK && s->output.plots && with_rows > 1 && s->sweep.parameter[0])
-    hfdea_study_plot_warn(sw->con, hfdea_study_plot_sweep(s, rd));
+  if (rc == HFDEA_OK && s->output.plots && with_rows > 1) {
+    /* the one-key form's figures from sweep.csv (Fig. 8), the maps of any form */
+    if (s->sweep.parameter[0]) hfdea_study_plot_warn(sw->con, hfdea_study_plot_sweep(s, rd));
+    hfdea_study_plot_warn(sw->con, hfdea_sweep_plot_maps(s, rd, sw->out, &t));
+  }
+  hfdea_sweep_values_free(&t);
   if (rc == HFDEA_OK && with_rows == 0) /* not one level anywhere */
     rc = hfdea_error_push(HFDEA_ERR_SOLVER, __FILE__, __LINE__, __func__,
                           "no point of the sweep reached a level (point %d: %s)",

@@ -68,8 +68,11 @@ static double quantity_at(const hfdea_scenario *run, const hfdea_sweep_outcome *
   return cv < 0 ? NAN : HALF * x * hfdea_sweep_cell(o, row, cv) / wall_volume(run);
 }
 
-void hfdea_sweep_point_values(const hfdea_scenario *run, const hfdea_sweep_outcome *o,
-                              const hfdea_sweep_column *cols, int n_cols, double *v) {
+/* The result columns' values of one point into v; NaN where the point has
+ * none (a level it did not reach, no pull-in).
+ *   run  in  the point's scenario (for the wall volume of the energy density) */
+static void point_values(const hfdea_scenario *run, const hfdea_sweep_outcome *o,
+                         const hfdea_sweep_column *cols, int n_cols, double *v) {
   const int cv = column_of(o, "voltage_V");
   const int top = level_row(o, cv, 1, 0.0);
   const int located = o->value[HFDEA_PV_LOCATED] == 1.0;
@@ -97,31 +100,56 @@ void hfdea_sweep_point_values(const hfdea_scenario *run, const hfdea_sweep_outco
   }
 }
 
+int hfdea_sweep_values_build(const hfdea_scenario *s, const hfdea_sweep_outcome *o, int n,
+                             hfdea_sweep_values *out) {
+  memset(out, 0, sizeof *out);
+  out->cols = malloc(sizeof *out->cols * HFDEA_SWEEP_MAX_COLUMNS);
+  if (out->cols) out->n_cols = hfdea_sweep_columns(s, out->cols, HFDEA_SWEEP_MAX_COLUMNS);
+  out->v = malloc(sizeof(double) * (size_t)(n > 0 ? n : 1) * (size_t)(out->n_cols + 1));
+  hfdea_scenario *run = malloc(sizeof *run);
+  hfdea_diagnostics *diag = hfdea_diagnostics_create();
+  int rc = out->cols && out->v && run && diag
+               ? HFDEA_OK
+               : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "points.csv");
+  out->n_points = n;
+  for (int i = 0; i < n && rc == HFDEA_OK; i++) {
+    rc = hfdea_sweep_point_scenario(s, i, run, diag);
+    if (rc == HFDEA_OK)
+      point_values(run, &o[i], out->cols, out->n_cols, out->v + (size_t)i * out->n_cols);
+  }
+  free(run);
+  hfdea_diagnostics_free(&diag);
+  if (rc != HFDEA_OK) hfdea_sweep_values_free(out);
+  return rc;
+}
+
+void hfdea_sweep_values_free(hfdea_sweep_values *t) {
+  free(t->cols);
+  free(t->v);
+  memset(t, 0, sizeof *t);
+}
+
 /* The header of points.csv: point, the keys, status, the result columns. */
-static const char **points_header(const hfdea_scenario *s, const hfdea_sweep_column *cols,
-                                  int n_cols, int *n) {
+static const char **points_header(const hfdea_scenario *s, const hfdea_sweep_values *t,
+                                  int *n) {
   const int nk = hfdea_sweep_key_count(s);
-  *n = 2 + nk + n_cols;
+  *n = 2 + nk + t->n_cols;
   const char **names = malloc(sizeof *names * (size_t)*n);
   if (!names) return NULL;
   names[0] = "point";
   for (int k = 0; k < nk; k++) names[1 + k] = hfdea_sweep_key(s, k);
   names[1 + nk] = "status";
-  for (int c = 0; c < n_cols; c++) names[2 + nk + c] = cols[c].name;
+  for (int c = 0; c < t->n_cols; c++) names[2 + nk + c] = t->cols[c].name;
   return names;
 }
 
 int hfdea_sweep_write_points(const hfdea_scenario *s, hfdea_rundir *rd,
-                             const hfdea_sweep_outcome *o, int n) {
-  hfdea_sweep_column *cols = malloc(sizeof *cols * HFDEA_SWEEP_MAX_COLUMNS);
-  hfdea_scenario *run = malloc(sizeof *run);
-  hfdea_diagnostics *diag = hfdea_diagnostics_create();
-  int n_cols = cols ? hfdea_sweep_columns(s, cols, HFDEA_SWEEP_MAX_COLUMNS) : 0, width = 0;
-  const char **names = cols ? points_header(s, cols, n_cols, &width) : NULL;
+                             const hfdea_sweep_outcome *o, const hfdea_sweep_values *t) {
+  int width = 0;
+  const char **names = points_header(s, t, &width);
   double *row = names ? malloc(sizeof(double) * (size_t)width) : NULL;
-  int rc = row && run && diag ? HFDEA_OK
-                              : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__,
-                                                 __func__, "points.csv");
+  int rc = row ? HFDEA_OK
+               : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "points.csv");
   char tmp[HFDEA_PATH_LEN + 64];
   hfdea_csv *csv = NULL;
   if (rc == HFDEA_OK) rc = hfdea_rundir_begin(rd, HFDEA_FILE_POINTS, tmp, sizeof tmp);
@@ -129,22 +157,17 @@ int hfdea_sweep_write_points(const hfdea_scenario *s, hfdea_rundir *rd,
   if (rc == HFDEA_OK) rc = hfdea_csv_open(tmp, names, width, &csv);
   if (rc == HFDEA_OK) hfdea_csv_blank_nan(csv);
   const int nk = hfdea_sweep_key_count(s);
-  for (int i = 0; i < n && rc == HFDEA_OK; i++) {
+  for (int i = 0; i < t->n_points && rc == HFDEA_OK; i++) {
     row[0] = i + 1;
     for (int k = 0; k < nk; k++) row[1 + k] = hfdea_sweep_value(s, i, k);
     row[1 + nk] = 0.0; /* the status text */
-    rc = hfdea_sweep_point_scenario(s, i, run, diag);
-    if (rc == HFDEA_OK) hfdea_sweep_point_values(run, &o[i], cols, n_cols, row + 2 + nk);
-    if (rc == HFDEA_OK)
-      rc = hfdea_csv_row_text(csv, row, 1 + nk, hfdea_point_status_name(o[i].status));
+    memcpy(row + 2 + nk, t->v + (size_t)i * t->n_cols, sizeof(double) * (size_t)t->n_cols);
+    rc = hfdea_csv_row_text(csv, row, 1 + nk, hfdea_point_status_name(o[i].status));
   }
   const int crc = hfdea_csv_close(&csv);
   if (begun) rc = hfdea_rundir_commit(rd, HFDEA_FILE_POINTS, rc == HFDEA_OK ? crc : rc);
   free(row);
   free(names);
-  free(cols);
-  free(run);
-  hfdea_diagnostics_free(&diag);
   return rc;
 }
 

@@ -77,7 +77,8 @@ hfdea_add_test(study_section_view SOURCES test_section_view.c LABELS study outpu
 add_dependencies(study_section_view hfdea_cli)
 # Design studies: a grid's pull-in voltages located to sweep.pullin_tolerance
 # against the long tube's own peak (analytic and long-fiber), statuses as
-# data (ok, pullin, breakdown; exit 0), exit 3 when no point reaches a level.
+# data (ok, pullin, breakdown; exit 0), exit 3 when no point reaches a level,
+# the maps of scenarios/fiber-design-map.yaml.
 hfdea_add_test(study_sweep_design SOURCES test_sweep_design.c LABELS study verification
-  ARGS $<TARGET_FILE:hfdea_cli>)
+  ARGS $<TARGET_FILE:hfdea_cli> ${PROJECT_SOURCE_DIR}/scenarios)
 add_dependencies(study_sweep_design hfdea_cli)

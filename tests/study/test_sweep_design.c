@@ -34,6 +34,16 @@
 #include "output/output.h"
 #include "workdir.h"
 
+/* Bytes of a file, -1 if it is not there. */
+static long file_size(const char *path) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return -1;
+  fseek(f, 0, SEEK_END);
+  const long n = ftell(f);
+  fclose(f);
+  return n;
+}
+
 #define MR_C10 64.5e3           /* Pa, fiber I (the paper's Table 2) */
 #define MR_C01 17.3e3           /* Pa */
 #define WALL 93e-6           /* m, held */
@@ -312,10 +322,49 @@ static void check_all_failed(const char *cli) {
   free(summary);
 }
 
+/* The Fig. 8 scenario (scenarios/fiber-design-map.yaml) on a 3 x 2 grid: a
+ * map per sweep.map column, listed in the manifest; its one-key cut gives
+ * the line instead.  The pull-in voltage falls with the prestretch at every
+ * radius (the wall thins), and the strain at 2 kV rises with the radius at
+ * every prestretch (the paper's Fig. 8 trend). */
+static void check_plots(const char *cli, const char *scenarios) {
+  char file[HFDEA_PATH_LEN + 64];
+  snprintf(file, sizeof file, "%s/fiber-design-map.yaml", scenarios);
+  char *av[] = {(char *)cli, "run", file, "-q", "--force", "-o", "map", "--set",
+                "sweep.grid={geometry.inner_radius: [25 um, 150 um, 600 um], "
+                "load.prestretch: [1.1, 1.3]}", NULL};
+  spawn_result r;
+  CHECK(spawn_run(av, "map", &r) == 0);
+  spawn_free(&r);
+  char *manifest = spawn_slurp("map/.hfdea-manifest");
+  CHECK(manifest && strstr(manifest, "file plots/map_axial_strain_at_2000V.png") &&
+        strstr(manifest, "file plots/map_pullin_voltage_V.png"));
+  free(manifest);
+  CHECK(file_size("map/plots/map_axial_strain_at_2000V.png") > 0 &&
+        file_size("map/plots/map_pullin_voltage_V.png") > 0);
+  hfdea_table t;
+  CHECK(hfdea_table_read("map/points.csv", &t) == HFDEA_OK);
+  const int cv = hfdea_table_column(&t, "pullin_voltage_V");
+  const int ce = hfdea_table_column(&t, "axial_strain_at_2000V");
+  CHECK(t.n_rows == 6 && cv >= 0 && ce >= 0);
+  for (int a = 0; t.n_rows == 6 && cv >= 0 && ce >= 0 && a < 3; a++) {
+    CHECK(t.data[(2 * a + 1) * t.n_columns + cv] < t.data[2 * a * t.n_columns + cv]);
+    if (a) for (int p = 0; p < 2; p++)
+      CHECK(t.data[(2 * a + p) * t.n_columns + ce] > t.data[(2 * a - 2 + p) * t.n_columns + ce]);
+  }
+  hfdea_table_free(&t);
+  char *line[] = {(char *)cli, "run", file, "-q", "--force", "-o", "line", "--set",
+                  "sweep.grid={geometry.inner_radius: [25 um, 600 um]}", "--set",
+                  "sweep.map=[pullin_voltage_V]", NULL};
+  CHECK(spawn_run(line, "line", &r) == 0);
+  spawn_free(&r);
+  CHECK(file_size("line/plots/sweep_pullin_voltage_V.png") > 0);
+}
+
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
-  if (argc < 2) {
-    fprintf(stderr, "usage: %s WORKDIR HFDEA\n", argv[0]);
+  if (argc < 3) {
+    fprintf(stderr, "usage: %s WORKDIR HFDEA SCENARIOS\n", argv[0]);
     return 2;
   }
   const char *cli = argv[1];
@@ -323,5 +372,6 @@ int main(int argc, char **argv) {
   check_pullin(cli, "long-fiber", DEFAULT_TOL, DEFAULT_TOL + FEM_REL_TOL);
   check_statuses(cli);
   check_all_failed(cli);
+  check_plots(cli, argv[2]);
   CHECK_DONE();
 }
