@@ -67,51 +67,38 @@ if(HFDEA_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# ---- libhfdea ----------------------------------------------------------------
-file(GLOB HFDEA_LIB_SOURCES CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/src/core/*.c
-     ${PROJECT_SOURCE_DIR}/src/scenario/*.c
-     ${PROJECT_SOURCE_DIR}/src/mesh/*.c
-     ${PROJECT_SOURCE_DIR}/src/material/*.c
-     ${PROJECT_SOURCE_DIR}/src/fem/*.c
-     ${PROJECT_SOURCE_DIR}/src/model/*.c
-     ${PROJECT_SOURCE_DIR}/src/analytic/*.c
-     ${PROJECT_SOURCE_DIR}/src/solver/*.c
-     ${PROJECT_SOURCE_DIR}/src/study/*.c
-     ${PROJECT_SOURCE_DIR}/src/output/*.c
-     ${PROJECT_SOURCE_DIR}/src/fit/*.c
-     ${PROJECT_SOURCE_DIR}/src/check/*.c)
-# The sources are compiled once (position-independent, symbols hidden unless
-# HFDEA_EXPORT marks them public) into an object library, from which two
-# libraries are linked:
-#   hfdea         static: the CLI, tests and benches link it and may use the
-#                 private headers under src/;
+# ---- libhfdea: one object library per floor --------------------------------
+# The floors, ground first (cmake/HfdeaFloors.cmake; docs/architecture.md): a
+# module may include the non-private headers of the modules it names and of
+# what they use, nothing above it.  Each folder's CMakeLists.txt lists its
+# sources and headers.  The objects are compiled once (position-independent,
+# symbols hidden unless HFDEA_EXPORT marks them public), and two libraries
+# are linked from them:
+#   hfdea         static: the CLI, tests and benches link it;
 #   hfdea_shared  libhfdea.so.MAJOR: what `pkg-config --libs hfdea`, the CMake
 #                 package and Python load; only include/hfdea/ is exported.
 # The shared library is skipped in sanitizer and fuzz builds (their runtimes
 # belong to the executables).
+set(HFDEA_KLU_LIBS ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${BTF_LIBRARY}
+    ${SUITESPARSECONFIG_LIBRARY})
 set(HFDEA_LIB_DEPS
   SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse
-  SUNDIALS::sunlinsolklu PkgConfig::YAML PkgConfig::PLPLOT
-  ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${BTF_LIBRARY}
-  ${SUITESPARSECONFIG_LIBRARY})
+  SUNDIALS::sunlinsolklu PkgConfig::YAML PkgConfig::PLPLOT ${HFDEA_KLU_LIBS})
 if(HFDEA_HAVE_MPI)
   list(APPEND HFDEA_LIB_DEPS MPI::MPI_C)
 endif()
-add_library(hfdea_objects OBJECT ${HFDEA_LIB_SOURCES})
-set_target_properties(hfdea_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      C_VISIBILITY_PRESET hidden)
-target_include_directories(hfdea_objects
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src ${KLU_INCLUDE_DIR})
-target_compile_definitions(hfdea_objects PRIVATE HFDEA_VERSION_STRING="${PROJECT_VERSION}"
-                           HFDEA_BUILDING_LIBRARY=1)
-target_link_libraries(hfdea_objects PRIVATE ${HFDEA_LIB_DEPS})
-if(HFDEA_HAVE_MPI)
-  target_compile_definitions(hfdea_objects PRIVATE HFDEA_HAVE_MPI=1)
-endif()
+include(cmake/HfdeaFloors.cmake)
+set(HFDEA_FLOORS core mesh material fem analytic model solver output scenario equilibrium
+    study check fit)
+foreach(floor ${HFDEA_FLOORS})
+  add_subdirectory(src/${floor})
+endforeach()
+set(HFDEA_OBJECTS "")
+foreach(floor ${HFDEA_FLOORS})
+  list(APPEND HFDEA_OBJECTS $<TARGET_OBJECTS:hfdea_${floor}>)
+endforeach()
 
-add_library(hfdea STATIC $<TARGET_OBJECTS:hfdea_objects>)
+add_library(hfdea STATIC ${HFDEA_OBJECTS})
 set_target_properties(hfdea PROPERTIES EXPORT_NAME hfdea_static)
 target_include_directories(hfdea
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -121,7 +108,7 @@ set(HFDEA_INSTALL_TARGETS hfdea)
 set(HFDEA_BUILD_SHARED OFF)
 if(NOT HFDEA_SANITIZE AND NOT HFDEA_FUZZ)
   set(HFDEA_BUILD_SHARED ON)
-  add_library(hfdea_shared SHARED $<TARGET_OBJECTS:hfdea_objects>)
+  add_library(hfdea_shared SHARED ${HFDEA_OBJECTS})
   set_target_properties(hfdea_shared PROPERTIES OUTPUT_NAME hfdea EXPORT_NAME hfdea
                         VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
   target_include_directories(hfdea_shared
@@ -144,12 +131,7 @@ if(HFDEA_HAVE_MPI)
 endif()
 
 # ---- the hfdea command ---------------------------------------------------------
-file(GLOB HFDEA_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.c)
-add_executable(hfdea_cli ${HFDEA_CLI_SOURCES})
-set_target_properties(hfdea_cli PROPERTIES OUTPUT_NAME hfdea)
-target_include_directories(hfdea_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(hfdea_cli PRIVATE HFDEA_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(hfdea_cli PRIVATE hfdea)
+add_subdirectory(src/cli)
 
 # ---- install: library, headers, CMake package config, pkg-config ------------
 install(TARGETS ${HFDEA_INSTALL_TARGETS} hfdea_cli EXPORT hfdeaTargets

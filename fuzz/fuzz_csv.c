@@ -22,7 +22,7 @@
 #include "output/csv_read.h"
 #include "output/output.h"
 #include "study/compare.h"
-#include "study/source.h"
+#include "scenario/source.h"
 
 static char path_[64];
 

@@ -23,10 +23,11 @@ function(hfdea_add_test name)
   endif()
 endfunction()
 
-file(GLOB HFDEA_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/*)
+# One folder per source folder it tests (core .. cli), then the folders that
+# test across floors (physics: analytic, energy, transient, frequency; the
+# command's behaviour: robustness; the installed package; MPI; valgrind).
+set(HFDEA_TEST_DIRS core material model solver output vtk scenario study check fit cli
+    analytic energy transient frequency robustness install mpi valgrind)
 foreach(dir ${HFDEA_TEST_DIRS})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()

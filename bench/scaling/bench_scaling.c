@@ -29,7 +29,7 @@
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
 #include "solver/transient.h"
-#include "study/study_impl.h"
+#include "equilibrium/equilibrium.h"
 
 #ifndef HFDEA_BENCH_SCENARIO
 #define HFDEA_BENCH_SCENARIO "scenarios/fiber1-staircase.yaml"

@@ -24,7 +24,7 @@
 #include "core/clock.h"
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
-#include "study/study_impl.h"
+#include "equilibrium/equilibrium.h"
 
 #ifndef HFDEA_BENCH_SCENARIO
 #define HFDEA_BENCH_SCENARIO "scenarios/fiber1-staircase.yaml"

@@ -31,7 +31,7 @@
 #include "hfdea/study.h"
 #include "output/output.h"
 #include "output/schema.h"
-#include "study/study_impl.h"
+#include "equilibrium/equilibrium.h"
 
 #ifndef HFDEA_BENCH_SCENARIO
 #define HFDEA_BENCH_SCENARIO "scenarios/fiber1-staircase.yaml"

@@ -93,6 +93,12 @@ void hfdea_error_clear(void);
 #define HFDEA_ERROR(code, ...) \
   return hfdea_error_push((code), __FILE__, __LINE__, __func__, __VA_ARGS__)
 
+/* Record an error frame here and evaluate to `code`, without returning: for
+ * a status kept in a variable (rc = HFDEA_RECORD(...)) while the function
+ * still cleans up, or an error made inside an expression. */
+#define HFDEA_RECORD(code, ...) \
+  hfdea_error_push((code), __FILE__, __LINE__, __func__, __VA_ARGS__)
+
 #define HFDEA_CALL(expr)                                                  \
   do {                                                                    \
     int hfdea_call_rc_ = (expr);                                          \

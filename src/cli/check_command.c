@@ -7,7 +7,7 @@
 #include "check/check.h"
 #include "cli/cli.h"
 #include "hfdea/status.h"
-#include "scenario/scenario_impl.h"
+#include "core/words.h"
 
 static const char *const check_options_[] = {"--work", "--keep", "--plots", "--verbose",
                                              "--help", NULL};

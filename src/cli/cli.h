@@ -32,4 +32,9 @@ void cli_help_keys(FILE *out);
  * (NULL-terminated) and return HFDEA_EXIT_BAD_INPUT. */
 int cli_unknown_option(const char *command, const char *option, const char *const *known);
 
+/* Start MPI when an MPI launcher started this process (built with MPI;
+ * parallel.c), to be finalized at exit.  Returns 0, or -1 if MPI_Init
+ * failed. */
+int cli_parallel_begin(void);
+
 #endif /* HFDEA_CLI_H */

@@ -12,7 +12,7 @@
 #include "output/schema.h"
 #include "hfdea/status.h"
 #include "hfdea/study.h"
-#include "scenario/scenario_impl.h"
+#include "scenario/scenario.h"
 
 /* Parsed arguments shared by run and validate. */
 typedef struct cli_args {

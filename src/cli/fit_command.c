@@ -13,7 +13,7 @@
 #include "hfdea/status.h"
 #include "output/output.h"
 #include "output/plot.h"
-#include "scenario/scenario_impl.h"
+#include "core/words.h"
 
 enum {
   FIT_N_MODELS = 6,        /* neo-hookean ... ogden (all_models_)         */

@@ -8,7 +8,7 @@
 #include "cli/cli.h"
 #include "cli/fit_command.h"
 #include "hfdea/study.h"
-#include "scenario/scenario_impl.h"
+#include "core/words.h"
 
 typedef struct command {
   const char *name;
@@ -98,6 +98,10 @@ int cli_unknown_option(const char *cmd, const char *option, const char *const *k
 int main(int argc, char **argv) {
   cli_context ctx;
   shared_options(&argc, argv, &ctx);
+  if (cli_parallel_begin() != 0) {
+    fprintf(stderr, "hfdea: MPI_Init failed under the MPI launcher\n");
+    return HFDEA_EXIT_INTERNAL;
+  }
   if (argc < 2) {
     cli_help_main(stderr);
     return HFDEA_EXIT_BAD_INPUT;

@@ -6,7 +6,7 @@
 
 #include <stddef.h>
 
-#include "model/model.h"
+#include "core/index.h"
 
 typedef struct hfdea_csc_pattern {
   hfdea_index n;       /* square: n x n                    */

@@ -93,7 +93,7 @@ int hfdea_uniaxial_read(const char *path, hfdea_uniaxial_data *d) {
   d->header_line = t.header_line;
   d->source = strdup(path);
   int rc = d->source ? uniaxial_points(&t, d)
-                     : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "%s", path);
+                     : HFDEA_RECORD(HFDEA_ERR_MEMORY, "%s", path);
   hfdea_data_free(&t);
   if (rc != HFDEA_OK) hfdea_uniaxial_free(d);
   return rc;

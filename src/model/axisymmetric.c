@@ -24,6 +24,7 @@
 #include "model/model.h"
 #include "model/axisymmetric_impl.h"
 #include "model/model_impl.h"
+#include "model/section.h"
 
 /* Relative tolerance for locating nodes on the electrode coverage (1). */
 #define COVERAGE_TOL 1e-9

@@ -15,11 +15,8 @@
 #ifndef HFDEA_MODEL_H
 #define HFDEA_MODEL_H
 
-#include <stdint.h>
-
+#include "core/index.h"
 #include "hfdea/scenario.h"
-
-typedef int64_t hfdea_index; /* = sunindextype on Debian's 64-bit-index SUNDIALS */
 
 /* What is prescribed at one static solve. */
 typedef struct hfdea_control {

@@ -168,7 +168,7 @@ int hfdea_csv_open(const char *path, const char *const *columns, int n_columns, 
   if (rc == HFDEA_OK) rc = csv_open_fd(c);
   if (rc != HFDEA_OK) {
     hfdea_csv_close(&c);
-    return hfdea_error_push(rc, __FILE__, __LINE__, __func__, "%s", path);
+    return HFDEA_RECORD(rc, "%s", path);
   }
   *out = c;
   return HFDEA_OK;

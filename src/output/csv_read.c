@@ -15,7 +15,8 @@
 #include "hfdea/status.h"
 #include "output/csv_read.h"
 #include "output/output.h"
-#include "scenario/scenario_impl.h"
+#include "core/units.h"
+#include "core/words.h"
 
 enum { CSV_LINE_MAX = 1 << 16 };
 
@@ -56,7 +57,7 @@ int hfdea_table_read(const char *path, hfdea_table *t) {
       cap = cap ? 2 * cap : (size_t)t->n_columns * 256;
       double *d = realloc(t->data, sizeof(double) * cap);
       if (!d) {
-        rc = hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "csv rows");
+        rc = HFDEA_RECORD(HFDEA_ERR_MEMORY, "csv rows");
         break;
       }
       t->data = d;
@@ -591,13 +592,13 @@ int hfdea_data_read(const char *path, const hfdea_data_spec *spec, hfdea_data_ta
   size_t cap = 0;
   int rc = HFDEA_OK;
   t->path = strdup(path);
-  if (!t->path) rc = hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "%s", path);
+  if (!t->path) rc = HFDEA_RECORD(HFDEA_ERR_MEMORY, "%s", path);
   while (rc == HFDEA_OK && next_line(&r, f, &cap, &rc)) {
     if (rc != HFDEA_OK || data_skipped(r.line, r.n)) continue;
     rc = t->header_line ? read_row(&r) : read_header(&r);
   }
   if (rc == HFDEA_OK && ferror(f)) /* exit2: csv-unreadable */
-    rc = hfdea_error_push(HFDEA_ERR_IO, __FILE__, __LINE__, __func__, "%s: read error after "
+    rc = HFDEA_RECORD(HFDEA_ERR_IO, "%s: read error after "
                           "line %d: %s", path, r.lineno, strerror(errno));
   if (rc == HFDEA_OK && !t->header_line) /* exit2: csv-no-header */
     rc = data_fail(path, r.lineno, 1, NULL, "no header row (found an empty file or only "

@@ -626,7 +626,7 @@ int hfdea_plot_panels(const hfdea_plot_spec *panels, int n_panels, int width, in
     rc = draw_panel(&panels[p], box.x0, box.x1, y1 - h, y1, ps.text_scale);
   }
   int rc_end = hfdea_pl_session_end(&ps, png_path);
-  if (rc < 0) return hfdea_error_push(rc, __FILE__, __LINE__, __func__, "%s", png_path);
+  if (rc < 0) return HFDEA_RECORD(rc, "%s", png_path);
   return rc_end;
 }
 

@@ -382,6 +382,6 @@ int hfdea_plot_section(const hfdea_plot_section_spec *sp, const char *png_path) 
     y1 = f.vy0 - SECTION_GAP_PX * sy;
   }
   const int rc_end = hfdea_pl_session_end(&ps, png_path);
-  if (rc < 0) return hfdea_error_push(rc, __FILE__, __LINE__, __func__, "%s", png_path);
+  if (rc < 0) return HFDEA_RECORD(rc, "%s", png_path);
   return rc_end;
 }

@@ -10,7 +10,7 @@
 #include "core/constants.h"
 #include "hfdea/status.h"
 #include "mesh/mesh.h"
-#include "model/model_impl.h"
+#include "model/section.h"
 #include "output/output.h"
 
 enum {

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "core/words.h"
 #include "hfdea/status.h"
 #include "scenario/scenario_impl.h"
 

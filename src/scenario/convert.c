@@ -12,6 +12,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "core/words.h"
 #include "hfdea/status.h"
 #include "scenario/loader.h"
 

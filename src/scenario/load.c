@@ -28,10 +28,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/words.h"
 #include "hfdea/status.h"
 #include "material/material.h"
 #include "scenario/loader.h"
-#include "study/history_interval.h"
+#include "scenario/history_interval.h"
 
 /* Messages are built in bounded buffers and truncated on purpose when a user
  * writes absurdly long keys or values. */

@@ -3,71 +3,28 @@
  *
  * Nothing here is public API; tests (tests/scenario/) and the CLI include it to
  * iterate the key table (so new keys are covered by the --set tests
- * automatically) and to reuse the edit distance for "did you mean" hints. */
+ * automatically) and to reuse the scenario limits. */
 #ifndef HFDEA_SCENARIO_IMPL_H
 #define HFDEA_SCENARIO_IMPL_H
 
 #include <stddef.h>
 #include <stdio.h>
 
+#include "core/units.h"
 #include "hfdea/scenario.h"
+#include "scenario/scenario.h"
 
 /* ---- limits ----------------------------------------------------------------- */
 enum {
   HFDEA_MAX_FILE_BYTES = 4 * 1024 * 1024, /* larger scenario files are refused      */
   HFDEA_MAX_DEPTH = 32,                   /* YAML nesting deeper than this is junk   */
   HFDEA_MAX_NODES = 200000,               /* YAML nodes per document                 */
-  HFDEA_MAX_DIAGNOSTICS = 100,            /* errors kept per load (then "too many") */
-  HFDEA_MAX_NUMBER_TEXT = 128,            /* characters of one number                */
-  HFDEA_MAX_LEVELS = 100000               /* protocol levels / sweep points          */
+  HFDEA_MAX_DIAGNOSTICS = 100             /* errors kept per load (then "too many") */
 };
 
 /* ---- diagnostics ------------------------------------------------------------ */
 
-/* Append one formatted message to `d` (may be NULL: dropped). */
-void hfdea_diag_addf(hfdea_diagnostics *d, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-/* Levenshtein distance between two strings (each truncated to 63 characters). */
-int hfdea_edit_distance(const char *a, const char *b);
-
-/* The closest of `n` candidates to `word` within a sensible distance, or NULL. */
-const char *hfdea_closest_word(const char *word, const char *const *candidates, int n);
-
 /* ---- units ------------------------------------------------------------------ */
-
-/* As hfdea_parse_quantity, but any dimension is accepted: `*found` receives the
- * dimension of the unit written (HFDEA_DIM_NONE for a bare number). */
-int hfdea_parse_quantity_any(const char *text, double *value, hfdea_dimension *found,
-                             char *why, size_t why_size);
-
-/* The i-th unit of the one unit table (0-based), for readers that take units
- * from elsewhere (CSV column headers such as voltage_kV): so the table stays
- * the single list of units.
- *   name  out  the unit as written ("kV"; static storage)
- *   dim   out  its dimension
- *   si    out  the SI value of one unit (1e3 for kV, 60 for min)
- * Returns 1, or 0 when i is past the last unit. */
-int hfdea_unit_entry(int i, const char **name, hfdea_dimension *dim, double *si);
-
-/* As hfdea_parse_quantity; `example` (may be NULL) is the key's own example
- * value, quoted in the message when a plain number or a fraction is expected. */
-int hfdea_parse_quantity_for(const char *text, hfdea_dimension expected, const char *example,
-                             double *value, char *why, size_t why_size);
-
-/* Two typical values of dimension d ("250 V or 2 kV"; static storage). */
-const char *hfdea_dimension_examples(hfdea_dimension d);
-
-/* Every accepted unit of dimension d, ", "-separated, into buf (the one unit
- * table, units.c). */
-void hfdea_dimension_units(hfdea_dimension d, char *buf, size_t size);
-
-/* Parse a decimal integer (no fraction, no exponent) within [lo, hi]. */
-int hfdea_parse_int(const char *text, long lo, long hi, long *value, char *why,
-                    size_t why_size);
 
 /* ---- YAML node tree ----------------------------------------------------------- */
 
@@ -240,9 +197,6 @@ void hfdea_use_describe(const key_use *use, int models, char *buf, size_t size);
 /* The study of s as named in messages ("frequency-response (small-signal)"). */
 void hfdea_scenario_study_text(const hfdea_scenario *s, char *buf, size_t size);
 
-/* Write docs/scenario-reference.md (the key table, the units, the rules) to
- * `out` (reference.c).  Returns HFDEA_OK or HFDEA_ERR_IO. */
-int hfdea_scenario_write_reference(FILE *out);
 
 /* Pointers to the member of key i (of the right type for its kind). */
 double *hfdea_key_number(hfdea_scenario *s, int i);
@@ -307,13 +261,5 @@ void hfdea_key_off_text(int i, char *buf, size_t size);
  * reported through `c`; returns the number of errors found. */
 int hfdea_check_scenario(const hfdea_scenario *s, check_ctx *c);
 
-/* Format an SI value of dimension d as "142 um"-style text for messages. */
-void hfdea_format_quantity(double v, hfdea_dimension d, char *buf, size_t size);
-
-/* Write the resolved scenario as a JSON object, the next value of `j` (after
- * a key or inside an array), in the writer's style (summary.json).
- * HFDEA_ERR_IO if the stream failed. */
-struct hfdea_json;
-int hfdea_scenario_json(const hfdea_scenario *s, struct hfdea_json *j);
 
 #endif /* HFDEA_SCENARIO_IMPL_H */

@@ -13,36 +13,16 @@
 /* Message tags of the gather (any distinct values). */
 enum { TAG_COUNT = 7101, TAG_META = 7102, TAG_DATA = 7103, TAG_TEXT = 7104 };
 
-/* Environment variables that MPI launchers set in the processes they start
- * (Open MPI's mpirun, PMIx and PMI-based launchers such as MPICH's hydra).
- * Without one of them hfdea stays serial and never calls MPI_Init. */
-static const char *const launcher_vars[] = {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"};
-
-static int mpi_state = 0; /* 0 not checked, 1 serial, 2 MPI initialized by hfdea or before */
-
-static void finalize_at_exit(void) {
-  int finalized = 0;
-  MPI_Finalized(&finalized);
-  if (!finalized) MPI_Finalize();
-}
-
+/* MPI belongs to the caller (the hfdea command initializes it under a
+ * launcher, src/cli/parallel.c): the library shares points over
+ * MPI_COMM_WORLD only while the caller has MPI initialized, and never
+ * initializes or finalizes it itself.  Asked on every call, so there is no
+ * state to keep. */
 static int use_mpi(void) {
-  if (mpi_state == 0) {
-    int initialized = 0;
-    MPI_Initialized(&initialized);
-    int launched = initialized;
-    for (size_t i = 0; !launched && i < sizeof launcher_vars / sizeof *launcher_vars; i++)
-      launched = getenv(launcher_vars[i]) != NULL;
-    mpi_state = 1;
-    if (launched) {
-      if (!initialized) {
-        if (MPI_Init(NULL, NULL) != MPI_SUCCESS) return 0;
-        atexit(finalize_at_exit);
-      }
-      mpi_state = 2;
-    }
-  }
-  return mpi_state == 2;
+  int initialized = 0, finalized = 0;
+  MPI_Initialized(&initialized);
+  if (initialized) MPI_Finalized(&finalized);
+  return initialized && !finalized;
 }
 
 int hfdea_distribute_size(void) {

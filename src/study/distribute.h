@@ -8,9 +8,10 @@
  * started without mpirun, the process is rank 0 of 1 and runs every point in
  * order: the serial path is the same code with one rank.
  *
- * MPI is initialized on first use, and only when the environment shows that
- * the process was started by an MPI launcher (so a plain `hfdea run` never
- * pays for MPI_Init); it is finalized at exit. */
+ * MPI is the caller's: the library never calls MPI_Init or MPI_Finalize.
+ * When the calling program has initialized MPI (the hfdea command does so
+ * when a launcher started it, src/cli/parallel.c), points are shared over
+ * MPI_COMM_WORLD; otherwise the process is rank 0 of 1. */
 #ifndef HFDEA_DISTRIBUTE_H
 #define HFDEA_DISTRIBUTE_H
 

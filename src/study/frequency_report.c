@@ -404,7 +404,7 @@ int hfdea_fr_plot_bode(fr_run *r, const fr_summary *sm) {
     }
   /* frequencies of the kept points of each series */
   double *fq = malloc(sizeof(double) * (size_t)(ns ? ns : 1) * (size_t)r->nf);
-  int rc = fq ? HFDEA_OK : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "plot");
+  int rc = fq ? HFDEA_OK : HFDEA_RECORD(HFDEA_ERR_MEMORY, "plot");
   if (rc == HFDEA_OK) {
     int s_i = 0;
     for (int method = 0; method < N_METHODS; method++)

@@ -41,7 +41,7 @@
 #include "solver/harmonic.h"
 #include "solver/transient.h"
 #include "study/distribute.h"
-#include "study/source.h"
+#include "scenario/source.h"
 #include "study/frequency_impl.h"
 
 /* Relative state step of the first-difference output derivatives (1). */
@@ -198,7 +198,7 @@ static int small_signal_setup(fr_run *r) {
                                        NULL, NULL, NULL));
   double *J0 = malloc(sizeof(double) * (size_t)nnz), *J1 = malloc(sizeof(double) * (size_t)nnz);
   int rc = J0 && J1 ? HFDEA_OK
-                    : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__,
+                    : HFDEA_RECORD(HFDEA_ERR_MEMORY,
                                        "linearization (%ld entries)", (long)nnz);
   if (rc == HFDEA_OK)
     rc = hfdea_transient_linearize(r->lin, r->dc, r->y0, r->yp0, &colptr, &rowval, &nnz, J0, J1,
@@ -521,7 +521,7 @@ static int run_method(fr_run *r, int method) {
       if (p->rank == 0) rc = p->status; /* its trace is this process's */
       else {
         hfdea_error_clear();
-        rc = hfdea_error_push(p->status, __FILE__, __LINE__, __func__,
+        rc = HFDEA_RECORD(p->status,
                               "frequency %.9g Hz (rank %d): %s", r->freq[i], p->rank,
                               p->message);
       }

@@ -14,9 +14,9 @@
 
 #include "hfdea/status.h"
 #include "hfdea/study.h"
-#include "scenario/scenario_impl.h"
+#include "scenario/scenario.h"
 #include "study/compare.h"
-#include "study/source.h"
+#include "scenario/source.h"
 #include "study/study_impl.h"
 
 int hfdea_study_can_run(const hfdea_scenario *s, hfdea_study_type study) {

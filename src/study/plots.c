@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "hfdea/status.h"
-#include "model/model_impl.h"
+#include "model/section.h"
 #include "output/output.h"
 #include "output/plot.h"
 #include "output/schema.h"
@@ -378,8 +378,8 @@ int hfdea_study_plot_sweep(const hfdea_scenario *s, hfdea_rundir *rd) {
   sweep_grid g;
   int rc = sweep_grid_build(&t, c_par, c_v, &g);
   double *buf = rc == HFDEA_OK ? malloc(sizeof(double) * 6 * (size_t)(g.n_runs + 1)) : NULL;
-  if (rc == HFDEA_OK && !buf) rc = hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__,
-                                                    __func__, "sweep plot");
+  if (rc == HFDEA_OK && !buf) rc = HFDEA_RECORD(HFDEA_ERR_MEMORY,
+                                                    "sweep plot");
   double scale = 1.0;
   sweep_axis(s, x_label, sizeof x_label, &scale);
   if (rc == HFDEA_OK && g.n_runs > 1) {

@@ -60,7 +60,7 @@ static double at_time(const hist_cols *h, int col, double tq) {
 }
 
 /* Steps of a staircase: level k >= 1 rises until k (dwell + rise) and holds
- * for a dwell (study/source.c builds the same times). */
+ * for a dwell (scenario/source.c builds the same times). */
 static int step_levels(const hfdea_scenario *s, const hist_cols *h, const hfdea_table *steady,
                        double settle, hfdea_response *out) {
   const hfdea_protocol *p = &s->protocol;

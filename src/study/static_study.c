@@ -293,7 +293,7 @@ static int stop(static_run *r, int event, int code, double lo, double hi, const 
   r->bracket[1] = hi;
   snprintf(r->con->summary.event, sizeof r->con->summary.event, "%s", r->event_message);
   hfdea_error_clear(); /* the solver's frames are summed up in the message */
-  return hfdea_error_push(code, __FILE__, __LINE__, __func__, "%s", r->event_message);
+  return HFDEA_RECORD(code, "%s", r->event_message);
 }
 
 /* Level k could not be reached from `last`: a solver failure or the pull-in. */
@@ -388,7 +388,7 @@ static int solve_levels(static_run *r) {
   hfdea_csv *csv = NULL;
   int rc = r->newton_per_level && r->points
                ? hfdea_rundir_begin(r->rd, HFDEA_FILE_STEADY, tmp, sizeof tmp)
-               : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "levels");
+               : HFDEA_RECORD(HFDEA_ERR_MEMORY, "levels");
   if (rc == HFDEA_OK) rc = hfdea_csv_open(tmp, hfdea_steady_columns, HFDEA_STEADY_COLUMNS, &csv);
   const int opened = rc == HFDEA_OK;
   if (rc == HFDEA_OK) rc = run_levels(r, csv, levels);

@@ -31,7 +31,7 @@ static int run_in(const hfdea_scenario *s, const char *dir, const hfdea_run_opti
    * writes a sweep point into it before rank 0 has cleaned it */
   const int shared = hfdea_distribute_share_status(rc);
   if (rc == HFDEA_OK && shared != HFDEA_OK) {
-    rc = hfdea_error_push(shared, __FILE__, __LINE__, __func__,
+    rc = HFDEA_RECORD(shared,
                           "rank 0 could not use the output directory %s (its message says why)",
                           dir);
   }
@@ -67,7 +67,7 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
   const int rc = hfdea_study_check_inputs(s, diag);
   if (rc != HFDEA_OK) {
     const int n = hfdea_diagnostics_count(diag);
-    hfdea_error_push(rc, __FILE__, __LINE__, __func__, "%s%s", hfdea_diagnostics_message(diag, 0),
+    HFDEA_RECORD(rc, "%s%s", hfdea_diagnostics_message(diag, 0),
                      n > 1 ? " (and more: see hfdea validate)" : ""); /* exit2: sink (the checks) */
     hfdea_diagnostics_free(&diag);
     return rc;

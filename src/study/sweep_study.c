@@ -145,10 +145,10 @@ static int sweep_point(void *vctx, int i, void **data, size_t *size) {
   hfdea_table t = {0};
   char path[HFDEA_PATH_LEN + 64];
   int trc = child ? hfdea_rundir_path(child, HFDEA_FILE_STEADY, path, sizeof path)
-                  : hfdea_error_push(HFDEA_ERR_IO, __FILE__, __LINE__, __func__, "no run folder");
+                  : HFDEA_RECORD(HFDEA_ERR_IO, "no run folder");
   if (trc == HFDEA_OK) trc = hfdea_table_read(path, &t);
   if (trc == HFDEA_OK && t.n_columns + 1 > SWEEP_MAX_COLUMNS)
-    trc = hfdea_error_push(HFDEA_ERR_INTERNAL, __FILE__, __LINE__, __func__,
+    trc = HFDEA_RECORD(HFDEA_ERR_INTERNAL,
                            "steady.csv has %d columns", t.n_columns);
   hfdea_rundir_free(&child);
   const hfdea_table none = {0};
@@ -187,7 +187,7 @@ static int point_status(const hfdea_point_result *r, int i) {
   if (r->status == HFDEA_OK || r->rank == 0) return r->status; /* its trace is ours */
   /* a failure on another rank: its innermost message on this trace */
   hfdea_error_clear();
-  return hfdea_error_push(r->status, __FILE__, __LINE__, __func__, "sweep point %d (rank %d): %s",
+  return HFDEA_RECORD(r->status, "sweep point %d (rank %d): %s",
                           i + 1, r->rank, r->message);
 }
 
@@ -201,7 +201,7 @@ static int write_sweep(sweep_ctx *c, hfdea_point_result *res, int *done, long *r
   for (int i = 0; i < s->sweep.n_values && rc == HFDEA_OK; i++) {
     const hfdea_point_result *r = &res[i];
     if (!r->ran) {
-      rc = hfdea_error_push(HFDEA_ERR_INTERNAL, __FILE__, __LINE__, __func__,
+      rc = HFDEA_RECORD(HFDEA_ERR_INTERNAL,
                             "sweep point %d was not run", i + 1); /* cannot happen */
       break;
     }

@@ -15,9 +15,9 @@
 #include "output/vtk.h"
 #include "solver/transient.h"
 #include "study/checkpoint.h"
-#include "study/history_interval.h"
+#include "scenario/history_interval.h"
 #include "study/settle.h"
-#include "study/source.h"
+#include "scenario/source.h"
 #include "study/compare.h"
 #include "study/response.h"
 #include "study/study_impl.h"
@@ -289,7 +289,7 @@ static int integrate(transient_run *r) {
          * collapsed wall may not be); the event alone is reported */
         if (r->t > r->history_t) write_history(r);
         hfdea_error_clear();
-        return hfdea_error_push(rc, __FILE__, __LINE__, __func__, "%s", r->event_message);
+        return HFDEA_RECORD(rc, "%s", r->event_message);
       }
       if (field_due && r->t >= tout) {
         HFDEA_CALL(snapshot(r, r->t));

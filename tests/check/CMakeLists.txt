@@ -1,24 +1,8 @@
 # hfdea check: the regression suite in tests/scenarios through the command, and
-# the checker itself (lookups, interpolation, tolerances, verdicts, exit codes).
-#
-# The command runs as `hfdea check` once src/cli/main.c lists it; until then a
-# stand-in driver (check_driver.c + src/cli/check_command.c) runs the very same
-# cli_check().  main.c is re-read whenever it changes.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${PROJECT_SOURCE_DIR}/src/cli/main.c)
-file(READ ${PROJECT_SOURCE_DIR}/src/cli/main.c HFDEA_CLI_MAIN_TEXT)
-string(FIND "${HFDEA_CLI_MAIN_TEXT}" "cli_check" HFDEA_CLI_HAS_CHECK)
-if(HFDEA_CLI_HAS_CHECK GREATER -1)
-  set(HFDEA_CHECK_COMMAND $<TARGET_FILE:hfdea_cli>)
-  set(HFDEA_CHECK_TARGET hfdea_cli)
-else()
-  add_executable(hfdea_check_driver check_driver.c ${PROJECT_SOURCE_DIR}/src/cli/check_command.c
-                 ${PROJECT_SOURCE_DIR}/src/cli/help.c)
-  target_include_directories(hfdea_check_driver PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(hfdea_check_driver PRIVATE hfdea)
-  set(HFDEA_CHECK_COMMAND $<TARGET_FILE:hfdea_check_driver>)
-  set(HFDEA_CHECK_TARGET hfdea_check_driver)
-endif()
+# the checker itself (lookups, interpolation, tolerances, verdicts, exit codes),
+# all through the real command.
+set(HFDEA_CHECK_COMMAND $<TARGET_FILE:hfdea_cli>)
+set(HFDEA_CHECK_TARGET hfdea_cli)
 
 # The project's regression suite must pass through the real command.
 add_test(NAME check_regression_suite

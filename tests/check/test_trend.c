@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "workdir.h"
 
 static int has(const char *text, const char *needle) {

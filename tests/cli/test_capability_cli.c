@@ -23,7 +23,7 @@
 #include <sys/stat.h>
 
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "output/output.h"
 #include "workdir.h"
 

@@ -11,21 +11,12 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "cli/spawn.h"
+#include "check.h"
+#include "spawn.h"
 #include "workdir.h"
 
-static int failures_ = 0;
 static const char *hfdea_;
 
-#define CHECK(cond, ...)                          \
-  do {                                            \
-    if (!(cond)) {                                \
-      printf("FAIL %s:%d: ", __FILE__, __LINE__); \
-      printf(__VA_ARGS__);                        \
-      printf("\n");                               \
-      failures_++;                                \
-    }                                             \
-  } while (0)
 
 /* Run hfdea with up to 8 arguments (NULL-terminated list). */
 static int run(spawn_result *r, const char *a1, const char *a2, const char *a3,
@@ -53,54 +44,54 @@ int main(int argc, char **argv) {
   spawn_result r;
 
   run(&r, "--help", NULL, NULL, NULL, NULL);
-  CHECK(r.exit_code == 0, "--help exit %d", r.exit_code);
-  CHECK(strstr(r.out, "Usage:") && strstr(r.out, "hfdea run FILE") &&
+  CHECKF(r.exit_code == 0, "--help exit %d", r.exit_code);
+  CHECKF(strstr(r.out, "Usage:") && strstr(r.out, "hfdea run FILE") &&
             strstr(r.out, "hfdea validate FILE") && strstr(r.out, "Exit codes:") &&
             strstr(r.out, "Examples:") && strstr(r.out, "--version"),
         "--help text:\n%s", r.out);
-  CHECK(strstr(r.out, "hfdea check FILE|DIR") && strstr(r.out, "hfdea fit DATA.csv"),
+  CHECKF(strstr(r.out, "hfdea check FILE|DIR") && strstr(r.out, "hfdea fit DATA.csv"),
         "check and fit are listed");
   for (int code = 0; code <= 4; code++) {
     char line[16];
     snprintf(line, sizeof line, "  %d  ", code);
-    CHECK(strstr(r.out, line) != NULL, "--help lacks exit code %d", code);
+    CHECKF(strstr(r.out, line) != NULL, "--help lacks exit code %d", code);
   }
   spawn_free(&r);
 
   static const char *const cmds[] = {"run", "validate"};
   for (int i = 0; i < 2; i++) {
     run(&r, cmds[i], "--help", NULL, NULL, NULL);
-    CHECK(r.exit_code == 0 && strstr(r.out, "Usage:") && strstr(r.out, "Options:") &&
+    CHECKF(r.exit_code == 0 && strstr(r.out, "Usage:") && strstr(r.out, "Options:") &&
               strstr(r.out, "Examples:") && strstr(r.out, "Exit codes:") &&
               strstr(r.out, "--set KEY=VALUE"),
           "%s --help (exit %d):\n%s", cmds[i], r.exit_code, r.out);
     spawn_free(&r);
   }
   run(&r, "run", "--help", NULL, NULL, NULL);
-  CHECK(strstr(r.out, "-o, --output DIR") && strstr(r.out, "--quiet"), "run options");
+  CHECKF(strstr(r.out, "-o, --output DIR") && strstr(r.out, "--quiet"), "run options");
   spawn_free(&r);
 
   run(&r, "--version", NULL, NULL, NULL, NULL);
-  CHECK(r.exit_code == 0 && !strncmp(r.out, "hfdea ", 6) &&
+  CHECKF(r.exit_code == 0 && !strncmp(r.out, "hfdea ", 6) &&
             strstr(r.out, HFDEA_EXPECTED_VERSION), "--version: '%s'", r.out);
   spawn_free(&r);
 
   /* validate: valid file -> 0 and the resolved YAML, which validates again */
   run(&r, "validate", good, NULL, NULL, NULL);
-  CHECK(r.exit_code == 0, "validate good: exit %d\n%s", r.exit_code, r.err);
-  CHECK(strstr(r.out, "hfdea: 1") && strstr(r.out, "inner_radius: 0.000142\n") &&
+  CHECKF(r.exit_code == 0, "validate good: exit %d\n%s", r.exit_code, r.err);
+  CHECKF(strstr(r.out, "hfdea: 1") && strstr(r.out, "inner_radius: 0.000142\n") &&
             strstr(r.out, "bulk_modulus: 163600000") && strstr(r.out, "C10: 64500"),
         "resolved YAML:\n%s", r.out);
-  CHECK(r.err[0] == '\0', "validate good printed to stderr: %s", r.err);
+  CHECKF(r.err[0] == '\0', "validate good printed to stderr: %s", r.err);
   write_text("cli_resolved.yaml", r.out);
   spawn_free(&r);
   run(&r, "validate", "cli_resolved.yaml", NULL, NULL, NULL);
-  CHECK(r.exit_code == 0, "resolved YAML does not validate: %s", r.err);
+  CHECKF(r.exit_code == 0, "resolved YAML does not validate: %s", r.err);
   spawn_free(&r);
 
   /* two valid files */
   run(&r, "validate", good, good2, NULL, NULL);
-  CHECK(r.exit_code == 0 && strstr(r.out, "name: \"fiber1-staircase\"") &&
+  CHECKF(r.exit_code == 0 && strstr(r.out, "name: \"fiber1-staircase\"") &&
             strstr(r.out, "name: \"fiber2-staircase\"") && strstr(r.out, "\n---\n"),
         "two files: exit %d", r.exit_code);
   spawn_free(&r);
@@ -111,72 +102,71 @@ int main(int argc, char **argv) {
              "length: 2 kg}\nmaterial: {hyperelastic: {model: neo-hookean, mu: 1e5}, "
              "relative_permittivity: 3}\nload: {hanging_mass: 1 g}\n");
   run(&r, "validate", "cli_bad.yaml", good, NULL, NULL);
-  CHECK(r.exit_code == 2, "validate bad: exit %d", r.exit_code);
-  CHECK(strstr(r.err, "cli_bad.yaml:3:") && strstr(r.err, "geometry.length") &&
+  CHECKF(r.exit_code == 2, "validate bad: exit %d", r.exit_code);
+  CHECKF(strstr(r.err, "cli_bad.yaml:3:") && strstr(r.err, "geometry.length") &&
             strstr(r.err, "geometry.inner_radius: must be smaller than outer_radius"),
         "validate bad stderr:\n%s", r.err);
-  CHECK(strstr(r.out, "fiber1-staircase") != NULL, "the valid file is still printed");
+  CHECKF(strstr(r.out, "fiber1-staircase") != NULL, "the valid file is still printed");
   spawn_free(&r);
 
   /* --set */
   run(&r, "validate", good, "--set", "geometry.inner_radius=150 um", NULL);
-  CHECK(r.exit_code == 0 && strstr(r.out, "inner_radius: 0.00015\n"),
+  CHECKF(r.exit_code == 0 && strstr(r.out, "inner_radius: 0.00015\n"),
         "--set good: exit %d\n%s", r.exit_code, r.err);
   spawn_free(&r);
   run(&r, "validate", good, "--set", "geometry.inner_radus=150 um", NULL);
-  CHECK(r.exit_code == 2 && strstr(r.err, "--set geometry.inner_radus:") &&
+  CHECKF(r.exit_code == 2 && strstr(r.err, "--set geometry.inner_radus:") &&
             strstr(r.err, "did you mean 'geometry.inner_radius'"), "--set bad key:\n%s", r.err);
   spawn_free(&r);
   run(&r, "validate", good, "--set", "material.relative_permittivity=0.3", NULL);
-  CHECK(r.exit_code == 2 && strstr(r.err, "--set material.relative_permittivity: "),
+  CHECKF(r.exit_code == 2 && strstr(r.err, "--set material.relative_permittivity: "),
         "--set bad value:\n%s", r.err);
   spawn_free(&r);
   run(&r, "validate", good, "--set", "novalue", NULL);
-  CHECK(r.exit_code == 2 && strstr(r.err, "KEY=VALUE"), "--set without '='");
+  CHECKF(r.exit_code == 2 && strstr(r.err, "KEY=VALUE"), "--set without '='");
   spawn_free(&r);
 
   /* a missing file, no file */
   run(&r, "validate", "no-such-file.yaml", NULL, NULL, NULL);
-  CHECK(r.exit_code == 2 && strstr(r.err, "no-such-file.yaml"), "missing file: %d", r.exit_code);
+  CHECKF(r.exit_code == 2 && strstr(r.err, "no-such-file.yaml"), "missing file: %d", r.exit_code);
   spawn_free(&r);
   run(&r, "validate", NULL, NULL, NULL, NULL);
-  CHECK(r.exit_code == 2, "validate without files: %d", r.exit_code);
+  CHECKF(r.exit_code == 2, "validate without files: %d", r.exit_code);
   spawn_free(&r);
 
   /* unknown commands and options */
   run(&r, "rn", good, NULL, NULL, NULL);
-  CHECK(r.exit_code == 2 && strstr(r.err, "did you mean 'run'"), "unknown command:\n%s", r.err);
+  CHECKF(r.exit_code == 2 && strstr(r.err, "did you mean 'run'"), "unknown command:\n%s", r.err);
   spawn_free(&r);
   run(&r, "validte", good, NULL, NULL, NULL);
-  CHECK(r.exit_code == 2 && strstr(r.err, "did you mean 'validate'"), "unknown command 2");
+  CHECKF(r.exit_code == 2 && strstr(r.err, "did you mean 'validate'"), "unknown command 2");
   spawn_free(&r);
   run(&r, "run", good, "--qiet", NULL, NULL);
-  CHECK(r.exit_code == 2 && strstr(r.err, "did you mean '--quiet'"), "unknown option:\n%s",
+  CHECKF(r.exit_code == 2 && strstr(r.err, "did you mean '--quiet'"), "unknown option:\n%s",
         r.err);
   spawn_free(&r);
   run(&r, "--hlep", NULL, NULL, NULL, NULL);
-  CHECK(r.exit_code == 2 && strstr(r.err, "did you mean '--help'"), "unknown top option");
+  CHECKF(r.exit_code == 2 && strstr(r.err, "did you mean '--help'"), "unknown top option");
   spawn_free(&r);
   run(&r, NULL, NULL, NULL, NULL, NULL);
-  CHECK(r.exit_code == 2, "no arguments: %d", r.exit_code);
+  CHECKF(r.exit_code == 2, "no arguments: %d", r.exit_code);
   spawn_free(&r);
   run(&r, "run", NULL, NULL, NULL, NULL);
-  CHECK(r.exit_code == 2, "run without a file: %d", r.exit_code);
+  CHECKF(r.exit_code == 2, "run without a file: %d", r.exit_code);
   spawn_free(&r);
   run(&r, "run", good, "-o", NULL, NULL);
-  CHECK(r.exit_code == 2, "-o without a directory: %d", r.exit_code);
+  CHECKF(r.exit_code == 2, "-o without a directory: %d", r.exit_code);
   spawn_free(&r);
 
   /* run with a bad --set writes nothing */
   run(&r, "run", good, "-o", "cli_out_bad", "--set=protocol.max=2.1 kV");
   struct stat st;
-  CHECK(r.exit_code == 2 && strstr(r.err, "--set protocol.max: protocol.max:") &&
+  CHECKF(r.exit_code == 2 && strstr(r.err, "--set protocol.max: protocol.max:") &&
             stat("cli_out_bad", &st) != 0, "run with a bad --set: exit %d\n%s", r.exit_code,
         r.err);
   spawn_free(&r);
 
   remove("cli_resolved.yaml");
   remove("cli_bad.yaml");
-  printf("%d failures\n", failures_);
-  return failures_ ? 1 : 0;
+  CHECK_DONE();
 }

@@ -37,7 +37,7 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "core/clock.h"
 #include "hfdea/status.h"
 #include "json_check.h"

@@ -27,7 +27,7 @@
 #include "hfdea/status.h"
 #include "hfdea/study.h"
 #include "solver/transient.h"
-#include "study/study_impl.h"
+#include "equilibrium/equilibrium.h"
 #include "transient/tr_common.h"
 #include "workdir.h"
 

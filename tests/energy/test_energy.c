@@ -12,7 +12,7 @@
 #include "fixtures.h"
 #include "hfdea/status.h"
 #include "solver/transient.h"
-#include "study/study_impl.h"
+#include "equilibrium/equilibrium.h"
 #include "workdir.h"
 
 /* 1 kV from t = 0 on; the initial state is the loaded equilibrium at 0 V */

@@ -1,12 +1,9 @@
 # Hyperelastic fits to uniaxial data (src/fit) and the `hfdea fit` command.
-# The command is tested by linking src/cli/fit_command.c into the test program
-# and calling cli_fit() in a child process (stdout/stderr captured), so it does
-# not depend on main.c's command table.
+# The command is tested through the hfdea program (stdout/stderr captured).
 hfdea_add_test(fit_uniaxial SOURCES test_fit.c LABELS fit
   ARGS ${PROJECT_SOURCE_DIR}/scenarios/data/uniaxial-sample.csv)
-hfdea_add_test(fit_cli SOURCES test_fit_cli.c ${PROJECT_SOURCE_DIR}/src/cli/fit_command.c
-  ${PROJECT_SOURCE_DIR}/src/cli/help.c
-  LABELS fit
+hfdea_add_test(fit_cli SOURCES test_fit_cli.c LABELS fit
   ARGS ${PROJECT_SOURCE_DIR}/scenarios/data/uniaxial-sample.csv
-       ${PROJECT_SOURCE_DIR}/scenarios/fiber1-staircase.yaml)
+       ${PROJECT_SOURCE_DIR}/scenarios/fiber1-staircase.yaml $<TARGET_FILE:hfdea_cli>)
+add_dependencies(fit_cli hfdea_cli)
 hfdea_add_test(fit_models SOURCES test_fit_models.c LABELS fit verification)

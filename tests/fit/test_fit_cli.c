@@ -1,8 +1,9 @@
-/* `hfdea fit`: cli_fit() (src/cli/fit_command.c, linked into this program)
- * run in a child process with stdout and stderr captured: the table, the
+/* `hfdea fit`: the command run as a child process with stdout and stderr
+ * captured: the table, the
  * YAML block (pasted into a real scenario, it loads), the output files, and
  * exit code 2 with file:line for bad data and arguments.
- * argv[1]: scenarios/data/uniaxial-sample.csv, argv[2]: scenarios/fiber1-staircase.yaml. */
+ * argv[1]: scenarios/data/uniaxial-sample.csv, argv[2]: scenarios/fiber1-staircase.yaml,
+ * argv[3]: the hfdea command. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,9 +13,7 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "cli/cli.h"
-#include "cli/fit_command.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "fit/fit.h"
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
@@ -22,29 +21,17 @@
 
 enum { MAX_ARGS = 16 };
 
-/* cli_fit(argv) in a child; returns the exit code, output in r. */
+static const char *hfdea_binary_; /* argv[3]: the hfdea command */
+
+/* `hfdea fit ARGS...`; returns the exit code, output in r. */
 static int run_fit(const char *const *args, spawn_result *r) {
   char *argv[MAX_ARGS + 1];
   int argc = 0;
+  argv[argc++] = (char *)hfdea_binary_;
   argv[argc++] = "fit";
-  for (; args[argc - 1] && argc < MAX_ARGS; argc++) argv[argc] = (char *)args[argc - 1];
+  for (; args[argc - 2] && argc < MAX_ARGS; argc++) argv[argc] = (char *)args[argc - 2];
   argv[argc] = NULL;
-  fflush(NULL);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (!freopen("cli.stdout", "w", stdout) || !freopen("cli.stderr", "w", stderr)) _exit(127);
-    const cli_context ctx = {0};
-    const int rc = cli_fit(argc, argv, &ctx);
-    fflush(NULL);
-    _exit(rc);
-  }
-  int status = 0;
-  r->exit_code = -1;
-  if (pid > 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status))
-    r->exit_code = WEXITSTATUS(status);
-  r->out = spawn_slurp("cli.stdout");
-  r->err = spawn_slurp("cli.stderr");
-  return r->exit_code;
+  return spawn_run(argv, "cli", r);
 }
 
 static void expect(const char *const *args, int code, const char *in_out, const char *in_err) {
@@ -204,11 +191,11 @@ static void test_new_models(const char *scenario) {
 
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
-  if (argc < 3) {
-    fprintf(stderr, "usage: %s uniaxial-sample.csv fiber1-staircase.yaml\n", argv[0]);
+  if (argc < 4) {
+    fprintf(stderr, "usage: %s uniaxial-sample.csv fiber1-staircase.yaml hfdea\n", argv[0]);
     return 2;
   }
-  (void)spawn_run; /* spawn.h: only spawn_slurp is used here */
+  hfdea_binary_ = argv[3];
   const char *sample = argv[1];
 
   /* default: every model, the table and a YAML block each */

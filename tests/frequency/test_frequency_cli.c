@@ -11,7 +11,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "frequency/fr_common.h"
 #include "workdir.h"
 

@@ -1,7 +1,6 @@
 /* A program outside hfdea that links the installed libhfdea: loads a scenario. */
 #include <stdio.h>
-#include <hfdea/scenario.h>
-#include <hfdea/study.h>
+#include <hfdea/hfdea.h> /* the umbrella header: the whole public API */
 int main(int argc, char **argv) {
   hfdea_diagnostics *d = hfdea_diagnostics_create();
   hfdea_scenario *s = NULL;

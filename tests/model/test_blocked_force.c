@@ -9,7 +9,7 @@
 #include "fixtures.h"
 #include "hfdea/status.h"
 #include "output/output.h"
-#include "study/study_impl.h"
+#include "equilibrium/equilibrium.h"
 #include "workdir.h"
 
 static int blocked(hfdea_scenario *s, const double *V, int n, double *F) {

@@ -8,7 +8,7 @@
 #include "check.h"
 #include "fixtures.h"
 #include "hfdea/status.h"
-#include "study/study_impl.h"
+#include "equilibrium/equilibrium.h"
 #include "workdir.h"
 
 typedef struct geometry_case {

@@ -10,6 +10,7 @@
 #include "hfdea/status.h"
 #include "material/material.h"
 #include "model/model_impl.h"
+#include "model/section.h"
 #include "solver/static_solver.h"
 #include "workdir.h"
 

@@ -5,7 +5,7 @@
 #include "check.h"
 #include "fixtures.h"
 #include "hfdea/status.h"
-#include "study/study_impl.h"
+#include "equilibrium/equilibrium.h"
 #include "workdir.h"
 
 static int solve_levels(const hfdea_scenario *s, double V, hfdea_observables *ref,

@@ -13,7 +13,7 @@
 #include "check.h"
 #include "fixtures.h"
 #include "hfdea/status.h"
-#include "study/study_impl.h"
+#include "equilibrium/equilibrium.h"
 #include "workdir.h"
 
 /* the start is within this of the equilibrium, relative to each field's

@@ -16,7 +16,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "hfdea/status.h"
 #include "output/output.h"
 #include "workdir.h"

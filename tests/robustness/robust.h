@@ -16,7 +16,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "cli/spawn.h"
+#include "spawn.h"
 
 enum { ROBUST_PATH = 2100, ROBUST_MAX_ARGS = 32 };
 
@@ -51,20 +51,7 @@ static inline void robust_sleep(double seconds) {
 }
 
 /* Start argv (NULL-terminated) with stdout and stderr to /dev/null; pid or -1. */
-static inline pid_t robust_start(char *const argv[]) {
-  fflush(NULL);
-  pid_t pid = fork();
-  if (pid == 0) {
-    int null = open("/dev/null", O_WRONLY);
-    if (null >= 0) {
-      dup2(null, 1);
-      dup2(null, 2);
-    }
-    execv(argv[0], argv);
-    _exit(127);
-  }
-  return pid;
-}
+static inline pid_t robust_start(char *const argv[]) { return spawn_start(argv, NULL, NULL, 0); }
 
 /* Status of a finished child: 1 if it is still running, else reap it and
  * return 0 with *status set. */

@@ -41,25 +41,7 @@ static void run(const char *tag, const char *scenario, const char *const *sets, 
   snprintf(o->dir, sizeof o->dir, "%s/%s", bin, tag);
   snprintf(errpath, sizeof errpath, "%s.stderr", o->dir);
   robust_run_args(av, file, hfdea, src, scenario, "-o", o->dir, sets, n_sets);
-  fflush(NULL);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fe = open(errpath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int null = open("/dev/null", O_WRONLY);
-    if (fe < 0 || null < 0) _exit(127);
-    dup2(null, 1);
-    dup2(fe, 2);
-    if (address_limit > 0) {
-      struct rlimit lim = {(rlim_t)address_limit, (rlim_t)address_limit};
-      if (setrlimit(RLIMIT_AS, &lim) != 0) _exit(127);
-    }
-    execv(av[0], av);
-    _exit(127);
-  }
-  int status = 0;
-  o->code = -1;
-  if (pid > 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status))
-    o->code = WEXITSTATUS(status);
+  o->code = spawn_wait(spawn_start(av, NULL, errpath, address_limit));
   o->err = spawn_slurp(errpath);
   const char *e = strstr(o->err, "error: ");
   const char *nl = e ? strchr(e, '\n') : NULL;

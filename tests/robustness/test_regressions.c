@@ -15,7 +15,7 @@
 #include "hfdea/status.h"
 #include "output/output.h"
 #include "robustness/robust.h"
-#include "study/source.h"
+#include "scenario/source.h"
 #include "workdir.h"
 
 int main(int argc, char **argv) {

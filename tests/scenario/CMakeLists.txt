@@ -1,6 +1,5 @@
-# Scenario loader tests: units, the loader (all errors, round trip, --set over
+# Scenario loader tests: the loader (all errors, round trip, --set over
 # every key, sweeps), and the malformed-file suite run through `hfdea run`.
-hfdea_add_test(test_scenario_units SOURCES test_units.c LABELS scenario)
 hfdea_add_test(test_scenario_loader SOURCES test_loader.c LABELS scenario)
 hfdea_add_test(test_scenario_capability SOURCES test_capability.c LABELS scenario)
 target_compile_definitions(test_scenario_loader PRIVATE

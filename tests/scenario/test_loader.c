@@ -7,22 +7,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "check.h"
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
 #include "scenario/scenario_impl.h"
 #include "workdir.h"
 
-static int failures_ = 0;
 
-#define CHECK(cond, ...)                          \
-  do {                                            \
-    if (!(cond)) {                                \
-      printf("FAIL %s:%d: ", __FILE__, __LINE__); \
-      printf(__VA_ARGS__);                        \
-      printf("\n");                               \
-      failures_++;                                \
-    }                                             \
-  } while (0)
 
 static const char *base_mr_ =
     "hfdea: 1\n"
@@ -108,11 +99,11 @@ static char *to_json(const hfdea_scenario *s) {
 static void round_trip(const hfdea_scenario *s, const char *what) {
   char *y = to_yaml(s);
   hfdea_scenario *t = load(y, NULL, 0, 1, NULL);
-  CHECK(t != NULL, "%s: the written YAML does not load:\n%s", what, y);
+  CHECKF(t != NULL, "%s: the written YAML does not load:\n%s", what, y);
   if (t) {
-    CHECK(same(s, t), "%s: round trip changed the scenario:\n%s", what, y);
+    CHECKF(same(s, t), "%s: round trip changed the scenario:\n%s", what, y);
     char *y2 = to_yaml(t);
-    CHECK(!strcmp(y, y2), "%s: second write differs", what);
+    CHECKF(!strcmp(y, y2), "%s: second write differs", what);
     free(y2);
   }
   hfdea_scenario_free(&t);
@@ -121,44 +112,44 @@ static void round_trip(const hfdea_scenario *s, const char *what) {
 
 static void test_defaults(void) {
   hfdea_scenario *s = load(base_mr_, NULL, 0, 1, NULL);
-  CHECK(s != NULL, "minimal scenario does not load");
+  CHECKF(s != NULL, "minimal scenario does not load");
   if (!s) return;
-  CHECK(s->geometry.wall_thickness == s->geometry.outer_radius - s->geometry.inner_radius,
+  CHECKF(s->geometry.wall_thickness == s->geometry.outer_radius - s->geometry.inner_radius,
         "wall thickness");
-  CHECK(s->material.bulk_modulus == 1000.0 * 2.0 * (64.5e3 + 17.3e3), "bulk default %g",
+  CHECKF(s->material.bulk_modulus == 1000.0 * 2.0 * (64.5e3 + 17.3e3), "bulk default %g",
         s->material.bulk_modulus);
-  CHECK(s->material.density == 1000.0, "density");
-  CHECK(s->core.type == HFDEA_CORE_OPEN && s->ends.top == HFDEA_END_SLIDING &&
+  CHECKF(s->material.density == 1000.0, "density");
+  CHECKF(s->core.type == HFDEA_CORE_OPEN && s->ends.top == HFDEA_END_SLIDING &&
             s->ends.bottom == HFDEA_END_SLIDING, "core/ends");
-  CHECK(s->electrodes.outer_coverage[0] == 0 && s->electrodes.outer_coverage[1] == 1, "coverage");
-  CHECK(s->load.gravity == 9.81 && s->load.hanging_mass == 0.6e-3 && !s->load.prestretch_given,
+  CHECKF(s->electrodes.outer_coverage[0] == 0 && s->electrodes.outer_coverage[1] == 1, "coverage");
+  CHECKF(s->load.gravity == 9.81 && s->load.hanging_mass == 0.6e-3 && !s->load.prestretch_given,
         "load");
-  CHECK(s->protocol.type == HFDEA_PROTOCOL_STAIRCASE && s->protocol.start == 0 &&
+  CHECKF(s->protocol.type == HFDEA_PROTOCOL_STAIRCASE && s->protocol.start == 0 &&
             s->protocol.step == 250 && s->protocol.max == 2000 && s->protocol.dwell == 5 &&
             s->protocol.rise_time == 1e-3 && !s->protocol.down, "protocol");
-  CHECK(s->study == HFDEA_STUDY_TRANSIENT && s->model == HFDEA_MODEL_AXISYMMETRIC, "study");
-  CHECK(s->mesh.radial_elements == 4 && s->mesh.axial_elements == 80 && s->mesh.order == 2 &&
+  CHECKF(s->study == HFDEA_STUDY_TRANSIENT && s->model == HFDEA_MODEL_AXISYMMETRIC, "study");
+  CHECKF(s->mesh.radial_elements == 4 && s->mesh.axial_elements == 80 && s->mesh.order == 2 &&
             s->mesh.axial_grading == 1, "mesh");
-  CHECK(s->solver.rtol == 1e-6 && s->solver.atol == 1e-10 && s->solver.max_step == 0, "solver");
-  /* history_interval: the 5 s dwell / 2500 (study/history_interval.h) */
-  CHECK(!strcmp(s->output.directory, "out/m") && s->output.history_interval == 2e-3 &&
+  CHECKF(s->solver.rtol == 1e-6 && s->solver.atol == 1e-10 && s->solver.max_step == 0, "solver");
+  /* history_interval: the 5 s dwell / 2500 (scenario/history_interval.h) */
+  CHECKF(!strcmp(s->output.directory, "out/m") && s->output.history_interval == 2e-3 &&
             s->output.fields == HFDEA_FIELDS_END && s->output.plots == 1 &&
             s->output.checkpoint_interval == 0, "output");
-  CHECK(s->frequency_response.method == HFDEA_FR_SMALL_SIGNAL &&
+  CHECKF(s->frequency_response.method == HFDEA_FR_SMALL_SIGNAL &&
             s->frequency_response.dc == 1000 && s->frequency_response.amplitude == 50 &&
             s->frequency_response.f_from == 0.5 && s->frequency_response.f_to == 200 &&
             s->frequency_response.points == 40 &&
             s->frequency_response.spacing == HFDEA_SPACING_LOG &&
             s->frequency_response.cycles == 20, "frequency response");
-  CHECK(!s->has_sweep && !s->has_compare && s->n_expect == 0 && s->material.n_branches == 0,
+  CHECKF(!s->has_sweep && !s->has_compare && s->n_expect == 0 && s->material.n_branches == 0,
         "optional parts");
   /* constants of other models stay 0 */
-  CHECK(s->material.hyperelastic.mu == 0 && s->material.hyperelastic.Jm == 0, "unused constants");
+  CHECKF(s->material.hyperelastic.mu == 0 && s->material.hyperelastic.Jm == 0, "unused constants");
   hfdea_scenario_free(&s);
-  CHECK(s == NULL, "free sets NULL");
+  CHECKF(s == NULL, "free sets NULL");
 
   hfdea_scenario *y = load(base_yeoh_, NULL, 0, 1, NULL);
-  CHECK(y && y->geometry.inner_radius == 235e-6 - 93e-6, "inner from outer - wall");
+  CHECKF(y && y->geometry.inner_radius == 235e-6 - 93e-6, "inner from outer - wall");
   hfdea_scenario_free(&y);
 }
 
@@ -184,18 +175,18 @@ static void test_all_errors(void) {
   enum { N_WANT = (int)(sizeof want / sizeof want[0]) };
   hfdea_diagnostics *d = NULL;
   hfdea_scenario *s = load(text, NULL, 0, 0, &d);
-  CHECK(s == NULL, "a scenario with errors loaded");
-  CHECK(hfdea_diagnostics_count(d) == N_WANT, "expected %d errors, got %d", N_WANT,
+  CHECKF(s == NULL, "a scenario with errors loaded");
+  CHECKF(hfdea_diagnostics_count(d) == N_WANT, "expected %d errors, got %d", N_WANT,
         hfdea_diagnostics_count(d));
   for (int i = 0; i < N_WANT; i++) {
     int found = 0;
     for (int j = 0; j < hfdea_diagnostics_count(d); j++)
       if (strstr(hfdea_diagnostics_message(d, j), want[i])) found = 1;
-    CHECK(found, "missing error: %s", want[i]);
+    CHECKF(found, "missing error: %s", want[i]);
   }
-  if (failures_) hfdea_diagnostics_print(d, stdout);
+  if (check_failures_) hfdea_diagnostics_print(d, stdout);
   hfdea_diagnostics_free(&d);
-  CHECK(d == NULL, "diagnostics_free sets NULL");
+  CHECKF(d == NULL, "diagnostics_free sets NULL");
 }
 
 static void test_round_trip(void) {
@@ -207,16 +198,16 @@ static void test_round_trip(void) {
     hfdea_scenario *s = NULL;
     hfdea_diagnostics *d = hfdea_diagnostics_create();
     int rc = hfdea_scenario_load(path, NULL, 0, &s, d);
-    CHECK(rc == HFDEA_OK, "%s does not load", files[i]);
+    CHECKF(rc == HFDEA_OK, "%s does not load", files[i]);
     if (rc) hfdea_diagnostics_print(d, stdout);
     hfdea_diagnostics_free(&d);
     if (s) {
-      CHECK(!strcmp(s->source_path, path), "source_path");
-      CHECK(s->geometry.outer_radius == (i ? 303e-6 : 235e-6), "Table 1 outer radius");
-      CHECK(s->geometry.inner_radius == (i ? 222e-6 : 142e-6), "Table 1 inner radius");
-      CHECK(s->material.hyperelastic.C10 == 64.5e3 && s->material.hyperelastic.C01 == 17.3e3,
+      CHECKF(!strcmp(s->source_path, path), "source_path");
+      CHECKF(s->geometry.outer_radius == (i ? 303e-6 : 235e-6), "Table 1 outer radius");
+      CHECKF(s->geometry.inner_radius == (i ? 222e-6 : 142e-6), "Table 1 inner radius");
+      CHECKF(s->material.hyperelastic.C10 == 64.5e3 && s->material.hyperelastic.C01 == 17.3e3,
             "Table 2");
-      CHECK(s->load.hanging_mass == 0.6e-3 && s->protocol.step == 250 &&
+      CHECKF(s->load.hanging_mass == 0.6e-3 && s->protocol.step == 250 &&
                 s->protocol.max == 2000, "load/protocol");
       round_trip(s, files[i]);
     }
@@ -278,7 +269,7 @@ static void test_round_trip(void) {
       snprintf(text, sizeof text, "%s%s", base, variations[i]);
     }
     hfdea_scenario *s = load(text, NULL, 0, 1, NULL);
-    CHECK(s != NULL, "variation %zu does not load:\n%s", i, text);
+    CHECKF(s != NULL, "variation %zu does not load:\n%s", i, text);
     if (s) {
       char what[64];
       snprintf(what, sizeof what, "variation %zu", i);
@@ -335,7 +326,7 @@ static void test_set_every_key(void) {
       hfdea_scenario_free(&before);
       hfdea_scenario_free(&after);
     }
-    CHECK(ok, "--set %s=%s (context '%s') did not load and change the scenario on any base",
+    CHECKF(ok, "--set %s=%s (context '%s') did not load and change the scenario on any base",
           ki->path, ki->example, ki->context);
     if (!ok)
       for (int bi = 0; bi < 3; bi++) {
@@ -350,14 +341,14 @@ static void test_set_every_key(void) {
       }
     covered++;
   }
-  CHECK(covered == hfdea_key_count(), "keys covered");
+  CHECKF(covered == hfdea_key_count(), "keys covered");
   remove("table.csv");
 
   /* a bad key: did you mean */
   hfdea_override bad_key = {"geometry.inner_radus", "150 um"};
   hfdea_diagnostics *d = NULL;
   hfdea_scenario *s = load(base_mr_, &bad_key, 1, 0, &d);
-  CHECK(!s && hfdea_diagnostics_count(d) == 1 &&
+  CHECKF(!s && hfdea_diagnostics_count(d) == 1 &&
             strstr(hfdea_diagnostics_message(d, 0), "--set geometry.inner_radus:") &&
             strstr(hfdea_diagnostics_message(d, 0), "did you mean 'geometry.inner_radius'"),
         "bad --set key: '%s'", hfdea_diagnostics_message(d, 0));
@@ -365,7 +356,7 @@ static void test_set_every_key(void) {
   /* a bad value: names --set KEY, not a file location */
   hfdea_override bad_val = {"geometry.inner_radius", "150 kg"};
   s = load(base_mr_, &bad_val, 1, 0, &d);
-  CHECK(!s && hfdea_diagnostics_count(d) == 1 &&
+  CHECKF(!s && hfdea_diagnostics_count(d) == 1 &&
             !strncmp(hfdea_diagnostics_message(d, 0),
                      "--set geometry.inner_radius: geometry.inner_radius: wrong unit", 62),
         "bad --set value: '%s'", hfdea_diagnostics_message(d, 0));
@@ -373,7 +364,7 @@ static void test_set_every_key(void) {
   /* a cross-field error caused by --set names the --set */
   hfdea_override big = {"geometry.inner_radius", "300 um"};
   s = load(base_mr_, &big, 1, 0, &d);
-  CHECK(!s && hfdea_diagnostics_count(d) == 1 &&
+  CHECKF(!s && hfdea_diagnostics_count(d) == 1 &&
             strstr(hfdea_diagnostics_message(d, 0),
                    "--set geometry.inner_radius: geometry.inner_radius: must be smaller than "
                    "outer_radius (300 um >= 235 um)"),
@@ -382,17 +373,17 @@ static void test_set_every_key(void) {
   /* a section is not settable; YAML syntax errors in the value are reported */
   hfdea_override sec = {"geometry", "{length: 1}"}, syn = {"electrodes.outer_coverage", "[0.1,"};
   s = load(base_mr_, &sec, 1, 0, &d);
-  CHECK(!s && strstr(hfdea_diagnostics_message(d, 0), "--set geometry: geometry: a section"),
+  CHECKF(!s && strstr(hfdea_diagnostics_message(d, 0), "--set geometry: geometry: a section"),
         "section --set: '%s'", hfdea_diagnostics_message(d, 0));
   hfdea_diagnostics_free(&d);
   s = load(base_mr_, &syn, 1, 0, &d);
-  CHECK(!s && strstr(hfdea_diagnostics_message(d, 0), "--set electrodes.outer_coverage: yaml:"),
+  CHECKF(!s && strstr(hfdea_diagnostics_message(d, 0), "--set electrodes.outer_coverage: yaml:"),
         "syntax --set: '%s'", hfdea_diagnostics_message(d, 0));
   hfdea_diagnostics_free(&d);
   /* --set prestretch replaces the file's hanging mass */
   hfdea_override pre = {"load.prestretch", "1.2"};
   s = load(base_mr_, &pre, 1, 1, NULL);
-  CHECK(s && s->load.prestretch_given && s->load.prestretch == 1.2 && s->load.hanging_mass == 0,
+  CHECKF(s && s->load.prestretch_given && s->load.prestretch == 1.2 && s->load.hanging_mass == 0,
         "--set load.prestretch");
   hfdea_scenario_free(&s);
 }
@@ -402,36 +393,36 @@ static void test_set_number(void) {
   if (!s) return;
   hfdea_diagnostics *d = hfdea_diagnostics_create();
   double wall = s->geometry.wall_thickness;
-  CHECK(hfdea_scenario_set_number(s, "geometry.inner_radius", 300e-6, "geometry.wall_thickness",
+  CHECKF(hfdea_scenario_set_number(s, "geometry.inner_radius", 300e-6, "geometry.wall_thickness",
                                   d) == HFDEA_OK, "sweep inner, hold wall");
-  CHECK(s->geometry.inner_radius == 300e-6 && s->geometry.outer_radius == 300e-6 + wall &&
+  CHECKF(s->geometry.inner_radius == 300e-6 && s->geometry.outer_radius == 300e-6 + wall &&
             s->geometry.wall_thickness == s->geometry.outer_radius - s->geometry.inner_radius,
         "hold wall: %g %g", s->geometry.inner_radius, s->geometry.outer_radius);
   double outer = s->geometry.outer_radius;
-  CHECK(hfdea_scenario_set_number(s, "geometry.inner_radius", 200e-6, NULL, d) == HFDEA_OK &&
+  CHECKF(hfdea_scenario_set_number(s, "geometry.inner_radius", 200e-6, NULL, d) == HFDEA_OK &&
             s->geometry.outer_radius == outer, "default hold keeps the outer radius");
   hfdea_scenario before;
   memcpy(&before, s, sizeof before);
   int rc = hfdea_scenario_set_number(s, "geometry.inner_radius", 1.0, NULL, d);
-  CHECK(rc == HFDEA_ERR_INPUT && memcmp(&before, s, sizeof before) == 0,
+  CHECKF(rc == HFDEA_ERR_INPUT && memcmp(&before, s, sizeof before) == 0,
         "an invalid value is refused and leaves the scenario unchanged");
-  CHECK(hfdea_diagnostics_count(d) >= 1 &&
+  CHECKF(hfdea_diagnostics_count(d) >= 1 &&
             strstr(hfdea_diagnostics_message(d, 0), "geometry.inner_radius"), "message");
-  CHECK(hfdea_scenario_set_number(s, "protocol.max", 1500, NULL, d) == HFDEA_OK &&
+  CHECKF(hfdea_scenario_set_number(s, "protocol.max", 1500, NULL, d) == HFDEA_OK &&
             s->protocol.max == 1500, "protocol.max");
-  CHECK(hfdea_scenario_set_number(s, "protocol.max", 1600, NULL, d) == HFDEA_ERR_INPUT,
+  CHECKF(hfdea_scenario_set_number(s, "protocol.max", 1600, NULL, d) == HFDEA_ERR_INPUT,
         "unreachable staircase");
-  CHECK(hfdea_scenario_set_number(s, "mesh.axial_elements", 20.5, NULL, d) == HFDEA_ERR_INPUT,
+  CHECKF(hfdea_scenario_set_number(s, "mesh.axial_elements", 20.5, NULL, d) == HFDEA_ERR_INPUT,
         "integer key with a fraction");
-  CHECK(hfdea_scenario_set_number(s, "mesh.axial_elements", 20, NULL, d) == HFDEA_OK &&
+  CHECKF(hfdea_scenario_set_number(s, "mesh.axial_elements", 20, NULL, d) == HFDEA_OK &&
             s->mesh.axial_elements == 20, "integer key");
-  CHECK(hfdea_scenario_set_number(s, "material.hyperelastic.mu", 1e5, NULL, d) ==
+  CHECKF(hfdea_scenario_set_number(s, "material.hyperelastic.mu", 1e5, NULL, d) ==
             HFDEA_ERR_INPUT, "constant of another model");
-  CHECK(hfdea_scenario_set_number(s, "name", 1, NULL, d) == HFDEA_ERR_INPUT, "not numeric");
-  CHECK(hfdea_scenario_set_number(s, "load.prestretch", 1.2, NULL, d) == HFDEA_OK &&
+  CHECKF(hfdea_scenario_set_number(s, "name", 1, NULL, d) == HFDEA_ERR_INPUT, "not numeric");
+  CHECKF(hfdea_scenario_set_number(s, "load.prestretch", 1.2, NULL, d) == HFDEA_OK &&
             s->load.prestretch_given && s->load.hanging_mass == 0, "prestretch");
-  CHECK(hfdea_scenario_set_number(s, "solver.rtol", NAN, NULL, d) == HFDEA_ERR_INPUT, "NaN");
-  CHECK(hfdea_scenario_key_is_numeric("geometry.inner_radius") &&
+  CHECKF(hfdea_scenario_set_number(s, "solver.rtol", NAN, NULL, d) == HFDEA_ERR_INPUT, "NaN");
+  CHECKF(hfdea_scenario_key_is_numeric("geometry.inner_radius") &&
             hfdea_scenario_key_is_numeric("mesh.radial_elements") &&
             !hfdea_scenario_key_is_numeric("name") && !hfdea_scenario_key_is_numeric("geometry") &&
             !hfdea_scenario_key_is_numeric("nope") && !hfdea_scenario_key_is_numeric(NULL),
@@ -449,19 +440,19 @@ static void test_ogden_keys(void) {
       "material: {hyperelastic: {model: ogden, mu: [90 kPa, 1 kPa, 9 kPa], alpha: [1.3, 5, -2]},"
       " relative_permittivity: 2.8}\nload: {hanging_mass: 0.6 g}\n";
   hfdea_scenario *s = load(text, NULL, 0, 1, NULL);
-  CHECK(s != NULL, "ogden scenario");
+  CHECKF(s != NULL, "ogden scenario");
   if (!s) return;
   const hfdea_hyperelastic *h = &s->material.hyperelastic;
-  CHECK(h->model == HFDEA_HYPER_OGDEN && h->n_terms == 3 && h->mu_p[1] == 1e3 &&
+  CHECKF(h->model == HFDEA_HYPER_OGDEN && h->n_terms == 3 && h->mu_p[1] == 1e3 &&
             h->alpha_p[2] == -2.0 && h->mu == 0.0, "ogden terms");
-  CHECK(s->material.bulk_modulus == 1000.0 * 100e3, "bulk default 1000 sum mu_p: %g",
+  CHECKF(s->material.bulk_modulus == 1000.0 * 100e3, "bulk default 1000 sum mu_p: %g",
         s->material.bulk_modulus);
   hfdea_diagnostics *d = hfdea_diagnostics_create();
-  CHECK(hfdea_scenario_set_number(s, "material.hyperelastic.mu", 1e5, NULL, d) ==
+  CHECKF(hfdea_scenario_set_number(s, "material.hyperelastic.mu", 1e5, NULL, d) ==
             HFDEA_ERR_INPUT && strstr(hfdea_diagnostics_message(d, 0), "a list of one modulus"),
         "one number for ogden's mu list");
-  CHECK(!hfdea_scenario_key_is_numeric("material.hyperelastic.alpha"), "alpha is a list");
-  CHECK(hfdea_scenario_key_is_numeric("material.hyperelastic.locking_stretch"), "lock numeric");
+  CHECKF(!hfdea_scenario_key_is_numeric("material.hyperelastic.alpha"), "alpha is a list");
+  CHECKF(hfdea_scenario_key_is_numeric("material.hyperelastic.locking_stretch"), "lock numeric");
   hfdea_error_clear();
   hfdea_diagnostics_free(&d);
   hfdea_scenario_free(&s);
@@ -469,7 +460,7 @@ static void test_ogden_keys(void) {
   hfdea_override ov[2] = {{"material.hyperelastic.mu", "[50 kPa, 50 kPa]"},
                           {"material.hyperelastic.alpha", "[2, -2]"}};
   s = load(text, ov, 2, 1, NULL);
-  CHECK(s && s->material.hyperelastic.n_terms == 2 && s->material.hyperelastic.alpha_p[1] == -2,
+  CHECKF(s && s->material.hyperelastic.n_terms == 2 && s->material.hyperelastic.alpha_p[1] == -2,
         "--set of the lists");
   hfdea_scenario_free(&s);
 }
@@ -481,7 +472,7 @@ static void test_json(void) {
       "material: {hyperelastic: {model: mooney-rivlin, C10: 64.5 kPa, C01: 17.3 kPa}, "
       "relative_permittivity: 2.8}\nload: {hanging_mass: 0.6 g}\n";
   hfdea_scenario *s = load(text, NULL, 0, 1, NULL);
-  CHECK(s != NULL, "json scenario");
+  CHECKF(s != NULL, "json scenario");
   if (!s) return;
   char *j = to_json(s);
   int depth = 0, min_depth = 0, in_str = 0, braces = 0;
@@ -489,7 +480,7 @@ static void test_json(void) {
     if (in_str) {
       if (*p == '\\') p++;
       else if (*p == '"') in_str = 0;
-      else CHECK((unsigned char)*p >= 0x20, "raw control character in a JSON string");
+      else CHECKF((unsigned char)*p >= 0x20, "raw control character in a JSON string");
       continue;
     }
     if (*p == '"') in_str = 1;
@@ -497,14 +488,14 @@ static void test_json(void) {
     if (*p == '}' || *p == ']') depth--;
     if (depth < min_depth) min_depth = depth;
   }
-  CHECK(depth == 0 && min_depth == 0 && !in_str && braces > 5, "JSON structure");
-  CHECK(j[0] == '{' && j[strlen(j) - 1] == '}', "one object");
-  CHECK(strstr(j, "\"inner_radius\": 0.000142,") != NULL, "shortest round-trip numbers");
-  CHECK(strstr(j, "\"wall_thickness\": ") != NULL, "derived wall thickness in JSON");
-  CHECK(strstr(j, "\"description\": \"say \\\"hi\\\"\\n\\\\ \\t\"") != NULL, "escaped string: %s", j);
-  CHECK(strstr(j, "\"model\": \"mooney-rivlin\"") != NULL, "enum as string");
-  CHECK(strstr(j, ",\n  }") == NULL && strstr(j, ",}") == NULL, "no trailing commas");
-  CHECK(strstr(j, "nan") == NULL && strstr(j, "inf") == NULL, "no non-finite numbers");
+  CHECKF(depth == 0 && min_depth == 0 && !in_str && braces > 5, "JSON structure");
+  CHECKF(j[0] == '{' && j[strlen(j) - 1] == '}', "one object");
+  CHECKF(strstr(j, "\"inner_radius\": 0.000142,") != NULL, "shortest round-trip numbers");
+  CHECKF(strstr(j, "\"wall_thickness\": ") != NULL, "derived wall thickness in JSON");
+  CHECKF(strstr(j, "\"description\": \"say \\\"hi\\\"\\n\\\\ \\t\"") != NULL, "escaped string: %s", j);
+  CHECKF(strstr(j, "\"model\": \"mooney-rivlin\"") != NULL, "enum as string");
+  CHECKF(strstr(j, ",\n  }") == NULL && strstr(j, ",}") == NULL, "no trailing commas");
+  CHECKF(strstr(j, "nan") == NULL && strstr(j, "inf") == NULL, "no non-finite numbers");
   free(j);
   hfdea_scenario_free(&s);
 }
@@ -518,6 +509,5 @@ int main(int argc, char **argv) {
   test_set_number();
   test_ogden_keys();
   test_json();
-  printf("%d failures\n", failures_);
-  return failures_ ? 1 : 0;
+  CHECK_DONE();
 }

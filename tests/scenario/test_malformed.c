@@ -14,7 +14,7 @@
 #include <sys/stat.h>
 #include <time.h>
 
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "workdir.h"
 
 enum { BIG_FILE_BYTES = 10 * 1024 * 1024, DEEP_LEVELS = 100000, MANY_KEYS = 50000,

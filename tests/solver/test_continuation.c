@@ -17,7 +17,7 @@
 #include "check.h"
 #include "fixtures.h"
 #include "hfdea/status.h"
-#include "study/study_impl.h"
+#include "equilibrium/equilibrium.h"
 #include "workdir.h"
 
 enum { N_LEVELS = 9, FIRST_COUNTED = 3 /* 750 V */, MAX_ITERATIONS = 27 };

@@ -17,7 +17,7 @@
 
 #include "check.h"
 #include "check/check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "hfdea/status.h"
 #include "output/output.h"
 #include "study/compare.h"

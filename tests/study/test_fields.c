@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "workdir.h"
 
 static int count(const char *text, const char *what) {

@@ -1,4 +1,4 @@
-/* The default output.history_interval (study/history_interval.h) and the
+/* The default output.history_interval (scenario/history_interval.h) and the
  * warning for a history that would be too large.
  *
  * - Resolved when loaded, per protocol, against the rule computed by hand:
@@ -20,11 +20,11 @@
 #include <string.h>
 
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
 #include "output/output.h"
-#include "study/history_interval.h"
+#include "scenario/history_interval.h"
 #include "workdir.h"
 
 #define RAMP_SECONDS 100.0

@@ -2,7 +2,7 @@
  *
  * The source of truth is the code: every error site of the study layer and
  * the data readers (the .c files of src/study, src/output/csv_read.c,
- * src/fit/fit_read.c) that returns an input error carries a tag
+ * src/scenario/source.c, src/fit/fit_read.c) that returns an input error carries a tag
  * "exit2: ID".  This test
  *   1. scans those files: a site without a tag fails, and so does a tag
  *      without a case below (a new exit-2 path must come with its case);
@@ -30,7 +30,7 @@
 #include <sys/stat.h>
 
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "hfdea/status.h"
 #include "output/csv_read.h"
 #include "workdir.h"
@@ -249,6 +249,8 @@ static void scan_sources(const char *project, tag_list *tags) {
   }
   if (d) closedir(d);
   snprintf(path, sizeof path, "%s/src/output/csv_read.c", project);
+  scan_file(path, tags);
+  snprintf(path, sizeof path, "%s/src/scenario/source.c", project);
   scan_file(path, tags);
   snprintf(path, sizeof path, "%s/src/fit/fit_read.c", project);
   scan_file(path, tags);

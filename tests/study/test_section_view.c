@@ -22,7 +22,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "hfdea/status.h"
 #include "study/section_view.h"
 #include "workdir.h"

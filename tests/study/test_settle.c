@@ -20,7 +20,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "robustness/robust.h"
 #include "output/output.h"
 #include "study/settle.h"

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "output/output.h"
 #include "workdir.h"
 

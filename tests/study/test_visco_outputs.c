@@ -17,7 +17,7 @@
 #include <sys/stat.h>
 
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "json_check.h"
 #include "rundir_check.h"
 #include "workdir.h"

@@ -18,6 +18,7 @@
 #include "fixtures.h"
 #include "material/material.h"
 #include "output/output.h"
+#include "study/study_impl.h"
 #include "tr_common.h"
 #include "workdir.h"
 

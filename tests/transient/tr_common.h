@@ -12,7 +12,7 @@
 #include "core/clock.h"
 #include "hfdea/status.h"
 #include "solver/transient.h"
-#include "study/study_impl.h"
+#include "equilibrium/equilibrium.h"
 
 #ifndef TR_PI
 #define TR_PI 3.14159265358979323846

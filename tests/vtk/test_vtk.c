@@ -17,9 +17,10 @@
 #include "fixtures.h"
 #include "hfdea/status.h"
 #include "model/model_impl.h"
+#include "model/section.h"
 #include "output/output.h"
 #include "output/vtk.h"
-#include "study/study_impl.h"
+#include "equilibrium/equilibrium.h"
 #include "workdir.h"
 
 enum { NR = 4, NZ = 4, N_SNAPSHOTS = 2 };

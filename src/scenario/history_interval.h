@@ -17,8 +17,8 @@
  * a period).  It is resolved when the scenario is loaded: `hfdea validate`
  * prints it and summary.json records it.  A sweep keeps the value resolved
  * from the file. */
-#ifndef HFDEA_STUDY_HISTORY_INTERVAL_H
-#define HFDEA_STUDY_HISTORY_INTERVAL_H
+#ifndef HFDEA_SCENARIO_HISTORY_INTERVAL_H
+#define HFDEA_SCENARIO_HISTORY_INTERVAL_H
 
 #include <stddef.h>
 

@@ -1,6 +1,6 @@
 /* The source voltage of a transient protocol as points and breakpoints
  * (see source.h); a protocol table is read by the shared data reader. */
-#include "study/source.h"
+#include "scenario/source.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -143,7 +143,7 @@ int hfdea_source_create(const hfdea_protocol *p, hfdea_source **out) {
       break;
     case HFDEA_PROTOCOL_TABLE: rc = build_table(s, p, &cap); break;
     case HFDEA_PROTOCOL_CHARGE: /* exit2: transient-charge-protocol */
-      rc = hfdea_error_push(HFDEA_ERR_UNSUPPORTED, __FILE__, __LINE__, __func__,
+      rc = HFDEA_RECORD(HFDEA_ERR_UNSUPPORTED,
                             "a charge protocol prescribes static levels: use study 'static'");
       break;
   }

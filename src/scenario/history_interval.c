@@ -1,12 +1,12 @@
 /* The default output.history_interval and the history size warning (see
  * history_interval.h for the rule). */
-#include "study/history_interval.h"
+#include "scenario/history_interval.h"
 
 #include <math.h>
 #include <stdio.h>
 
 #include "hfdea/status.h"
-#include "study/source.h"
+#include "scenario/source.h"
 
 /* Rounding targets within a decade: 1, 2 and 5 times a power of ten. */
 static const double NICE_STEPS[] = {5.0, 2.0, 1.0};

@@ -1,8 +1,10 @@
 /* The source voltage V_s(t) of a protocol, as a piecewise function with its
  * breakpoints: every kink or jump is a stop time of the integrator, and the
- * ends of the dwells are where steady values are read. */
-#ifndef HFDEA_STUDY_SOURCE_H
-#define HFDEA_STUDY_SOURCE_H
+ * ends of the dwells are where steady values are read.  In the scenario floor:
+ * it is the protocol read as a function of time, and the loader derives the
+ * default history interval from it (history_interval.c). */
+#ifndef HFDEA_SCENARIO_SOURCE_H
+#define HFDEA_SCENARIO_SOURCE_H
 
 #include "hfdea/scenario.h"
 

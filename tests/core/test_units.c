@@ -9,22 +9,13 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "check.h"
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
-#include "scenario/scenario_impl.h"
+#include "core/units.h"
 #include "workdir.h"
 
-static int failures_ = 0;
 
-#define CHECK(cond, ...)                      \
-  do {                                        \
-    if (!(cond)) {                            \
-      printf("FAIL %s:%d: ", __FILE__, __LINE__); \
-      printf(__VA_ARGS__);                    \
-      printf("\n");                           \
-      failures_++;                            \
-    }                                         \
-  } while (0)
 
 typedef struct { const char *text; hfdea_dimension dim; double si; } unit_case;
 
@@ -128,19 +119,19 @@ int main(int argc, char **argv) {
   for (size_t i = 0; i < sizeof ok_ / sizeof ok_[0]; i++) {
     double v = -1;
     int rc = hfdea_parse_quantity(ok_[i].text, ok_[i].dim, &v, why, sizeof why);
-    CHECK(rc == HFDEA_OK, "'%s': %s", ok_[i].text, why);
-    CHECK(rc != HFDEA_OK || v == ok_[i].si, "'%s' -> %.17g, expected exactly %.17g",
+    CHECKF(rc == HFDEA_OK, "'%s': %s", ok_[i].text, why);
+    CHECKF(rc != HFDEA_OK || v == ok_[i].si, "'%s' -> %.17g, expected exactly %.17g",
           ok_[i].text, v, ok_[i].si);
   }
   for (size_t i = 0; i < sizeof bad_ / sizeof bad_[0]; i++) {
     double v = 12345;
     why[0] = '\0';
     int rc = hfdea_parse_quantity(bad_[i].text, bad_[i].dim, &v, why, sizeof why);
-    CHECK(rc == HFDEA_ERR_INPUT, "'%s' was accepted (%g)", bad_[i].text, v);
-    CHECK(v == 12345, "'%s' wrote the output on error", bad_[i].text);
-    CHECK(strstr(why, bad_[i].why_has) != NULL, "'%s': message '%s' lacks '%s'",
+    CHECKF(rc == HFDEA_ERR_INPUT, "'%s' was accepted (%g)", bad_[i].text, v);
+    CHECKF(v == 12345, "'%s' wrote the output on error", bad_[i].text);
+    CHECKF(strstr(why, bad_[i].why_has) != NULL, "'%s': message '%s' lacks '%s'",
           bad_[i].text, why, bad_[i].why_has);
-    CHECK(strstr(why, "found") && strstr(why, "expected"), "'%s': '%s' lacks found/expected",
+    CHECKF(strstr(why, "found") && strstr(why, "expected"), "'%s': '%s' lacks found/expected",
           bad_[i].text, why);
   }
   /* every dimension has a name and an SI unit, and every unit's SI unit parses */
@@ -148,52 +139,51 @@ int main(int argc, char **argv) {
     char text[64];
     double v = 0;
     snprintf(text, sizeof text, "7 %s", hfdea_dimension_si_unit((hfdea_dimension)d));
-    CHECK(hfdea_parse_quantity(text, (hfdea_dimension)d, &v, why, sizeof why) == HFDEA_OK &&
+    CHECKF(hfdea_parse_quantity(text, (hfdea_dimension)d, &v, why, sizeof why) == HFDEA_OK &&
               v == 7.0, "'%s' as %s: %s", text, hfdea_dimension_name((hfdea_dimension)d), why);
   }
   /* parse_quantity_any reports the dimension written */
   {
     double v;
     hfdea_dimension d;
-    CHECK(hfdea_parse_quantity_any("2 kV", &v, &d, why, sizeof why) == HFDEA_OK &&
+    CHECKF(hfdea_parse_quantity_any("2 kV", &v, &d, why, sizeof why) == HFDEA_OK &&
               d == HFDEA_DIM_VOLTAGE && v == 2000.0, "any: 2 kV");
-    CHECK(hfdea_parse_quantity_any("5", &v, &d, why, sizeof why) == HFDEA_OK &&
+    CHECKF(hfdea_parse_quantity_any("5", &v, &d, why, sizeof why) == HFDEA_OK &&
               d == HFDEA_DIM_NONE, "any: 5");
   }
   /* the key's own example in the message of a plain number */
   {
     double v;
-    CHECK(hfdea_parse_quantity_for("20 %", HFDEA_DIM_NONE, "1.2", &v, why, sizeof why) ==
+    CHECKF(hfdea_parse_quantity_for("20 %", HFDEA_DIM_NONE, "1.2", &v, why, sizeof why) ==
               HFDEA_ERR_INPUT && strstr(why, "expected a plain number without a unit, such as 1.2"),
           "percent for a stretch: %s", why);
     /* -0 is stored as +0 (so a printed 0 reads back bit for bit) */
-    CHECK(hfdea_parse_quantity("-0", HFDEA_DIM_NONE, &v, why, sizeof why) == HFDEA_OK && v == 0 &&
+    CHECKF(hfdea_parse_quantity("-0", HFDEA_DIM_NONE, &v, why, sizeof why) == HFDEA_OK && v == 0 &&
               !signbit(v), "-0 -> +0");
-    CHECK(hfdea_parse_quantity("-0.0 V", HFDEA_DIM_VOLTAGE, &v, why, sizeof why) == HFDEA_OK &&
+    CHECKF(hfdea_parse_quantity("-0.0 V", HFDEA_DIM_VOLTAGE, &v, why, sizeof why) == HFDEA_OK &&
               !signbit(v), "-0.0 V -> +0");
   }
   /* the unit table lists every unit it accepts: each parses, to its dimension */
   for (int d = HFDEA_DIM_LENGTH; d <= HFDEA_DIM_FRACTION; d++) {
     char list[512], text[64];
     hfdea_dimension_units((hfdea_dimension)d, list, sizeof list);
-    CHECK(list[0] != '\0', "no units for %s", hfdea_dimension_name((hfdea_dimension)d));
+    CHECKF(list[0] != '\0', "no units for %s", hfdea_dimension_name((hfdea_dimension)d));
     for (char *u = strtok(list, ","); u; u = strtok(NULL, ",")) {
       while (*u == ' ') u++;
       snprintf(text, sizeof text, "1 %s", u);
       double v = 0;
       hfdea_dimension found = HFDEA_DIM_NONE;
-      CHECK(hfdea_parse_quantity_any(text, &v, &found, why, sizeof why) == HFDEA_OK &&
+      CHECKF(hfdea_parse_quantity_any(text, &v, &found, why, sizeof why) == HFDEA_OK &&
                 found == (hfdea_dimension)d && v > 0, "'%s': %s", text, why);
     }
   }
   /* integers */
   {
     long v;
-    CHECK(hfdea_parse_int("40", 1, 100, &v, why, sizeof why) == HFDEA_OK && v == 40, "int 40");
-    CHECK(hfdea_parse_int("4.5", 1, 100, &v, why, sizeof why) != HFDEA_OK, "int 4.5");
-    CHECK(hfdea_parse_int("1e3", 1, 10000, &v, why, sizeof why) != HFDEA_OK, "int 1e3");
-    CHECK(hfdea_parse_int("99999999999", 1, 100, &v, why, sizeof why) != HFDEA_OK, "int big");
+    CHECKF(hfdea_parse_int("40", 1, 100, &v, why, sizeof why) == HFDEA_OK && v == 40, "int 40");
+    CHECKF(hfdea_parse_int("4.5", 1, 100, &v, why, sizeof why) != HFDEA_OK, "int 4.5");
+    CHECKF(hfdea_parse_int("1e3", 1, 10000, &v, why, sizeof why) != HFDEA_OK, "int 1e3");
+    CHECKF(hfdea_parse_int("99999999999", 1, 100, &v, why, sizeof why) != HFDEA_OK, "int big");
   }
-  printf("%d failures\n", failures_);
-  return failures_ ? 1 : 0;
+  CHECK_DONE();
 }

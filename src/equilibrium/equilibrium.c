@@ -1,4 +1,5 @@
-/* Equilibrium backends: FEM model + KINSOL, or the analytic long tube. */
+/* Equilibrium backends: FEM model + KINSOL, or the analytic long tube
+ * (equilibrium.h says the interface). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -8,7 +9,7 @@
 #include "hfdea/status.h"
 #include "material/material.h"
 #include "solver/static_solver.h"
-#include "study/study_impl.h"
+#include "equilibrium/equilibrium.h"
 
 /* Accepted states kept for the voltage predictor besides the last one: the
  * start of a level is a polynomial in V² of degree up to this. */

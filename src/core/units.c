@@ -12,7 +12,8 @@
  * unit that matches only when case is ignored ("kv", "Mpa") is refused with a
  * "did you mean" naming the right spelling.  Micro is written u, µ (U+00B5)
  * or μ (U+03BC); ohm also Ω (U+03A9) or Ω (U+2126).  Current and capacitance
- * are for data-file columns (csv_read.c reads its units here): no key has them. */
+ * are for data-file columns (output/csv_read.c reads its units here): no key
+ * has them.  In core: the scenario, output and fit floors all read units. */
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
@@ -21,7 +22,7 @@
 #include <string.h>
 
 #include "hfdea/status.h"
-#include "scenario/scenario_impl.h"
+#include "core/units.h"
 
 /* Messages are built in bounded buffers and truncated on purpose when a user
  * writes absurdly long keys or values. */

@@ -1,0 +1,4 @@
+# fit: hyperelastic constants from uniaxial data.
+hfdea_module(fit
+  SOURCES fit.c fit_locking.c fit_ogden.c fit_read.c
+  HEADERS fit.h PRIVATE_HEADERS fit_impl.h USES output material core)

@@ -1,0 +1,5 @@
+# output: the run directory, CSV and JSON writers, the table reader, VTK, plots.
+hfdea_module(output
+  SOURCES csv.c csv_read.c json.c plot.c plot_figures.c plot_section.c rundir.c vtk.c
+  HEADERS csv_read.h output.h plot.h rundir.h schema.h vtk.h PRIVATE_HEADERS plot_impl.h
+  USES model mesh core LIBS PkgConfig::PLPLOT)

@@ -1,0 +1,7 @@
+# scenario: the YAML loader, key table, checks, writers, the protocol's source.
+hfdea_module(scenario
+  SOURCES capability.c check.c convert.c diag.c history_interval.c keys.c load.c
+          reference.c set_number.c source.c write.c yaml_tree.c
+  HEADERS history_interval.h scenario.h source.h
+  PRIVATE_HEADERS loader.h scenario_impl.h
+  USES output material core LIBS PkgConfig::YAML)
