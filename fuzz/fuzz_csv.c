@@ -21,7 +21,7 @@
 #include "hfdea/status.h"
 #include "output/csv_read.h"
 #include "output/output.h"
-#include "study/compare.h"
+#include "study_io/compare.h"
 #include "scenario/source.h"
 
 static char path_[64];

@@ -188,27 +188,6 @@ typedef struct hfdea_sweep {
   hfdea_study_type inner_study;  /* static or transient                     */
 } hfdea_sweep;
 
-/* A trend expectation: the values must rise (or fall) strictly. */
-typedef enum hfdea_trend {
-  HFDEA_TREND_NONE = 0,   /* a value expectation                        */
-  HFDEA_TREND_INCREASING,
-  HFDEA_TREND_DECREASING
-} hfdea_trend;
-
-/* One expectation of `hfdea check`. */
-typedef struct hfdea_expect {
-  char quantity[HFDEA_KEY_LEN];  /* steady.<col> | history.<col> | sweep.<col> |
-                                    summary.<key>                               */
-  hfdea_trend trend;             /* NONE: compare `value`; else the trend        */
-  int has_at;
-  double at;                     /* SI: V for steady, s for history            */
-  char at_unit_dimension[16];    /* "voltage" | "time" | "" as written          */
-  double value;                  /* the expected value (trend NONE)             */
-  double rel_tol;                /* < 0 when not given                          */
-  double abs_tol;                /* < 0 when not given                          */
-  hfdea_source_loc loc;          /* of the list item, for messages             */
-} hfdea_expect;
-
 typedef struct hfdea_scenario {
   char source_path[HFDEA_PATH_LEN]; /* the file it was read from ("" if none) */
   int schema_version;               /* 1                                      */
@@ -231,8 +210,10 @@ typedef struct hfdea_scenario {
   hfdea_frequency_response frequency_response;
   int has_sweep;
   hfdea_sweep sweep;
-  int n_expect;
-  hfdea_expect expect[HFDEA_MAX_EXPECT];
+  /* hfdea check's `expect:` list (at most HFDEA_MAX_EXPECT), or NULL: owned
+   * by the loaded scenario (hfdea_scenario_free), shared by copies of the
+   * struct; the checker reads it through its own interface. */
+  struct hfdea_expectations *expectations;
 } hfdea_scenario;
 
 /* ---- diagnostics: every error of a file, in order ------------------------- */

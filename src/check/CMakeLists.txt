@@ -1,2 +1,3 @@
 # check: hfdea check, the regression comparisons of a run's outputs.
-hfdea_module(check SOURCES check.c HEADERS check.h USES scenario output core)
+hfdea_module(check SOURCES check.c check_json.c HEADERS check.h PRIVATE_HEADERS check_impl.h
+  USES scenario output core)

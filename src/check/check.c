@@ -1,6 +1,8 @@
 /* hfdea check: run scenarios with an `expect:` list and compare their outputs
- * with the expected values (see check.h for the rules). */
+ * with the expected values (see check.h for the rules; the summary.json
+ * lookup is check_json.c). */
 #include "check/check.h"
+#include "check/check_impl.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -21,8 +23,8 @@
 static const char STEADY_FILE[] = HFDEA_FILE_STEADY;
 static const char HISTORY_FILE[] = HFDEA_FILE_HISTORY;
 static const char SUMMARY_FILE[] = HFDEA_FILE_SUMMARY;
-static const char STEADY_AT_COLUMN[] = "voltage_V";
-static const char HISTORY_AT_COLUMN[] = "time_s";
+static const char STEADY_AT_COLUMN[] = HFDEA_COL_VOLTAGE;
+static const char HISTORY_AT_COLUMN[] = HFDEA_COL_TIME;
 static const char STEADY_PREFIX[] = "steady.";
 static const char HISTORY_PREFIX[] = "history.";
 static const char SUMMARY_PREFIX[] = "summary.";
@@ -34,11 +36,8 @@ static const char MKDTEMP_SUFFIX[] = "XXXXXX";
 static const char DEFAULT_TEMP_DIR[] = "/tmp";
 
 enum {
-  JSON_MAX_NESTING = 64,     /* deeper JSON is rejected as malformed            */
-  JSON_KEY_LEN = 256,        /* longer keys are compared truncated             */
   PERCENT = 100,             /* rel_tol is shown in per cent                   */
-  WHY_LEN = 1024,            /* one reason, before "file:line: quantity: "     */
-  PART_LEN = WHY_LEN / 2,    /* a list or inner reason inside a reason        */
+  PART_LEN = HFDEA_CHECK_WHY_LEN / 2,    /* a list or inner reason inside a reason        */
   TREE_PATH_LEN = 2 * HFDEA_PATH_LEN,
   FILE_LIST_INITIAL = 16
 };
@@ -51,12 +50,7 @@ enum {
 
 /* ---- small text helpers ------------------------------------------------------ */
 
-static void append(char *buf, size_t size, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
-#endif
-    ;
-static void append(char *buf, size_t size, const char *fmt, ...) {
+void hfdea_check_append(char *buf, size_t size, const char *fmt, ...) {
   size_t len = strlen(buf);
   if (len + 1 >= size) return;
   va_list ap;
@@ -74,239 +68,6 @@ static int ends_with(const char *s, const char *suffix) {
   return n >= m && strcmp(s + n - m, suffix) == 0;
 }
 
-/* ---- JSON lookup ---------------------------------------------------------------
- * A validating skipper over JSON text: enough to walk to a member by path and
- * read one number.  summary.json is small, so every lookup rescans the text. */
-
-static const char *json_ws(const char *p) {
-  while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') p++;
-  return p;
-}
-
-/* p at '"': decode the string into key (truncated to size, may be NULL) and
- * return the character after the closing quote, or NULL if malformed. */
-static const char *json_string(const char *p, char *key, size_t size) {
-  size_t n = 0;
-  if (*p != '"') return NULL;
-  for (p++; *p && *p != '"'; p++) {
-    char c = *p;
-    if (c == '\\') {
-      p++;
-      switch (*p) {
-        case 'n': c = '\n'; break;
-        case 't': c = '\t'; break;
-        case 'r': c = '\r'; break;
-        case 'b': c = '\b'; break;
-        case 'f': c = '\f'; break;
-        case 'u': /* \uXXXX: kept as '?', keys of summary.json are ASCII */
-          for (int k = 0; k < 4; k++)
-            if (!p[1 + k]) return NULL;
-          p += 4;
-          c = '?';
-          break;
-        case '\0': return NULL;
-        default: c = *p; break; /* \" \\ \/ */
-      }
-    }
-    if (key && n + 1 < size) key[n++] = c;
-  }
-  if (key && size) key[n] = '\0';
-  return *p == '"' ? p + 1 : NULL;
-}
-
-static const char *json_literal(const char *p, const char *word) {
-  size_t n = strlen(word);
-  return strncmp(p, word, n) == 0 ? p + n : NULL;
-}
-
-/* p at a value: return the character after it, or NULL if malformed. */
-static const char *json_skip(const char *p, int depth) {
-  if (depth > JSON_MAX_NESTING) return NULL;
-  p = json_ws(p);
-  if (*p == '{' || *p == '[') {
-    const char close = *p == '{' ? '}' : ']';
-    const int object = *p == '{';
-    p = json_ws(p + 1);
-    if (*p == close) return p + 1;
-    for (;;) {
-      if (object) {
-        p = json_string(json_ws(p), NULL, 0);
-        if (!p) return NULL;
-        p = json_ws(p);
-        if (*p != ':') return NULL;
-        p++;
-      }
-      p = json_skip(p, depth + 1);
-      if (!p) return NULL;
-      p = json_ws(p);
-      if (*p == close) return p + 1;
-      if (*p != ',') return NULL;
-      p++;
-    }
-  }
-  if (*p == '"') return json_string(p, NULL, 0);
-  if (*p == 't') return json_literal(p, "true");
-  if (*p == 'f') return json_literal(p, "false");
-  if (*p == 'n') return json_literal(p, "null");
-  char *end = NULL;
-  strtod(p, &end);
-  return end && end != p ? end : NULL;
-}
-
-/* p at '{': find member `name`; on success *value points at its value.  When
- * absent, the member names are listed into why.  Returns 1 found, 0 absent,
- * -1 malformed. */
-static int json_member(const char *p, const char *name, const char **value, char *names,
-                       size_t names_size) {
-  char key[JSON_KEY_LEN];
-  names[0] = '\0';
-  p = json_ws(p + 1);
-  if (*p == '}') return 0;
-  for (int count = 0;; count++) {
-    p = json_string(json_ws(p), key, sizeof key);
-    if (!p) return -1;
-    p = json_ws(p);
-    if (*p != ':') return -1;
-    p = json_ws(p + 1);
-    if (!strcmp(key, name)) {
-      *value = p;
-      return 1;
-    }
-    append(names, names_size, "%s%s", count ? ", " : "", key);
-    p = json_skip(p, 1);
-    if (!p) return -1;
-    p = json_ws(p);
-    if (*p == '}') return 0;
-    if (*p != ',') return -1;
-    p++;
-  }
-}
-
-/* p at '[': find element `index`; on success *value points at it.  *count
- * receives the number of elements when the index is out of range.  Returns 1
- * found, 0 out of range, -1 malformed. */
-static int json_element(const char *p, long index, const char **value, long *count) {
-  p = json_ws(p + 1);
-  *count = 0;
-  if (*p == ']') return 0;
-  for (long i = 0;; i++) {
-    p = json_ws(p);
-    if (i == index) {
-      *value = p;
-      return 1;
-    }
-    p = json_skip(p, 1);
-    if (!p) return -1;
-    *count = i + 1;
-    p = json_ws(p);
-    if (*p == ']') return 0;
-    if (*p != ',') return -1;
-    p++;
-  }
-}
-
-static const char *json_kind(const char *p) {
-  switch (*p) {
-    case '{': return "an object";
-    case '[': return "a list";
-    case '"': return "a string";
-    case 'n': return "null";
-    default: return "a value";
-  }
-}
-
-/* "the top level" or "'reference'", for messages about the node at `done`. */
-static void node_name(char *buf, size_t size, const char *path, size_t done) {
-  if (done == 0)
-    snprintf(buf, size, "the top level");
-  else
-    snprintf(buf, size, "'%.*s'", (int)(done - 1), path);
-}
-
-int hfdea_check_json_number(const char *json, const char *path, double *value, char *why,
-                            size_t why_size) {
-  const char *p = json_ws(json);
-  const char *seg = path;
-  char where[HFDEA_KEY_LEN + 8], names[WHY_LEN];
-  why[0] = '\0';
-  while (*seg) {
-    const char *dot = strchr(seg, '.');
-    size_t len = dot ? (size_t)(dot - seg) : strlen(seg);
-    char name[HFDEA_KEY_LEN];
-    if (len == 0 || len >= sizeof name) {
-      snprintf(why, why_size, "empty or too long part in key path '%s'", path);
-      return HFDEA_ERR_INPUT;
-    }
-    memcpy(name, seg, len);
-    name[len] = '\0';
-    node_name(where, sizeof where, path, (size_t)(seg - path));
-    const char *next = NULL;
-    if (*p == '{') {
-      int rc = json_member(p, name, &next, names, sizeof names);
-      if (rc < 0) {
-        snprintf(why, why_size, "malformed JSON");
-        return HFDEA_ERR_INPUT;
-      }
-      if (rc == 0) {
-        if (names[0])
-          snprintf(why, why_size, "unknown key '%s' at %s (expected one of: %s)", name, where,
-                   names);
-        else
-          snprintf(why, why_size, "unknown key '%s' at %s (an empty object)", name, where);
-        return HFDEA_ERR_INPUT;
-      }
-    } else if (*p == '[') {
-      char *end = NULL;
-      long index = strtol(name, &end, 10);
-      long count = 0;
-      if (*end || name[0] < '0' || name[0] > '9') {
-        snprintf(why, why_size, "%s is a list: expected an index 0, 1, ... (found '%s')", where,
-                 name);
-        return HFDEA_ERR_INPUT;
-      }
-      int rc = json_element(p, index, &next, &count);
-      if (rc < 0) {
-        snprintf(why, why_size, "malformed JSON");
-        return HFDEA_ERR_INPUT;
-      }
-      if (rc == 0) {
-        snprintf(why, why_size, "index %ld is out of range at %s (the list has %ld element%s)",
-                 index, where, count, count == 1 ? "" : "s");
-        return HFDEA_ERR_INPUT;
-      }
-    } else {
-      snprintf(why, why_size, "%s is %s, not an object: it has no key '%s'", where,
-               json_kind(p), name);
-      return HFDEA_ERR_INPUT;
-    }
-    p = json_ws(next);
-    seg = dot ? dot + 1 : seg + len;
-  }
-  node_name(where, sizeof where, path, strlen(path) + 1);
-  if (json_literal(p, "true") || json_literal(p, "false")) {
-    *value = *p == 't' ? 1.0 : 0.0;
-    return HFDEA_OK;
-  }
-  if (*p == '{') {
-    const char *unused = NULL;
-    json_member(p, "", &unused, names, sizeof names);
-    snprintf(why, why_size, "%s is an object, not a number (its keys: %s)", where, names);
-    return HFDEA_ERR_INPUT;
-  }
-  if (*p == '[' || *p == '"' || *p == 'n') {
-    snprintf(why, why_size, "%s is %s, not a number", where, json_kind(p));
-    return HFDEA_ERR_INPUT;
-  }
-  char *end = NULL;
-  double v = strtod(p, &end);
-  if (end == p) {
-    snprintf(why, why_size, "malformed JSON at %s", where);
-    return HFDEA_ERR_INPUT;
-  }
-  *value = v;
-  return HFDEA_OK;
-}
-
 /* ---- reading the outputs ------------------------------------------------------- */
 
 /* The output files in `dir`, comma-separated, for "was not written" messages. */
@@ -318,7 +79,7 @@ static void list_outputs(const char *dir, char *buf, size_t size) {
   int n = 0;
   while ((e = readdir(d)) != NULL) {
     if (e->d_name[0] == '.') continue;
-    append(buf, size, "%s%s", n++ ? ", " : "", e->d_name);
+    hfdea_check_append(buf, size, "%s%s", n++ ? ", " : "", e->d_name);
   }
   closedir(d);
 }
@@ -360,7 +121,7 @@ static int read_table(const char *run_dir, const char *file, hfdea_table *t, cha
 
 static void column_names(const hfdea_table *t, char *buf, size_t size) {
   buf[0] = '\0';
-  for (int c = 0; c < t->n_columns; c++) append(buf, size, "%s%s", c ? ", " : "", t->names[c]);
+  for (int c = 0; c < t->n_columns; c++) hfdea_check_append(buf, size, "%s%s", c ? ", " : "", t->names[c]);
 }
 
 /* Column `name` of t, or -1 with why naming the valid columns. */
@@ -368,7 +129,7 @@ static int find_column(const hfdea_table *t, const char *file, const char *name,
                        size_t size) {
   int c = hfdea_table_column(t, name);
   if (c < 0) {
-    char names[WHY_LEN];
+    char names[HFDEA_CHECK_WHY_LEN];
     column_names(t, names, sizeof names);
     snprintf(why, size, "unknown column '%s' in %s (expected one of: %s)", name, file, names);
   }
@@ -581,7 +342,7 @@ static void set_error(hfdea_check_result *r, const char *file, const hfdea_expec
 
 hfdea_check_verdict hfdea_check_expectation(const hfdea_expect *e, const char *file,
                                             const char *run_dir, hfdea_check_result *r) {
-  char why[WHY_LEN];
+  char why[HFDEA_CHECK_WHY_LEN];
   double got = NAN;
   int rc;
   memset(r, 0, sizeof *r);
@@ -775,8 +536,8 @@ typedef struct check_counts {
 } check_counts;
 
 static int expects_exit_status(const hfdea_scenario *s) {
-  for (int i = 0; i < s->n_expect; i++)
-    if (!strcmp(s->expect[i].quantity, EXIT_STATUS_QUANTITY)) return 1;
+  for (int i = 0; i < hfdea_scenario_expect_count(s); i++)
+    if (!strcmp(hfdea_scenario_expect(s, i)->quantity, EXIT_STATUS_QUANTITY)) return 1;
   return 0;
 }
 
@@ -802,7 +563,7 @@ static int check_file(const char *file, const hfdea_check_options *o, FILE *out,
     return rc == HFDEA_ERR_MEMORY ? rc : HFDEA_ERR_INPUT;
   }
   hfdea_diagnostics_free(&diag);
-  if (s->n_expect == 0) {
+  if (hfdea_scenario_expect_count(s) == 0) {
     fprintf(out, "SKIP %s: no expect: list\n", file);
     hfdea_scenario_free(&s);
     return HFDEA_OK;
@@ -829,7 +590,7 @@ static int check_file(const char *file, const hfdea_check_options *o, FILE *out,
   int evaluate = 1;
   if (st != HFDEA_OK) {
     const int code = hfdea_status_exit_code(st);
-    char message[WHY_LEN];
+    char message[HFDEA_CHECK_WHY_LEN];
     snprintf(message, sizeof message, "%s", hfdea_error_message());
     if (o->verbose) hfdea_error_print(out);
     hfdea_error_clear();
@@ -848,10 +609,11 @@ static int check_file(const char *file, const hfdea_check_options *o, FILE *out,
       evaluate = 0;
     }
   }
-  for (int i = 0; evaluate && i < s->n_expect; i++) {
+  for (int i = 0; evaluate && i < hfdea_scenario_expect_count(s); i++) {
+    const hfdea_expect *e = hfdea_scenario_expect(s, i);
     hfdea_check_result r;
-    hfdea_check_expectation(&s->expect[i], file, dir, &r);
-    print_result(out, file, &s->expect[i], &r);
+    hfdea_check_expectation(e, file, dir, &r);
+    print_result(out, file, e, &r);
     if (r.verdict == HFDEA_CHECK_PASS)
       k->passed++;
     else

@@ -53,6 +53,7 @@
 #include <stdio.h>
 
 #include "hfdea/scenario.h"
+#include "scenario/scenario.h"
 
 #define HFDEA_CHECK_DEFAULT_REL_TOL 1e-6 /* when neither rel_tol nor abs_tol is given */
 #define HFDEA_CHECK_AT_REL_TOL 1e-9      /* steady `at` voltage match, relative        */

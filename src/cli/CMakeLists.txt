@@ -1,7 +1,9 @@
 # cli: the hfdea command, the top floor (it may use every floor's non-private
 # headers, and is the one place that starts and ends MPI).
 add_executable(hfdea_cli check_command.c commands.c fit_command.c help.c main.c parallel.c)
-set_target_properties(hfdea_cli PROPERTIES OUTPUT_NAME hfdea)
+# build/hfdea, where the README and scripts run it
+set_target_properties(hfdea_cli PROPERTIES OUTPUT_NAME hfdea
+                      RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 hfdea_floor_farm(${PROJECT_BINARY_DIR}/floors/cli cli check fit study scenario output core)
 target_include_directories(hfdea_cli PRIVATE ${PROJECT_BINARY_DIR}/floors/cli
                            ${PROJECT_SOURCE_DIR}/include)

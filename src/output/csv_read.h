@@ -19,7 +19,7 @@
  *     sigma_<column>             the standard uncertainty of <column>, in its
  *                                own unit (sigma_axial_strain_pct), where the
  *                                consumer accepts one
- * The units are those of the scenario unit table (src/scenario/units.c,
+ * The units are those of the scenario unit table (src/core/units.c,
  * hfdea_unit_entry): the reader converts every number to SI, and a unit that
  * is a power of ten is applied on the decimal text, so 4.1 in a _pct column
  * is exactly the double 0.041 (a _pct file scores like the fraction file).

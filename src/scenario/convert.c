@@ -14,6 +14,7 @@
 
 #include "core/words.h"
 #include "hfdea/status.h"
+#include "output/schema.h"
 #include "scenario/loader.h"
 
 /* Messages are built in bounded buffers and truncated on purpose when a user
@@ -385,10 +386,207 @@ static int convert_terms(loader *L, int k) {
   return rc;
 }
 
+/* The members of one expect: item, and the checks of each (convert_expect). */
+static const char *const expect_names_[] = {"quantity", "at", "value", "rel_tol", "abs_tol",
+                                             "trend"};
+enum { E_QUANTITY, E_AT, E_VALUE, E_REL, E_ABS, E_TREND, E_COUNT };
+
+/* One check of item `it` (path p) of the expect: list, its members val[],
+ * into e.  Each returns HFDEA_OK or HFDEA_ERR_INPUT (reported through L). */
+typedef struct expect_item {
+  loader *L;
+  const key_src *o;
+  const ynode *it;
+  const ynode *val[E_COUNT];
+  const char *p;
+} expect_item;
+
+/* quantity: steady.<column> | history.<column> | sweep.<column> | summary.<key>. */
+static int expect_quantity(const expect_item *x, hfdea_expect *e) {
+  loader *L = x->L;
+  const key_src *o = x->o;
+  const ynode *it = x->it;
+  const ynode *const *val = x->val;
+  const char *p = x->p;
+  char q[FULL_KEY + 16];
+  int rc = HFDEA_OK;
+  snprintf(q, sizeof q, "%s.quantity", p);
+  if (!val[E_QUANTITY] || val[E_QUANTITY]->type != YN_SCALAR) {
+    hfdea_ld_error(L, o, val[E_QUANTITY] ? val[E_QUANTITY] : it, q, "required (found %s; "
+                   "expected steady.<column>, history.<column> or summary.<key>)",
+                   val[E_QUANTITY] ? hfdea_ld_node_kind(val[E_QUANTITY]) : "nothing");
+    rc = HFDEA_ERR_INPUT;
+  } else {
+    const char *t = val[E_QUANTITY]->text;
+    int kind_ok = !strncmp(t, "steady.", 7) || !strncmp(t, "history.", 8) ||
+                  !strncmp(t, "summary.", 8) || !strncmp(t, "sweep.", 6);
+    const char *dot = strchr(t, '.');
+    if (!kind_ok || !dot[1] || strlen(t) >= sizeof e->quantity) {
+      hfdea_ld_error(L, o, val[E_QUANTITY], q, "not a quantity (found '%s'; expected "
+                     "steady.<column>, history.<column>, sweep.<column> or summary.<key>)", t);
+      rc = HFDEA_ERR_INPUT;
+    } else {
+      memset(e->quantity, 0, sizeof e->quantity);
+      memcpy(e->quantity, t, strlen(t));
+    }
+  }
+  return rc;
+}
+
+/* trend: increasing | decreasing, instead of a value (required for sweep.*). */
+static int expect_trend(const expect_item *x, hfdea_expect *e) {
+  loader *L = x->L;
+  const key_src *o = x->o;
+  const ynode *it = x->it;
+  const ynode *const *val = x->val;
+  const char *p = x->p;
+  char q[FULL_KEY + 16];
+  int rc = HFDEA_OK;
+  /* trend: increasing | decreasing, instead of a value */
+  if (val[E_TREND]) {
+    snprintf(q, sizeof q, "%s.trend", p);
+    const char *tt = val[E_TREND]->type == YN_SCALAR ? val[E_TREND]->text : NULL;
+    if (tt && !strcmp(tt, "increasing")) {
+      e->trend = HFDEA_TREND_INCREASING;
+    } else if (tt && !strcmp(tt, "decreasing")) {
+      e->trend = HFDEA_TREND_DECREASING;
+    } else {
+      hfdea_ld_error(L, o, val[E_TREND], q, "not a trend (found %s%s%s; expected increasing or "
+                     "decreasing)", tt ? "'" : "", tt ? tt : hfdea_ld_node_kind(val[E_TREND]),
+                     tt ? "'" : "");
+      rc = HFDEA_ERR_INPUT;
+    }
+    if (!strncmp(e->quantity, "summary.", 8)) {
+      hfdea_ld_error(L, o, val[E_TREND], q, "a summary value has no trend (found %s; expected a "
+                     "steady.<column>, history.<column> or sweep.<column> quantity)",
+                     e->quantity);
+      rc = HFDEA_ERR_INPUT;
+    }
+    for (int j = E_VALUE; j <= E_ABS; j++)
+      if (val[j]) {
+        snprintf(q, sizeof q, "%s.%s", p, expect_names_[j]);
+        hfdea_ld_error(L, o, val[j], q, "not used with a trend (found %s with trend %s; expected "
+                       "either value (and its tolerances) or trend)", expect_names_[j], tt ? tt : "?");
+        rc = HFDEA_ERR_INPUT;
+      }
+  } else if (!strncmp(e->quantity, "sweep.", 6)) {
+    snprintf(q, sizeof q, "%s.trend", p);
+    hfdea_ld_error(L, o, it, q, "required for a sweep quantity (found no trend; expected trend: "
+                   "increasing or decreasing over the swept values)");
+    rc = HFDEA_ERR_INPUT;
+  }
+  return rc;
+}
+
+/* value: the expected number (unless a trend is given). */
+static int expect_value(const expect_item *x, hfdea_expect *e) {
+  loader *L = x->L;
+  const key_src *o = x->o;
+  const ynode *it = x->it;
+  const ynode *const *val = x->val;
+  const char *p = x->p;
+  char q[FULL_KEY + 16];
+  int rc = HFDEA_OK;
+  snprintf(q, sizeof q, "%s.value", p);
+  if (val[E_TREND]) {
+    /* the trend replaces the value */
+  } else if (!val[E_VALUE]) {
+    hfdea_ld_error(L, o, it, q, "required key missing (found no value; expected the expected "
+                   "number)");
+    rc = HFDEA_ERR_INPUT;
+  } else if (val[E_VALUE]->type != YN_SCALAR) {
+    hfdea_ld_error(L, o, val[E_VALUE], q, "must be a single value (found %s; expected a number)",
+                   hfdea_ld_node_kind(val[E_VALUE]));
+    rc = HFDEA_ERR_INPUT;
+  } else {
+    char why[WHY_LEN];
+    hfdea_dimension d;
+    if (hfdea_parse_quantity_any(val[E_VALUE]->text, &e->value, &d, why, sizeof why)) {
+      hfdea_ld_error(L, o, val[E_VALUE], q, "%s", why);
+      rc = HFDEA_ERR_INPUT;
+    }
+  }
+  return rc;
+}
+
+/* at: where in the table (a voltage for steady and sweep, a time for history). */
+static int expect_at(const expect_item *x, hfdea_expect *e) {
+  loader *L = x->L;
+  const key_src *o = x->o;
+  const ynode *const *val = x->val;
+  const char *p = x->p;
+  char q[FULL_KEY + 16];
+  int rc = HFDEA_OK;
+  if (val[E_AT]) {
+    snprintf(q, sizeof q, "%s.at", p);
+    char why[WHY_LEN];
+    hfdea_dimension d = HFDEA_DIM_NONE;
+    if (val[E_AT]->type != YN_SCALAR ||
+        hfdea_parse_quantity_any(val[E_AT]->text, &e->at, &d, why, sizeof why)) {
+      hfdea_ld_error(L, o, val[E_AT], q, "%s",
+                     val[E_AT]->type != YN_SCALAR ? "must be a single value (found a "
+                                                    "collection; expected e.g. 2 kV or 5 s)"
+                                                  : why);
+      rc = HFDEA_ERR_INPUT;
+    } else {
+      int steady = !strncmp(e->quantity, "steady.", 7);
+      int history = !strncmp(e->quantity, "history.", 8);
+      int sweep = !strncmp(e->quantity, "sweep.", 6);
+      if (((steady || sweep) && d != HFDEA_DIM_NONE && d != HFDEA_DIM_VOLTAGE) ||
+          (history && d != HFDEA_DIM_NONE && d != HFDEA_DIM_TIME) ||
+          (!steady && !history && !sweep && e->quantity[0])) {
+        hfdea_ld_error(L, o, val[E_AT], q, "wrong kind of 'at' (found %s, a %s; expected %s)",
+                       val[E_AT]->text, hfdea_dimension_name(d),
+                       steady || sweep ? "a voltage" : history ? "a time"
+                       : "no 'at' for summary values");
+        rc = HFDEA_ERR_INPUT;
+      } else if ((steady || history) && e->trend != HFDEA_TREND_NONE) {
+        hfdea_ld_error(L, o, val[E_AT], q, "not used with a %s trend (found at: %s; expected "
+                       "no 'at': the trend runs over every row of %s)", steady ? "steady" :
+                       "history", val[E_AT]->text, steady ? HFDEA_FILE_STEADY : HFDEA_FILE_HISTORY);
+        rc = HFDEA_ERR_INPUT;
+      }
+      e->has_at = 1;
+      snprintf(e->at_unit_dimension, sizeof e->at_unit_dimension, "%s",
+               d == HFDEA_DIM_VOLTAGE ? "voltage" : d == HFDEA_DIM_TIME ? "time" : "");
+    }
+  }
+  return rc;
+}
+
+/* rel_tol, abs_tol: fractions >= 0 (-1 when not given). */
+static int expect_tolerances(const expect_item *x, hfdea_expect *e) {
+  loader *L = x->L;
+  const key_src *o = x->o;
+  const ynode *const *val = x->val;
+  const char *p = x->p;
+  char q[FULL_KEY + 16];
+  int rc = HFDEA_OK;
+  e->rel_tol = -1;
+  e->abs_tol = -1;
+  for (int j = E_REL; j <= E_ABS; j++) {
+    if (!val[j]) continue;
+    snprintf(q, sizeof q, "%s.%s", p, expect_names_[j]);
+    double t;
+    if (item_number(L, o, val[j], q, HFDEA_DIM_FRACTION, &t)) {
+      rc = HFDEA_ERR_INPUT;
+      continue;
+    }
+    if (t < 0) {
+      hfdea_ld_error(L, o, val[j], q, "must not be negative (found %s; expected >= 0)",
+                     val[j]->text);
+      rc = HFDEA_ERR_INPUT;
+      continue;
+    }
+    if (j == E_REL)
+      e->rel_tol = t;
+    else
+      e->abs_tol = t;
+  }
+  return rc;
+}
+
 static int convert_expect(loader *L, int k) {
-  static const char *const names[] = {"quantity", "at", "value", "rel_tol", "abs_tol",
-                                      "trend"};
-  enum { E_QUANTITY, E_AT, E_VALUE, E_REL, E_ABS, E_TREND, E_COUNT };
   const key_src *o = &L->src[k];
   const ynode *n = o->node;
   const char *path = hfdea_key_get(k)->path;
@@ -403,151 +601,33 @@ static int convert_expect(loader *L, int k) {
                    n->n_kids, HFDEA_MAX_EXPECT);
     return HFDEA_ERR_INPUT;
   }
+  free(L->s->expectations);
+  L->s->expectations = calloc(1, sizeof *L->s->expectations +
+                                     (size_t)n->n_kids * sizeof L->s->expectations->item[0]);
+  if (!L->s->expectations) return HFDEA_ERR_MEMORY;
   int rc = HFDEA_OK;
   for (int i = 0; i < n->n_kids; i++) {
-    const ynode *it = n->kid[i];
-    hfdea_expect *e = &L->s->expect[i];
-    char p[FULL_KEY], q[FULL_KEY + 16];
+    char p[FULL_KEY];
     snprintf(p, sizeof p, "%s[%d]", path, i);
-    if (it->type != YN_MAP) {
-      hfdea_ld_error(L, o, it, p, "must be a mapping (found %s; expected {quantity: ..., value: "
-                     "...})", hfdea_ld_node_kind(it));
+    expect_item x = {.L = L, .o = o, .it = n->kid[i], .p = p};
+    hfdea_expect *e = &L->s->expectations->item[i];
+    if (x.it->type != YN_MAP) {
+      hfdea_ld_error(L, o, x.it, p, "must be a mapping (found %s; expected {quantity: ..., "
+                     "value: ...})", hfdea_ld_node_kind(x.it));
       rc = HFDEA_ERR_INPUT;
       continue;
     }
-    const ynode *val[E_COUNT];
-    if (item_members(L, o, it, p, names, E_COUNT, val)) rc = HFDEA_ERR_INPUT;
-    e->loc.line = it->line;
-    e->loc.column = it->column;
-    e->rel_tol = -1;
-    e->abs_tol = -1;
-    snprintf(q, sizeof q, "%s.quantity", p);
-    if (!val[E_QUANTITY] || val[E_QUANTITY]->type != YN_SCALAR) {
-      hfdea_ld_error(L, o, val[E_QUANTITY] ? val[E_QUANTITY] : it, q, "required (found %s; "
-                     "expected steady.<column>, history.<column> or summary.<key>)",
-                     val[E_QUANTITY] ? hfdea_ld_node_kind(val[E_QUANTITY]) : "nothing");
-      rc = HFDEA_ERR_INPUT;
-    } else {
-      const char *t = val[E_QUANTITY]->text;
-      int kind_ok = !strncmp(t, "steady.", 7) || !strncmp(t, "history.", 8) ||
-                    !strncmp(t, "summary.", 8) || !strncmp(t, "sweep.", 6);
-      const char *dot = strchr(t, '.');
-      if (!kind_ok || !dot[1] || strlen(t) >= sizeof e->quantity) {
-        hfdea_ld_error(L, o, val[E_QUANTITY], q, "not a quantity (found '%s'; expected "
-                       "steady.<column>, history.<column>, sweep.<column> or summary.<key>)", t);
-        rc = HFDEA_ERR_INPUT;
-      } else {
-        memset(e->quantity, 0, sizeof e->quantity);
-        memcpy(e->quantity, t, strlen(t));
-      }
-    }
-    /* trend: increasing | decreasing, instead of a value */
-    if (val[E_TREND]) {
-      snprintf(q, sizeof q, "%s.trend", p);
-      const char *tt = val[E_TREND]->type == YN_SCALAR ? val[E_TREND]->text : NULL;
-      if (tt && !strcmp(tt, "increasing")) {
-        e->trend = HFDEA_TREND_INCREASING;
-      } else if (tt && !strcmp(tt, "decreasing")) {
-        e->trend = HFDEA_TREND_DECREASING;
-      } else {
-        hfdea_ld_error(L, o, val[E_TREND], q, "not a trend (found %s%s%s; expected increasing or "
-                       "decreasing)", tt ? "'" : "", tt ? tt : hfdea_ld_node_kind(val[E_TREND]),
-                       tt ? "'" : "");
-        rc = HFDEA_ERR_INPUT;
-      }
-      if (!strncmp(e->quantity, "summary.", 8)) {
-        hfdea_ld_error(L, o, val[E_TREND], q, "a summary value has no trend (found %s; expected a "
-                       "steady.<column>, history.<column> or sweep.<column> quantity)",
-                       e->quantity);
-        rc = HFDEA_ERR_INPUT;
-      }
-      for (int j = E_VALUE; j <= E_ABS; j++)
-        if (val[j]) {
-          snprintf(q, sizeof q, "%s.%s", p, names[j]);
-          hfdea_ld_error(L, o, val[j], q, "not used with a trend (found %s with trend %s; expected "
-                         "either value (and its tolerances) or trend)", names[j], tt ? tt : "?");
-          rc = HFDEA_ERR_INPUT;
-        }
-    } else if (!strncmp(e->quantity, "sweep.", 6)) {
-      snprintf(q, sizeof q, "%s.trend", p);
-      hfdea_ld_error(L, o, it, q, "required for a sweep quantity (found no trend; expected trend: "
-                     "increasing or decreasing over the swept values)");
-      rc = HFDEA_ERR_INPUT;
-    }
-    snprintf(q, sizeof q, "%s.value", p);
-    if (val[E_TREND]) {
-      /* the trend replaces the value */
-    } else if (!val[E_VALUE]) {
-      hfdea_ld_error(L, o, it, q, "required key missing (found no value; expected the expected "
-                     "number)");
-      rc = HFDEA_ERR_INPUT;
-    } else if (val[E_VALUE]->type != YN_SCALAR) {
-      hfdea_ld_error(L, o, val[E_VALUE], q, "must be a single value (found %s; expected a number)",
-                     hfdea_ld_node_kind(val[E_VALUE]));
-      rc = HFDEA_ERR_INPUT;
-    } else {
-      char why[WHY_LEN];
-      hfdea_dimension d;
-      if (hfdea_parse_quantity_any(val[E_VALUE]->text, &e->value, &d, why, sizeof why)) {
-        hfdea_ld_error(L, o, val[E_VALUE], q, "%s", why);
-        rc = HFDEA_ERR_INPUT;
-      }
-    }
-    if (val[E_AT]) {
-      snprintf(q, sizeof q, "%s.at", p);
-      char why[WHY_LEN];
-      hfdea_dimension d = HFDEA_DIM_NONE;
-      if (val[E_AT]->type != YN_SCALAR ||
-          hfdea_parse_quantity_any(val[E_AT]->text, &e->at, &d, why, sizeof why)) {
-        hfdea_ld_error(L, o, val[E_AT], q, "%s",
-                       val[E_AT]->type != YN_SCALAR ? "must be a single value (found a "
-                                                      "collection; expected e.g. 2 kV or 5 s)"
-                                                    : why);
-        rc = HFDEA_ERR_INPUT;
-      } else {
-        int steady = !strncmp(e->quantity, "steady.", 7);
-        int history = !strncmp(e->quantity, "history.", 8);
-        int sweep = !strncmp(e->quantity, "sweep.", 6);
-        if (((steady || sweep) && d != HFDEA_DIM_NONE && d != HFDEA_DIM_VOLTAGE) ||
-            (history && d != HFDEA_DIM_NONE && d != HFDEA_DIM_TIME) ||
-            (!steady && !history && !sweep && e->quantity[0])) {
-          hfdea_ld_error(L, o, val[E_AT], q, "wrong kind of 'at' (found %s, a %s; expected %s)",
-                         val[E_AT]->text, hfdea_dimension_name(d),
-                         steady || sweep ? "a voltage" : history ? "a time"
-                         : "no 'at' for summary values");
-          rc = HFDEA_ERR_INPUT;
-        } else if ((steady || history) && e->trend != HFDEA_TREND_NONE) {
-          hfdea_ld_error(L, o, val[E_AT], q, "not used with a %s trend (found at: %s; expected "
-                         "no 'at': the trend runs over every row of %s)", steady ? "steady" :
-                         "history", val[E_AT]->text, steady ? "steady.csv" : "history.csv");
-          rc = HFDEA_ERR_INPUT;
-        }
-        e->has_at = 1;
-        snprintf(e->at_unit_dimension, sizeof e->at_unit_dimension, "%s",
-                 d == HFDEA_DIM_VOLTAGE ? "voltage" : d == HFDEA_DIM_TIME ? "time" : "");
-      }
-    }
-    for (int j = E_REL; j <= E_ABS; j++) {
-      if (!val[j]) continue;
-      snprintf(q, sizeof q, "%s.%s", p, names[j]);
-      double t;
-      if (item_number(L, o, val[j], q, HFDEA_DIM_FRACTION, &t)) {
-        rc = HFDEA_ERR_INPUT;
-        continue;
-      }
-      if (t < 0) {
-        hfdea_ld_error(L, o, val[j], q, "must not be negative (found %s; expected >= 0)",
-                       val[j]->text);
-        rc = HFDEA_ERR_INPUT;
-        continue;
-      }
-      if (j == E_REL)
-        e->rel_tol = t;
-      else
-        e->abs_tol = t;
-    }
+    if (item_members(L, o, x.it, p, expect_names_, E_COUNT, x.val)) rc = HFDEA_ERR_INPUT;
+    e->loc.line = x.it->line;
+    e->loc.column = x.it->column;
+    /* in this order: the trend needs the quantity, the 'at' the trend */
+    if (expect_quantity(&x, e)) rc = HFDEA_ERR_INPUT;
+    if (expect_trend(&x, e)) rc = HFDEA_ERR_INPUT;
+    if (expect_value(&x, e)) rc = HFDEA_ERR_INPUT;
+    if (expect_at(&x, e)) rc = HFDEA_ERR_INPUT;
+    if (expect_tolerances(&x, e)) rc = HFDEA_ERR_INPUT;
   }
-  L->s->n_expect = n->n_kids;
+  L->s->expectations->n = n->n_kids;
   return rc;
 }
 

@@ -10,7 +10,7 @@
  * described in `rule_text`.
  *
  * Which models and studies use a key follows what the code reads:
- *   - analytic (src/analytic, src/study/equilibrium.c) is the exact,
+ *   - analytic (src/analytic, src/equilibrium/equilibrium.c) is the exact,
  *     incompressible long tube at equilibrium: geometry, hyperelastic
  *     constants, permittivity, the core (open or sealed with an
  *     incompressible liquid), the load (hanging mass or prestretch, gravity,

@@ -613,11 +613,11 @@ static int load_text(const char *text, size_t length, const char *name, const ch
   int errors = L.c.n_errors;
   loader_free(&L);
   if (rc) {
-    free(L.s);
+    hfdea_scenario_free(&L.s);
     HFDEA_ERROR(rc, "loading %s failed", name);
   }
   if (errors) {
-    free(L.s);
+    hfdea_scenario_free(&L.s);
     HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: %d error%s in the scenario", name, errors,
                 errors == 1 ? "" : "s");
   }
@@ -706,6 +706,15 @@ int hfdea_scenario_unused(const char *path, const hfdea_override *overrides, int
 
 void hfdea_scenario_free(hfdea_scenario **s) {
   if (!s) return;
+  if (*s) free((*s)->expectations);
   free(*s);
   *s = NULL;
+}
+
+int hfdea_scenario_expect_count(const hfdea_scenario *s) {
+  return s && s->expectations ? s->expectations->n : 0;
+}
+
+const hfdea_expect *hfdea_scenario_expect(const hfdea_scenario *s, int i) {
+  return &s->expectations->item[i];
 }

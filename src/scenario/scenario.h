@@ -12,6 +12,35 @@
 /* Largest number of protocol levels or sweep points a scenario may give. */
 enum { HFDEA_MAX_LEVELS = 100000 };
 
+/* ---- hfdea check's expectations (the loader parses them, src/check reads
+ * them; not in the public struct, which only points at them) ---------- */
+
+/* A trend expectation: the values must rise (or fall) strictly. */
+typedef enum hfdea_trend {
+  HFDEA_TREND_NONE = 0,   /* a value expectation                        */
+  HFDEA_TREND_INCREASING,
+  HFDEA_TREND_DECREASING
+} hfdea_trend;
+
+/* One expectation of `hfdea check`. */
+typedef struct hfdea_expect {
+  char quantity[HFDEA_KEY_LEN];  /* steady.<col> | history.<col> | sweep.<col> |
+                                    summary.<key>                               */
+  hfdea_trend trend;             /* NONE: compare `value`; else the trend        */
+  int has_at;
+  double at;                     /* SI: V for steady, s for history            */
+  char at_unit_dimension[16];    /* "voltage" | "time" | "" as written          */
+  double value;                  /* the expected value (trend NONE)             */
+  double rel_tol;                /* < 0 when not given                          */
+  double abs_tol;                /* < 0 when not given                          */
+  hfdea_source_loc loc;          /* of the list item, for messages             */
+} hfdea_expect;
+
+/* Number of expectations of s (0 without an expect: list). */
+int hfdea_scenario_expect_count(const hfdea_scenario *s);
+/* Expectation i (0 .. count - 1) of s. */
+const hfdea_expect *hfdea_scenario_expect(const hfdea_scenario *s, int i);
+
 /* Append one formatted message to `d` (may be NULL: dropped). */
 void hfdea_diag_addf(hfdea_diagnostics *d, const char *fmt, ...)
 #if defined(__GNUC__)

@@ -14,6 +14,13 @@
 #include "hfdea/scenario.h"
 #include "scenario/scenario.h"
 
+/* The expect: list a scenario points at (convert.c fills it, load.c frees
+ * it with the scenario). */
+struct hfdea_expectations {
+  int n;
+  hfdea_expect item[]; /* n */
+};
+
 /* ---- limits ----------------------------------------------------------------- */
 enum {
   HFDEA_MAX_FILE_BYTES = 4 * 1024 * 1024, /* larger scenario files are refused      */

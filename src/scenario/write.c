@@ -68,6 +68,42 @@ static void write_numbers(const emitter *E, const double *v, int n) {
   fputc(']', E->out);
 }
 
+/* The expect: list, one flow mapping per item. */
+static void write_expectations(const emitter *E, const hfdea_scenario *s) {
+  FILE *o = E->out;
+  fputc('[', o);
+  for (int i = 0; i < hfdea_scenario_expect_count(s); i++) {
+    const hfdea_expect *e = hfdea_scenario_expect(s, i);
+    fputs(i ? ", {" : "{", o);
+    fputs("quantity: ", o);
+    write_string(E, e->quantity);
+    if (e->has_at) {
+      const char *unit = !strcmp(e->at_unit_dimension, "voltage") ? " V"
+                         : !strcmp(e->at_unit_dimension, "time")  ? " s"
+                                                                  : "";
+      char text[HFDEA_NUMBER_TEXT];
+      fprintf(o, ", at: \"%s%s\"", hfdea_format_double(e->at, text, sizeof text), unit);
+    }
+    if (e->trend != HFDEA_TREND_NONE) {
+      fputs(", trend: ", o);
+      write_string(E, e->trend == HFDEA_TREND_INCREASING ? "increasing" : "decreasing");
+    } else {
+      fputs(", value: ", o);
+      write_number(E, e->value);
+    }
+    if (e->rel_tol >= 0) {
+      fputs(", rel_tol: ", o);
+      write_number(E, e->rel_tol);
+    }
+    if (e->abs_tol >= 0) {
+      fputs(", abs_tol: ", o);
+      write_number(E, e->abs_tol);
+    }
+    fputc('}', o);
+  }
+  fputc(']', o);
+}
+
 static void write_value(const emitter *E, const hfdea_scenario *s, int k) {
   const key_info *ki = hfdea_key_get(k);
   const char *base = (const char *)s + ki->offset;
@@ -139,39 +175,7 @@ static void write_value(const emitter *E, const hfdea_scenario *s, int k) {
       }
       fputc(']', o);
       return;
-    case KEY_EXPECT:
-      fputc('[', o);
-      for (int i = 0; i < s->n_expect; i++) {
-        const hfdea_expect *e = &s->expect[i];
-        fputs(i ? ", {" : "{", o);
-        fputs("quantity: ", o);
-        write_string(E, e->quantity);
-        if (e->has_at) {
-          const char *unit = !strcmp(e->at_unit_dimension, "voltage") ? " V"
-                             : !strcmp(e->at_unit_dimension, "time")  ? " s"
-                                                                      : "";
-          char text[HFDEA_NUMBER_TEXT];
-          fprintf(o, ", at: \"%s%s\"", hfdea_format_double(e->at, text, sizeof text), unit);
-        }
-        if (e->trend != HFDEA_TREND_NONE) {
-          fputs(", trend: ", o);
-          write_string(E, e->trend == HFDEA_TREND_INCREASING ? "increasing" : "decreasing");
-        } else {
-          fputs(", value: ", o);
-          write_number(E, e->value);
-        }
-        if (e->rel_tol >= 0) {
-          fputs(", rel_tol: ", o);
-          write_number(E, e->rel_tol);
-        }
-        if (e->abs_tol >= 0) {
-          fputs(", abs_tol: ", o);
-          write_number(E, e->abs_tol);
-        }
-        fputc('}', o);
-      }
-      fputc(']', o);
-      return;
+    case KEY_EXPECT: write_expectations(E, s); return;
   }
 }
 
@@ -318,7 +322,8 @@ static void json_value(hfdea_json *j, const hfdea_scenario *s, int k) {
       return;
     case KEY_EXPECT:
       hfdea_json_array(j);
-      for (int i = 0; i < s->n_expect; i++) json_expect(j, &s->expect[i]);
+      for (int i = 0; i < hfdea_scenario_expect_count(s); i++)
+        json_expect(j, hfdea_scenario_expect(s, i));
       hfdea_json_close_array(j);
       return;
   }

@@ -11,12 +11,7 @@
 #include "study/settle.h"
 #include "study/study_impl.h"
 
-const char *const hfdea_steady_columns[HFDEA_STEADY_COLUMNS] = {
-    "voltage_V", "axial_strain", "inner_radial_strain", "outer_radial_strain",
-    "thickness_strain", "length_m", "charge_C", "capacitance_F",
-    "inner_charge_density_C_m2", "outer_charge_density_C_m2", "max_field_V_m",
-    "clamp_force_N", "hold_force_N", "blocked_force_N", "lumen_pressure_Pa",
-    "newton_iterations", "settling_measure", "settled"};
+const char *const hfdea_steady_columns[HFDEA_STEADY_COLUMNS] = {HFDEA_STEADY_COLUMN_NAMES};
 
 void hfdea_steady_row(const hfdea_reference *ref, const hfdea_observables *o, double C,
                       int fixed_length, int newton, double settling,

@@ -240,8 +240,7 @@ int hfdea_fr_write_summary(FILE *f, void *ctx) {
   hfdea_json_object(&j);
   double e[4];
   hfdea_strains(&r->ref.obs, &r->op, e);
-  static const char *const strain_names[4] = {"axial_strain", "inner_radial_strain",
-                                              "outer_radial_strain", "thickness_strain"};
+  static const char *const strain_names[4] = {HFDEA_STRAIN_COLUMN_NAMES};
   for (int k = 0; k < 4; k++) {
     hfdea_json_key(&j, strain_names[k]);
     hfdea_json_number(&j, e[k]);

@@ -67,12 +67,7 @@ enum { MIN_CYCLES = 3 };
 /* At most this fraction of a period per IDA step, so that a cycle is never
  * stepped over at the start (1). */
 #define MAX_STEP_PER_PERIOD 0.1
-static const char *const bode_columns[] = {
-    "frequency_Hz", "method", "harmonic", "amplitude_axial_strain", "phase_deg",
-    "amplitude_inner_radial_strain", "phase_inner_radial_deg",
-    "amplitude_outer_radial_strain", "phase_outer_radial_deg", "amplitude_charge_C",
-    "phase_charge_deg", "amplitude_hold_force_N", "phase_hold_force_deg", "amplitude_current_A",
-    "phase_current_deg", "admittance_S", "distortion", "cycles", "converged"};
+static const char *const bode_columns[] = {HFDEA_BODE_COLUMN_NAMES};
 enum { N_BODE = sizeof bode_columns / sizeof bode_columns[0], BODE_METHOD_COLUMN = 1 };
 
 const char *const hfdea_fr_method_names[N_METHODS] = {"small-signal", "time-domain"};

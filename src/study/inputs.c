@@ -15,7 +15,7 @@
 #include "hfdea/status.h"
 #include "hfdea/study.h"
 #include "scenario/scenario.h"
-#include "study/compare.h"
+#include "study_io/compare.h"
 #include "scenario/source.h"
 #include "study/study_impl.h"
 

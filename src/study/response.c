@@ -65,8 +65,8 @@ static int step_levels(const hfdea_scenario *s, const hist_cols *h, const hfdea_
                        double settle, hfdea_response *out) {
   const hfdea_protocol *p = &s->protocol;
   if (p->type != HFDEA_PROTOCOL_STAIRCASE || s->load.fixed_length || !steady) return HFDEA_OK;
-  const int cs = hfdea_table_column(steady, "axial_strain");
-  const int cv = hfdea_table_column(steady, "voltage_V");
+  const int cs = hfdea_table_column(steady, HFDEA_COL_AXIAL_STRAIN);
+  const int cv = hfdea_table_column(steady, HFDEA_COL_VOLTAGE);
   if (cs < 0 || cv < 0) HFDEA_ERROR(HFDEA_ERR_IO, "steady.csv lacks axial_strain or voltage_V");
   const int n = steady->n_rows - 1;
   if (n < 1) return HFDEA_OK;
@@ -206,8 +206,8 @@ static void loop_integrals(const hfdea_scenario *s, const hist_cols *h, double t
  * weight lagging the voltage, which an elastic fiber shows as well; what is
  * left at the ends of the dwells is the material's hysteresis. */
 static int dwell_loop(const hfdea_table *steady, hfdea_response *out) {
-  const int cv = steady ? hfdea_table_column(steady, "voltage_V") : -1;
-  const int ce = steady ? hfdea_table_column(steady, "axial_strain") : -1;
+  const int cv = steady ? hfdea_table_column(steady, HFDEA_COL_VOLTAGE) : -1;
+  const int ce = steady ? hfdea_table_column(steady, HFDEA_COL_AXIAL_STRAIN) : -1;
   if (cv < 0 || ce < 0) HFDEA_ERROR(HFDEA_ERR_IO, "steady.csv lacks axial_strain or voltage_V");
   out->loop_from_dwells = 1;
   out->loop_area = 0.0;
@@ -234,9 +234,9 @@ int hfdea_response_analyze(const hfdea_scenario *s, const hfdea_table *history,
                            const hfdea_table *steady, double settle, hfdea_response *out) {
   memset(out, 0, sizeof *out);
   out->settle_time = settle;
-  const hist_cols h = {history, hfdea_table_column(history, "time_s"),
+  const hist_cols h = {history, hfdea_table_column(history, HFDEA_COL_TIME),
                        hfdea_table_column(history, "voltage_source_V"),
-                       hfdea_table_column(history, "axial_strain"),
+                       hfdea_table_column(history, HFDEA_COL_AXIAL_STRAIN),
                        hfdea_table_column(history, "charge_C")};
   if (h.time < 0 || h.volt < 0 || h.strain < 0 || h.charge < 0)
     HFDEA_ERROR(HFDEA_ERR_IO, "history.csv lacks time_s, voltage_source_V, axial_strain or "
@@ -314,8 +314,8 @@ static void write_loop(hfdea_json *j, const hfdea_response *r) {
                        "source_work_J = the integral of V_s dq over history.csv from from_s "
                        "to to_s, the energy dissipated when the state comes back");
   hfdea_json_key(j, "loop_through");
-  hfdea_json_string(j, r->loop_from_dwells ? "the ends of the dwells (steady.csv)"
-                                           : "history.csv");
+  hfdea_json_string(j, r->loop_from_dwells ? "the ends of the dwells (" HFDEA_FILE_STEADY ")"
+                                           : HFDEA_FILE_HISTORY);
   const double box = (r->v_max - r->v_min) * (r->e_max - r->e_min);
   const json_member m[] = {{"from_s", r->loop_from},
                            {"to_s", r->loop_to},

@@ -43,9 +43,9 @@ static void hist_free(hist_arrays *a) {
 }
 
 static int hist_read(const hfdea_table *h, hist_arrays *a) {
-  *a = (hist_arrays){h->n_rows, hfdea_table_copy_column(h, "time_s", 1.0),
+  *a = (hist_arrays){h->n_rows, hfdea_table_copy_column(h, HFDEA_COL_TIME, 1.0),
                      hfdea_table_copy_column(h, "voltage_source_V", KILOVOLT),
-                     hfdea_table_copy_column(h, "axial_strain", PERCENT)};
+                     hfdea_table_copy_column(h, HFDEA_COL_AXIAL_STRAIN, PERCENT)};
   if (!a->t || !a->v || !a->e) {
     hist_free(a);
     HFDEA_ERROR(HFDEA_ERR_IO, "history.csv lacks the time, voltage or strain column");
@@ -125,8 +125,8 @@ static int loop_plot(const hfdea_scenario *s, const hist_arrays *a, const hfdea_
   int ns = 1;
   double *buf = NULL;
   if (dwells) {
-    const int n = st->n_rows, cv = hfdea_table_column(st, "voltage_V"),
-              ce = hfdea_table_column(st, "axial_strain");
+    const int n = st->n_rows, cv = hfdea_table_column(st, HFDEA_COL_VOLTAGE),
+              ce = hfdea_table_column(st, HFDEA_COL_AXIAL_STRAIN);
     buf = malloc(sizeof(double) * 2 * (size_t)n);
     if (!buf) HFDEA_ERROR(HFDEA_ERR_MEMORY, "hysteresis plot");
     int top = 0;

@@ -16,7 +16,7 @@
 #include "hfdea/status.h"
 #include "output/output.h"
 #include "output/schema.h"
-#include "study/compare.h"
+#include "study_io/compare.h"
 #include "study/study_impl.h"
 
 enum { MAX_LEVELS = 100000 };
@@ -172,8 +172,7 @@ int hfdea_static_levels(const hfdea_scenario *s, double **levels, int *n) {
 
 /* ---- summary.json -------------------------------------------------------- */
 
-static const char *const strain_keys[4] = {"axial_strain", "inner_radial_strain",
-                                           "outer_radial_strain", "thickness_strain"};
+static const char *const strain_keys[4] = {HFDEA_STRAIN_COLUMN_NAMES};
 
 static void write_pull_in(hfdea_json *j, const static_run *r) {
   const charge_peak *p = &r->peak;

@@ -1,13 +1,13 @@
 /* Study dispatch: checks the inputs (inputs.c), opens the output directory
  * as the run's (output/rundir.h: the previous run's files go, a foreign
  * directory is refused), runs the study the scenario names and prints the
- * end-of-run summary (study/console.h). */
+ * end-of-run summary (study_io/console.h). */
 #include "hfdea/study.h"
 
 #include "hfdea/status.h"
 #include "output/output.h"
 #include "output/rundir.h"
-#include "study/console.h"
+#include "study_io/console.h"
 #include "study/distribute.h"
 #include "study/study_impl.h"
 

@@ -14,11 +14,11 @@
 #include "output/schema.h"
 #include "output/vtk.h"
 #include "solver/transient.h"
-#include "study/checkpoint.h"
+#include "study_io/checkpoint.h"
 #include "scenario/history_interval.h"
 #include "study/settle.h"
 #include "scenario/source.h"
-#include "study/compare.h"
+#include "study_io/compare.h"
 #include "study/response.h"
 #include "study/study_impl.h"
 
@@ -28,11 +28,7 @@
  * breakpoint at most every 1/SEGMENT_LINES of its duration. */
 enum { SEGMENT_LINES = 20 };
 
-static const char *const history_columns[] = {
-    "time_s", "voltage_source_V", "voltage_electrode_V", "axial_strain",
-    "inner_radial_strain", "outer_radial_strain", "thickness_strain", "length_m",
-    "mass_velocity_m_s", "charge_C", "current_A", "capacitance_F", "max_field_V_m",
-    "clamp_force_N", "hold_force_N", "lumen_pressure_Pa"};
+static const char *const history_columns[] = {HFDEA_HISTORY_COLUMN_NAMES};
 enum { N_HISTORY = sizeof history_columns / sizeof history_columns[0] };
 
 typedef struct transient_run {
@@ -332,7 +328,7 @@ static void settle_report(transient_run *r) {
     hfdea_error_clear(); /* the table was just written: nothing to add */
     return;
   }
-  const int cm = hfdea_table_column(&t, "settling_measure"), cv = hfdea_table_column(&t, "voltage_V");
+  const int cm = hfdea_table_column(&t, HFDEA_COL_SETTLING_MEASURE), cv = hfdea_table_column(&t, "voltage_V");
   for (int i = 0; cm >= 0 && cv >= 0 && i < t.n_rows; i++) {
     const double m = t.data[(size_t)i * t.n_columns + cm];
     if (!(m <= HFDEA_SETTLE_THRESHOLD)) r->unsettled++;

@@ -43,7 +43,7 @@
 #include "json_check.h"
 #include "output/output.h"
 #include "rundir_check.h"
-#include "study/console.h"
+#include "study_io/console.h"
 #include "workdir.h"
 
 #define PYTHON3 "/usr/bin/python3" /* optional: a second JSON parser */

@@ -22,6 +22,7 @@
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
 #include "scenario/scenario_impl.h"
+#include "scenario_same.h"
 #include "workdir.h"
 
 
@@ -175,20 +176,6 @@ static hfdea_scenario *load(const char *text, const hfdea_override *ov, int n,
   return s;
 }
 
-static void strip(hfdea_scenario *s) {
-  memset(s->source_path, 0, sizeof s->source_path);
-  for (int i = 0; i < HFDEA_MAX_EXPECT; i++) memset(&s->expect[i].loc, 0, sizeof s->expect[i].loc);
-}
-
-static int same(const hfdea_scenario *a, const hfdea_scenario *b) {
-  static hfdea_scenario x, y;
-  x = *a;
-  y = *b;
-  strip(&x);
-  strip(&y);
-  return memcmp(&x, &y, sizeof x) == 0;
-}
-
 /* write_yaml, then load that text: the identical scenario (validate's promise). */
 static int reloads_identically(const hfdea_scenario *s) {
   FILE *f = tmpfile();
@@ -200,7 +187,7 @@ static int reloads_identically(const hfdea_scenario *s) {
   int ok = buf && fread(buf, 1, (size_t)n, f) == (size_t)n;
   fclose(f);
   hfdea_scenario *t = ok ? load(buf, NULL, 0, NULL) : NULL;
-  ok = t && same(s, t);
+  ok = t && scenario_same(s, t);
   if (!ok) printf("---- does not reload identically:\n%s----\n", buf ? buf : "");
   hfdea_scenario_free(&t);
   free(buf);
@@ -277,7 +264,7 @@ static void one_case(const char *base, int k, const context *cx, int *cases, int
     const int single = (ki->kind == KEY_INT && ki->lo == ki->hi) || !strcmp(ki->path, "hfdea") ||
                        n_same_key(ov, n - 1, ki->path);
     if (before && !single)
-      CHECKF(!same(before, after), "%s=%s loaded but changed nothing (model %s)", ki->path,
+      CHECKF(!scenario_same(before, after), "%s=%s loaded but changed nothing (model %s)", ki->path,
             ki->example, hfdea_model_name((hfdea_model_type)cx->model));
     CHECKF(reloads_identically(after), "%s: validate output does not reload", ki->path);
   }
@@ -328,7 +315,7 @@ static void test_off_values(void) {
             hfdea_model_name((hfdea_model_type)cx[c].model));
       if (!after) print_diag(d);
       if (after && ki->kind != KEY_FIELDS)
-        CHECKF(same(before, after), "%s=%s (off) changed the scenario", ki->path, off);
+        CHECKF(scenario_same(before, after), "%s=%s (off) changed the scenario", ki->path, off);
       if (after) CHECKF(reloads_identically(after), "%s off: does not reload", ki->path);
       hfdea_diagnostics_free(&d);
       hfdea_scenario_free(&before);

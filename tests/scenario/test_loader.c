@@ -11,6 +11,7 @@
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
 #include "scenario/scenario_impl.h"
+#include "scenario_same.h"
 #include "workdir.h"
 
 
@@ -55,24 +56,6 @@ static hfdea_scenario *load(const char *text, const hfdea_override *ov, int n, i
   return s;
 }
 
-/* Zero the parts that legitimately differ between loads: path and locations. */
-static void strip(hfdea_scenario *s) {
-  memset(s->source_path, 0, sizeof s->source_path);
-  for (int i = 0; i < HFDEA_MAX_EXPECT; i++) memset(&s->expect[i].loc, 0, sizeof s->expect[i].loc);
-}
-
-static int same(const hfdea_scenario *a, const hfdea_scenario *b) {
-  hfdea_scenario *x = malloc(sizeof *x), *y = malloc(sizeof *y);
-  memcpy(x, a, sizeof *x);
-  memcpy(y, b, sizeof *y);
-  strip(x);
-  strip(y);
-  int eq = memcmp(x, y, sizeof *x) == 0;
-  free(x);
-  free(y);
-  return eq;
-}
-
 /* Write s as YAML into a new string. */
 static char *to_yaml(const hfdea_scenario *s) {
   FILE *f = tmpfile();
@@ -101,7 +84,7 @@ static void round_trip(const hfdea_scenario *s, const char *what) {
   hfdea_scenario *t = load(y, NULL, 0, 1, NULL);
   CHECKF(t != NULL, "%s: the written YAML does not load:\n%s", what, y);
   if (t) {
-    CHECKF(same(s, t), "%s: round trip changed the scenario:\n%s", what, y);
+    CHECKF(scenario_same(s, t), "%s: round trip changed the scenario:\n%s", what, y);
     char *y2 = to_yaml(t);
     CHECKF(!strcmp(y, y2), "%s: second write differs", what);
     free(y2);
@@ -141,7 +124,7 @@ static void test_defaults(void) {
             s->frequency_response.points == 40 &&
             s->frequency_response.spacing == HFDEA_SPACING_LOG &&
             s->frequency_response.cycles == 20, "frequency response");
-  CHECKF(!s->has_sweep && !s->has_compare && s->n_expect == 0 && s->material.n_branches == 0,
+  CHECKF(!s->has_sweep && !s->has_compare && hfdea_scenario_expect_count(s) == 0 && s->material.n_branches == 0,
         "optional parts");
   /* constants of other models stay 0 */
   CHECKF(s->material.hyperelastic.mu == 0 && s->material.hyperelastic.Jm == 0, "unused constants");
@@ -321,7 +304,7 @@ static void test_set_every_key(void) {
       if (after) {
         int single = ki->kind == KEY_INT && ki->lo == ki->hi;
         /* before may fail when the context alone is incomplete (e.g. sweep values) */
-        if (!before || single || !same(before, after)) ok = 1;
+        if (!before || single || !scenario_same(before, after)) ok = 1;
       }
       hfdea_scenario_free(&before);
       hfdea_scenario_free(&after);

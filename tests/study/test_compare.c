@@ -20,7 +20,7 @@
 #include "spawn.h"
 #include "hfdea/status.h"
 #include "output/output.h"
-#include "study/compare.h"
+#include "study_io/compare.h"
 #include "workdir.h"
 
 #define EXACT 1e-15 /* the synthetic numbers are exact to round-off */

@@ -1,8 +1,9 @@
 /* validate refuses what run refuses (issue 13).
  *
  * The source of truth is the code: every error site of the study layer and
- * the data readers (the .c files of src/study, src/output/csv_read.c,
- * src/scenario/source.c, src/fit/fit_read.c) that returns an input error carries a tag
+ * the data readers (the .c files of src/study, src/study_io,
+ * src/equilibrium, src/output/csv_read.c, src/scenario/source.c,
+ * src/fit/fit_read.c) that returns an input error carries a tag
  * "exit2: ID".  This test
  *   1. scans those files: a site without a tag fails, and so does a tag
  *      without a case below (a new exit-2 path must come with its case);
@@ -236,9 +237,10 @@ static void scan_file(const char *path, tag_list *tags) {
   free(text);
 }
 
-static void scan_sources(const char *project, tag_list *tags) {
+/* Every .c file of src/FOLDER. */
+static void scan_folder(const char *project, const char *folder, tag_list *tags) {
   char dir[PATH], path[2 * PATH];
-  snprintf(dir, sizeof dir, "%s/src/study", project);
+  snprintf(dir, sizeof dir, "%s/src/%s", project, folder);
   DIR *d = opendir(dir);
   CHECK(d != NULL);
   for (struct dirent *e; d && (e = readdir(d));) {
@@ -248,6 +250,13 @@ static void scan_sources(const char *project, tag_list *tags) {
     scan_file(path, tags);
   }
   if (d) closedir(d);
+}
+
+static void scan_sources(const char *project, tag_list *tags) {
+  char path[2 * PATH];
+  scan_folder(project, "study", tags);
+  scan_folder(project, "study_io", tags);
+  scan_folder(project, "equilibrium", tags);
   snprintf(path, sizeof path, "%s/src/output/csv_read.c", project);
   scan_file(path, tags);
   snprintf(path, sizeof path, "%s/src/scenario/source.c", project);

@@ -1,4 +1,4 @@
-/* What section.png draws (study/section_view.c), checked against a hand
+/* What section.png draws (study_io/section_view.c), checked against a hand
  * computation on small grids, not against pixels.
  *
  * 1. Positions: the reference at X + u_ref, the shown state at
@@ -24,7 +24,7 @@
 #include "check.h"
 #include "spawn.h"
 #include "hfdea/status.h"
-#include "study/section_view.h"
+#include "study_io/section_view.h"
 #include "workdir.h"
 
 enum { NR = 3, NZ = 5, NN = NR * NZ };

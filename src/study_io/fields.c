@@ -12,7 +12,7 @@
 #include "output/output.h"
 #include "output/schema.h"
 #include "output/vtk.h"
-#include "study/study_impl.h"
+#include "study_io/study_io.h"
 
 enum { FIELD_NAME_LEN = 32, FIELD_PATH_LEN = HFDEA_PATH_LEN + 64 };
 

@@ -1,5 +1,5 @@
 /* The data of section.png (see section_view.h for what is drawn where). */
-#include "study/section_view.h"
+#include "study_io/section_view.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,5 +1,5 @@
 /* compare: measured points scored against a run (see compare.h). */
-#include "study/compare.h"
+#include "study_io/compare.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -10,11 +10,10 @@
 #include "output/csv_read.h"
 #include "output/schema.h"
 
-const char *const hfdea_compare_columns[HFDEA_COMPARE_QUANTITIES] = {
-    "axial_strain", "inner_radial_strain", "outer_radial_strain", "thickness_strain"};
+const char *const hfdea_compare_columns[HFDEA_COMPARE_QUANTITIES] = {HFDEA_STRAIN_COLUMN_NAMES};
 
-static const char VOLTAGE_COLUMN[] = "voltage_V";
-static const char TIME_COLUMN[] = "time_s";
+static const char VOLTAGE_COLUMN[] = HFDEA_COL_VOLTAGE;
+static const char TIME_COLUMN[] = HFDEA_COL_TIME;
 static const char STEADY_FILE[] = HFDEA_FILE_STEADY;
 static const char HISTORY_FILE[] = HFDEA_FILE_HISTORY;
 enum { WHY_LEN = 1024 };

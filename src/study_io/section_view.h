@@ -20,8 +20,8 @@
  * that the feature's material point sits at its reference position (the
  * weight's end moves by millimetres, the wall by micrometres): the caption
  * says by how much. */
-#ifndef HFDEA_STUDY_SECTION_VIEW_H
-#define HFDEA_STUDY_SECTION_VIEW_H
+#ifndef HFDEA_STUDY_IO_SECTION_VIEW_H
+#define HFDEA_STUDY_IO_SECTION_VIEW_H
 
 #include "output/plot.h"
 

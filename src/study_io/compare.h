@@ -21,8 +21,8 @@
  * skipped: a run that stops early (pull-in, breakdown) still scores the
  * points it reached.
  */
-#ifndef HFDEA_STUDY_COMPARE_H
-#define HFDEA_STUDY_COMPARE_H
+#ifndef HFDEA_STUDY_IO_COMPARE_H
+#define HFDEA_STUDY_IO_COMPARE_H
 
 #include <stddef.h>
 

@@ -12,9 +12,9 @@
 #include "output/output.h"
 #include "output/plot.h"
 #include "output/schema.h"
-#include "study/compare.h"
-#include "study/section_view.h"
-#include "study/study_impl.h"
+#include "study_io/compare.h"
+#include "study_io/section_view.h"
+#include "study_io/study_io.h"
 
 int hfdea_study_plot_begin(hfdea_rundir *rd, const char *file, char *buf, size_t n) {
   char rel[HFDEA_PATH_LEN];
@@ -44,7 +44,7 @@ static void strain_columns_free(strain_columns *c) {
 static int read_strains(const hfdea_table *t, const char *x_name, strain_columns *c,
                         hfdea_plot_strains *s) {
   *c = (strain_columns){hfdea_table_copy_column(t, x_name, 1.0),
-                        hfdea_table_copy_column(t, "axial_strain", 1.0),
+                        hfdea_table_copy_column(t, HFDEA_COL_AXIAL_STRAIN, 1.0),
                         hfdea_table_copy_column(t, "inner_radial_strain", 1.0),
                         hfdea_table_copy_column(t, "outer_radial_strain", 1.0),
                         hfdea_table_copy_column(t, "thickness_strain", 1.0)};
@@ -128,9 +128,9 @@ static int plot_forces(const hfdea_scenario *s, hfdea_rundir *rd, const hfdea_ta
       {.x_label = "voltage (kV)", .y_label = "top clamp force (mN)", .series = &clamp,
        .n_series = 1, .marks = &mark, .n_marks = n_marks}};
   char path[HFDEA_PATH_LEN + 64];
-  int rc = hfdea_study_plot_begin(rd, "force_voltage.png", path, sizeof path);
+  int rc = hfdea_study_plot_begin(rd, HFDEA_PLOT_FORCE_VOLTAGE, path, sizeof path);
   if (rc == HFDEA_OK) rc = hfdea_plot_panels(panels, 2, 0, 0, path);
-  rc = hfdea_study_plot_commit(rd, "force_voltage.png", rc);
+  rc = hfdea_study_plot_commit(rd, HFDEA_PLOT_FORCE_VOLTAGE, rc);
   free(buf);
   return rc;
 }
@@ -147,9 +147,9 @@ int hfdea_study_plot_steady(const hfdea_scenario *s, hfdea_rundir *rd,
   }
   strain_columns c;
   hfdea_plot_strains st;
-  int rc = read_strains(&t, "voltage_V", &c, &st);
+  int rc = read_strains(&t, HFDEA_COL_VOLTAGE, &c, &st);
   snprintf(title, sizeof title, "%s: steady strains", s->name);
-  if (rc == HFDEA_OK) rc = hfdea_study_plot_begin(rd, "strain_voltage.png", path, sizeof path);
+  if (rc == HFDEA_OK) rc = hfdea_study_plot_begin(rd, HFDEA_PLOT_STRAIN_VOLTAGE, path, sizeof path);
   hfdea_compare cmp = {0};
   hfdea_plot_measured meas[HFDEA_COMPARE_QUANTITIES];
   int n_meas = 0;
@@ -157,14 +157,14 @@ int hfdea_study_plot_steady(const hfdea_scenario *s, hfdea_rundir *rd,
   const hfdea_plot_event pe = plot_event(ev, 0, ev_label, sizeof ev_label);
   if (rc == HFDEA_OK) rc = measured_sets(s, 0, &cmp, meas, &n_meas);
   if (rc == HFDEA_OK) rc = hfdea_plot_strain_voltage(title, &st, meas, n_meas, &pe, path);
-  rc = hfdea_study_plot_commit(rd, "strain_voltage.png", rc);
+  rc = hfdea_study_plot_commit(rd, HFDEA_PLOT_STRAIN_VOLTAGE, rc);
   hfdea_compare_release(&cmp);
   double *qin = hfdea_table_copy_column(&t, "inner_charge_density_C_m2", 1.0);
   double *qout = hfdea_table_copy_column(&t, "outer_charge_density_C_m2", 1.0);
   snprintf(title, sizeof title, "%s: surface charge density", s->name);
-  if (rc == HFDEA_OK) rc = hfdea_study_plot_begin(rd, "charge_density.png", path, sizeof path);
+  if (rc == HFDEA_OK) rc = hfdea_study_plot_begin(rd, HFDEA_PLOT_CHARGE_DENSITY, path, sizeof path);
   if (rc == HFDEA_OK) rc = hfdea_plot_charge_density(title, t.n_rows, c.x, qin, qout, path);
-  rc = hfdea_study_plot_commit(rd, "charge_density.png", rc);
+  rc = hfdea_study_plot_commit(rd, HFDEA_PLOT_CHARGE_DENSITY, rc);
   free(qin);
   free(qout);
   /* held length: the blocked force and the force left in the top clamp */
@@ -186,10 +186,10 @@ int hfdea_study_plot_history(const hfdea_scenario *s, hfdea_rundir *rd,
   }
   strain_columns c;
   hfdea_plot_strains st;
-  int rc = read_strains(&t, "time_s", &c, &st);
+  int rc = read_strains(&t, HFDEA_COL_TIME, &c, &st);
   double *v = hfdea_table_copy_column(&t, "voltage_source_V", 1.0);
   snprintf(title, sizeof title, "%s: strain history", s->name);
-  if (rc == HFDEA_OK) rc = hfdea_study_plot_begin(rd, "strain_history.png", path, sizeof path);
+  if (rc == HFDEA_OK) rc = hfdea_study_plot_begin(rd, HFDEA_PLOT_STRAIN_HISTORY, path, sizeof path);
   hfdea_compare cmp = {0};
   hfdea_plot_measured meas[HFDEA_COMPARE_QUANTITIES];
   int n_meas = 0;
@@ -197,7 +197,7 @@ int hfdea_study_plot_history(const hfdea_scenario *s, hfdea_rundir *rd,
   const hfdea_plot_event pe = plot_event(ev, 1, ev_label, sizeof ev_label);
   if (rc == HFDEA_OK) rc = measured_sets(s, 1, &cmp, meas, &n_meas);
   if (rc == HFDEA_OK) rc = hfdea_plot_strain_history(title, &st, v, meas, n_meas, &pe, path);
-  rc = hfdea_study_plot_commit(rd, "strain_history.png", rc);
+  rc = hfdea_study_plot_commit(rd, HFDEA_PLOT_STRAIN_HISTORY, rc);
   hfdea_compare_release(&cmp);
   free(v);
   strain_columns_free(&c);
@@ -240,9 +240,9 @@ int hfdea_study_plot_section(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_mo
   if (rc == HFDEA_OK) rc = hfdea_section_view_build(&nodes, &setup, &view);
   free(buf);
   if (rc != HFDEA_OK) return rc;
-  rc = hfdea_study_plot_begin(rd, "section.png", path, sizeof path);
+  rc = hfdea_study_plot_begin(rd, HFDEA_PLOT_SECTION, path, sizeof path);
   if (rc == HFDEA_OK) rc = hfdea_plot_section(&view.spec, path);
-  rc = hfdea_study_plot_commit(rd, "section.png", rc);
+  rc = hfdea_study_plot_commit(rd, HFDEA_PLOT_SECTION, rc);
   hfdea_section_view_release(&view);
   return rc;
 }
@@ -366,9 +366,9 @@ int hfdea_study_plot_sweep(const hfdea_scenario *s, hfdea_rundir *rd) {
   HFDEA_CALL(hfdea_rundir_path(rd, HFDEA_FILE_SWEEP, path, sizeof path));
   HFDEA_CALL(hfdea_table_read(path, &t));
   const int c_par = hfdea_table_column(&t, s->sweep.parameter);
-  const int c_v = hfdea_table_column(&t, "voltage_V");
+  const int c_v = hfdea_table_column(&t, HFDEA_COL_VOLTAGE);
   const int c_len = hfdea_table_column(&t, "length_m");
-  const int c_ax = hfdea_table_column(&t, "axial_strain");
+  const int c_ax = hfdea_table_column(&t, HFDEA_COL_AXIAL_STRAIN);
   int cq[4];
   for (int q = 0; q < 4; q++) cq[q] = hfdea_table_column(&t, hfdea_compare_columns[q]);
   if (c_par < 0 || c_v < 0 || c_len < 0 || c_ax < 0 || cq[1] < 0 || cq[2] < 0 || cq[3] < 0) {
@@ -394,31 +394,31 @@ int hfdea_study_plot_sweep(const hfdea_scenario *s, hfdea_rundir *rd) {
     const hfdea_plot_strains st = {g.n_runs, x, top, top + g.n_runs, top + 2 * g.n_runs,
                                    top + 3 * g.n_runs};
     snprintf(title, sizeof title, "%s: steady strains at the top level", s->name);
-    rc = hfdea_study_plot_begin(rd, "sweep.png", path, sizeof path);
+    rc = hfdea_study_plot_begin(rd, HFDEA_PLOT_SWEEP, path, sizeof path);
     const char *unit = scale == 1e6 ? "µm" : scale == 1e3 ? "g" : "SI";
     if (rc == HFDEA_OK)
       rc = hfdea_plot_sweep(title, s->sweep.parameter, unit, scale, &st, path);
-    rc = hfdea_study_plot_commit(rd, "sweep.png", rc);
+    rc = hfdea_study_plot_commit(rd, HFDEA_PLOT_SWEEP, rc);
     /* the axial strain at every level: one curve per voltage */
     const int voltage_levels = s->protocol.type == HFDEA_PROTOCOL_STAIRCASE;
     snprintf(title, sizeof title, "%s: axial strain at each voltage", s->name);
     if (rc == HFDEA_OK && voltage_levels)
-      rc = hfdea_study_plot_begin(rd, "sweep_levels.png", path, sizeof path);
+      rc = hfdea_study_plot_begin(rd, HFDEA_PLOT_SWEEP_LEVELS, path, sizeof path);
     if (rc == HFDEA_OK && voltage_levels)
       rc = plot_levels(&t, &g, xs, c_ax, 100.0, 0.0, 1, title, x_label, "axial strain (%)",
                        path);
-    if (voltage_levels) rc = hfdea_study_plot_commit(rd, "sweep_levels.png", rc);
+    if (voltage_levels) rc = hfdea_study_plot_commit(rd, HFDEA_PLOT_SWEEP_LEVELS, rc);
     /* a hanging-mass sweep: the force-stroke lines, elongation from the
      * unstretched length against the weight, one per voltage; the
      * horizontal gap between two lines at one length is the blocked force */
     if (rc == HFDEA_OK && voltage_levels && !strcmp(s->sweep.parameter, "load.hanging_mass")) {
       for (int i = 0; i < g.n_runs; i++) xs[i] = g.value[i] * s->load.gravity * 1e3;
       snprintf(title, sizeof title, "%s: force-stroke at each voltage", s->name);
-      rc = hfdea_study_plot_begin(rd, "force_stroke.png", path, sizeof path);
+      rc = hfdea_study_plot_begin(rd, HFDEA_PLOT_FORCE_STROKE, path, sizeof path);
       if (rc == HFDEA_OK)
         rc = plot_levels(&t, &g, xs, c_len, 100.0 / s->geometry.length, -100.0, 0, title,
                          "hanging weight m g (mN)", "elongation (l - L0)/L0 (%)", path);
-      rc = hfdea_study_plot_commit(rd, "force_stroke.png", rc);
+      rc = hfdea_study_plot_commit(rd, HFDEA_PLOT_FORCE_STROKE, rc);
     }
   }
   free(buf);

@@ -17,8 +17,8 @@
  * The studies fill `summary` as they go (hfdea_console_reference, the final
  * state, the pull-in or the event); hfdea_study_run prints it at the end.
  * Not thread-safe. */
-#ifndef HFDEA_STUDY_CONSOLE_H
-#define HFDEA_STUDY_CONSOLE_H
+#ifndef HFDEA_STUDY_IO_CONSOLE_H
+#define HFDEA_STUDY_IO_CONSOLE_H
 
 #include "hfdea/scenario.h"
 #include "hfdea/study.h"
@@ -136,4 +136,4 @@ void hfdea_console_json_warnings(struct hfdea_json *j, const hfdea_console *c, i
  * returns out. */
 const char *hfdea_console_percent(char *out, size_t n, double strain);
 
-#endif /* HFDEA_STUDY_CONSOLE_H */
+#endif /* HFDEA_STUDY_IO_CONSOLE_H */

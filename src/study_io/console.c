@@ -2,7 +2,7 @@
  * progress bar and warnings on stderr.  The bar is rewritten in place with
  * '\r'; every redraw pads with spaces to the length of the previous one, so
  * a shorter line never shows the tail of a longer one. */
-#include "study/console.h"
+#include "study_io/console.h"
 
 #include <math.h>
 #include <stdarg.h>

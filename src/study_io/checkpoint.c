@@ -1,6 +1,6 @@
 /* Checkpoint files of the transient study: serialization, checksum, atomic
  * write, verified read (layout in checkpoint.h). */
-#include "study/checkpoint.h"
+#include "study_io/checkpoint.h"
 
 #include <errno.h>
 #include <stdio.h>

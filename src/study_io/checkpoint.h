@@ -24,8 +24,8 @@
  *   u64 FNV-1a 64 of every byte above
  * The file is written to <path>.tmp, synced and renamed over <path>, so a
  * kill at any moment leaves the previous checkpoint or the new one whole. */
-#ifndef HFDEA_STUDY_CHECKPOINT_H
-#define HFDEA_STUDY_CHECKPOINT_H
+#ifndef HFDEA_STUDY_IO_CHECKPOINT_H
+#define HFDEA_STUDY_IO_CHECKPOINT_H
 
 #include <stddef.h>
 #include <stdint.h>

@@ -1,0 +1,33 @@
+/* Test fixture: two loaded scenarios are the same scenario when everything
+ * but what legitimately differs between loads (the source path, the source
+ * locations of the expectations, where the expectation list lives) is equal
+ * byte for byte.  Shared by the loader and capability tests (round trips). */
+#ifndef HFDEA_TEST_SCENARIO_SAME_H
+#define HFDEA_TEST_SCENARIO_SAME_H
+
+#include <string.h>
+
+#include "hfdea/scenario.h"
+#include "scenario/scenario.h"
+
+/* 1 if a and b are the same scenario (above), else 0. */
+static inline int scenario_same(const hfdea_scenario *a, const hfdea_scenario *b) {
+  static hfdea_scenario x, y; /* large: not on the stack */
+  x = *a;
+  y = *b;
+  memset(x.source_path, 0, sizeof x.source_path);
+  memset(y.source_path, 0, sizeof y.source_path);
+  x.expectations = y.expectations = NULL;
+  if (memcmp(&x, &y, sizeof x) != 0) return 0;
+  const int n = hfdea_scenario_expect_count(a);
+  if (hfdea_scenario_expect_count(b) != n) return 0;
+  for (int i = 0; i < n; i++) {
+    hfdea_expect e = *hfdea_scenario_expect(a, i), f = *hfdea_scenario_expect(b, i);
+    memset(&e.loc, 0, sizeof e.loc);
+    memset(&f.loc, 0, sizeof f.loc);
+    if (memcmp(&e, &f, sizeof e) != 0) return 0;
+  }
+  return 1;
+}
+
+#endif
