@@ -403,26 +403,22 @@ typedef struct expect_item {
 
 /* quantity: steady.<column> | history.<column> | sweep.<column> | summary.<key>. */
 static int expect_quantity(const expect_item *x, hfdea_expect *e) {
-  loader *L = x->L;
-  const key_src *o = x->o;
-  const ynode *it = x->it;
-  const ynode *const *val = x->val;
-  const char *p = x->p;
   char q[FULL_KEY + 16];
   int rc = HFDEA_OK;
-  snprintf(q, sizeof q, "%s.quantity", p);
-  if (!val[E_QUANTITY] || val[E_QUANTITY]->type != YN_SCALAR) {
-    hfdea_ld_error(L, o, val[E_QUANTITY] ? val[E_QUANTITY] : it, q, "required (found %s; "
-                   "expected steady.<column>, history.<column> or summary.<key>)",
-                   val[E_QUANTITY] ? hfdea_ld_node_kind(val[E_QUANTITY]) : "nothing");
+  snprintf(q, sizeof q, "%s.quantity", x->p);
+  if (!x->val[E_QUANTITY] || x->val[E_QUANTITY]->type != YN_SCALAR) {
+    hfdea_ld_error(x->L, x->o, x->val[E_QUANTITY] ? x->val[E_QUANTITY] : x->it, q,
+                   "required (found %s; expected steady.<column>, history.<column> or "
+                   "summary.<key>)",
+                   x->val[E_QUANTITY] ? hfdea_ld_node_kind(x->val[E_QUANTITY]) : "nothing");
     rc = HFDEA_ERR_INPUT;
   } else {
-    const char *t = val[E_QUANTITY]->text;
+    const char *t = x->val[E_QUANTITY]->text;
     int kind_ok = !strncmp(t, "steady.", 7) || !strncmp(t, "history.", 8) ||
                   !strncmp(t, "summary.", 8) || !strncmp(t, "sweep.", 6);
     const char *dot = strchr(t, '.');
     if (!kind_ok || !dot[1] || strlen(t) >= sizeof e->quantity) {
-      hfdea_ld_error(L, o, val[E_QUANTITY], q, "not a quantity (found '%s'; expected "
+      hfdea_ld_error(x->L, x->o, x->val[E_QUANTITY], q, "not a quantity (found '%s'; expected "
                      "steady.<column>, history.<column>, sweep.<column> or summary.<key>)", t);
       rc = HFDEA_ERR_INPUT;
     } else {
@@ -435,43 +431,42 @@ static int expect_quantity(const expect_item *x, hfdea_expect *e) {
 
 /* trend: increasing | decreasing, instead of a value (required for sweep.*). */
 static int expect_trend(const expect_item *x, hfdea_expect *e) {
-  loader *L = x->L;
-  const key_src *o = x->o;
-  const ynode *it = x->it;
-  const ynode *const *val = x->val;
-  const char *p = x->p;
   char q[FULL_KEY + 16];
   int rc = HFDEA_OK;
-  /* trend: increasing | decreasing, instead of a value */
-  if (val[E_TREND]) {
-    snprintf(q, sizeof q, "%s.trend", p);
-    const char *tt = val[E_TREND]->type == YN_SCALAR ? val[E_TREND]->text : NULL;
+  if (x->val[E_TREND]) {
+    snprintf(q, sizeof q, "%s.trend", x->p);
+    const char *tt = x->val[E_TREND]->type == YN_SCALAR ? x->val[E_TREND]->text : NULL;
     if (tt && !strcmp(tt, "increasing")) {
       e->trend = HFDEA_TREND_INCREASING;
     } else if (tt && !strcmp(tt, "decreasing")) {
       e->trend = HFDEA_TREND_DECREASING;
     } else {
-      hfdea_ld_error(L, o, val[E_TREND], q, "not a trend (found %s%s%s; expected increasing or "
-                     "decreasing)", tt ? "'" : "", tt ? tt : hfdea_ld_node_kind(val[E_TREND]),
+      hfdea_ld_error(x->L, x->o, x->val[E_TREND], q,
+                     "not a trend (found %s%s%s; expected increasing or "
+                     "decreasing)", tt ? "'" : "", tt ? tt : hfdea_ld_node_kind(x->val[E_TREND]),
                      tt ? "'" : "");
       rc = HFDEA_ERR_INPUT;
     }
     if (!strncmp(e->quantity, "summary.", 8)) {
-      hfdea_ld_error(L, o, val[E_TREND], q, "a summary value has no trend (found %s; expected a "
+      hfdea_ld_error(x->L, x->o, x->val[E_TREND], q,
+                     "a summary value has no trend (found %s; expected a "
                      "steady.<column>, history.<column> or sweep.<column> quantity)",
                      e->quantity);
       rc = HFDEA_ERR_INPUT;
     }
     for (int j = E_VALUE; j <= E_ABS; j++)
-      if (val[j]) {
-        snprintf(q, sizeof q, "%s.%s", p, expect_names_[j]);
-        hfdea_ld_error(L, o, val[j], q, "not used with a trend (found %s with trend %s; expected "
-                       "either value (and its tolerances) or trend)", expect_names_[j], tt ? tt : "?");
+      if (x->val[j]) {
+        snprintf(q, sizeof q, "%s.%s", x->p, expect_names_[j]);
+        hfdea_ld_error(x->L, x->o, x->val[j], q,
+                       "not used with a trend (found %s with trend %s; expected "
+                       "either value (and its tolerances) or trend)", expect_names_[j],
+                       tt ? tt : "?");
         rc = HFDEA_ERR_INPUT;
       }
   } else if (!strncmp(e->quantity, "sweep.", 6)) {
-    snprintf(q, sizeof q, "%s.trend", p);
-    hfdea_ld_error(L, o, it, q, "required for a sweep quantity (found no trend; expected trend: "
+    snprintf(q, sizeof q, "%s.trend", x->p);
+    hfdea_ld_error(x->L, x->o, x->it, q,
+                   "required for a sweep quantity (found no trend; expected trend: "
                    "increasing or decreasing over the swept values)");
     rc = HFDEA_ERR_INPUT;
   }
@@ -480,29 +475,25 @@ static int expect_trend(const expect_item *x, hfdea_expect *e) {
 
 /* value: the expected number (unless a trend is given). */
 static int expect_value(const expect_item *x, hfdea_expect *e) {
-  loader *L = x->L;
-  const key_src *o = x->o;
-  const ynode *it = x->it;
-  const ynode *const *val = x->val;
-  const char *p = x->p;
   char q[FULL_KEY + 16];
   int rc = HFDEA_OK;
-  snprintf(q, sizeof q, "%s.value", p);
-  if (val[E_TREND]) {
+  snprintf(q, sizeof q, "%s.value", x->p);
+  if (x->val[E_TREND]) {
     /* the trend replaces the value */
-  } else if (!val[E_VALUE]) {
-    hfdea_ld_error(L, o, it, q, "required key missing (found no value; expected the expected "
-                   "number)");
+  } else if (!x->val[E_VALUE]) {
+    hfdea_ld_error(x->L, x->o, x->it, q,
+                   "required key missing (found no value; expected the expected number)");
     rc = HFDEA_ERR_INPUT;
-  } else if (val[E_VALUE]->type != YN_SCALAR) {
-    hfdea_ld_error(L, o, val[E_VALUE], q, "must be a single value (found %s; expected a number)",
-                   hfdea_ld_node_kind(val[E_VALUE]));
+  } else if (x->val[E_VALUE]->type != YN_SCALAR) {
+    hfdea_ld_error(x->L, x->o, x->val[E_VALUE], q,
+                   "must be a single value (found %s; expected a number)",
+                   hfdea_ld_node_kind(x->val[E_VALUE]));
     rc = HFDEA_ERR_INPUT;
   } else {
     char why[WHY_LEN];
     hfdea_dimension d;
-    if (hfdea_parse_quantity_any(val[E_VALUE]->text, &e->value, &d, why, sizeof why)) {
-      hfdea_ld_error(L, o, val[E_VALUE], q, "%s", why);
+    if (hfdea_parse_quantity_any(x->val[E_VALUE]->text, &e->value, &d, why, sizeof why)) {
+      hfdea_ld_error(x->L, x->o, x->val[E_VALUE], q, "%s", why);
       rc = HFDEA_ERR_INPUT;
     }
   }
@@ -511,22 +502,18 @@ static int expect_value(const expect_item *x, hfdea_expect *e) {
 
 /* at: where in the table (a voltage for steady and sweep, a time for history). */
 static int expect_at(const expect_item *x, hfdea_expect *e) {
-  loader *L = x->L;
-  const key_src *o = x->o;
-  const ynode *const *val = x->val;
-  const char *p = x->p;
   char q[FULL_KEY + 16];
   int rc = HFDEA_OK;
-  if (val[E_AT]) {
-    snprintf(q, sizeof q, "%s.at", p);
+  if (x->val[E_AT]) {
+    snprintf(q, sizeof q, "%s.at", x->p);
     char why[WHY_LEN];
     hfdea_dimension d = HFDEA_DIM_NONE;
-    if (val[E_AT]->type != YN_SCALAR ||
-        hfdea_parse_quantity_any(val[E_AT]->text, &e->at, &d, why, sizeof why)) {
-      hfdea_ld_error(L, o, val[E_AT], q, "%s",
-                     val[E_AT]->type != YN_SCALAR ? "must be a single value (found a "
-                                                    "collection; expected e.g. 2 kV or 5 s)"
-                                                  : why);
+    if (x->val[E_AT]->type != YN_SCALAR ||
+        hfdea_parse_quantity_any(x->val[E_AT]->text, &e->at, &d, why, sizeof why)) {
+      hfdea_ld_error(x->L, x->o, x->val[E_AT], q, "%s",
+                     x->val[E_AT]->type != YN_SCALAR ? "must be a single value (found a "
+                                                       "collection; expected e.g. 2 kV or 5 s)"
+                                                     : why);
       rc = HFDEA_ERR_INPUT;
     } else {
       int steady = !strncmp(e->quantity, "steady.", 7);
@@ -535,15 +522,18 @@ static int expect_at(const expect_item *x, hfdea_expect *e) {
       if (((steady || sweep) && d != HFDEA_DIM_NONE && d != HFDEA_DIM_VOLTAGE) ||
           (history && d != HFDEA_DIM_NONE && d != HFDEA_DIM_TIME) ||
           (!steady && !history && !sweep && e->quantity[0])) {
-        hfdea_ld_error(L, o, val[E_AT], q, "wrong kind of 'at' (found %s, a %s; expected %s)",
-                       val[E_AT]->text, hfdea_dimension_name(d),
+        hfdea_ld_error(x->L, x->o, x->val[E_AT], q,
+                       "wrong kind of 'at' (found %s, a %s; expected %s)",
+                       x->val[E_AT]->text, hfdea_dimension_name(d),
                        steady || sweep ? "a voltage" : history ? "a time"
                        : "no 'at' for summary values");
         rc = HFDEA_ERR_INPUT;
       } else if ((steady || history) && e->trend != HFDEA_TREND_NONE) {
-        hfdea_ld_error(L, o, val[E_AT], q, "not used with a %s trend (found at: %s; expected "
-                       "no 'at': the trend runs over every row of %s)", steady ? "steady" :
-                       "history", val[E_AT]->text, steady ? HFDEA_FILE_STEADY : HFDEA_FILE_HISTORY);
+        hfdea_ld_error(x->L, x->o, x->val[E_AT], q,
+                       "not used with a %s trend (found at: %s; expected "
+                       "no 'at': the trend runs over every row of %s)",
+                       steady ? "steady" : "history", x->val[E_AT]->text,
+                       steady ? HFDEA_FILE_STEADY : HFDEA_FILE_HISTORY);
         rc = HFDEA_ERR_INPUT;
       }
       e->has_at = 1;
@@ -556,25 +546,21 @@ static int expect_at(const expect_item *x, hfdea_expect *e) {
 
 /* rel_tol, abs_tol: fractions >= 0 (-1 when not given). */
 static int expect_tolerances(const expect_item *x, hfdea_expect *e) {
-  loader *L = x->L;
-  const key_src *o = x->o;
-  const ynode *const *val = x->val;
-  const char *p = x->p;
   char q[FULL_KEY + 16];
   int rc = HFDEA_OK;
   e->rel_tol = -1;
   e->abs_tol = -1;
   for (int j = E_REL; j <= E_ABS; j++) {
-    if (!val[j]) continue;
-    snprintf(q, sizeof q, "%s.%s", p, expect_names_[j]);
+    if (!x->val[j]) continue;
+    snprintf(q, sizeof q, "%s.%s", x->p, expect_names_[j]);
     double t;
-    if (item_number(L, o, val[j], q, HFDEA_DIM_FRACTION, &t)) {
+    if (item_number(x->L, x->o, x->val[j], q, HFDEA_DIM_FRACTION, &t)) {
       rc = HFDEA_ERR_INPUT;
       continue;
     }
     if (t < 0) {
-      hfdea_ld_error(L, o, val[j], q, "must not be negative (found %s; expected >= 0)",
-                     val[j]->text);
+      hfdea_ld_error(x->L, x->o, x->val[j], q, "must not be negative (found %s; expected >= 0)",
+                     x->val[j]->text);
       rc = HFDEA_ERR_INPUT;
       continue;
     }

@@ -519,6 +519,19 @@ static const char *const sections_[] = {
 enum { N_SECTIONS = (int)(sizeof sections_ / sizeof sections_[0]) };
 
 int hfdea_key_count(void) { return N_KEYS; }
+void hfdea_key_parent(const char *path, char *out, size_t size) {
+  const char *dot = strrchr(path, '.');
+  size_t n = dot ? (size_t)(dot - path) : 0;
+  if (n >= size) n = size - 1;
+  memcpy(out, path, n);
+  out[n] = '\0';
+}
+
+const char *hfdea_key_last_part(const char *path) {
+  const char *dot = strrchr(path, '.');
+  return dot ? dot + 1 : path;
+}
+
 const key_info *hfdea_key_get(int i) { return (i >= 0 && i < N_KEYS) ? &keys_[i] : NULL; }
 
 int hfdea_key_find(const char *path) {

@@ -78,31 +78,17 @@ static void join(char *out, size_t size, const char *a, const char *b) {
     snprintf(out, size, "%s", b);
 }
 
-/* Parent path of a dotted path ("" for top-level keys). */
-static void parent_of(const char *path, char *out, size_t size) {
-  const char *dot = strrchr(path, '.');
-  size_t n = dot ? (size_t)(dot - path) : 0;
-  if (n >= size) n = size - 1;
-  memcpy(out, path, n);
-  out[n] = '\0';
-}
-
-static const char *last_part(const char *path) {
-  const char *dot = strrchr(path, '.');
-  return dot ? dot + 1 : path;
-}
-
 /* The member names of section `sec` (last path parts) into cand. */
 static int section_members(const char *sec, const char **cand, int max) {
   int n = 0;
   char parent[FULL_KEY];
   for (int k = 0; k < hfdea_key_count() && n < max; k++) {
-    parent_of(hfdea_key_get(k)->path, parent, sizeof parent);
-    if (!strcmp(parent, sec)) cand[n++] = last_part(hfdea_key_get(k)->path);
+    hfdea_key_parent(hfdea_key_get(k)->path, parent, sizeof parent);
+    if (!strcmp(parent, sec)) cand[n++] = hfdea_key_last_part(hfdea_key_get(k)->path);
   }
   for (int i = 1; i < hfdea_section_count() && n < max; i++) {
-    parent_of(hfdea_section_get(i), parent, sizeof parent);
-    if (!strcmp(parent, sec)) cand[n++] = last_part(hfdea_section_get(i));
+    hfdea_key_parent(hfdea_section_get(i), parent, sizeof parent);
+    if (!strcmp(parent, sec)) cand[n++] = hfdea_key_last_part(hfdea_section_get(i));
   }
   return n;
 }
@@ -130,7 +116,7 @@ static void unknown_key(loader *L, const ynode *kn, const char *sec, const char 
   } else {
     /* the right key in the wrong section? */
     for (int k = 0; k < hfdea_key_count(); k++)
-      if (!strcmp(last_part(hfdea_key_get(k)->path), kn->text)) {
+      if (!strcmp(hfdea_key_last_part(hfdea_key_get(k)->path), kn->text)) {
         snprintf(hint, sizeof hint, "; did you mean '%s'?", hfdea_key_get(k)->path);
         break;
       }
@@ -213,11 +199,11 @@ static int keep_tree(loader *L, ynode *t) {
 static void command_line_hint(const char *key, char *hint, size_t size) {
   enum { TYPO_EDITS = 2 };
   const char *cand[2 * MAX_CANDIDATES], *last[MAX_CANDIDATES], *best = NULL;
-  const char *part = last_part(key);
+  const char *part = hfdea_key_last_part(key);
   int n = 0, nl = 0;
   for (int i = 0; i < hfdea_key_count() && nl < MAX_CANDIDATES; i++) {
     cand[n++] = hfdea_key_get(i)->path;
-    last[nl++] = last_part(hfdea_key_get(i)->path);
+    last[nl++] = hfdea_key_last_part(hfdea_key_get(i)->path);
   }
   for (int i = 1; i < hfdea_section_count() && n < 2 * MAX_CANDIDATES; i++)
     cand[n++] = hfdea_section_get(i);
@@ -322,12 +308,12 @@ static int apply_override(loader *L, const hfdea_override *o) {
   L->bad[k] = 0;
   /* the sections on the way exist now */
   char parent[FULL_KEY];
-  parent_of(key, parent, sizeof parent);
+  hfdea_key_parent(key, parent, sizeof parent);
   while (parent[0]) {
     int si = hfdea_section_find(parent);
     if (si > 0 && L->sec[si].origin == SRC_DEFAULT) L->sec[si] = origin;
     char up[FULL_KEY];
-    parent_of(parent, up, sizeof up);
+    hfdea_key_parent(parent, up, sizeof up);
     memcpy(parent, up, sizeof parent);
   }
   /* `--set load.prestretch` replaces the file's hanging_mass and vice versa */

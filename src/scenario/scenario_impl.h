@@ -166,6 +166,10 @@ typedef struct key_info {
 /* Number of keys, the i-th key, and a key by path (index or -1). */
 int hfdea_key_count(void);
 const key_info *hfdea_key_get(int i);
+/* Parent of a dotted key path into out (size bytes; "" for a top-level key). */
+void hfdea_key_parent(const char *path, char *out, size_t size);
+/* Last part of a dotted key path ("length" of "geometry.length"). */
+const char *hfdea_key_last_part(const char *path);
 int hfdea_key_find(const char *path);
 
 /* Sections (mappings) of the schema: "" is the root. */

@@ -21,19 +21,6 @@ typedef struct emitter {
   int json;
 } emitter;
 
-static void parent_of(const char *path, char *out, size_t size) {
-  const char *dot = strrchr(path, '.');
-  size_t n = dot ? (size_t)(dot - path) : 0;
-  if (n >= size) n = size - 1;
-  memcpy(out, path, n);
-  out[n] = '\0';
-}
-
-static const char *last_part(const char *path) {
-  const char *dot = strrchr(path, '.');
-  return dot ? dot + 1 : path;
-}
-
 static void write_string(const emitter *E, const char *t) {
   fputc('"', E->out);
   for (const unsigned char *p = (const unsigned char *)t; *p; p++) {
@@ -208,18 +195,18 @@ static void emit_members(const emitter *E, const hfdea_scenario *s, const char *
                          int level) {
   char parent[SECTION_NAME];
   for (int k = 0; k < hfdea_key_count(); k++) {
-    parent_of(hfdea_key_get(k)->path, parent, sizeof parent);
+    hfdea_key_parent(hfdea_key_get(k)->path, parent, sizeof parent);
     if (strcmp(parent, sec) || !key_wanted(E, s, k)) continue;
-    begin_member(E, level, last_part(hfdea_key_get(k)->path));
+    begin_member(E, level, hfdea_key_last_part(hfdea_key_get(k)->path));
     fputc(' ', E->out);
     write_value(E, s, k);
     fputc('\n', E->out);
   }
   for (int i = 1; i < hfdea_section_count(); i++) {
     const char *name = hfdea_section_get(i);
-    parent_of(name, parent, sizeof parent);
+    hfdea_key_parent(name, parent, sizeof parent);
     if (strcmp(parent, sec) || !section_wanted(E, s, name)) continue;
-    begin_member(E, level, last_part(name));
+    begin_member(E, level, hfdea_key_last_part(name));
     fputc('\n', E->out);
     emit_members(E, s, name, level + 1);
   }
@@ -337,9 +324,9 @@ static void json_members(hfdea_json *j, const emitter *E, const hfdea_scenario *
     hfdea_json_string(j, s->source_path);
   }
   for (int k = 0; k < hfdea_key_count(); k++) {
-    parent_of(hfdea_key_get(k)->path, parent, sizeof parent);
+    hfdea_key_parent(hfdea_key_get(k)->path, parent, sizeof parent);
     if (strcmp(parent, sec) || !key_wanted(E, s, k)) continue;
-    hfdea_json_key(j, last_part(hfdea_key_get(k)->path));
+    hfdea_json_key(j, hfdea_key_last_part(hfdea_key_get(k)->path));
     json_value(j, s, k);
   }
   if (!strcmp(sec, "load")) {
@@ -348,9 +335,9 @@ static void json_members(hfdea_json *j, const emitter *E, const hfdea_scenario *
   }
   for (int i = 1; i < hfdea_section_count(); i++) {
     const char *name = hfdea_section_get(i);
-    parent_of(name, parent, sizeof parent);
+    hfdea_key_parent(name, parent, sizeof parent);
     if (strcmp(parent, sec) || !section_wanted(E, s, name)) continue;
-    hfdea_json_key(j, last_part(name));
+    hfdea_json_key(j, hfdea_key_last_part(name));
     hfdea_json_object(j);
     json_members(j, E, s, name);
     hfdea_json_close_object(j);
