@@ -45,6 +45,26 @@ static inline void fixture_fiber1(hfdea_scenario *s) {
   strcpy(s->output.directory, "out/fixture");
 }
 
+/* Fiber I shortened to 2 mm, without inertia and nearly incompressible
+ * (kappa = 1e8 mu0), on 8 x 2 elements: an end-dominated piece that solves
+ * in milliseconds (the blocked-force and sealed-core tests). */
+static inline void fixture_short_fiber1(hfdea_scenario *s) {
+  fixture_fiber1(s);
+  s->geometry.length = 2e-3;
+  s->material.density = 0.0;
+  s->material.bulk_modulus = 1e8 * 2.0 * (64.5e3 + 17.3e3);
+  s->mesh.radial_elements = 8;
+  s->mesh.axial_elements = 2;
+}
+
+/* Fiber I as the 1-D long-fiber model on 4 radial elements (the transient
+ * tests' fast twin of the axisymmetric model). */
+static inline void fixture_long_fiber1(hfdea_scenario *s) {
+  fixture_fiber1(s);
+  s->model = HFDEA_MODEL_LONG_FIBER;
+  s->mesh.radial_elements = 4;
+}
+
 /* Set the hyperelastic model with constants of the same initial modulus as fiber I. */
 static inline void fixture_set_hyper(hfdea_scenario *s, hfdea_hyper_model m) {
   const double mu0 = 2.0 * (64.5e3 + 17.3e3);

@@ -33,12 +33,7 @@ static int blocked(hfdea_scenario *s, const double *V, int n, double *F) {
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
   hfdea_scenario s;
-  fixture_fiber1(&s);
-  s.geometry.length = 2e-3;
-  s.material.density = 0.0;
-  s.material.bulk_modulus = 1e8 * 2.0 * (64.5e3 + 17.3e3);
-  s.mesh.radial_elements = 8;
-  s.mesh.axial_elements = 2;
+  fixture_short_fiber1(&s);
   s.load.fixed_length = 1;
   const double V[4] = {100.0, 200.0, 1000.0, 2000.0};
   double F[3][4];

@@ -28,12 +28,7 @@ static int solve_levels(const hfdea_scenario *s, double V, hfdea_observables *re
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
   hfdea_scenario s;
-  fixture_fiber1(&s);
-  s.geometry.length = 2e-3;
-  s.material.density = 0.0;
-  s.material.bulk_modulus = 1e8 * 2.0 * (64.5e3 + 17.3e3);
-  s.mesh.radial_elements = 8;
-  s.mesh.axial_elements = 2;
+  fixture_short_fiber1(&s);
   s.core.type = HFDEA_CORE_SEALED;
   s.core.liquid_density = 0.0;      /* compare with the weightless long tube */
   s.core.liquid_bulk_modulus = 0.0; /* incompressible */

@@ -42,6 +42,23 @@ static inline int robust_run_args(char **av, char *file, char *hfdea, const char
   return k;
 }
 
+/* The fixture every robustness test starts with.  argv after the work
+ * directory: the hfdea command, the source folder of the scenarios, the
+ * build folder; the test's own scratch folder BUILD/NAME is made.
+ *   hfdea, src, bin  out  the command, the scenarios' folder, the scratch folder
+ * Returns 0, or 2 (the test's usage exit) when arguments are missing. */
+static inline int robust_setup(int argc, char **argv, const char *name, char **hfdea,
+                               char **src, char **bin) {
+  static char work[2048];
+  if (argc < 4) return 2;
+  *hfdea = argv[1];
+  *src = argv[2];
+  snprintf(work, sizeof work, "%s/%s", argv[3], name);
+  mkdir(work, 0777);
+  *bin = work;
+  return 0;
+}
+
 /* Polling period while waiting for a child's output (s). */
 #define ROBUST_POLL_SECONDS 0.002
 

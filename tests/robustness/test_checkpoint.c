@@ -143,13 +143,7 @@ static int flip_byte(const char *path, long offset) {
 
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
-  if (argc < 4) return 2;
-  hfdea = argv[1];
-  src = argv[2];
-  static char work[2048];
-  snprintf(work, sizeof work, "%s/checkpoint-work", argv[3]);
-  mkdir(work, 0777);
-  bin = work;
+  if (robust_setup(argc, argv, "checkpoint-work", &hfdea, &src, &bin)) return 2;
   spawn_result r;
   char full[2100], dir[2100], ck[2200], path[2200];
   const char *ci[] = {"output.checkpoint_interval=0.5 s"};

@@ -65,13 +65,7 @@ static void twice(const char *tag, const char *scenario, const char *const *sets
 
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
-  if (argc < 4) return 2;
-  hfdea = argv[1];
-  src = argv[2];
-  static char work[2048];
-  snprintf(work, sizeof work, "%s/determinism-work", argv[3]);
-  mkdir(work, 0777);
-  bin = work;
+  if (robust_setup(argc, argv, "determinism-work", &hfdea, &src, &bin)) return 2;
   /* manifest, history, steady, summary, fields.pvd; 5 snapshots; 3 plots + section +
    * step response */
   const char *axi[] = {"output.plots=true"};

@@ -70,13 +70,7 @@ static long history_rows(const outcome *o, double *t_last) {
 
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
-  if (argc < 4) return 2;
-  hfdea = argv[1];
-  src = argv[2];
-  static char work[2048];
-  snprintf(work, sizeof work, "%s/failures-work", argv[3]);
-  mkdir(work, 0777);
-  bin = work;
+  if (robust_setup(argc, argv, "failures-work", &hfdea, &src, &bin)) return 2;
   outcome o;
   double t_last = 0.0;
   (void)spawn_run; /* the shared helpers this test does without */

@@ -49,13 +49,7 @@ static int run_killed(const char *scenario, const char *dir, const char *const *
 
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
-  if (argc < 4) return 2;
-  hfdea = argv[1];
-  src = argv[2];
-  static char work[2048];
-  snprintf(work, sizeof work, "%s/kill-work", argv[3]);
-  mkdir(work, 0777);
-  bin = work;
+  if (robust_setup(argc, argv, "kill-work", &hfdea, &src, &bin)) return 2;
   char dir[2100], hist[2200];
   /* robust-axi: dwells of 0.2 s from t = 0, 0.201, 0.402, ... (1 ms rises):
    * rows at 100, 300, 500 and 750 are inside dwells 0 to 3 */

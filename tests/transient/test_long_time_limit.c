@@ -133,9 +133,7 @@ int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
   const double t0 = hfdea_wall_clock();
   hfdea_scenario s;
-  fixture_fiber1(&s);
-  s.model = HFDEA_MODEL_LONG_FIBER;
-  s.mesh.radial_elements = 4;
+  fixture_long_fiber1(&s);
   s.protocol.start = 0.0;
   s.protocol.step = 250.0;
   s.protocol.max = 1000.0;

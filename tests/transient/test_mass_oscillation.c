@@ -110,9 +110,7 @@ int main(int argc, char **argv) {
   hfdea_scenario s;
   osc_result r;
   /* long-fiber: fiber I, 20 mm */
-  fixture_fiber1(&s);
-  s.model = HFDEA_MODEL_LONG_FIBER;
-  s.mesh.radial_elements = 4;
+  fixture_long_fiber1(&s);
   s.load.hanging_mass = 1.0e-5;
   s.load.mass_damping = 0.0;
   CHECK(oscillation(&s, 200.0, &r) == HFDEA_OK);

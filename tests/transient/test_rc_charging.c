@@ -63,9 +63,7 @@ int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
   const double w0 = hfdea_wall_clock();
   hfdea_scenario s;
-  fixture_fiber1(&s);
-  s.model = HFDEA_MODEL_LONG_FIBER;
-  s.mesh.radial_elements = 4;
+  fixture_long_fiber1(&s);
   s.load.mass_damping = 0.05;
   rc_case(&s, 1e9, 50.0);
   fixture_fiber1(&s);

@@ -24,9 +24,7 @@ int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
   const double w0 = hfdea_wall_clock();
   hfdea_scenario s;
-  fixture_fiber1(&s);
-  s.model = HFDEA_MODEL_LONG_FIBER;
-  s.mesh.radial_elements = 4;
+  fixture_long_fiber1(&s);
   s.load.hanging_mass = 1.0e-5;
   const double V1 = 200.0;
   hfdea_equilibrium *eq = NULL, *eq1 = NULL;
