@@ -18,14 +18,18 @@ extern "C" {
 #endif
 HFDEA_PUBLIC_BEGIN
 
+/* The documented limits of a scenario: the fixed-size arrays of the struct
+ * below hold at most this many entries, and the loader refuses a file that
+ * gives more (naming the key, what it found and this limit), so a program
+ * that fills the struct itself must stay within them too. */
 enum {
-  HFDEA_MAX_BRANCHES = 8,      /* viscoelastic Maxwell branches              */
-  HFDEA_MAX_OGDEN_TERMS = 3,   /* terms of an Ogden strain energy            */
-  HFDEA_MAX_SWEEP_VALUES = 256,
-  HFDEA_MAX_FIELD_TIMES = 64,  /* explicit VTK snapshot times               */
-  HFDEA_MAX_EXPECT = 64,
-  HFDEA_KEY_LEN = 96,          /* a dotted key path such as geometry.length */
-  HFDEA_PATH_LEN = 1024
+  HFDEA_MAX_BRANCHES = 8,       /* viscoelastic Maxwell branches (material.viscoelastic) */
+  HFDEA_MAX_OGDEN_TERMS = 3,    /* terms of an Ogden strain energy                      */
+  HFDEA_MAX_SWEEP_VALUES = 256, /* values of one sweep (sweep.values)                  */
+  HFDEA_MAX_FIELD_TIMES = 64,   /* explicit VTK snapshot times (output.fields)          */
+  HFDEA_MAX_EXPECT = 64,        /* items of hfdea check's expect: list                 */
+  HFDEA_KEY_LEN = 96,           /* a dotted key path such as geometry.length, with NUL */
+  HFDEA_PATH_LEN = 1024         /* a file path, with NUL                                */
 };
 
 typedef enum { HFDEA_HYPER_NEO_HOOKEAN, HFDEA_HYPER_MOONEY_RIVLIN, HFDEA_HYPER_YEOH,
