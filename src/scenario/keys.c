@@ -32,6 +32,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "core/enum_names.h"
 #include "scenario/scenario_impl.h"
 
 /* Messages are built in bounded buffers and truncated on purpose when a user
@@ -40,15 +41,8 @@
 #pragma GCC diagnostic ignored "-Wformat-truncation"
 #endif
 
-static const char *const hyper_names_[] = {"neo-hookean", "mooney-rivlin", "yeoh", "gent",
-                                           "arruda-boyce", "ogden", NULL};
 static const char *const core_names_[] = {"open", "sealed", NULL};
 static const char *const end_names_[] = {"sliding", "clamped", NULL};
-static const char *const protocol_names_[] = {"staircase", "ramp", "sine", "table", "charge",
-                                              NULL};
-static const char *const study_names_[] = {"transient", "static", "frequency-response",
-                                           "sweep", NULL};
-static const char *const model_names_[] = {"axisymmetric", "long-fiber", "analytic", NULL};
 static const char *const fr_names_[] = {"small-signal", "time-domain", "both", NULL};
 static const char *const spacing_names_[] = {"log", "linear", NULL};
 
@@ -186,11 +180,11 @@ static const key_info keys_[] = {
     {STR("description", KEY_STRING, description), .use = ALL,
      .example = "\"another description\"", .doc = "free text, copied into summary.json",
      .default_text = "\"\""},
-    {ENUM("study", study, study_names_), .def = HFDEA_STUDY_TRANSIENT, .use = ALL,
+    {ENUM("study", study, hfdea_study_names_), .def = HFDEA_STUDY_TRANSIENT, .use = ALL,
      .value_use = study_use_, .value_why = study_why_, .example = "static",
      .doc = "what to compute: time history, equilibria at the protocol's levels, the "
             "response to a small sine, or a sweep of one key"},
-    {ENUM("model", model, model_names_), .def = HFDEA_MODEL_AXISYMMETRIC, .use = ALL,
+    {ENUM("model", model, hfdea_model_names_), .def = HFDEA_MODEL_AXISYMMETRIC, .use = ALL,
      .example = "long-fiber",
      .doc = "2-D (r, z) finite elements; 1-D radial finite elements of a long fiber; or the "
             "exact long-tube solution (static only)"},
@@ -212,7 +206,7 @@ static const key_info keys_[] = {
     {NUM("geometry.length", geometry.length, LEN), .hi = MAX_LENGTH, .flags = LO_OPEN | REQ,
      .use = ALL, .example = "30 mm", .doc = "unstretched active length L0"},
 
-    {ENUM("material.hyperelastic.model", material.hyperelastic.model, hyper_names_),
+    {ENUM("material.hyperelastic.model", material.hyperelastic.model, hfdea_hyper_model_names_),
      .flags = REQ, .use = ALL, .example = "gent", .context = "material.hyperelastic.Jm=50",
      .doc = "strain energy of the silicone; its constants below"},
     /* ogden: a list into mu_p (hfdea_key_is_list), each item in this range */
@@ -331,7 +325,7 @@ static const key_info keys_[] = {
      .doc = "hold the loaded length instead of letting the weight move: the holding "
             "(blocked) force"},
 
-    {ENUM("protocol.type", protocol.type, protocol_names_), .def = HFDEA_PROTOCOL_STAIRCASE,
+    {ENUM("protocol.type", protocol.type, hfdea_protocol_names_), .def = HFDEA_PROTOCOL_STAIRCASE,
      .use = {KEY_M_ALL, S_LEVELS}, .value_use = protocol_use_, .value_why = protocol_why_,
      .example = "ramp",
      .context = "protocol.rate=100 V/s",
@@ -499,7 +493,7 @@ static const key_info keys_[] = {
             "outer radius stays, or for the wall the inner radius)",
      .default_text = "\"\"",
      .rule_text = "another of inner_radius, outer_radius, wall_thickness"},
-    {ENUM("sweep.inner_study", sweep.inner_study, study_names_), .def = HFDEA_STUDY_STATIC,
+    {ENUM("sweep.inner_study", sweep.inner_study, hfdea_study_names_), .def = HFDEA_STUDY_STATIC,
      .when = WHEN_SWEEP, .use = {KEY_M_ALL, KEY_S_SWEEP}, .value_use = inner_use_,
      .value_why = study_why_,
      .example = "transient", .context = SWEEP_CTX, .doc = "the study run at every value",
@@ -549,8 +543,8 @@ int hfdea_section_find(const char *path) {
   return -1;
 }
 
-const char *const *hfdea_model_names(void) { return model_names_; }
-const char *const *hfdea_study_names(void) { return study_names_; }
+const char *const *hfdea_model_names(void) { return hfdea_model_names_; }
+const char *const *hfdea_study_names(void) { return hfdea_study_names_; }
 
 int hfdea_key_active(const hfdea_scenario *s, int i) {
   const key_info *k = &keys_[i];
@@ -605,15 +599,15 @@ void hfdea_key_inactive_reason(const hfdea_scenario *s, int i, char *buf, size_t
   char list[128];
   switch (k->when) {
     case WHEN_HYPER:
-      mask_names(k->mask, hyper_names_, list, sizeof list);
+      mask_names(k->mask, hfdea_hyper_model_names_, list, sizeof list);
       snprintf(buf, size, "not a constant of model %s (found %s; used only by %s: remove it or "
-               "--unset %s)", hyper_names_[s->material.hyperelastic.model],
+               "--unset %s)", hfdea_hyper_model_names_[s->material.hyperelastic.model],
                strrchr(k->path, '.') + 1, list, k->path);
       return;
     case WHEN_PROTOCOL:
-      mask_names(k->mask, protocol_names_, list, sizeof list);
+      mask_names(k->mask, hfdea_protocol_names_, list, sizeof list);
       snprintf(buf, size, "not used by protocol type %s (found %s; used only by type %s: "
-               "remove it or --unset %s)", protocol_names_[s->protocol.type],
+               "remove it or --unset %s)", hfdea_protocol_names_[s->protocol.type],
                strrchr(k->path, '.') + 1, list, k->path);
       return;
     case WHEN_SEALED:
@@ -636,11 +630,11 @@ void hfdea_key_when_text(int i, char *buf, size_t size) {
   buf[0] = '\0';
   switch (k->when) {
     case WHEN_HYPER:
-      mask_names(k->mask, hyper_names_, list, sizeof list);
+      mask_names(k->mask, hfdea_hyper_model_names_, list, sizeof list);
       snprintf(buf, size, "Hyperelastic model %s only. ", list);
       return;
     case WHEN_PROTOCOL:
-      mask_names(k->mask, protocol_names_, list, sizeof list);
+      mask_names(k->mask, hfdea_protocol_names_, list, sizeof list);
       snprintf(buf, size, "Protocol %s only. ", list);
       return;
     case WHEN_SEALED: snprintf(buf, size, "Sealed core only. "); return;
@@ -657,20 +651,6 @@ int *hfdea_key_int(hfdea_scenario *s, int i) {
   return (int *)(void *)((char *)s + keys_[i].offset);
 }
 char *hfdea_key_string(hfdea_scenario *s, int i) { return (char *)s + keys_[i].offset; }
-
-/* names[i] of a NULL-terminated list, or "?" when i is out of range. */
-static const char *name_at(const char *const *names, int i) {
-  for (int j = 0; names[j]; j++)
-    if (j == i) return names[j];
-  return "?";
-}
-
-const char *hfdea_hyper_model_name(hfdea_hyper_model m) { return name_at(hyper_names_, (int)m); }
-const char *hfdea_study_name(hfdea_study_type s) { return name_at(study_names_, (int)s); }
-const char *hfdea_model_name(hfdea_model_type m) { return name_at(model_names_, (int)m); }
-const char *hfdea_protocol_name(hfdea_protocol_type p) {
-  return name_at(protocol_names_, (int)p);
-}
 
 int hfdea_scenario_key_is_numeric(const char *key) {
   if (!key) return 0;
