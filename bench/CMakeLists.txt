@@ -1,4 +1,4 @@
 # Benchmarks: programs that print timings.  Never run by ctest.
-foreach(dir static transient frequency scaling peer)
+foreach(dir static transient frequency scaling peer linsol)
   add_subdirectory(${dir})
 endforeach()

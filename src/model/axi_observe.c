@@ -18,6 +18,7 @@
 #include "hfdea/status.h"
 #include "model/axisymmetric_impl.h"
 #include "model/model_impl.h"
+#include "model/section.h"
 
 /* Elements on the boundary of the wall: they hold the inner electrode, the
  * end caps and the surfaces where the field peaks. */
