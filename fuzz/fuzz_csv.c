@@ -21,8 +21,8 @@
 #include "hfdea/status.h"
 #include "output/csv_read.h"
 #include "output/output.h"
-#include "study/compare.h"
-#include "study/source.h"
+#include "study_io/compare.h"
+#include "scenario/source.h"
 
 static char path_[64];
 

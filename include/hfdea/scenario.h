@@ -18,17 +18,22 @@ extern "C" {
 #endif
 HFDEA_PUBLIC_BEGIN
 
+/* The documented limits of a scenario: the fixed-size arrays of the struct
+ * below hold at most this many entries, and the loader refuses a file that
+ * gives more (naming the key, what it found and this limit), so a program
+ * that fills the struct itself must stay within them too. */
 enum {
-  HFDEA_MAX_BRANCHES = 8,      /* viscoelastic Maxwell branches              */
-  HFDEA_MAX_OGDEN_TERMS = 3,   /* terms of an Ogden strain energy            */
-  HFDEA_MAX_SWEEP_POINTS = 100000, /* points of a sweep (any form)            */
-  HFDEA_MAX_SWEEP_KEYS = 8,    /* keys a sweep varies at once                */
-  HFDEA_MAX_REPORT_AT = 16,    /* sweep.report_at voltages                   */
-  HFDEA_MAX_SWEEP_MAPS = 8,    /* sweep.map quantities                       */
-  HFDEA_MAX_FIELD_TIMES = 64,  /* explicit VTK snapshot times               */
-  HFDEA_MAX_EXPECT = 64,
-  HFDEA_KEY_LEN = 96,          /* a dotted key path such as geometry.length */
-  HFDEA_PATH_LEN = 1024
+  HFDEA_MAX_BRANCHES = 8,       /* viscoelastic Maxwell branches (material.viscoelastic) */
+  HFDEA_MAX_OGDEN_TERMS = 3,    /* terms of an Ogden strain energy                      */
+  HFDEA_MAX_SWEEP_POINTS = 100000, /* points of a sweep, any form (sweep.values, .grid,
+                                      .points, .sample; held outside the struct)      */
+  HFDEA_MAX_SWEEP_KEYS = 8,     /* keys a sweep varies at once                          */
+  HFDEA_MAX_REPORT_AT = 16,     /* voltages of sweep.report_at                          */
+  HFDEA_MAX_SWEEP_MAPS = 8,     /* columns of sweep.map                                 */
+  HFDEA_MAX_FIELD_TIMES = 64,   /* explicit VTK snapshot times (output.fields)          */
+  HFDEA_MAX_EXPECT = 64,        /* items of hfdea check's expect: list                 */
+  HFDEA_KEY_LEN = 96,           /* a dotted key path such as geometry.length, with NUL */
+  HFDEA_PATH_LEN = 1024         /* a file path, with NUL                                */
 };
 
 typedef enum { HFDEA_HYPER_NEO_HOOKEAN, HFDEA_HYPER_MOONEY_RIVLIN, HFDEA_HYPER_YEOH,
@@ -211,27 +216,6 @@ typedef struct hfdea_sweep {
                                     the struct shares it and must not free it) */
 } hfdea_sweep;
 
-/* A trend expectation: the values must rise (or fall) strictly. */
-typedef enum hfdea_trend {
-  HFDEA_TREND_NONE = 0,   /* a value expectation                        */
-  HFDEA_TREND_INCREASING,
-  HFDEA_TREND_DECREASING
-} hfdea_trend;
-
-/* One expectation of `hfdea check`. */
-typedef struct hfdea_expect {
-  char quantity[HFDEA_KEY_LEN];  /* steady.<col> | history.<col> | sweep.<col> |
-                                    summary.<key>                               */
-  hfdea_trend trend;             /* NONE: compare `value`; else the trend        */
-  int has_at;
-  double at;                     /* SI: V for steady, s for history            */
-  char at_unit_dimension[16];    /* "voltage" | "time" | "" as written          */
-  double value;                  /* the expected value (trend NONE)             */
-  double rel_tol;                /* < 0 when not given                          */
-  double abs_tol;                /* < 0 when not given                          */
-  hfdea_source_loc loc;          /* of the list item, for messages             */
-} hfdea_expect;
-
 typedef struct hfdea_scenario {
   char source_path[HFDEA_PATH_LEN]; /* the file it was read from ("" if none) */
   int schema_version;               /* 1                                      */
@@ -254,8 +238,10 @@ typedef struct hfdea_scenario {
   hfdea_frequency_response frequency_response;
   int has_sweep;
   hfdea_sweep sweep;
-  int n_expect;
-  hfdea_expect expect[HFDEA_MAX_EXPECT];
+  /* hfdea check's `expect:` list (at most HFDEA_MAX_EXPECT), or NULL: owned
+   * by the loaded scenario (hfdea_scenario_free), shared by copies of the
+   * struct; the checker reads it through its own interface. */
+  struct hfdea_expectations *expectations;
 } hfdea_scenario;
 
 /* ---- diagnostics: every error of a file, in order ------------------------- */

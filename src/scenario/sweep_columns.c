@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "core/format.h"
-#include "scenario/scenario_impl.h"
+#include "scenario/scenario.h"
 
 static const char *const quantity_names[HFDEA_SWEEP_Q_COUNT] = {
     "axial_strain",  "inner_radial_strain", "outer_radial_strain", "blocked_force_N",

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "core/format.h"
+#include "core/words.h"
 #include "hfdea/status.h"
 #include "scenario/loader.h"
 #include "scenario/sweep_space.h"

@@ -22,19 +22,6 @@ typedef struct emitter {
   int json;
 } emitter;
 
-static void parent_of(const char *path, char *out, size_t size) {
-  const char *dot = strrchr(path, '.');
-  size_t n = dot ? (size_t)(dot - path) : 0;
-  if (n >= size) n = size - 1;
-  memcpy(out, path, n);
-  out[n] = '\0';
-}
-
-static const char *last_part(const char *path) {
-  const char *dot = strrchr(path, '.');
-  return dot ? dot + 1 : path;
-}
-
 static void write_string(const emitter *E, const char *t) {
   fputc('"', E->out);
   for (const unsigned char *p = (const unsigned char *)t; *p; p++) {
@@ -67,6 +54,42 @@ static void write_numbers(const emitter *E, const double *v, int n) {
     write_number(E, v[i]);
   }
   fputc(']', E->out);
+}
+
+/* The expect: list, one flow mapping per item. */
+static void write_expectations(const emitter *E, const hfdea_scenario *s) {
+  FILE *o = E->out;
+  fputc('[', o);
+  for (int i = 0; i < hfdea_scenario_expect_count(s); i++) {
+    const hfdea_expect *e = hfdea_scenario_expect(s, i);
+    fputs(i ? ", {" : "{", o);
+    fputs("quantity: ", o);
+    write_string(E, e->quantity);
+    if (e->has_at) {
+      const char *unit = !strcmp(e->at_unit_dimension, "voltage") ? " V"
+                         : !strcmp(e->at_unit_dimension, "time")  ? " s"
+                                                                  : "";
+      char text[HFDEA_NUMBER_TEXT];
+      fprintf(o, ", at: \"%s%s\"", hfdea_format_double(e->at, text, sizeof text), unit);
+    }
+    if (e->trend != HFDEA_TREND_NONE) {
+      fputs(", trend: ", o);
+      write_string(E, e->trend == HFDEA_TREND_INCREASING ? "increasing" : "decreasing");
+    } else {
+      fputs(", value: ", o);
+      write_number(E, e->value);
+    }
+    if (e->rel_tol >= 0) {
+      fputs(", rel_tol: ", o);
+      write_number(E, e->rel_tol);
+    }
+    if (e->abs_tol >= 0) {
+      fputs(", abs_tol: ", o);
+      write_number(E, e->abs_tol);
+    }
+    fputc('}', o);
+  }
+  fputc(']', o);
 }
 
 static void write_value(const emitter *E, const hfdea_scenario *s, int k) {
@@ -152,39 +175,7 @@ static void write_value(const emitter *E, const hfdea_scenario *s, int k) {
       }
       fputc(']', o);
       return;
-    case KEY_EXPECT:
-      fputc('[', o);
-      for (int i = 0; i < s->n_expect; i++) {
-        const hfdea_expect *e = &s->expect[i];
-        fputs(i ? ", {" : "{", o);
-        fputs("quantity: ", o);
-        write_string(E, e->quantity);
-        if (e->has_at) {
-          const char *unit = !strcmp(e->at_unit_dimension, "voltage") ? " V"
-                             : !strcmp(e->at_unit_dimension, "time")  ? " s"
-                                                                      : "";
-          char text[HFDEA_NUMBER_TEXT];
-          fprintf(o, ", at: \"%s%s\"", hfdea_format_double(e->at, text, sizeof text), unit);
-        }
-        if (e->trend != HFDEA_TREND_NONE) {
-          fputs(", trend: ", o);
-          write_string(E, e->trend == HFDEA_TREND_INCREASING ? "increasing" : "decreasing");
-        } else {
-          fputs(", value: ", o);
-          write_number(E, e->value);
-        }
-        if (e->rel_tol >= 0) {
-          fputs(", rel_tol: ", o);
-          write_number(E, e->rel_tol);
-        }
-        if (e->abs_tol >= 0) {
-          fputs(", abs_tol: ", o);
-          write_number(E, e->abs_tol);
-        }
-        fputc('}', o);
-      }
-      fputc(']', o);
-      return;
+    case KEY_EXPECT: write_expectations(E, s); return;
   }
 }
 
@@ -229,18 +220,18 @@ static void emit_members(const emitter *E, const hfdea_scenario *s, const char *
                          int level) {
   char parent[SECTION_NAME];
   for (int k = 0; k < hfdea_key_count(); k++) {
-    parent_of(hfdea_key_get(k)->path, parent, sizeof parent);
+    hfdea_key_parent(hfdea_key_get(k)->path, parent, sizeof parent);
     if (strcmp(parent, sec) || !key_wanted(E, s, k)) continue;
-    begin_member(E, level, last_part(hfdea_key_get(k)->path));
+    begin_member(E, level, hfdea_key_last_part(hfdea_key_get(k)->path));
     fputc(' ', E->out);
     write_value(E, s, k);
     fputc('\n', E->out);
   }
   for (int i = 1; i < hfdea_section_count(); i++) {
     const char *name = hfdea_section_get(i);
-    parent_of(name, parent, sizeof parent);
+    hfdea_key_parent(name, parent, sizeof parent);
     if (strcmp(parent, sec) || !section_wanted(E, s, name)) continue;
-    begin_member(E, level, last_part(name));
+    begin_member(E, level, hfdea_key_last_part(name));
     fputc('\n', E->out);
     emit_members(E, s, name, level + 1);
   }
@@ -352,7 +343,8 @@ static void json_value(hfdea_json *j, const hfdea_scenario *s, int k) {
       return;
     case KEY_EXPECT:
       hfdea_json_array(j);
-      for (int i = 0; i < s->n_expect; i++) json_expect(j, &s->expect[i]);
+      for (int i = 0; i < hfdea_scenario_expect_count(s); i++)
+        json_expect(j, hfdea_scenario_expect(s, i));
       hfdea_json_close_array(j);
       return;
   }
@@ -366,9 +358,9 @@ static void json_members(hfdea_json *j, const emitter *E, const hfdea_scenario *
     hfdea_json_string(j, s->source_path);
   }
   for (int k = 0; k < hfdea_key_count(); k++) {
-    parent_of(hfdea_key_get(k)->path, parent, sizeof parent);
+    hfdea_key_parent(hfdea_key_get(k)->path, parent, sizeof parent);
     if (strcmp(parent, sec) || !key_wanted(E, s, k)) continue;
-    hfdea_json_key(j, last_part(hfdea_key_get(k)->path));
+    hfdea_json_key(j, hfdea_key_last_part(hfdea_key_get(k)->path));
     json_value(j, s, k);
   }
   if (!strcmp(sec, "load")) {
@@ -377,9 +369,9 @@ static void json_members(hfdea_json *j, const emitter *E, const hfdea_scenario *
   }
   for (int i = 1; i < hfdea_section_count(); i++) {
     const char *name = hfdea_section_get(i);
-    parent_of(name, parent, sizeof parent);
+    hfdea_key_parent(name, parent, sizeof parent);
     if (strcmp(parent, sec) || !section_wanted(E, s, name)) continue;
-    hfdea_json_key(j, last_part(name));
+    hfdea_json_key(j, hfdea_key_last_part(name));
     hfdea_json_object(j);
     json_members(j, E, s, name);
     hfdea_json_close_object(j);

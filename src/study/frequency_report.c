@@ -240,8 +240,7 @@ int hfdea_fr_write_summary(FILE *f, void *ctx) {
   hfdea_json_object(&j);
   double e[4];
   hfdea_strains(&r->ref.obs, &r->op, e);
-  static const char *const strain_names[4] = {"axial_strain", "inner_radial_strain",
-                                              "outer_radial_strain", "thickness_strain"};
+  static const char *const strain_names[4] = {HFDEA_STRAIN_COLUMN_NAMES};
   for (int k = 0; k < 4; k++) {
     hfdea_json_key(&j, strain_names[k]);
     hfdea_json_number(&j, e[k]);
@@ -404,7 +403,7 @@ int hfdea_fr_plot_bode(fr_run *r, const fr_summary *sm) {
     }
   /* frequencies of the kept points of each series */
   double *fq = malloc(sizeof(double) * (size_t)(ns ? ns : 1) * (size_t)r->nf);
-  int rc = fq ? HFDEA_OK : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "plot");
+  int rc = fq ? HFDEA_OK : HFDEA_RECORD(HFDEA_ERR_MEMORY, "plot");
   if (rc == HFDEA_OK) {
     int s_i = 0;
     for (int method = 0; method < N_METHODS; method++)

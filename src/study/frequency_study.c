@@ -41,7 +41,7 @@
 #include "solver/harmonic.h"
 #include "solver/transient.h"
 #include "study/distribute.h"
-#include "study/source.h"
+#include "scenario/source.h"
 #include "study/frequency_impl.h"
 
 /* Relative state step of the first-difference output derivatives (1). */
@@ -67,12 +67,7 @@ enum { MIN_CYCLES = 3 };
 /* At most this fraction of a period per IDA step, so that a cycle is never
  * stepped over at the start (1). */
 #define MAX_STEP_PER_PERIOD 0.1
-static const char *const bode_columns[] = {
-    "frequency_Hz", "method", "harmonic", "amplitude_axial_strain", "phase_deg",
-    "amplitude_inner_radial_strain", "phase_inner_radial_deg",
-    "amplitude_outer_radial_strain", "phase_outer_radial_deg", "amplitude_charge_C",
-    "phase_charge_deg", "amplitude_hold_force_N", "phase_hold_force_deg", "amplitude_current_A",
-    "phase_current_deg", "admittance_S", "distortion", "cycles", "converged"};
+static const char *const bode_columns[] = {HFDEA_BODE_COLUMN_NAMES};
 enum { N_BODE = sizeof bode_columns / sizeof bode_columns[0], BODE_METHOD_COLUMN = 1 };
 
 const char *const hfdea_fr_method_names[N_METHODS] = {"small-signal", "time-domain"};
@@ -198,7 +193,7 @@ static int small_signal_setup(fr_run *r) {
                                        NULL, NULL, NULL));
   double *J0 = malloc(sizeof(double) * (size_t)nnz), *J1 = malloc(sizeof(double) * (size_t)nnz);
   int rc = J0 && J1 ? HFDEA_OK
-                    : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__,
+                    : HFDEA_RECORD(HFDEA_ERR_MEMORY,
                                        "linearization (%ld entries)", (long)nnz);
   if (rc == HFDEA_OK)
     rc = hfdea_transient_linearize(r->lin, r->dc, r->y0, r->yp0, &colptr, &rowval, &nnz, J0, J1,
@@ -521,7 +516,7 @@ static int run_method(fr_run *r, int method) {
       if (p->rank == 0) rc = p->status; /* its trace is this process's */
       else {
         hfdea_error_clear();
-        rc = hfdea_error_push(p->status, __FILE__, __LINE__, __func__,
+        rc = HFDEA_RECORD(p->status,
                               "frequency %.9g Hz (rank %d): %s", r->freq[i], p->rank,
                               p->message);
       }

@@ -14,9 +14,9 @@
 
 #include "hfdea/status.h"
 #include "hfdea/study.h"
-#include "scenario/scenario_impl.h"
-#include "study/compare.h"
-#include "study/source.h"
+#include "scenario/scenario.h"
+#include "study_io/compare.h"
+#include "scenario/source.h"
 #include "study/study_impl.h"
 #include "study/sweep_impl.h"
 

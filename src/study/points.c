@@ -177,8 +177,7 @@ static int worker_receive(worker *wk, int n, hfdea_point_result *results, int *r
   if (r->size) {
     r->data = malloc(r->size);
     if (!r->data) {
-      *rc = hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__,
-                             "%zu bytes of a point's result", r->size);
+      *rc = HFDEA_RECORD(HFDEA_ERR_MEMORY, "%zu bytes of a point's result", r->size);
       r->size = 0;
       return -1;
     }
@@ -244,8 +243,7 @@ static int pool_serve(const hfdea_points_plan *p, worker *ws, int n_workers,
     if (m == 0) break;
     if (poll(pf, (nfds_t)m, -1) < 0) {
       if (errno == EINTR) continue;
-      rc = hfdea_error_push(HFDEA_ERR_IO, __FILE__, __LINE__, __func__,
-                            "waiting for the workers: %s", strerror(errno));
+      rc = HFDEA_RECORD(HFDEA_ERR_IO, "waiting for the workers: %s", strerror(errno));
       break;
     }
     for (int k = 0; k < m; k++) {

@@ -16,7 +16,7 @@
 
 #include "hfdea/scenario.h"
 #include "output/rundir.h"
-#include "scenario/scenario_impl.h"
+#include "scenario/scenario.h"
 #include "study/distribute.h"
 #include "study/study_impl.h"
 

@@ -116,12 +116,10 @@ static int draw_map(const hfdea_scenario *s, const hfdea_sweep_outcome *o,
   double *z = malloc(sizeof(double) * (size_t)n);
   unsigned char *marked = malloc((size_t)n);
   int rc = x && y && z && marked ? HFDEA_OK
-                                 : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__,
-                                                    __func__, "map plot");
+                                 : HFDEA_RECORD(HFDEA_ERR_MEMORY, "map plot");
   if (rc == HFDEA_OK && (nx * ny != n || axis_values(s, 0, ny, nx, x) < 0 ||
                          axis_values(s, 1, 1, ny, y) < 0))
-    rc = hfdea_error_push(HFDEA_ERR_INTERNAL, __FILE__, __LINE__, __func__,
-                          "the grid's values repeat (the scenario refuses that): no map");
+    rc = HFDEA_RECORD(HFDEA_ERR_INTERNAL, "the grid's values repeat (the scenario refuses that): no map");
   char xl[LABEL_LEN], yl[LABEL_LEN], zl[LABEL_LEN], title[2 * LABEL_LEN], sub[2 * LABEL_LEN];
   if (rc == HFDEA_OK) {
     const double sx = key_label(s, 0, xl, sizeof xl), sy = key_label(s, 1, yl, sizeof yl);

@@ -173,7 +173,7 @@ static int run_fresh(hfdea_sweep_ctx *c, int i, const char *name) {
   hfdea_rundir_free(&child);
   if (wrc == HFDEA_OK) wrc = frc;
   if (wrc != HFDEA_OK) return wrc; /* the folder is incomplete: no outcome */
-  if (rc != HFDEA_OK) return hfdea_error_push(rc, __FILE__, __LINE__, __func__, "%s", message);
+  if (rc != HFDEA_OK) return HFDEA_RECORD(rc, "%s", message);
   return HFDEA_OK;
 }
 
@@ -256,7 +256,7 @@ int hfdea_sweep_run_point(void *vctx, int i, void **data, size_t *size) {
   const int crc = collect(c, name, 0, data, size);
   if (crc != HFDEA_OK && rc == HFDEA_OK) return crc;
   if (crc != HFDEA_OK) hfdea_error_clear();
-  if (rc != HFDEA_OK) return hfdea_error_push(rc, __FILE__, __LINE__, __func__, "%s", message);
+  if (rc != HFDEA_OK) return HFDEA_RECORD(rc, "%s", message);
   return HFDEA_OK;
 }
 

@@ -234,8 +234,7 @@ static int finish(sweep_run *sw, hfdea_rundir *rd, const hfdea_point_result *res
   }
   hfdea_sweep_values_free(&t);
   if (rc == HFDEA_OK && with_rows == 0) /* not one level anywhere */
-    rc = hfdea_error_push(HFDEA_ERR_SOLVER, __FILE__, __LINE__, __func__,
-                          "no point of the sweep reached a level (point %d: %s)",
+    rc = HFDEA_RECORD(HFDEA_ERR_SOLVER, "no point of the sweep reached a level (point %d: %s)",
                           first_failed + 1, sw->out[first_failed].message[0]
                                                 ? sw->out[first_failed].message : "no levels");
   sw->wall_seconds = hfdea_wall_clock() - sw->start;
@@ -271,12 +270,12 @@ int hfdea_study_sweep(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *
   const hfdea_rundir_mode mode = opt->force ? HFDEA_RUNDIR_FORCE : HFDEA_RUNDIR_NEW;
   int rc = c->run && c->diag && res && sw.out
                ? hfdea_rundir_open(hfdea_rundir_dir(rd), mode, &info, 0, &c->view)
-               : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "sweep");
+               : HFDEA_RECORD(HFDEA_ERR_MEMORY, "sweep");
   if (rc == HFDEA_OK) rc = list_folders(rd, n);
   /* no rank runs a point before rank 0 has listed the folders */
   const int shared = hfdea_distribute_share_status(rc);
   if (rc == HFDEA_OK && shared != HFDEA_OK)
-    rc = hfdea_error_push(shared, __FILE__, __LINE__, __func__, "rank 0 could not list the "
+    rc = HFDEA_RECORD(shared, "rank 0 could not list the "
                           "point folders");
   if (rc == HFDEA_OK) {
     hfdea_console_line(con, "sweep: %d points, %s inner study, %d %s", n,

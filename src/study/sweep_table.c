@@ -110,7 +110,7 @@ int hfdea_sweep_values_build(const hfdea_scenario *s, const hfdea_sweep_outcome 
   hfdea_diagnostics *diag = hfdea_diagnostics_create();
   int rc = out->cols && out->v && run && diag
                ? HFDEA_OK
-               : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "points.csv");
+               : HFDEA_RECORD(HFDEA_ERR_MEMORY, "points.csv");
   out->n_points = n;
   for (int i = 0; i < n && rc == HFDEA_OK; i++) {
     rc = hfdea_sweep_point_scenario(s, i, run, diag);
@@ -149,7 +149,7 @@ int hfdea_sweep_write_points(const hfdea_scenario *s, hfdea_rundir *rd,
   const char **names = points_header(s, t, &width);
   double *row = names ? malloc(sizeof(double) * (size_t)width) : NULL;
   int rc = row ? HFDEA_OK
-               : hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "points.csv");
+               : HFDEA_RECORD(HFDEA_ERR_MEMORY, "points.csv");
   char tmp[HFDEA_PATH_LEN + 64];
   hfdea_csv *csv = NULL;
   if (rc == HFDEA_OK) rc = hfdea_rundir_begin(rd, HFDEA_FILE_POINTS, tmp, sizeof tmp);
@@ -189,8 +189,7 @@ int hfdea_sweep_write_levels(const hfdea_scenario *s, hfdea_rundir *rd,
   for (int i = 0; i < n && rc == HFDEA_OK; i++) {
     if (o[i].n_rows == 0) continue;
     if (o[i].n_columns != nc) { /* every point's steady.csv has the one layout */
-      rc = hfdea_error_push(HFDEA_ERR_INTERNAL, __FILE__, __LINE__, __func__,
-                            "point %d has %d steady columns, point %d has %d", i + 1,
+      rc = HFDEA_RECORD(HFDEA_ERR_INTERNAL, "point %d has %d steady columns, point %d has %d", i + 1,
                             o[i].n_columns, first + 1, nc);
       break;
     }

@@ -37,13 +37,13 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "core/clock.h"
 #include "hfdea/status.h"
 #include "json_check.h"
 #include "output/output.h"
 #include "rundir_check.h"
-#include "study/console.h"
+#include "study_io/console.h"
 #include "workdir.h"
 
 #define PYTHON3 "/usr/bin/python3" /* optional: a second JSON parser */

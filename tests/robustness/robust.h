@@ -16,7 +16,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "cli/spawn.h"
+#include "spawn.h"
 
 enum { ROBUST_PATH = 2100, ROBUST_MAX_ARGS = 32 };
 
@@ -42,6 +42,23 @@ static inline int robust_run_args(char **av, char *file, char *hfdea, const char
   return k;
 }
 
+/* The fixture every robustness test starts with.  argv after the work
+ * directory: the hfdea command, the source folder of the scenarios, the
+ * build folder; the test's own scratch folder BUILD/NAME is made.
+ *   hfdea, src, bin  out  the command, the scenarios' folder, the scratch folder
+ * Returns 0, or 2 (the test's usage exit) when arguments are missing. */
+static inline int robust_setup(int argc, char **argv, const char *name, char **hfdea,
+                               char **src, char **bin) {
+  static char work[2048];
+  if (argc < 4) return 2;
+  *hfdea = argv[1];
+  *src = argv[2];
+  snprintf(work, sizeof work, "%s/%s", argv[3], name);
+  mkdir(work, 0777);
+  *bin = work;
+  return 0;
+}
+
 /* Polling period while waiting for a child's output (s). */
 #define ROBUST_POLL_SECONDS 0.002
 
@@ -51,20 +68,7 @@ static inline void robust_sleep(double seconds) {
 }
 
 /* Start argv (NULL-terminated) with stdout and stderr to /dev/null; pid or -1. */
-static inline pid_t robust_start(char *const argv[]) {
-  fflush(NULL);
-  pid_t pid = fork();
-  if (pid == 0) {
-    int null = open("/dev/null", O_WRONLY);
-    if (null >= 0) {
-      dup2(null, 1);
-      dup2(null, 2);
-    }
-    execv(argv[0], argv);
-    _exit(127);
-  }
-  return pid;
-}
+static inline pid_t robust_start(char *const argv[]) { return spawn_start(argv, NULL, NULL, 0); }
 
 /* Status of a finished child: 1 if it is still running, else reap it and
  * return 0 with *status set. */

@@ -17,10 +17,10 @@
 
 #include "check.h"
 #include "check/check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "hfdea/status.h"
 #include "output/output.h"
-#include "study/compare.h"
+#include "study_io/compare.h"
 #include "workdir.h"
 
 #define EXACT 1e-15 /* the synthetic numbers are exact to round-off */

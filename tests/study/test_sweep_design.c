@@ -28,7 +28,7 @@
 
 #include "analytic/longtube.h"
 #include "check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "core/constants.h"
 #include "hfdea/status.h"
 #include "output/output.h"

@@ -1,0 +1,99 @@
+/* The scenario floor's interface to the floors above it (studies, the
+ * checker, the CLI); not public API.  The public half is hfdea/scenario.h;
+ * the loader's own tables and phases stay in scenario_impl.h and loader.h,
+ * which only src/scenario/ can include. */
+#ifndef HFDEA_SCENARIO_FLOOR_H
+#define HFDEA_SCENARIO_FLOOR_H
+
+#include <stdio.h>
+
+#include "hfdea/scenario.h"
+
+/* Largest number of protocol levels or sweep points a scenario may give. */
+enum { HFDEA_MAX_LEVELS = 100000 };
+
+/* ---- hfdea check's expectations (the loader parses them, src/check reads
+ * them; not in the public struct, which only points at them) ---------- */
+
+/* A trend expectation: the values must rise (or fall) strictly. */
+typedef enum hfdea_trend {
+  HFDEA_TREND_NONE = 0,   /* a value expectation                        */
+  HFDEA_TREND_INCREASING,
+  HFDEA_TREND_DECREASING
+} hfdea_trend;
+
+/* One expectation of `hfdea check`. */
+typedef struct hfdea_expect {
+  char quantity[HFDEA_KEY_LEN];  /* steady.<col> | history.<col> | sweep.<col> |
+                                    summary.<key>                               */
+  hfdea_trend trend;             /* NONE: compare `value`; else the trend        */
+  int has_at;
+  double at;                     /* SI: V for steady, s for history            */
+  char at_unit_dimension[16];    /* "voltage" | "time" | "" as written          */
+  double value;                  /* the expected value (trend NONE)             */
+  double rel_tol;                /* < 0 when not given                          */
+  double abs_tol;                /* < 0 when not given                          */
+  hfdea_source_loc loc;          /* of the list item, for messages             */
+} hfdea_expect;
+
+/* Number of expectations of s (0 without an expect: list). */
+int hfdea_scenario_expect_count(const hfdea_scenario *s);
+/* Expectation i (0 .. count - 1) of s. */
+const hfdea_expect *hfdea_scenario_expect(const hfdea_scenario *s, int i);
+
+/* Append one formatted message to `d` (may be NULL: dropped). */
+void hfdea_diag_addf(hfdea_diagnostics *d, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* Write docs/scenario-reference.md (the key table, the units, the rules) to
+ * `out` (reference.c).  Returns HFDEA_OK or HFDEA_ERR_IO. */
+int hfdea_scenario_write_reference(FILE *out);
+
+/* Write the resolved scenario as a JSON object, the next value of `j` (after
+ * a key or inside an array), in the writer's style (summary.json).
+ * HFDEA_ERR_IO if the stream failed. */
+struct hfdea_json;
+int hfdea_scenario_json(const hfdea_scenario *s, struct hfdea_json *j);
+
+/* ---- a sweep's table of points (points.csv; sweep_columns.c) ---------------- */
+
+/* The design quantities points.csv gives per point at its top level and at
+ * each sweep.report_at voltage, in this order (blocked force only with
+ * load.fixed_length: the only case where the study gives it). */
+typedef enum {
+  HFDEA_SWEEP_Q_AXIAL, HFDEA_SWEEP_Q_INNER, HFDEA_SWEEP_Q_OUTER, HFDEA_SWEEP_Q_BLOCKED,
+  HFDEA_SWEEP_Q_CAPACITANCE, HFDEA_SWEEP_Q_FIELD, HFDEA_SWEEP_Q_ENERGY, HFDEA_SWEEP_Q_COUNT
+} hfdea_sweep_quantity;
+
+/* What a result column of points.csv holds. */
+typedef enum {
+  HFDEA_SWEEP_COL_PULLIN_VOLTAGE, /* the located pull-in voltage (V)            */
+  HFDEA_SWEEP_COL_PULLIN_STRAIN,  /* a strain at the pull-in (quantity 0..2)    */
+  HFDEA_SWEEP_COL_TOP_VOLTAGE,    /* the highest level reached (V)              */
+  HFDEA_SWEEP_COL_LEVEL           /* a quantity at the top (level -1) or at
+                                     report_at[level]                          */
+} hfdea_sweep_column_kind;
+
+typedef struct hfdea_sweep_column {
+  char name[HFDEA_KEY_LEN];       /* e.g. axial_strain_at_2000V, capacitance_F_top */
+  hfdea_sweep_column_kind kind;
+  int level;                      /* LEVEL: -1 top, else the report_at index     */
+  hfdea_sweep_quantity quantity;  /* LEVEL, PULLIN_STRAIN                        */
+} hfdea_sweep_column;
+
+/* The default of sweep.map. */
+#define HFDEA_SWEEP_DEFAULT_MAP "pullin_voltage_V"
+/* Most result columns: the pull-in's 4, top voltage, and a block per level. */
+enum { HFDEA_SWEEP_MAX_COLUMNS = 5 + (HFDEA_MAX_REPORT_AT + 1) * HFDEA_SWEEP_Q_COUNT };
+
+/* The result columns of points.csv for scenario s (after `point`, the swept
+ * keys and `status`), in order.  Returns how many (<= max) were written. */
+int hfdea_sweep_columns(const hfdea_scenario *s, hfdea_sweep_column *cols, int max);
+
+/* Name of a design quantity as in points.csv ("energy_density_J_m3"). */
+const char *hfdea_sweep_quantity_name(hfdea_sweep_quantity q);
+
+#endif
