@@ -648,6 +648,16 @@ void hfdea_pl_field_colormap(void) {
   plscmap1l(1, (PLINT)(sizeof pos / sizeof pos[0]), pos, red, green, blue, NULL);
 }
 
+void hfdea_pl_shade_levels(double lo, double hi, PLFLT *levels) {
+  if (hi - lo <= 0.0) {
+    const double w = fabs(lo) > 0.0 ? PLOT_FLAT_SPAN * fabs(lo) : 1.0;
+    lo -= w;
+    hi += w;
+  }
+  for (int q = 0; q < PLOT_SHADE_LEVELS; q++)
+    levels[q] = lo + (hi - lo) * q / (PLOT_SHADE_LEVELS - 1);
+}
+
 void hfdea_pl_colorbar(const char *label, const PLFLT *levels) {
   const PLINT label_opts[] = {PL_COLORBAR_LABEL_RIGHT};
   const char *labels[] = {label};

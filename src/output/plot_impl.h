@@ -152,6 +152,10 @@ int hfdea_pl_check_size(int *w, int *h, int default_w, int default_h);
  * field and a sweep's map. */
 void hfdea_pl_field_colormap(void);
 
+/* PLOT_SHADE_LEVELS equal level edges from lo to hi (a flat range widened by
+ * PLOT_FLAT_SPAN), for a shading and its colour bar. */
+void hfdea_pl_shade_levels(double lo, double hi, PLFLT *levels);
+
 /* A colour bar right of the current viewport for PLOT_SHADE_LEVELS level
  * edges (displayed units), labelled `label`. */
 void hfdea_pl_colorbar(const char *label, const PLFLT *levels);

@@ -38,17 +38,17 @@ static int check_map(const hfdea_plot_map_spec *m, const char *png_path) {
 /* Cell edges of n grid values v (plotted coordinates: log10 on a log axis):
  * n + 1 values, half way between neighbours; a lone value gets a unit cell. */
 static void cell_edges(const double *v, int n, int log_axis, double *edge) {
-  double c[HFDEA_PLOT_MAX_SIDE];
-  for (int i = 0; i < n; i++) c[i] = log_axis ? log10(v[i]) : v[i];
+#define AT(i) (log_axis ? log10(v[i]) : v[i])
   if (n == 1) {
-    const double h = c[0] != 0.0 ? PLOT_FLAT_SPAN * fabs(c[0]) : 0.5;
-    edge[0] = c[0] - h;
-    edge[1] = c[0] + h;
+    const double c = AT(0), h = c != 0.0 ? PLOT_FLAT_SPAN * fabs(c) : 0.5;
+    edge[0] = c - h;
+    edge[1] = c + h;
     return;
   }
-  for (int i = 1; i < n; i++) edge[i] = 0.5 * (c[i - 1] + c[i]);
-  edge[0] = c[0] - (edge[1] - c[0]);
-  edge[n] = c[n - 1] + (c[n - 1] - edge[n - 1]);
+  for (int i = 1; i < n; i++) edge[i] = 0.5 * (AT(i - 1) + AT(i));
+  edge[0] = AT(0) - (edge[1] - AT(0));
+  edge[n] = AT(n - 1) + (AT(n - 1) - edge[n - 1]);
+#undef AT
 }
 
 /* The colour bar's levels over the finite values of z. */
@@ -57,13 +57,7 @@ static int value_range(const hfdea_plot_map_spec *m, PLFLT *levels) {
   for (int k = 0; k < m->nx * m->ny; k++)
     if (isfinite(m->z[k])) lo = fmin(lo, m->z[k]), hi = fmax(hi, m->z[k]);
   if (!(lo <= hi)) return 0;
-  if (hi - lo <= 0.0) {
-    const double w = fabs(lo) > 0.0 ? PLOT_FLAT_SPAN * fabs(lo) : 1.0;
-    lo -= w;
-    hi += w;
-  }
-  for (int q = 0; q < PLOT_SHADE_LEVELS; q++)
-    levels[q] = lo + (hi - lo) * q / (PLOT_SHADE_LEVELS - 1);
+  hfdea_pl_shade_levels(lo, hi, levels);
   return 1;
 }
 

@@ -276,14 +276,7 @@ static int check_section(const hfdea_plot_section_spec *sp, const char *png_path
 static void field_levels(const hfdea_plot_section_spec *sp, double vs, PLFLT *levels) {
   range rv = {0};
   for (int k = 0; k < sp->nodes_r * sp->nodes_z; k++) hfdea_pl_range_add(&rv, sp->value[k] * vs);
-  double lo = rv.lo, hi = rv.hi;
-  if (hi - lo <= 0.0) {
-    const double w = fabs(lo) > 0.0 ? PLOT_FLAT_SPAN * fabs(lo) : 1.0;
-    lo -= w;
-    hi += w;
-  }
-  for (int q = 0; q < PLOT_SHADE_LEVELS; q++)
-    levels[q] = lo + (hi - lo) * q / (PLOT_SHADE_LEVELS - 1);
+  hfdea_pl_shade_levels(rv.lo, rv.hi, levels);
 }
 
 /* Title and the legend lines above the whole-length panel (drawn in its
