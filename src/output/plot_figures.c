@@ -68,7 +68,7 @@ static void few_points_markers(hfdea_plot_series *series, int m, int n) {
 
 static int finish(int rc, const char *png_path, double *block) {
   free(block);
-  if (rc < 0) return hfdea_error_push(rc, __FILE__, __LINE__, "hfdea_plot", "%s", png_path);
+  if (rc < 0) return HFDEA_RECORD(rc, "%s", png_path);
   return rc;
 }
 

@@ -11,6 +11,7 @@
 #include "core/clock.h"
 #include "hfdea/status.h"
 #include "solver/klu_linsol.h"
+#include "solver/sundials_call.h"
 
 /* Convergence: max-norm of the (non-dimensional) residual, and the scaled
  * step below which Newton has stalled at round-off. */
@@ -89,36 +90,45 @@ static void kin_error_handler(int code, const char *module, const char *function
   (void)code; (void)module; (void)function; (void)msg; (void)user;
 }
 
+/* A KINSOL setup call, checked and named (sundials_call.h). */
+#define KIN_CALL(call) HFDEA_SUN_CALL(call, KIN_SUCCESS, KIN_MEM_FAIL)
+
+/* The SUNDIALS objects of s for model m, each call checked by name. */
+static int solver_setup(hfdea_static_solver *s, const hfdea_model *m) {
+  HFDEA_SUN_CALL(SUNContext_Create(NULL, &s->ctx), 0, -1); /* -1: its allocation failed */
+  HFDEA_SUN_NEW(s->x, N_VNew_Serial(m->n, s->ctx));
+  HFDEA_SUN_NEW(s->scale, N_VNew_Serial(m->n, s->ctx));
+  HFDEA_SUN_NEW(s->r, N_VNew_Serial(m->n, s->ctx));
+  HFDEA_SUN_NEW(s->dx, N_VNew_Serial(m->n, s->ctx));
+  HFDEA_SUN_NEW(s->J, SUNSparseMatrix(m->n, m->n, m->nnz, CSC_MAT, s->ctx));
+  /* hfdea's KLU solver (AMD + BTF) keeps the ordering and the pivots across
+   * KINSol calls: one analysis for all continuation levels. */
+  HFDEA_CALL(hfdea_klu_linsol_create(s->ctx, &s->LS));
+  HFDEA_SUN_NEW(s->kin, KINCreate(s->ctx));
+  KIN_CALL(KINInit(s->kin, kin_residual, s->x));
+  KIN_CALL(KINSetUserData(s->kin, s));
+  KIN_CALL(KINSetLinearSolver(s->kin, s->LS, s->J));
+  KIN_CALL(KINSetJacFn(s->kin, kin_jacobian));
+  KIN_CALL(KINSetMaxSetupCalls(s->kin, STATIC_MAX_SETUP_CALLS));
+  KIN_CALL(KINSetFuncNormTol(s->kin, STATIC_FNORM_TOL));
+  KIN_CALL(KINSetScaledStepTol(s->kin, STATIC_STEP_TOL));
+  KIN_CALL(KINSetNumMaxIters(s->kin, STATIC_MAX_NEWTON));
+  /* The line search, not a step cap, keeps Newton honest; KINSOL's default
+   * cap (1000 x |u0|) is too small when starting from the reference state. */
+  KIN_CALL(KINSetMaxNewtonStep(s->kin, STATIC_MAX_STEP));
+  KIN_CALL(KINSetErrHandlerFn(s->kin, kin_error_handler, NULL));
+  return HFDEA_OK;
+}
+
 int hfdea_static_solver_create(hfdea_model *m, hfdea_static_solver **out) {
   *out = NULL;
   hfdea_static_solver *s = calloc(1, sizeof *s);
   if (!s) HFDEA_ERROR(HFDEA_ERR_MEMORY, "static solver");
   s->model = m;
-  int ok = SUNContext_Create(NULL, &s->ctx) == 0;
-  if (ok) ok = (s->x = N_VNew_Serial(m->n, s->ctx)) != NULL;
-  if (ok) ok = (s->scale = N_VNew_Serial(m->n, s->ctx)) != NULL;
-  if (ok) ok = (s->r = N_VNew_Serial(m->n, s->ctx)) != NULL;
-  if (ok) ok = (s->dx = N_VNew_Serial(m->n, s->ctx)) != NULL;
-  if (ok) ok = (s->J = SUNSparseMatrix(m->n, m->n, m->nnz, CSC_MAT, s->ctx)) != NULL;
-  /* hfdea's KLU solver (AMD + BTF) keeps the ordering and the pivots across
-   * KINSol calls: one analysis for all continuation levels. */
-  if (ok) ok = hfdea_klu_linsol_create(s->ctx, &s->LS) == HFDEA_OK;
-  if (ok) ok = (s->kin = KINCreate(s->ctx)) != NULL;
-  if (ok) ok = KINInit(s->kin, kin_residual, s->x) == KIN_SUCCESS;
-  if (ok) ok = KINSetUserData(s->kin, s) == KIN_SUCCESS;
-  if (ok) ok = KINSetLinearSolver(s->kin, s->LS, s->J) == KIN_SUCCESS;
-  if (ok) ok = KINSetJacFn(s->kin, kin_jacobian) == KIN_SUCCESS;
-  if (ok) ok = KINSetMaxSetupCalls(s->kin, STATIC_MAX_SETUP_CALLS) == KIN_SUCCESS;
-  if (ok) ok = KINSetFuncNormTol(s->kin, STATIC_FNORM_TOL) == KIN_SUCCESS;
-  if (ok) ok = KINSetScaledStepTol(s->kin, STATIC_STEP_TOL) == KIN_SUCCESS;
-  if (ok) ok = KINSetNumMaxIters(s->kin, STATIC_MAX_NEWTON) == KIN_SUCCESS;
-  /* The line search, not a step cap, keeps Newton honest; KINSOL's default
-   * cap (1000 x |u0|) is too small when starting from the reference state. */
-  if (ok) ok = KINSetMaxNewtonStep(s->kin, STATIC_MAX_STEP) == KIN_SUCCESS;
-  if (ok) ok = KINSetErrHandlerFn(s->kin, kin_error_handler, NULL) == KIN_SUCCESS;
-  if (!ok) {
+  const int rc = solver_setup(s, m);
+  if (rc != HFDEA_OK) {
     hfdea_static_solver_free(&s);
-    HFDEA_ERROR(HFDEA_ERR_MEMORY, "setting up KINSOL/KLU for %lld unknowns", (long long)m->n);
+    return HFDEA_RECORD(rc, "setting up KINSOL/KLU for %lld unknowns", (long long)m->n);
   }
   double *sc = N_VGetArrayPointer(s->scale);
   for (hfdea_index i = 0; i < m->n; i++) sc[i] = 1.0 / m->unknown_scale[i];

@@ -20,6 +20,7 @@
 #include "core/clock.h"
 #include "hfdea/status.h"
 #include "solver/klu_linsol.h"
+#include "solver/sundials_call.h"
 
 /* Velocity tolerances: a displacement tolerance per this time (s).  The
  * hanging mass moves on the time scale of its oscillation (> ms), and its
@@ -52,6 +53,9 @@ enum { IDA_MAX_STEPS = 1000000 };
  * integration is seen long before IDA_MAX_STEPS: continuing a call that ran
  * out of steps is the same computation as one longer call. */
 enum { IDA_STEP_CHUNK = 10000 };
+
+/* An IDA setup call, checked and named (sundials_call.h). */
+#define IDA_CALL(call) HFDEA_SUN_CALL(call, IDA_SUCCESS, IDA_MEM_FAIL)
 /* A chunk of steps that advances less than this (s) has stalled: the fastest
  * motion the models resolve (the wall's own damped vibration) takes
  * microseconds, so an average step below 1e-13 s means the state is running
@@ -157,24 +161,22 @@ static int integrator_setup(hfdea_transient *tr) {
    * less fill than SUNDIALS' default COLAMD on this structurally symmetric
    * matrix), one analysis for the whole run, kept across the IDAReInit of
    * every jump. */
-  int ok = hfdea_tr_condensed_solver(tr, &tr->LS) == HFDEA_OK;
-  if (ok) ok = (tr->ida = IDACreate(tr->ctx)) != NULL;
-  if (ok) ok = IDAInit(tr->ida, hfdea_tr_residual, tr->t, tr->y, tr->yp) == IDA_SUCCESS;
-  if (ok) ok = IDASVtolerances(tr->ida, prm->rtol, tr->atol) == IDA_SUCCESS;
-  if (ok) ok = IDASetUserData(tr->ida, tr) == IDA_SUCCESS;
+  HFDEA_CALL(hfdea_tr_condensed_solver(tr, &tr->LS));
+  HFDEA_SUN_NEW(tr->ida, IDACreate(tr->ctx));
+  IDA_CALL(IDAInit(tr->ida, hfdea_tr_residual, tr->t, tr->y, tr->yp));
+  IDA_CALL(IDASVtolerances(tr->ida, prm->rtol, tr->atol));
+  IDA_CALL(IDASetUserData(tr->ida, tr));
   /* IDA reads id for its error test (IDASetSuppressAlg) and for IDACalcIC;
    * the integration runs with the test's mask, reinit_jump switches to the
    * full split for the initial condition */
-  if (ok) ok = IDASetId(tr->ida, tr->id_err) == IDA_SUCCESS;
-  if (ok) ok = IDASetSuppressAlg(tr->ida, SUNTRUE) == IDA_SUCCESS;
-  if (ok) ok = IDASetLinearSolver(tr->ida, tr->LS, tr->J) == IDA_SUCCESS;
-  if (ok) ok = IDASetJacFn(tr->ida, hfdea_tr_condensed_jacobian) == IDA_SUCCESS;
-  if (ok) ok = IDASetMaxNumSteps(tr->ida, IDA_STEP_CHUNK) == IDA_SUCCESS;
-  if (ok) ok = IDASetErrHandlerFn(tr->ida, ida_silent, NULL) == IDA_SUCCESS;
-  if (ok && prm->max_step > 0.0) ok = IDASetMaxStep(tr->ida, prm->max_step) == IDA_SUCCESS;
-  if (ok && prm->breakdown_field > 0.0)
-    ok = IDARootInit(tr->ida, 1, breakdown_root) == IDA_SUCCESS;
-  if (!ok) HFDEA_ERROR(HFDEA_ERR_MEMORY, "setting up IDA/KLU at t = %g s", tr->t);
+  IDA_CALL(IDASetId(tr->ida, tr->id_err));
+  IDA_CALL(IDASetSuppressAlg(tr->ida, SUNTRUE));
+  IDA_CALL(IDASetLinearSolver(tr->ida, tr->LS, tr->J));
+  IDA_CALL(IDASetJacFn(tr->ida, hfdea_tr_condensed_jacobian));
+  IDA_CALL(IDASetMaxNumSteps(tr->ida, IDA_STEP_CHUNK));
+  IDA_CALL(IDASetErrHandlerFn(tr->ida, ida_silent, NULL));
+  if (prm->max_step > 0.0) IDA_CALL(IDASetMaxStep(tr->ida, prm->max_step));
+  if (prm->breakdown_field > 0.0) IDA_CALL(IDARootInit(tr->ida, 1, breakdown_root));
   return HFDEA_OK;
 }
 
@@ -188,6 +190,18 @@ static void accumulate_counters(hfdea_transient *tr) {
   if (IDAGetNumNonlinSolvIters(tr->ida, &v) == IDA_SUCCESS) tr->base_nni += v;
   if (IDAGetNumNonlinSolvConvFails(tr->ida, &v) == IDA_SUCCESS) tr->base_ncf += v;
   if (IDAGetNumErrTestFails(tr->ida, &v) == IDA_SUCCESS) tr->base_netf += v;
+}
+
+/* The SUNDIALS context, the condensed pattern and the state vectors. */
+static int solver_vectors(hfdea_transient *tr, const double *x0) {
+  HFDEA_SUN_CALL(SUNContext_Create(NULL, &tr->ctx), 0, -1); /* -1: its allocation failed */
+  HFDEA_CALL(hfdea_tr_condensed_pattern(tr, x0));
+  HFDEA_SUN_NEW(tr->y, N_VNew_Serial(tr->N, tr->ctx));
+  HFDEA_SUN_NEW(tr->yp, N_VNew_Serial(tr->N, tr->ctx));
+  HFDEA_SUN_NEW(tr->atol, N_VNew_Serial(tr->N, tr->ctx));
+  HFDEA_SUN_NEW(tr->id, N_VNew_Serial(tr->N, tr->ctx));
+  HFDEA_SUN_NEW(tr->id_err, N_VNew_Serial(tr->N, tr->ctx));
+  return HFDEA_OK;
 }
 
 int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
@@ -213,22 +227,14 @@ int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
     tr->x_work = malloc(sizeof(double) * (size_t)tr->N);
     if (!tr->s_colptr || !tr->s_rowval || !tr->s_val || !tr->internal_val || !tr->r_static ||
         !tr->gA || !tr->x_work)
-      rc = hfdea_error_push(HFDEA_ERR_MEMORY, __FILE__, __LINE__, __func__, "work arrays");
+      rc = HFDEA_RECORD(HFDEA_ERR_MEMORY, "work arrays");
   }
-  int ok = rc == HFDEA_OK;
-  if (ok) ok = SUNContext_Create(NULL, &tr->ctx) == 0;
-  if (ok) ok = (rc = hfdea_tr_condensed_pattern(tr, x0)) == HFDEA_OK;
-  if (ok) ok = (tr->y = N_VNew_Serial(tr->N, tr->ctx)) != NULL;
-  if (ok) ok = (tr->yp = N_VNew_Serial(tr->N, tr->ctx)) != NULL;
-  if (ok) ok = (tr->atol = N_VNew_Serial(tr->N, tr->ctx)) != NULL;
-  if (ok) ok = (tr->id = N_VNew_Serial(tr->N, tr->ctx)) != NULL;
-  if (ok) ok = (tr->id_err = N_VNew_Serial(tr->N, tr->ctx)) != NULL;
-  if (ok) ok = initial_state(tr, x0) == HFDEA_OK;
-  if (ok) ok = integrator_setup(tr) == HFDEA_OK;
-  if (!ok) {
+  if (rc == HFDEA_OK) rc = solver_vectors(tr, x0);
+  if (rc == HFDEA_OK) rc = initial_state(tr, x0);
+  if (rc == HFDEA_OK) rc = integrator_setup(tr);
+  if (rc != HFDEA_OK) {
     hfdea_transient_free(&tr);
-    if (rc != HFDEA_OK) return rc;
-    HFDEA_ERROR(HFDEA_ERR_MEMORY, "setting up IDA/KLU");
+    return HFDEA_RECORD(rc, "setting up IDA/KLU at t = %g s", t0);
   }
   *out = tr;
   return HFDEA_OK;

@@ -179,15 +179,13 @@ int hfdea_transient_linearize(hfdea_transient *tr, double V, const double *y, co
     /* the iteration matrix is affine in cj: J0 at cj = 0, J1 from cj = 1 */
     const double *val = SUNSparseMatrix_Data(J);
     if (rc == HFDEA_OK && hfdea_tr_full_jacobian(tr->t, 0.0, Y, YP, R, J, tr, NULL, NULL, NULL) != 0)
-      rc = hfdea_error_push(HFDEA_ERR_PHYSICS, __FILE__, __LINE__, __func__,
-                            "the linearization state has an inverted element");
+      rc = HFDEA_RECORD(HFDEA_ERR_PHYSICS, "the linearization state has an inverted element");
     if (rc == HFDEA_OK) {
       if (J0) memcpy(J0, val, sizeof(double) * (size_t)P->nnz);
       if (J1) memcpy(J1, val, sizeof(double) * (size_t)P->nnz);
     }
     if (rc == HFDEA_OK && J1 && hfdea_tr_full_jacobian(tr->t, 1.0, Y, YP, R, J, tr, NULL, NULL, NULL) != 0)
-      rc = hfdea_error_push(HFDEA_ERR_PHYSICS, __FILE__, __LINE__, __func__,
-                            "the linearization state has an inverted element");
+      rc = HFDEA_RECORD(HFDEA_ERR_PHYSICS, "the linearization state has an inverted element");
     if (rc == HFDEA_OK && J1)
       for (hfdea_index k = 0; k < P->nnz; k++) J1[k] = val[k] - J1[k];
   }
@@ -202,8 +200,7 @@ int hfdea_transient_linearize(hfdea_transient *tr, double V, const double *y, co
     if (rc == HFDEA_OK)
       for (hfdea_index i = 0; i < tr->N; i++) dF_dV[i] = (dF_dV[i] - Fm[i]) / (2.0 * dV);
     if (rc != HFDEA_OK)
-      rc = hfdea_error_push(HFDEA_ERR_PHYSICS, __FILE__, __LINE__, __func__,
-                            "the residual failed near the linearization state");
+      rc = HFDEA_RECORD(HFDEA_ERR_PHYSICS, "the residual failed near the linearization state");
   }
   release_source(tr, &h);
   return rc;

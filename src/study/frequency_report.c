@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "core/clock.h"
+#include "core/search1d.h"
 #include "hfdea/status.h"
 #include "output/plot.h"
 #include "output/schema.h"
@@ -17,21 +18,18 @@
 
 /* ---- resonance and bandwidth -------------------------------------------- */
 
+/* The small-signal gain at f (search1d's callback, ctx: the run). */
+static int gain_at(void *ctx, double f, double *g) { return hfdea_fr_small_signal_gain(ctx, f, g); }
+
+/* ... and at f = exp(x). */
+static int gain_at_log(void *ctx, double x, double *g) {
+  return hfdea_fr_small_signal_gain(ctx, exp(x), g);
+}
+
 /* Bisection in log f on [lo, hi] for gain(f) = level, gain(lo) - level and
  * gain(hi) - level of opposite signs. */
 static int bisect_level(fr_run *r, double lo, double hi, double level, double *f) {
-  double g_lo = 0.0;
-  HFDEA_CALL(hfdea_fr_small_signal_gain(r, lo, &g_lo));
-  const int lo_above = g_lo > level;
-  for (int it = 0; it < REFINE_MAX_ITER && hi - lo > REFINE_REL_TOL * hi; it++) {
-    const double mid = sqrt(lo * hi);
-    double gm = 0.0;
-    HFDEA_CALL(hfdea_fr_small_signal_gain(r, mid, &gm));
-    if ((gm > level) == lo_above) lo = mid;
-    else hi = mid;
-  }
-  *f = sqrt(lo * hi);
-  return HFDEA_OK;
+  return hfdea_bisect_geometric(gain_at, r, lo, hi, level, REFINE_REL_TOL, REFINE_MAX_ITER, f);
 }
 
 /* First grid index i > 0 where g crosses `level` downward, from above, at or
@@ -72,26 +70,9 @@ int hfdea_fr_features(fr_run *r, int method, fr_features *ft) {
     double lo = log(r->freq[imax - 1]), hi = log(r->freq[imax + 1]);
     if (ss) {
       /* golden section on log f: the bracket holds the grid maximum */
-      const double gr = 0.5 * (sqrt(5.0) - 1.0);
-      double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo), g1 = 0.0, g2 = 0.0;
-      rc = hfdea_fr_small_signal_gain(r, exp(x1), &g1);
-      if (rc == HFDEA_OK) rc = hfdea_fr_small_signal_gain(r, exp(x2), &g2);
-      for (int it = 0; it < REFINE_MAX_ITER && rc == HFDEA_OK && hi - lo > REFINE_REL_TOL; it++) {
-        if (g1 > g2) {
-          hi = x2;
-          x2 = x1;
-          g2 = g1;
-          x1 = hi - gr * (hi - lo);
-          rc = hfdea_fr_small_signal_gain(r, exp(x1), &g1);
-        } else {
-          lo = x1;
-          x1 = x2;
-          g1 = g2;
-          x2 = lo + gr * (hi - lo);
-          rc = hfdea_fr_small_signal_gain(r, exp(x2), &g2);
-        }
-      }
-      ft->f_peak = exp(0.5 * (lo + hi));
+      double x_peak = 0.5 * (lo + hi);
+      rc = hfdea_golden_max(gain_at_log, r, lo, hi, REFINE_REL_TOL, REFINE_MAX_ITER, &x_peak);
+      ft->f_peak = exp(x_peak);
       double complex o1[N_OUT];
       if (rc == HFDEA_OK) rc = hfdea_fr_small_signal_at(r, HFDEA_TWO_PI * ft->f_peak, o1, NULL);
       if (rc == HFDEA_OK) {

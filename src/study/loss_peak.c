@@ -7,6 +7,7 @@
 #include <stdlib.h>
 
 #include "core/constants.h"
+#include "core/search1d.h"
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
 #include "output/output.h"
@@ -46,30 +47,23 @@ static int lag_at(hfdea_phasor_fn phasor, void *ctx, double x, double forcing, d
   return HFDEA_OK;
 }
 
+/* The lag at ln f = x near a given one (search1d's callback). */
+typedef struct lag_ctx {
+  hfdea_phasor_fn phasor;
+  void *ctx;
+  double forcing, near;
+} lag_ctx;
+
+static int lag_of(void *ctx, double x, double *lag) {
+  const lag_ctx *c = ctx;
+  return lag_at(c->phasor, c->ctx, x, c->forcing, c->near, lag);
+}
+
 /* Golden section for the maximum of the lag on [lo, hi] (ln f). */
 static int golden(hfdea_phasor_fn phasor, void *ctx, double lo, double hi, double forcing,
                   double near, double *x_best) {
-  const double gr = 0.5 * (sqrt(5.0) - 1.0);
-  double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo), g1 = 0.0, g2 = 0.0;
-  HFDEA_CALL(lag_at(phasor, ctx, x1, forcing, near, &g1));
-  HFDEA_CALL(lag_at(phasor, ctx, x2, forcing, near, &g2));
-  for (int it = 0; it < LOSS_REFINE_MAX_ITER && hi - lo > LOSS_REFINE_TOL; it++) {
-    if (g1 > g2) {
-      hi = x2;
-      x2 = x1;
-      g2 = g1;
-      x1 = hi - gr * (hi - lo);
-      HFDEA_CALL(lag_at(phasor, ctx, x1, forcing, near, &g1));
-    } else {
-      lo = x1;
-      x1 = x2;
-      g1 = g2;
-      x2 = lo + gr * (hi - lo);
-      HFDEA_CALL(lag_at(phasor, ctx, x2, forcing, near, &g2));
-    }
-  }
-  *x_best = 0.5 * (lo + hi);
-  return HFDEA_OK;
+  lag_ctx c = {phasor, ctx, forcing, near};
+  return hfdea_golden_max(lag_of, &c, lo, hi, LOSS_REFINE_TOL, LOSS_REFINE_MAX_ITER, x_best);
 }
 
 /* Vertex of the parabola through (x_k, y_k), k = 0, 1, 2: abscissa and value. */
