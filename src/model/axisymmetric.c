@@ -587,28 +587,14 @@ static int axi_build_dynamics(axi_model *am) {
   am->int_row = malloc(sizeof(hfdea_index) * (size_t)am->n_int_pairs);
   am->int_col = malloc(sizeof(hfdea_index) * (size_t)am->n_int_pairs);
   if (!am->int_row || !am->int_col) HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal pattern");
+  hfdea_index udof[AXI_NU], a0[HFDEA_GAUSS_2D * HFDEA_MAX_BRANCHES];
   for (int e = 0; e < mesh->n_elements; e++) {
-    hfdea_index *row = am->int_row + per * e, *col = am->int_col + per * e, p = 0;
-    for (int i = 0; i < AXI_NU; i++)
-      for (int j = 0; j < AXI_NU; j++, p++) {
-        row[p] = am->ldof[e][axi_udof(i)];
-        col[p] = am->ldof[e][axi_udof(j)];
-      }
+    for (int i = 0; i < AXI_NU; i++) udof[i] = am->ldof[e][axi_udof(i)];
+    int q = 0;
     for (int g = 0; g < HFDEA_GAUSS_2D; g++)
-      for (int k = 0; k < am->n_branches; k++) {
-        const hfdea_index a0 = n + axi_aidx(am, e, g, k, 0);
-        for (int i = 0; i < AXI_NU; i++)
-          for (int m = 0; m < HFDEA_SYM4_N; m++, p++) {
-            row[p] = am->ldof[e][axi_udof(i)];
-            col[p] = a0 + m;
-          }
-        for (int m = 0; m < HFDEA_SYM4_N; m++)
-          for (int i = 0; i < AXI_NU; i++, p++) {
-            row[p] = a0 + m;
-            col[p] = am->ldof[e][axi_udof(i)];
-          }
-        for (int m = 0; m < HFDEA_SYM4_N; m++, p++) row[p] = col[p] = a0 + m;
-      }
+      for (int k = 0; k < am->n_branches; k++) a0[q++] = n + axi_aidx(am, e, g, k, 0);
+    hfdea_model_internal_pairs(udof, AXI_NU, a0, q, am->int_row + per * e,
+                               am->int_col + per * e);
   }
   return HFDEA_OK;
 }

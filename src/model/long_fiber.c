@@ -473,28 +473,14 @@ static int lf_build_dynamics(lf_model *lm) {
   lm->int_row = malloc(sizeof(hfdea_index) * (size_t)lm->n_int_pairs);
   lm->int_col = malloc(sizeof(hfdea_index) * (size_t)lm->n_int_pairs);
   if (!lm->int_row || !lm->int_col) HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal pattern");
+  hfdea_index udof[LF_NU], a0[HFDEA_GAUSS_1D * HFDEA_MAX_BRANCHES];
   for (int e = 0; e < lm->nr; e++) {
-    hfdea_index *row = lm->int_row + per * e, *col = lm->int_col + per * e, p = 0;
-    for (int i = 0; i < LF_NU; i++)
-      for (int j = 0; j < LF_NU; j++, p++) {
-        row[p] = lm->ldof[e][lf_udof(i)];
-        col[p] = lm->ldof[e][lf_udof(j)];
-      }
+    for (int i = 0; i < LF_NU; i++) udof[i] = lm->ldof[e][lf_udof(i)];
+    int q = 0;
     for (int g = 0; g < HFDEA_GAUSS_1D; g++)
-      for (int k = 0; k < lm->n_branches; k++) {
-        const hfdea_index a0 = n + lf_aidx(lm, e, g, k, 0);
-        for (int i = 0; i < LF_NU; i++)
-          for (int mm = 0; mm < HFDEA_SYM4_N; mm++, p++) {
-            row[p] = lm->ldof[e][lf_udof(i)];
-            col[p] = a0 + mm;
-          }
-        for (int mm = 0; mm < HFDEA_SYM4_N; mm++)
-          for (int i = 0; i < LF_NU; i++, p++) {
-            row[p] = a0 + mm;
-            col[p] = lm->ldof[e][lf_udof(i)];
-          }
-        for (int mm = 0; mm < HFDEA_SYM4_N; mm++, p++) row[p] = col[p] = a0 + mm;
-      }
+      for (int k = 0; k < lm->n_branches; k++) a0[q++] = n + lf_aidx(lm, e, g, k, 0);
+    hfdea_model_internal_pairs(udof, LF_NU, a0, q, lm->int_row + per * e,
+                               lm->int_col + per * e);
   }
   return HFDEA_OK;
 }
