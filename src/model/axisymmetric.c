@@ -310,13 +310,14 @@ static int row_slots(const hfdea_csc_pattern *P, hfdea_index row, hfdea_index **
   return HFDEA_OK;
 }
 
-static int axi_build(axi_model *am, const hfdea_scenario *s) {
+/* Number the dofs node by node: w and V_e tied, fixed dofs marked, the
+ * electrode coverage of the outer surface from the scenario. */
+static int axi_number_dofs(axi_model *am, const hfdea_scenario *s) {
   hfdea_mesh *mesh = am->mesh;
   const int top_row = mesh->nodes_z - 1;
   const double c0 = s->electrodes.outer_coverage[0] * am->L0;
   const double c1 = s->electrodes.outer_coverage[1] * am->L0;
   const double ctol = COVERAGE_TOL * am->L0;
-  /* number the dofs node by node */
   am->node_dof = malloc(sizeof(*am->node_dof) * (size_t)mesh->n_nodes);
   if (!am->node_dof) HFDEA_ERROR(HFDEA_ERR_MEMORY, "dof map");
   hfdea_index n = 0;
@@ -345,6 +346,12 @@ static int axi_build(axi_model *am, const hfdea_scenario *s) {
       if (am->node_dof[nd][f] == TIE_W) am->node_dof[nd][f] = am->base.w_index;
       if (am->node_dof[nd][f] == TIE_VE) am->node_dof[nd][f] = am->base.ve_index;
     }
+  return HFDEA_OK;
+}
+
+/* Element dof lists, Gauss data and (sealed core) the edges along R = A. */
+static int axi_element_data(axi_model *am) {
+  hfdea_mesh *mesh = am->mesh;
   /* element dof lists and Gauss data */
   am->ldof = malloc(sizeof(*am->ldof) * (size_t)mesh->n_elements);
   am->qp = malloc(sizeof(*am->qp) * (size_t)mesh->n_elements);
@@ -380,7 +387,13 @@ static int axi_build(axi_model *am, const hfdea_scenario *s) {
       am->edof[k][6] = am->p_index;
     }
   }
-  /* pattern */
+  return HFDEA_OK;
+}
+
+/* The Jacobian pattern, the element-to-slot maps and the unknowns' scales. */
+static int axi_pattern(axi_model *am) {
+  hfdea_mesh *mesh = am->mesh;
+  const hfdea_index n = am->base.n;
   hfdea_pair_list pairs;
   hfdea_pair_list_init(&pairs, n);
   int rc = hfdea_pair_list_reserve(
@@ -431,6 +444,12 @@ static int axi_build(axi_model *am, const hfdea_scenario *s) {
   for (int nd = 0; nd < mesh->n_nodes; nd++)
     if (am->node_dof[nd][2] >= 0) am->base.is_potential[am->node_dof[nd][2]] = 1;
   return HFDEA_OK;
+}
+
+static int axi_build(axi_model *am, const hfdea_scenario *s) {
+  HFDEA_CALL(axi_number_dofs(am, s));
+  HFDEA_CALL(axi_element_data(am));
+  return axi_pattern(am);
 }
 
 int hfdea_model_axisymmetric_create(const hfdea_scenario *s, hfdea_model **out) {
