@@ -310,13 +310,14 @@ static int row_slots(const hfdea_csc_pattern *P, hfdea_index row, hfdea_index **
   return HFDEA_OK;
 }
 
-static int axi_build(axi_model *am, const hfdea_scenario *s) {
+/* Number the dofs node by node: w and V_e tied, fixed dofs marked, the
+ * electrode coverage of the outer surface from the scenario. */
+static int axi_number_dofs(axi_model *am, const hfdea_scenario *s) {
   hfdea_mesh *mesh = am->mesh;
   const int top_row = mesh->nodes_z - 1;
   const double c0 = s->electrodes.outer_coverage[0] * am->L0;
   const double c1 = s->electrodes.outer_coverage[1] * am->L0;
   const double ctol = COVERAGE_TOL * am->L0;
-  /* number the dofs node by node */
   am->node_dof = malloc(sizeof(*am->node_dof) * (size_t)mesh->n_nodes);
   if (!am->node_dof) HFDEA_ERROR(HFDEA_ERR_MEMORY, "dof map");
   hfdea_index n = 0;
@@ -345,6 +346,12 @@ static int axi_build(axi_model *am, const hfdea_scenario *s) {
       if (am->node_dof[nd][f] == TIE_W) am->node_dof[nd][f] = am->base.w_index;
       if (am->node_dof[nd][f] == TIE_VE) am->node_dof[nd][f] = am->base.ve_index;
     }
+  return HFDEA_OK;
+}
+
+/* Element dof lists, Gauss data and (sealed core) the edges along R = A. */
+static int axi_element_data(axi_model *am) {
+  hfdea_mesh *mesh = am->mesh;
   /* element dof lists and Gauss data */
   am->ldof = malloc(sizeof(*am->ldof) * (size_t)mesh->n_elements);
   am->qp = malloc(sizeof(*am->qp) * (size_t)mesh->n_elements);
@@ -380,7 +387,13 @@ static int axi_build(axi_model *am, const hfdea_scenario *s) {
       am->edof[k][6] = am->p_index;
     }
   }
-  /* pattern */
+  return HFDEA_OK;
+}
+
+/* The Jacobian pattern, the element-to-slot maps and the unknowns' scales. */
+static int axi_pattern(axi_model *am) {
+  hfdea_mesh *mesh = am->mesh;
+  const hfdea_index n = am->base.n;
   hfdea_pair_list pairs;
   hfdea_pair_list_init(&pairs, n);
   int rc = hfdea_pair_list_reserve(
@@ -431,6 +444,12 @@ static int axi_build(axi_model *am, const hfdea_scenario *s) {
   for (int nd = 0; nd < mesh->n_nodes; nd++)
     if (am->node_dof[nd][2] >= 0) am->base.is_potential[am->node_dof[nd][2]] = 1;
   return HFDEA_OK;
+}
+
+static int axi_build(axi_model *am, const hfdea_scenario *s) {
+  HFDEA_CALL(axi_number_dofs(am, s));
+  HFDEA_CALL(axi_element_data(am));
+  return axi_pattern(am);
 }
 
 int hfdea_model_axisymmetric_create(const hfdea_scenario *s, hfdea_model **out) {
@@ -587,28 +606,14 @@ static int axi_build_dynamics(axi_model *am) {
   am->int_row = malloc(sizeof(hfdea_index) * (size_t)am->n_int_pairs);
   am->int_col = malloc(sizeof(hfdea_index) * (size_t)am->n_int_pairs);
   if (!am->int_row || !am->int_col) HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal pattern");
+  hfdea_index udof[AXI_NU], a0[HFDEA_GAUSS_2D * HFDEA_MAX_BRANCHES];
   for (int e = 0; e < mesh->n_elements; e++) {
-    hfdea_index *row = am->int_row + per * e, *col = am->int_col + per * e, p = 0;
-    for (int i = 0; i < AXI_NU; i++)
-      for (int j = 0; j < AXI_NU; j++, p++) {
-        row[p] = am->ldof[e][axi_udof(i)];
-        col[p] = am->ldof[e][axi_udof(j)];
-      }
+    for (int i = 0; i < AXI_NU; i++) udof[i] = am->ldof[e][axi_udof(i)];
+    int q = 0;
     for (int g = 0; g < HFDEA_GAUSS_2D; g++)
-      for (int k = 0; k < am->n_branches; k++) {
-        const hfdea_index a0 = n + axi_aidx(am, e, g, k, 0);
-        for (int i = 0; i < AXI_NU; i++)
-          for (int m = 0; m < HFDEA_SYM4_N; m++, p++) {
-            row[p] = am->ldof[e][axi_udof(i)];
-            col[p] = a0 + m;
-          }
-        for (int m = 0; m < HFDEA_SYM4_N; m++)
-          for (int i = 0; i < AXI_NU; i++, p++) {
-            row[p] = a0 + m;
-            col[p] = am->ldof[e][axi_udof(i)];
-          }
-        for (int m = 0; m < HFDEA_SYM4_N; m++, p++) row[p] = col[p] = a0 + m;
-      }
+      for (int k = 0; k < am->n_branches; k++) a0[q++] = n + axi_aidx(am, e, g, k, 0);
+    hfdea_model_internal_pairs(udof, AXI_NU, a0, q, am->int_row + per * e,
+                               am->int_col + per * e);
   }
   return HFDEA_OK;
 }
