@@ -180,6 +180,22 @@ int hfdea_wall_element(const hfdea_point_params *prm, const hfdea_wall_qp qp[HFD
   return HFDEA_OK;
 }
 
+int hfdea_wall_element_potential(const hfdea_point_params *prm,
+                                 const hfdea_wall_qp qp[HFDEA_GAUSS_2D],
+                                 const double ue[WALL_NLOC], double re_phi[9]) {
+  memset(re_phi, 0, sizeof(double) * 9);
+  for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
+    const hfdea_wall_qp *q = &qp[g];
+    double x[HFDEA_PT_NVAR], dE[2];
+    hfdea_wall_point_state(q, ue, x, NULL);
+    int rc = hfdea_point_electric(prm, x, dE);
+    if (rc != HFDEA_OK) return rc;
+    /* static_point's potential rows, term for term */
+    for (int k = 0; k < 9; k++) re_phi[k] -= q->weight * (dE[0] * q->dNdR[k] + dE[1] * q->dNdZ[k]);
+  }
+  return HFDEA_OK;
+}
+
 /* Ke (full, row-major) += w Bᵀ H B over the displacement dofs for a point
  * matrix H of which only the F block counts (not symmetric), through H B. */
 static void add_btb_displacement(double w, const hfdea_wall_qp *q,

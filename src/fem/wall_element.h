@@ -49,6 +49,17 @@ int hfdea_wall_element(const hfdea_point_params *prm, const hfdea_wall_qp qp[HFD
                        double body_force, const double ue[WALL_NLOC], double re[WALL_NLOC],
                        double *Ke);
 
+/* The potential rows of the element residual alone (the charge of a state
+ * needs no more), the same bits as hfdea_wall_element's re[WALL_PHI + k].
+ *   prm     in   material
+ *   qp      in   the element's Gauss-point data
+ *   ue      in   element dofs
+ *   re_phi  out  the 9 potential rows, overwritten
+ * Returns HFDEA_OK or HFDEA_RECOVERABLE_INVERTED (> 0). */
+int hfdea_wall_element_potential(const hfdea_point_params *prm,
+                                 const hfdea_wall_qp qp[HFDEA_GAUSS_2D],
+                                 const double ue[WALL_NLOC], double re_phi[9]);
+
 /* The wall's damping (model.h: bulk_damping_time, wall_damping_time). */
 typedef struct hfdea_wall_damping {
   double tau_b;  /* s, bulk viscosity η_bulk / κ (0: none)        */

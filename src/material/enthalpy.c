@@ -232,6 +232,22 @@ int hfdea_point_enthalpy(const hfdea_point_params *prm, const double x[HFDEA_PT_
   return HFDEA_OK;
 }
 
+int hfdea_point_electric(const hfdea_point_params *prm, const double x[HFDEA_PT_NVAR],
+                         double dE[2]) {
+  const double a = x[A_], b = x[B_], c = x[C_], d = x[D_], t = x[T_];
+  const double er = x[ER_], ez = x[EZ_];
+  const double j2 = a * d - b * c;
+  if (!(t > 0.0) || !(j2 > 0.0)) return HFDEA_RECOVERABLE_INVERTED;
+  /* hfdea_point_enthalpy's dq, f_q and dpsi for i = ER_, EZ_, where dt, dj2,
+   * dJ and dWiso vanish: the vanishing terms add zeros, which changes no bit */
+  const double k1 = d * er - c * ez, k2 = -b * er + a * ez;
+  const double dq_r = 2.0 * (k1 * d + k2 * -b), dq_z = 2.0 * (k1 * -c + k2 * a);
+  const double f_q = t / j2, half_eps = 0.5 * prm->permittivity;
+  dE[0] = 0.0 - half_eps * (f_q * dq_r);
+  dE[1] = 0.0 - half_eps * (f_q * dq_z);
+  return HFDEA_OK;
+}
+
 void hfdea_point_jdot(const double x[HFDEA_PT_NVAR], const double xdot[HFDEA_PT_NVAR],
                       double *Jdot, double dJ[HFDEA_PT_NVAR], double dJdot[HFDEA_PT_NVAR]) {
   const double a = x[A_], b = x[B_], c = x[C_], d = x[D_], t = x[T_];

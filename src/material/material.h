@@ -146,6 +146,18 @@ typedef struct hfdea_point_eval {
 int hfdea_point_enthalpy(const hfdea_point_params *prm, const double x[HFDEA_PT_NVAR], double p,
                          int want_hessian, hfdea_point_eval *out);
 
+/* The electric part of the gradient alone, ∂Ψ/∂E0_R and ∂Ψ/∂E0_Z (minus
+ * the nominal electric displacement): what the charge of a state needs.
+ * The same operations as hfdea_point_enthalpy's, so the same bits as its
+ * dpsi[HFDEA_PT_ER], dpsi[HFDEA_PT_EZ] (the isochoric and volumetric parts
+ * do not depend on E0), at a fraction of its cost.
+ *   prm   in   material (its permittivity)
+ *   x     in   the 7 variables
+ *   dE    out  ∂Ψ/∂E0_R, ∂Ψ/∂E0_Z
+ * Returns HFDEA_OK or HFDEA_RECOVERABLE_INVERTED (J <= 0 or F_θθ <= 0). */
+int hfdea_point_electric(const hfdea_point_params *prm, const double x[HFDEA_PT_NVAR],
+                         double dE[2]);
+
 /* Pressures of the incompressible long tube stretched by lambda_z, bore
  * radius A now a, outer B, bore potential phi_in (logarithmic in r): at
  * each of the n reference radii R (ascending, A <= R <= B) the p for which

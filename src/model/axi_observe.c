@@ -5,7 +5,8 @@
  * A transient evaluates them at every history row, and its current needs
  * two more charges (a central difference along the velocity), so this is
  * built for repetition: each quantity reads only the elements it needs (the
- * charge the inner electrode's column, the reactions the end rows), sums
+ * charge the inner electrode's column, and there only the potential rows,
+ * hfdea_wall_element_potential; the reactions the end rows), sums
  * into scalars in the same order a full assembly would (the values are the
  * same to the last bit), and the field scan uses shape data at the nodes of
  * the boundary elements precomputed once (hfdea_axi_observe_setup) instead
@@ -143,6 +144,14 @@ typedef struct free_rows {
   double ve, w, clamp, G;
 } free_rows;
 
+/* Does element e hold a dof whose reaction is observed (w, the top clamp)? */
+static int holds_reaction(const axi_model *am, int e) {
+  const hfdea_index *ld = am->ldof[e];
+  for (int i = 0; i < WALL_NLOC; i++)
+    if (ld[i] == am->base.w_index || ld[i] == DOF_FIXED_TOP) return 1;
+  return 0;
+}
+
 static int observed_rows(axi_model *am, const double *x, int inner_only, free_rows *f) {
   const hfdea_mesh *mesh = am->mesh;
   const hfdea_index w = am->base.w_index, ve = am->base.ve_index;
@@ -152,6 +161,15 @@ static int observed_rows(axi_model *am, const double *x, int inner_only, free_ro
     if (er != 0 && (inner_only || (ez != 0 && ez != mesh->nz - 1))) continue;
     const hfdea_index *ld = am->ldof[e];
     gather(ld, WALL_NLOC, x, am->ue);
+    if (inner_only || !holds_reaction(am, e)) {
+      /* only V_e is read here: the potential rows alone (the same bits) */
+      double re_phi[9];
+      int rc = hfdea_wall_element_potential(&am->prm, am->qp[e], am->ue, re_phi);
+      if (rc != HFDEA_OK) return rc;
+      for (int k = 0; k < 9; k++)
+        if (ld[WALL_PHI + k] == ve) f->ve += re_phi[k];
+      continue;
+    }
     int rc = hfdea_wall_element(&am->prm, am->qp[e], am->body_force, am->ue, am->re, NULL);
     if (rc != HFDEA_OK) return rc;
     for (int i = 0; i < WALL_NLOC; i++) {

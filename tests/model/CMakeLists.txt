@@ -4,3 +4,4 @@ hfdea_add_test(model_tube_start SOURCES test_tube_start.c LABELS model verificat
 hfdea_add_test(model_patch SOURCES test_patch.c LABELS model verification)
 hfdea_add_test(model_sealed_core SOURCES test_sealed.c LABELS model verification)
 hfdea_add_test(model_blocked_force SOURCES test_blocked_force.c LABELS model verification)
+hfdea_add_test(model_potential_rows SOURCES test_potential_rows.c LABELS model verification)
