@@ -106,7 +106,7 @@ static int setup_layout(hfdea_transient *tr) {
   tr->na = tr->dyn.n_internal;
   tr->nq = tr->prm.series_resistance > 0.0 ? 1 : 0;
   tr->N = n + tr->nv + tr->na + tr->nq;
-  tr->Nz = n + tr->na + tr->nq;
+  tr->Nz = n + tr->nq; /* the velocities and the internal variables eliminated */
   tr->q_index = tr->nq ? n + tr->nv + tr->na : -1;
   /* charge of one unit of q̂ is 2π ε V_ref H = 2π μ0 H³ / V_ref */
   const double H = m->length_scale;
@@ -195,8 +195,13 @@ static void accumulate_counters(hfdea_transient *tr) {
 /* The SUNDIALS context, the condensed pattern and the state vectors. */
 static int solver_vectors(hfdea_transient *tr, const double *x0) {
   HFDEA_SUN_CALL(SUNContext_Create(NULL, &tr->ctx), 0, -1); /* -1: its allocation failed */
+  HFDEA_CALL(hfdea_tr_internal_setup(tr));
   HFDEA_CALL(hfdea_tr_condensed_pattern(tr, x0));
   HFDEA_SUN_NEW(tr->y, N_VNew_Serial(tr->N, tr->ctx));
+  /* IDA clones its vectors from y: with the fused operations its linear
+   * combinations (the predictor, IDAGetSolution's interpolation at every
+   * history row) are one pass over the state instead of one per term */
+  HFDEA_SUN_CALL(N_VEnableFusedOps_Serial(tr->y, SUNTRUE), 0, -1);
   HFDEA_SUN_NEW(tr->yp, N_VNew_Serial(tr->N, tr->ctx));
   HFDEA_SUN_NEW(tr->atol, N_VNew_Serial(tr->N, tr->ctx));
   HFDEA_SUN_NEW(tr->id, N_VNew_Serial(tr->N, tr->ctx));
@@ -484,6 +489,7 @@ void hfdea_transient_free(hfdea_transient **ptr) {
   if (tr->ctx) SUNContext_Free(&tr->ctx);
   hfdea_tr_slot_map_release(&tr->full);
   hfdea_tr_slot_map_release(&tr->cond);
+  hfdea_tr_internal_release(tr);
   free(tr->moving_mass_row);
   free(tr->moving_mass_col);
   free(tr->moving_mass_val);

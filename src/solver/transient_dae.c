@@ -7,12 +7,14 @@
  *   δv_k = cj δx_i - b_i,
  * and the momentum row of dof i becomes a row in δx alone, with the mass
  * and the drag folded in as cj (cj M + C), the effective stiffness of an
- * implicit structural step.  The condensed matrix on z = [x | A | q] has the
- * static Jacobian's pattern (plus the internal variables), about a third
- * fewer unknowns and a factor with less than half the fill of G's, whose
+ * implicit structural step.  The Maxwell branches' internal variables A are
+ * eliminated too, block by block (transient_internal.c).  The condensed
+ * matrix on z = [x | q] has the static Jacobian's pattern: the size of the
+ * elastic problem's, a factor with less than half the fill of G's, whose
  * AMD ordering cannot see that the velocity unknowns are free to eliminate.
  * The condensed system is the same linear system as G δ = b (the right-hand
- * side carries the eliminated rows: c_i = b_{n+k} + Σ_l (cj M + C)_kl b_l),
+ * side carries the eliminated rows: c_i = b_{n+k} + Σ_l (cj M + C)_kl b_l,
+ * and the internal rows' -K_xA D⁻¹ b_A),
  * so Newton's iterates are those of a solve with G to round-off.
  *
  * The full matrix G is still built, on first use, for the small-signal
@@ -129,7 +131,8 @@ static void add_common(const hfdea_transient *tr, const hfdea_slot_map *s, doubl
     val[s->static_slot[k]] += tr->s_val[k];
   for (hfdea_index k = 0; k < tr->dyn.n_internal_pairs; k++)
     if (s->internal_slot[k] >= 0) val[s->internal_slot[k]] += tr->internal_val[k];
-  for (hfdea_index k = 0; k < tr->na; k++) val[s->a_diag[k]] += cj;
+  for (hfdea_index k = 0; k < tr->na; k++)
+    if (s->a_diag[k] >= 0) val[s->a_diag[k]] += cj;
   if (tr->nq) {
     val[s->q_q] += cj * tr->R_hat + tr->R_hat * tr->prm.leakage_rate;
     val[s->q_ve] += 1.0;
@@ -186,8 +189,9 @@ int hfdea_tr_condensed_jacobian(double t, double cj, N_Vector yy, N_Vector ypv, 
     if (s->damp_slot >= 0) val[s->damp_slot] += cj * tr->dyn.w_damping;
     tr->cj_setup = cj;
   }
+  const int erc = rc == 0 ? hfdea_tr_internal_eliminate(tr, cj, val) : rc;
   tr->jacobian_seconds += hfdea_wall_clock() - t0;
-  return rc;
+  return erc;
 }
 
 /* ---- patterns ------------------------------------------------------------- */
@@ -202,13 +206,14 @@ typedef struct layout_map {
 /* Matrix index of the static row / extended column r under map L. */
 static hfdea_index map_row(const hfdea_transient *tr, const layout_map *L, hfdea_index r) {
   if (r < 0) return -1;
-  if (!L->full) return r; /* z = [x | A | q]: extended indices are z's */
+  /* z = [x | q]: the internal variables are eliminated (transient_internal.c) */
+  if (!L->full) return r < tr->n ? r : -1;
   return ext_row(tr, r);
 }
 
 static hfdea_index map_col(const hfdea_transient *tr, const layout_map *L, hfdea_index c) {
   if (c < 0) return -1;
-  return L->full ? ext_col(tr, c) : c;
+  return L->full ? ext_col(tr, c) : c < tr->n ? c : -1;
 }
 
 /* Matrix row and column of the mass entry k (both velocity-carrying), or -1. */
@@ -225,8 +230,8 @@ static void mass_entry(const hfdea_transient *tr, const layout_map *L, hfdea_ind
 static int build_slot_map(hfdea_transient *tr, const layout_map *L, hfdea_slot_map *s) {
   hfdea_model *m = tr->model;
   const hfdea_index n = tr->n, size = L->full ? tr->N : tr->Nz;
-  /* the internal variables and the charge: right after x in z, after v in y */
-  const hfdea_index a0 = L->full ? n + tr->nv : n, q = L->full ? tr->q_index : tr->Nz - 1;
+  /* the internal variables after v in y (eliminated from z), the charge last */
+  const hfdea_index a0 = L->full ? n + tr->nv : -1, q = L->full ? tr->q_index : tr->Nz - 1;
   hfdea_pair_list pl;
   hfdea_pair_list_init(&pl, size);
   int rc = hfdea_pair_list_reserve(&pl, (size_t)tr->s_nnz + (size_t)tr->dyn.n_internal_pairs +
@@ -250,8 +255,9 @@ static int build_slot_map(hfdea_transient *tr, const layout_map *L, hfdea_slot_m
   }
   const hfdea_index wd = tr->w_vel < 0 ? -1 : L->full ? n + tr->w_vel : m->w_index;
   if (rc == HFDEA_OK) rc = hfdea_pair_list_add(&pl, wd, wd);
-  for (hfdea_index k = 0; k < tr->na && rc == HFDEA_OK; k++)
+  for (hfdea_index k = 0; L->full && k < tr->na && rc == HFDEA_OK; k++)
     rc = hfdea_pair_list_add(&pl, a0 + k, a0 + k);
+  if (!L->full && rc == HFDEA_OK) rc = hfdea_tr_internal_pattern(tr, &pl);
   if (tr->nq && rc == HFDEA_OK) {
     rc = hfdea_pair_list_add(&pl, q, q);
     if (rc == HFDEA_OK) rc = hfdea_pair_list_add(&pl, q, m->ve_index);
@@ -288,7 +294,9 @@ static int build_slot_map(hfdea_transient *tr, const layout_map *L, hfdea_slot_m
     s->mass_slot[k] = hfdea_csc_slot(P, r, c);
   }
   s->damp_slot = hfdea_csc_slot(P, wd, wd);
-  for (hfdea_index k = 0; k < tr->na; k++) s->a_diag[k] = hfdea_csc_slot(P, a0 + k, a0 + k);
+  for (hfdea_index k = 0; k < tr->na; k++)
+    s->a_diag[k] = L->full ? hfdea_csc_slot(P, a0 + k, a0 + k) : -1;
+  if (!L->full) hfdea_tr_internal_slots(tr, P);
   if (tr->nq) {
     s->q_q = hfdea_csc_slot(P, q, q);
     s->q_ve = hfdea_csc_slot(P, q, m->ve_index);
@@ -387,7 +395,8 @@ static void condense_rhs(const hfdea_transient *tr, const double *b, double *c) 
     const hfdea_index w = tr->disp_of[tr->w_vel];
     c[w] += tr->dyn.w_damping * b[w];
   }
-  memcpy(c + n, b + n + tr->nv, sizeof(double) * (size_t)(tr->na + tr->nq));
+  hfdea_tr_internal_rhs(tr, b + n + tr->nv, c);
+  if (tr->nq) c[n] = b[tr->q_index];
 }
 
 /* x = the full correction from the condensed one z and b. */
@@ -399,7 +408,8 @@ static void expand_solution(const hfdea_transient *tr, const double *z, const do
     const hfdea_index i = tr->disp_of[k];
     x[n + k] = tr->cj_setup * z[i] - b[i];
   }
-  memcpy(x + n + tr->nv, z + n, sizeof(double) * (size_t)(tr->na + tr->nq));
+  hfdea_tr_internal_recover(tr, b + n + tr->nv, z, x + n + tr->nv);
+  if (tr->nq) x[tr->q_index] = z[n];
 }
 
 static int cond_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol) {

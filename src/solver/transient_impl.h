@@ -24,6 +24,30 @@ typedef struct hfdea_slot_map {
   hfdea_index damp_slot, q_q, q_ve, ve_q;
 } hfdea_slot_map;
 
+/* The internal variables' blocks, eliminated from the condensed matrix
+ * (transient_internal.c).  Block b holds the internal variables
+ * var[var_start[b] .. var_start[b+1]) (m of them, local order ascending),
+ * couples to the static rows row[row_start[b] .. row_end[b]) (r) through
+ * K_xA and to the static columns col[col_start[b] .. col_end[b]) (c)
+ * through G_Ax.  Dense, row-major, at the offsets of the block: K_xA r x m,
+ * G_Ax m x c, D = cj I + ∂gA/∂A m x m (its LU after a Jacobian), and the
+ * slots of the Schur term r x c in the condensed pattern. */
+typedef struct hfdea_internal_elim {
+  hfdea_index n_blocks;
+  hfdea_index *block_of, *local_of;  /* na: block and place of each variable  */
+  hfdea_index *var_start, *var;      /* n_blocks + 1, na                      */
+  unsigned char *pair_kind;          /* per internal pair: K_xA, G_Ax, D, other */
+  hfdea_index *pair_block, *pair_i, *pair_j; /* its block and dense (i, j)   */
+  hfdea_index *row_start, *row_end, *row;
+  hfdea_index *col_start, *col_end, *col;
+  size_t *kxa_off, *gax_off, *d_off, *s_off;  /* n_blocks + 1               */
+  double *kxa, *gax, *d;
+  int *piv;                          /* na: D's pivots, at var_start[b]       */
+  hfdea_index *schur_slot;
+  double *work;                      /* work_size: D⁻¹ G_Ax of one block      */
+  size_t work_size;
+} hfdea_internal_elim;
+
 struct hfdea_transient {
   hfdea_model *model;
   hfdea_dynamics dyn;
@@ -49,6 +73,7 @@ struct hfdea_transient {
    * iteration factors (velocities eliminated) */
   hfdea_index Nz;
   hfdea_slot_map cond;
+  hfdea_internal_elim elim;     /* the internal variables, eliminated from it  */
   double cj_setup;              /* cj of the condensed matrix last built       */
   /* the mass entries between velocity-carrying dofs (static indices) */
   hfdea_index n_moving_mass, *moving_mass_row, *moving_mass_col;
@@ -100,6 +125,23 @@ int hfdea_tr_condensed_jacobian(double t, double cj, N_Vector yy, N_Vector ypv, 
 int hfdea_tr_condensed_solver(hfdea_transient *tr, SUNLinearSolver *out);
 
 void hfdea_tr_slot_map_release(hfdea_slot_map *s);
+
+/* The internal variables' elimination (transient_internal.c):
+ *   setup      the blocks from the model's pairs (no-op without branches)
+ *   pattern    adds each block's Schur pairs (static rows x columns) to pl
+ *   slots      their slots in the condensed pattern P
+ *   eliminate  the blocks at cj from internal_val: D factored, val -= the
+ *              Schur terms; 0, or 1 (recoverable) for a singular block
+ *   rhs        c_x -= K_xA D⁻¹ c_A (bA: the internal rows' right-hand side)
+ *   recover    δA = D⁻¹ (c_A - G_Ax δx) into dA (na) */
+int hfdea_tr_internal_setup(hfdea_transient *tr);
+int hfdea_tr_internal_pattern(const hfdea_transient *tr, hfdea_pair_list *pl);
+void hfdea_tr_internal_slots(hfdea_transient *tr, const hfdea_csc_pattern *P);
+int hfdea_tr_internal_eliminate(hfdea_transient *tr, double cj, double *val);
+void hfdea_tr_internal_rhs(const hfdea_transient *tr, const double *bA, double *cx);
+void hfdea_tr_internal_recover(const hfdea_transient *tr, const double *bA, const double *dx,
+                               double *dA);
+void hfdea_tr_internal_release(hfdea_transient *tr);
 
 /* The source voltage at t (left-continuous at the segment's stop time) and
  * the control at (t, y). */

@@ -2,7 +2,8 @@
  * differences of its residual, for both FEM models, elastic and with two
  * Maxwell branches, with and without the RC circuit, open and sealed core,
  * at a perturbed non-equilibrium state.  And the condensed solver that IDA's
- * Newton iteration uses (the velocities eliminated) solves that matrix's
+ * Newton iteration uses (the velocities and the Maxwell branches' internal
+ * variables eliminated) solves that matrix's
  * system to round-off, at a small and a large cj (the mass terms cj² M
  * dominating). */
 #include <stdlib.h>
