@@ -1,11 +1,13 @@
 /* The hfdea command line: --help / COMMAND --help teach (usage, options,
  * examples, exit codes), --version, `validate` exit codes and its resolved
- * YAML (which validates again), `--set`, and errors for unknown commands and
- * options with a hint.
+ * YAML (which validates again), `--set`, errors for unknown commands and
+ * options with a hint, and every example in scenarios/ (the README's table and
+ * its walkthrough, scenarios/walkthrough.yaml) validating cleanly.
  *
  * usage: test_cli HFDEA_EXECUTABLE SCENARIOS_DIR */
 #define _XOPEN_SOURCE 700
 
+#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,6 +34,35 @@ static void write_text(const char *path, const char *text) {
     fputs(text, f);
     fclose(f);
   }
+}
+
+enum { MIN_EXAMPLES = 13 }; /* the README's table: 12 examples and the walkthrough */
+
+/* Every .yaml file in scenarios/ validates with exit 0 and nothing on stderr (a
+ * warning there would greet a user following the README); the walkthrough is
+ * among them.  dir: in, the scenarios folder. */
+static void validate_every_example(const char *dir) {
+  DIR *d = opendir(dir);
+  CHECKF(d != NULL, "cannot open %s", dir);
+  if (!d) return;
+  int n = 0, walkthrough = 0;
+  struct dirent *e;
+  while ((e = readdir(d))) {
+    size_t l = strlen(e->d_name);
+    if (l <= 5 || strcmp(e->d_name + l - 5, ".yaml")) continue;
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+    spawn_result r;
+    run(&r, "validate", path, NULL, NULL, NULL);
+    CHECKF(r.exit_code == 0 && r.err[0] == '\0', "validate %s: exit %d\n%s", e->d_name,
+          r.exit_code, r.err);
+    spawn_free(&r);
+    n++;
+    walkthrough += !strcmp(e->d_name, "walkthrough.yaml");
+  }
+  closedir(d);
+  CHECKF(n >= MIN_EXAMPLES && walkthrough == 1, "%d examples validated (expected at least %d, "
+        "walkthrough.yaml among them: %d)", n, MIN_EXAMPLES, walkthrough);
 }
 
 int main(int argc, char **argv) {
@@ -165,6 +196,8 @@ int main(int argc, char **argv) {
             stat("cli_out_bad", &st) != 0, "run with a bad --set: exit %d\n%s", r.exit_code,
         r.err);
   spawn_free(&r);
+
+  validate_every_example(argv[2]);
 
   remove("cli_resolved.yaml");
   remove("cli_bad.yaml");
