@@ -45,5 +45,3 @@ model: axisymmetric
 # 40 elements along the length: the axial strain within 0.6 % of a 320-element
 # mesh, the radial strains at mid-length within 1e-6 (the README's mesh check).
 mesh: {radial_elements: 4, axial_elements: 40}
-output:
-  directory: out/walkthrough
