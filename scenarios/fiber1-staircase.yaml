@@ -4,6 +4,11 @@
 #
 # Values marked "paper" come from the paper; every other value is our choice
 # and its comment says why.
+#
+# Run time: about 22 s of CPU time for the 45 s of simulated time (the
+# README's table of examples; 80 to 130 s of wall-clock time on a loaded
+# shared 2-core machine).  `--set study=static --drop-unused` gives the
+# equilibria at the same levels in about a second.
 hfdea: 1
 name: fiber1-staircase
 description: Fiber I of Table 1, 0.6 g load, 0 to 2 kV in 250 V steps of 5 s

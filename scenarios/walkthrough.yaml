@@ -6,8 +6,9 @@
 # long-fiber and analytic models refuse them.
 #
 # Every value is our illustrative choice, not a measured fiber: replace them
-# with your own.  Run time: about 12 s of CPU time (transient, below);
-# `--set study=static --drop-unused` gives the equilibria in about 1 s.
+# with your own.  Run time: about 9.5 s of CPU time (the README's table of
+# examples; 40 to 65 s of wall-clock time on a loaded shared 2-core machine);
+# `--set study=static --drop-unused` gives the equilibria in about a second.
 hfdea: 1
 name: walkthrough
 description: Thin soft silicone tube, outer electrode on the middle 80 %, both ends clamped
@@ -43,5 +44,5 @@ protocol:
 study: transient
 model: axisymmetric
 # 40 elements along the length: the axial strain within 0.6 % of a 320-element
-# mesh, the radial strains at mid-length within 1e-6 (the README's mesh check).
+# mesh, the radial strains at mid-length to 1e-9 (the README's mesh check).
 mesh: {radial_elements: 4, axial_elements: 40}
