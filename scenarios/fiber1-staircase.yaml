@@ -5,8 +5,8 @@
 # Values marked "paper" come from the paper; every other value is our choice
 # and its comment says why.
 #
-# Run time: about 22 s of CPU time for the 45 s of simulated time (the
-# README's table of examples; 80 to 130 s of wall-clock time on a loaded
+# Run time: about 8 s of CPU time for the 45 s of simulated time (the
+# README's table of examples; 24 to 28 s of wall-clock time on a loaded
 # shared 2-core machine).  `--set study=static --drop-unused` gives the
 # equilibria at the same levels in about a second.
 hfdea: 1

@@ -5,11 +5,12 @@
 # Values marked "paper" come from the paper; every other value is our choice
 # and its comment says why.
 #
-# Run time: about 2 min of CPU time (the README's table of examples; 9 to 12
-# min of wall-clock time on a loaded shared 2-core machine), most of it for the
-# 40 elements along the length.  With sliding ends and full electrodes the
+# Run time: about 74 s of CPU time (the README's table of examples; 3 to 11
+# min of wall-clock time on a loaded shared 2-core machine), most of it for
+# the 40 elements along the length.  With sliding ends and full electrodes the
 # section is uniform along the length: `--set mesh.axial_elements=8` (fiber
-# I's mesh) gives the same steady.csv strains to 4e-7 in 27 s of CPU time.
+# I's mesh) gives the same steady.csv strains to 4e-8 (7e-7 of the 2 kV
+# strain) in 15 s of CPU time.
 hfdea: 1
 name: fiber2-staircase
 description: Fiber II of Table 1, 0.6 g load, 0 to 2 kV in 250 V steps of 5 s

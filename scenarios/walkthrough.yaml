@@ -6,8 +6,8 @@
 # long-fiber and analytic models refuse them.
 #
 # Every value is our illustrative choice, not a measured fiber: replace them
-# with your own.  Run time: about 9.5 s of CPU time (the README's table of
-# examples; 40 to 65 s of wall-clock time on a loaded shared 2-core machine);
+# with your own.  Run time: about 4.5 s of CPU time (the README's table of
+# examples; 12 to 15 s of wall-clock time on a loaded shared 2-core machine);
 # `--set study=static --drop-unused` gives the equilibria in about a second.
 hfdea: 1
 name: walkthrough
@@ -23,7 +23,7 @@ material:
   relative_permittivity: 2.8  # typical of silicones at low frequency
   # The wall weighs 0.55 mg, 1 % of the 50 mg weight.  A massless wall (only
   # the weight is inertial) spares the integrator the wall's own kHz axial
-  # waves, which no output reads: 904 time steps instead of 5621.
+  # waves, which no output reads: 925 time steps instead of 3439.
   density: 0 kg/m^3
 core: {type: open}            # the bore is open to the air: traction-free
 ends: {top: clamped, bottom: clamped}   # glued: no radial motion at either end
