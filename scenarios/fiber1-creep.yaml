@@ -1,10 +1,10 @@
-# Creep and recovery of fiber I (hfdea-paper.md, Table 1 and Table 2) with the
-# viscoelastic silicone of fiber1-staircase.yaml: 2 kV switched on, held 20 s,
-# switched off, held 20 s.  The axial strain jumps (the instantaneous part,
-# set by the unrelaxed modulus mu0 + G1 + G2), then creeps towards the relaxed
-# value (the delayed part); after the step off it recovers the same way.
-# plots/step_response.png marks both parts of each step; summary.json
-# (step_response) gives them per level.
+# Creep and recovery of fiber I (Table 1 and Table 2 of the paper cited in
+# README.md) with the viscoelastic silicone of fiber1-staircase.yaml: 2 kV
+# switched on, held 20 s, switched off, held 20 s.  The axial strain jumps
+# (the instantaneous part, set by the unrelaxed modulus mu0 + G1 + G2), then
+# creeps towards the relaxed value (the delayed part); after the step off it
+# recovers the same way. plots/step_response.png marks both parts of each
+# step; summary.json (step_response) gives them per level.
 #
 # Values marked "paper" come from the paper; every other value is our choice
 # and its comment says why (the fiber, load and material are those of

@@ -1,11 +1,11 @@
-# The paper's staircase on fiber I (hfdea-paper.md, Table 1 and Table 2), up
-# to 2 kV in 250 V steps of 5 s and back down, with the viscoelastic silicone
-# of fiber1-staircase.yaml: at every level the strain at the end of the
-# dwell lags the creep still to come (on the way up) or the recovery still to
-# come (on the way down), so the falling branch lies above the rising one.
-# plots/hysteresis.png draws the loop through the ends of the dwells and
-# summary.json (hysteresis) gives its area -∮ε dV; with
-# --set material.viscoelastic=[] the two branches coincide (area ~0).
+# The paper's staircase on fiber I (Table 1 and Table 2 of the paper cited in
+# README.md), up to 2 kV in 250 V steps of 5 s and back down, with the
+# viscoelastic silicone of fiber1-staircase.yaml: at every level the strain at
+# the end of the dwell lags the creep still to come (on the way up) or the
+# recovery still to come (on the way down), so the falling branch lies above
+# the rising one. plots/hysteresis.png draws the loop through the ends of the
+# dwells and summary.json (hysteresis) gives its area -∮ε dV; with --set
+# material.viscoelastic=[] the two branches coincide (area ~0).
 #
 # Values marked "paper" come from the paper; every other value is our choice
 # and its comment says why (the fiber, load and material are those of

@@ -1,13 +1,13 @@
-# The loss peak of fiber I (hfdea-paper.md, Table 1 and Table 2) with the
-# viscoelastic silicone of fiber1-staircase.yaml: a small-signal frequency
-# response at 1 kV + 50 V from 5 mHz to 20 Hz, across the branches' range
-# (relaxation times 1 s and 10 s) and the ~9 Hz resonance of the weight.
-# Below the resonance the strain lags the voltage by the loss angle of the
-# silicone; the lag peaks where the 1 s branch dissipates most (near
-# 1/(2 pi sqrt(tau tau_r)), docs/viscoelasticity.md).  summary.json gives the
-# loss peak (frequency_response.small_signal.loss_peak), plots/loss.png the
-# storage (in-phase) and loss (quadrature) parts of the actuation and the
-# lag, plots/bode.png the Bode plot.
+# The loss peak of fiber I (Table 1 and Table 2 of the paper cited in
+# README.md) with the viscoelastic silicone of fiber1-staircase.yaml: a
+# small-signal frequency response at 1 kV + 50 V from 5 mHz to 20 Hz, across
+# the branches' range (relaxation times 1 s and 10 s) and the ~9 Hz resonance
+# of the weight. Below the resonance the strain lags the voltage by the loss
+# angle of the silicone; the lag peaks where the 1 s branch dissipates most
+# (near 1/(2 pi sqrt(tau tau_r)), docs/viscoelasticity.md).  summary.json
+# gives the loss peak (frequency_response.small_signal.loss_peak),
+# plots/loss.png the storage (in-phase) and loss (quadrature) parts of the
+# actuation and the lag, plots/bode.png the Bode plot.
 #
 # Values marked "paper" come from the paper; every other value is our choice
 # and its comment says why (the fiber, load and material are those of

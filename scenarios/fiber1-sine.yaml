@@ -1,10 +1,11 @@
-# Fiber I (hfdea-paper.md, Table 1 and Table 2) with the viscoelastic silicone
-# of fiber1-staircase.yaml, driven slowly about a bias: V = 1.5 kV + 0.5 kV
-# sin(2 pi 0.25 Hz t) for 8 cycles.  Near the branches' loss peak (0.15 Hz,
-# fiber1-loss.yaml) the strain lags the voltage by a few degrees and traces
-# an open loop in the strain-voltage plane: plots/hysteresis.png draws the
-# last cycle, summary.json (hysteresis) gives its area -∮ε dV, the energy the
-# source loses over it (∮V dq) and the phase lag of the strain.
+# Fiber I (Table 1 and Table 2 of the paper cited in README.md) with the
+# viscoelastic silicone of fiber1-staircase.yaml, driven slowly about a bias:
+# V = 1.5 kV + 0.5 kV sin(2 pi 0.25 Hz t) for 8 cycles.  Near the branches'
+# loss peak (0.15 Hz, fiber1-loss.yaml) the strain lags the voltage by a few
+# degrees and traces an open loop in the strain-voltage plane:
+# plots/hysteresis.png draws the last cycle, summary.json (hysteresis) gives
+# its area -∮ε dV, the energy the source loses over it (∮V dq) and the phase
+# lag of the strain.
 #
 # Values marked "paper" come from the paper; every other value is our choice
 # and its comment says why (the fiber, load and material are those of

@@ -1,5 +1,5 @@
 """The static staircase of the paper's fiber I in FEniCSx (dolfinx 0.5), the
-same problem that hfdea solves (../shared/design/physics.md):
+same problem that hfdea solves (docs/physics.md):
 
 * reference wall [A, B] x [0, L0] in (R, Z), axisymmetric, dV = R dR dZ (2*pi dropped);
 * mixed Q2 (u_r, u_z) / Q1 (p) / Q2 (phi) on quadrilaterals, 3 x 3 Gauss points;

@@ -1,4 +1,4 @@
-/* The long-tube reference solution (physics.md §6).  See longtube.h.
+/* The long-tube reference solution (docs/physics.md §6).  See longtube.h.
  *
  * ---- Derivation ------------------------------------------------------------
  * Kinematics (incompressible, Z-independent, radii only): the material at
@@ -22,8 +22,7 @@
  *   ∫_a^b (m_θ − m_r) dr/r = ε V² (1/a² − 1/b²) / (2 ln²(b/a)) + P.      (radial)
  * (So the lumen pressure enters with +P on the right when the equation is
  * written this way: an internal pressure, like the voltage term, must be
- * balanced by hoop tension m_θ > m_r.  physics.md §6 writes "−P on the
- * right"; that is the sign of P moved to the left-hand side.)
+ * balanced by hoop tension m_θ > m_r, as docs/physics.md §6 writes it.)
  *
  * Axial: the wall's resultant N = 2π ∫_a^b σzz r dr.  Eliminate q with
  * σzz = σrr + (m_z − m_r) − εE² and integrate σrr by parts:

@@ -1,4 +1,4 @@
-/* The long-tube reference solution (physics.md §6): the exact quasi-static
+/* The long-tube reference solution (docs/physics.md §6): the exact quasi-static
  * equilibrium of an incompressible hollow DEA fiber that is uniform along its
  * axis -- a fast design model (`model: analytic`) and the oracle of the
  * verification tests.

@@ -170,7 +170,7 @@ int hfdea_point_electric(const hfdea_point_params *prm, const double x[HFDEA_PT_
 void hfdea_tube_pressures(const hfdea_point_params *prm, double lambda_z, double A, double a,
                           double B, double phi_in, int n, const double *R, double *p);
 
-/* ==== viscoelasticity: generalized-Maxwell branch at a point (physics.md §4) ====
+/* ==== viscoelasticity: generalized-Maxwell branch at a point (docs/physics.md §4) ====
  *
  * A branch has shear modulus G, relaxation time τ and a symmetric internal
  * variable A, a reference-configuration tensor like C⁻¹, stored as 4 components

@@ -1,4 +1,4 @@
-/* Generalized-Maxwell branch at an axisymmetric material point (physics.md §4):
+/* Generalized-Maxwell branch at an axisymmetric material point (docs/physics.md §4):
  * the overstress pseudo-energy Ψ_v(F; A) = (G/2)(A : C̄ - 3) with its exact
  * gradient, Hessian and mixed x-A derivatives, and the relaxed state C̄⁻¹ with
  * its exact derivative.

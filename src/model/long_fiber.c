@@ -1,4 +1,4 @@
-/* The 1-D long-fiber model (physics.md §7): a radial Q2/Q1 FEM of one cross
+/* The 1-D long-fiber model (docs/physics.md §7): a radial Q2/Q1 FEM of one cross
  * section far from the ends, with the axial stretch as one global unknown.
  * Unknowns: u_r, φ per node, p per element vertex, then w (bottom-cap
  * displacement, λz = 1 - w/L0), V_e and, sealed, the lumen pressure P.

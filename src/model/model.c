@@ -14,7 +14,7 @@ int hfdea_model_scales(const hfdea_scenario *s, hfdea_model *m) {
   m->length_scale = H;
   m->stress_scale = mu0;
   m->voltage_scale = H * sqrt(mu0 / eps);
-  /* Wall damping (physics.md §4, hfdea's addition): a Kelvin-Voigt viscosity
+  /* Wall damping (docs/physics.md §4, hfdea's addition): a Kelvin-Voigt viscosity
    * η = μ0 τ_v on the deformation rate and a bulk viscosity κ τ_b on J̇.
    * Without them the wall's own undamped vibration modes (microseconds to a
    * tenth of a millisecond for these fibers) hold the integrator's steps at

@@ -1,6 +1,6 @@
 /* The long-fiber (1-D) and the axisymmetric (2-D, sliding ends, full
  * electrodes) transients agree on the axial-strain history after the same
- * small voltage jump (physics.md §7, §9).  Both use the same radial mesh (2
+ * small voltage jump (docs/physics.md §7, §9).  Both use the same radial mesh (2
  * Q2 elements), so their static states differ only by how the wall's weight
  * is carried; what differs in the dynamics is
  *  - the wall's inertia: the 2-D consistent mass is a continuous rod with an

@@ -1,4 +1,4 @@
-/* Long-time limit (physics.md §5, §9): the state at the end of each dwell of
+/* Long-time limit (docs/physics.md §5, §9): the state at the end of each dwell of
  * a staircase equals the static KINSOL equilibrium at that level.  The
  * transient study (hfdea_study_run) runs the staircase with drag on the
  * mass (critical for the 0 V tangent stiffness, so every dwell settles to

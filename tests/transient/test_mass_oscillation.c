@@ -1,4 +1,4 @@
-/* Natural frequency of the hanging mass (physics.md §9): after a small
+/* Natural frequency of the hanging mass (docs/physics.md §9): after a small
  * voltage jump the elastic fiber (no Maxwell branches, no drag) oscillates
  * about the new static length at f = (1/2π) √(k / (m + m_wall/3)), k = dF/dl
  * the tangent axial stiffness of the static solver at the new level, and the

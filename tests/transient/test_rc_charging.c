@@ -1,4 +1,4 @@
-/* RC charging through the series resistance (physics.md §5): the source
+/* RC charging through the series resistance (docs/physics.md §5): the source
  * jumps 0 -> V1 at t = 0 and the electrode voltage follows
  * V_e(t) = V1 (1 - exp(-t / RC)), C = q/V of the fiber from a static solve
  * at V1.  V1 = 50 V is small (V1/V_ref ≈ 7e-3): the actuation strain, and so

@@ -1,4 +1,4 @@
-/* Standard-linear-solid creep (physics.md §4, §9): a neo-Hookean fiber (μ0)
+/* Standard-linear-solid creep (docs/physics.md §4, §9): a neo-Hookean fiber (μ0)
  * with one Maxwell branch (G, τ) of the same form, a tiny hanging mass with
  * near-critical drag, a small voltage jump.  After the fast mass transient
  * the length creeps as l∞ − l(t) ∝ exp(−t/τ_r), τ_r = τ (μ0 + G)/μ0 in the
