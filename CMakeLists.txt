@@ -88,7 +88,7 @@ if(HFDEA_HAVE_MPI)
   list(APPEND HFDEA_LIB_DEPS MPI::MPI_C)
 endif()
 include(cmake/HfdeaFloors.cmake)
-set(HFDEA_FLOORS core mesh material fem analytic model solver output scenario equilibrium
+set(HFDEA_FLOORS core inverse mesh material fem analytic model solver output scenario equilibrium
     study_io study check fit)
 foreach(floor ${HFDEA_FLOORS})
   add_subdirectory(src/${floor})

@@ -33,7 +33,13 @@ enum {
   HFDEA_MAX_FIELD_TIMES = 64,   /* explicit VTK snapshot times (output.fields)          */
   HFDEA_MAX_EXPECT = 64,        /* items of hfdea check's expect: list                 */
   HFDEA_KEY_LEN = 96,           /* a dotted key path such as geometry.length, with NUL */
-  HFDEA_PATH_LEN = 1024         /* a file path, with NUL                                */
+  HFDEA_PATH_LEN = 1024,        /* a file path, with NUL                                */
+  HFDEA_MAX_INVERSE_PARAMETERS = 8, /* keys searched by calibrate: / optimize:         */
+  HFDEA_MAX_CALIBRATE_DATA = 8, /* measured files of calibrate.data                     */
+  HFDEA_MAX_DATA_SETS = 6,      /* keys of one file's set: (calibrate.data[i].set)     */
+  HFDEA_SET_TEXT_LEN = 160,     /* one of them as "key=value", with NUL                */
+  HFDEA_MAX_CONSTRAINTS = 8,    /* items of optimize.constraints                       */
+  HFDEA_QUANTITY_LEN = 48       /* a design quantity's name, with NUL                  */
 };
 
 typedef enum { HFDEA_HYPER_NEO_HOOKEAN, HFDEA_HYPER_MOONEY_RIVLIN, HFDEA_HYPER_YEOH,
@@ -44,7 +50,8 @@ typedef enum { HFDEA_END_SLIDING, HFDEA_END_CLAMPED } hfdea_end_type;
 typedef enum { HFDEA_PROTOCOL_STAIRCASE, HFDEA_PROTOCOL_RAMP, HFDEA_PROTOCOL_SINE,
                HFDEA_PROTOCOL_TABLE, HFDEA_PROTOCOL_CHARGE } hfdea_protocol_type;
 typedef enum { HFDEA_STUDY_TRANSIENT, HFDEA_STUDY_STATIC, HFDEA_STUDY_FREQUENCY_RESPONSE,
-               HFDEA_STUDY_SWEEP } hfdea_study_type;
+               HFDEA_STUDY_SWEEP, HFDEA_STUDY_CALIBRATE,
+               HFDEA_STUDY_OPTIMIZE } hfdea_study_type;
 typedef enum { HFDEA_MODEL_AXISYMMETRIC, HFDEA_MODEL_LONG_FIBER,
                HFDEA_MODEL_ANALYTIC } hfdea_model_type;
 typedef enum { HFDEA_FR_SMALL_SIGNAL, HFDEA_FR_TIME_DOMAIN, HFDEA_FR_BOTH } hfdea_fr_method;
@@ -216,6 +223,60 @@ typedef struct hfdea_sweep {
                                     the struct shares it and must not free it) */
 } hfdea_sweep;
 
+/* ---- inverse problems: study calibrate and study optimize -------------------
+ * One block serves both (only one can be the scenario's study).  The
+ * parameters are numeric keys (as sweep.parameter takes them) searched in
+ * [min, max]; their starting values are the scenario's own. */
+typedef struct hfdea_inverse_parameter {
+  char key[HFDEA_KEY_LEN];  /* a numeric key the model and inner study use */
+  double min, max;          /* SI, in the key's dimension; min < max       */
+  int log;                  /* 1: searched in ln(value) (min > 0)          */
+  hfdea_source_loc loc;     /* of the list item, for messages              */
+} hfdea_inverse_parameter;
+
+/* One measured file of a calibration and the scenario it is compared with. */
+typedef struct hfdea_calibrate_data {
+  char file[HFDEA_PATH_LEN];  /* resolved against the scenario's folder        */
+  double weight;              /* 1: residuals times sqrt(weight)               */
+  int n_set;
+  char set[HFDEA_MAX_DATA_SETS][HFDEA_SET_TEXT_LEN]; /* "key=value", as --set  */
+  hfdea_source_loc set_loc[HFDEA_MAX_DATA_SETS];     /* of each value          */
+  hfdea_source_loc loc;       /* of the list item                              */
+} hfdea_calibrate_data;
+
+typedef enum { HFDEA_GOAL_MINIMIZE, HFDEA_GOAL_MAXIMIZE } hfdea_goal;
+
+/* A design quantity of a run (src/scenario/inverse_keys.c lists them):
+ * optimize's objective or one of its constraints. */
+typedef struct hfdea_design_quantity {
+  char quantity[HFDEA_QUANTITY_LEN]; /* axial_strain, blocked_force_N, ...     */
+  int has_at;
+  double at;                 /* V: the level it is read at (else the top one) */
+  hfdea_goal goal;           /* objective only                                */
+  int has_min, has_max;      /* constraint: min <= value <= max               */
+  double min, max;           /* SI, in the quantity's unit                     */
+  hfdea_source_loc loc;      /* of the mapping                                */
+} hfdea_design_quantity;
+
+typedef struct hfdea_inverse {
+  int has_calibrate, has_optimize;   /* the calibrate: / optimize: block given */
+  hfdea_study_type inner_study;      /* static or transient                   */
+  int n_parameters;
+  hfdea_inverse_parameter parameter[HFDEA_MAX_INVERSE_PARAMETERS];
+  /* calibrate */
+  int n_data;
+  hfdea_calibrate_data data[HFDEA_MAX_CALIBRATE_DATA];
+  int multistart;                    /* starts (1: the scenario's values)     */
+  int max_iterations;                /* Levenberg-Marquardt iterations        */
+  double fd_step;                    /* relative finite-difference step       */
+  /* optimize */
+  hfdea_design_quantity objective;
+  int n_constraints;
+  hfdea_design_quantity constraint[HFDEA_MAX_CONSTRAINTS];
+  double tolerance;                  /* of each box (pattern search)          */
+  int max_evaluations;
+} hfdea_inverse;
+
 typedef struct hfdea_scenario {
   char source_path[HFDEA_PATH_LEN]; /* the file it was read from ("" if none) */
   int schema_version;               /* 1                                      */
@@ -238,6 +299,7 @@ typedef struct hfdea_scenario {
   hfdea_frequency_response frequency_response;
   int has_sweep;
   hfdea_sweep sweep;
+  hfdea_inverse inverse;            /* study calibrate or optimize           */
   /* hfdea check's `expect:` list (at most HFDEA_MAX_EXPECT), or NULL: owned
    * by the loaded scenario (hfdea_scenario_free), shared by copies of the
    * struct; the checker reads it through its own interface. */

@@ -9,7 +9,7 @@ const char *const hfdea_hyper_model_names_[] = {"neo-hookean", "mooney-rivlin", 
 const char *const hfdea_protocol_names_[] = {"staircase", "ramp", "sine", "table", "charge",
                                               NULL};
 const char *const hfdea_study_names_[] = {"transient", "static", "frequency-response",
-                                           "sweep", NULL};
+                                           "sweep", "calibrate", "optimize", NULL};
 const char *const hfdea_model_names_[] = {"axisymmetric", "long-fiber", "analytic", NULL};
 
 /* names[i] of a NULL-terminated list, or "?" when i is out of range. */

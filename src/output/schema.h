@@ -89,6 +89,22 @@ enum { HFDEA_STEADY_COLUMNS = 18, HFDEA_STEADY_SETTLED = 17 };
 #define HFDEA_PLOT_SWEEP_MAP_FORMAT "map_%s.png"
 #define HFDEA_PLOT_SWEEP_LINE_FORMAT "sweep_%s.png"
 
+/* study calibrate: the residual of every measured point, the scenario with
+ * the fitted values, and per measured file i + 1 the folder of its runs (the
+ * fitted run when the study ends) and its plot of measured vs fitted. */
+#define HFDEA_FILE_RESIDUALS "residuals.csv"
+#define HFDEA_FILE_CALIBRATED "calibrated.yaml"
+#define HFDEA_CALIBRATE_DATA_FORMAT "data-%d"
+#define HFDEA_PLOT_CALIBRATION_FORMAT "calibration-%d.png"
+
+/* study optimize: the accepted points of the search, the scenario at the
+ * optimum, the folder of its runs (the optimum's when it ends), and the
+ * objective's history. */
+#define HFDEA_FILE_OPTIMIZE_PATH "path.csv"
+#define HFDEA_FILE_OPTIMIZED "optimized.yaml"
+#define HFDEA_OPTIMUM_DIR "optimum"
+#define HFDEA_PLOT_OBJECTIVE "objective.png"
+
 /* Folder of sweep point i + 1, a run directory of its own. */
 #define HFDEA_SWEEP_POINT_FORMAT "sweep-%03d"
 

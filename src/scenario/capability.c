@@ -36,6 +36,8 @@ static unsigned study_bit(hfdea_study_type st, hfdea_fr_method method) {
              : method == HFDEA_FR_TIME_DOMAIN ? KEY_S_TIME_DOMAIN
                                               : KEY_S_FREQUENCY;
     case HFDEA_STUDY_SWEEP: return KEY_S_SWEEP;
+    case HFDEA_STUDY_CALIBRATE: return KEY_S_CALIBRATE;
+    case HFDEA_STUDY_OPTIMIZE: return KEY_S_OPTIMIZE;
   }
   return 0;
 }
@@ -45,13 +47,16 @@ static int models_cover(const hfdea_scenario *s, unsigned models) {
 }
 
 /* The study part of `use` covers s: inside a sweep, the sweep's own keys
- * (mask KEY_S_SWEEP alone) and the inner study's keys that a sweep repeats. */
+ * (mask KEY_S_SWEEP alone) and the inner study's keys that a sweep repeats;
+ * a calibration or optimization likewise, with its own bit. */
 static int studies_cover(const hfdea_scenario *s, unsigned studies) {
-  if (s->study != HFDEA_STUDY_SWEEP)
+  const int inverse = s->study == HFDEA_STUDY_CALIBRATE || s->study == HFDEA_STUDY_OPTIMIZE;
+  if (s->study != HFDEA_STUDY_SWEEP && !inverse)
     return (studies & study_bit(s->study, s->frequency_response.method)) != 0;
+  if (inverse && (studies & study_bit(s->study, s->frequency_response.method))) return 1;
   if (!(studies & KEY_S_SWEEP)) return 0;
-  return studies == KEY_S_SWEEP ||
-         (studies & study_bit(s->sweep.inner_study, s->frequency_response.method)) != 0;
+  return (studies == KEY_S_SWEEP && !inverse) ||
+         (studies & study_bit(hfdea_scenario_inner_study(s), s->frequency_response.method)) != 0;
 }
 
 int hfdea_use_covers(const hfdea_scenario *s, key_use use) {
@@ -103,7 +108,7 @@ static void append_item(char *buf, size_t size, int n, int last, const char *ite
 
 /* Names of the study bits in `studies`, for messages and the reference. */
 static void study_list(unsigned studies, char *buf, size_t size) {
-  const char *item[6];
+  const char *item[8];
   int n = 0;
   if (studies & KEY_S_STATIC) item[n++] = "static";
   if (studies & KEY_S_TRANSIENT) item[n++] = "transient";
@@ -111,12 +116,14 @@ static void study_list(unsigned studies, char *buf, size_t size) {
   else if (studies & KEY_S_SMALL_SIGNAL) item[n++] = "frequency-response (small-signal)";
   else if (studies & KEY_S_TIME_DOMAIN) item[n++] = "frequency-response (time-domain)";
   if (studies == KEY_S_SWEEP) item[n++] = "sweep";
+  if (studies & KEY_S_CALIBRATE) item[n++] = "calibrate";
+  if (studies & KEY_S_OPTIMIZE) item[n++] = "optimize";
   buf[0] = '\0';
   for (int i = 0; i < n; i++) append_item(buf, size, i, i == n - 1, item[i]);
   const unsigned levels = KEY_S_STATIC | KEY_S_TRANSIENT;
   size_t used = strlen(buf);
   if (studies != KEY_S_SWEEP && (studies & levels) && !(studies & KEY_S_SWEEP))
-    snprintf(buf + used, size - used, " (not inside a sweep)");
+    snprintf(buf + used, size - used, " (not inside a sweep, calibrate or optimize)");
 }
 
 void hfdea_use_describe(const key_use *use, int models, char *buf, size_t size) {
@@ -143,8 +150,10 @@ void hfdea_scenario_study_text(const hfdea_scenario *s, char *buf, size_t size) 
   if (s->study == HFDEA_STUDY_FREQUENCY_RESPONSE)
     snprintf(buf, size, "frequency-response (method %s)",
              methods[s->frequency_response.method]);
-  else if (s->study == HFDEA_STUDY_SWEEP)
-    snprintf(buf, size, "sweep (inner_study %s)", hfdea_study_name(s->sweep.inner_study));
+  else if (s->study == HFDEA_STUDY_SWEEP || s->study == HFDEA_STUDY_CALIBRATE ||
+           s->study == HFDEA_STUDY_OPTIMIZE)
+    snprintf(buf, size, "%s (inner_study %s)", hfdea_study_name(s->study),
+             hfdea_study_name(hfdea_scenario_inner_study(s)));
   else
     snprintf(buf, size, "%s", hfdea_study_name(s->study));
 }
@@ -293,6 +302,10 @@ static void report_value(const hfdea_scenario *s, check_ctx *c, int k, const key
   const int by_model = !models_cover(s, u->models);
   int other = hfdea_key_find(by_model ? "model" : "study");
   if (!by_model && s->study == HFDEA_STUDY_SWEEP) other = hfdea_key_find("sweep.inner_study");
+  if (!by_model && s->study == HFDEA_STUDY_CALIBRATE)
+    other = hfdea_key_find("calibrate.inner_study");
+  if (!by_model && s->study == HFDEA_STUDY_OPTIMIZE)
+    other = hfdea_key_find("optimize.inner_study");
   int v;
   memcpy(&v, (const char *)s + ki->offset, sizeof v);
   char choice[TEXT_LEN], need[TEXT_LEN], alt[TEXT_LEN];

@@ -92,6 +92,18 @@ static int set_string(loader *L, int k, const char *text) {
   return HFDEA_OK;
 }
 
+int hfdea_ld_resolve_file(const loader *L, const char *text, char *out, size_t n) {
+  char joined[2 * HFDEA_PATH_LEN], resolved[PATH_MAX];
+  if (text[0] == '/')
+    snprintf(joined, sizeof joined, "%s", text);
+  else
+    snprintf(joined, sizeof joined, "%s/%s", L->folder, text);
+  struct stat st;
+  if (!realpath(joined, resolved) || stat(resolved, &st) != 0 || !S_ISREG(st.st_mode)) return 0;
+  snprintf(out, n, "%s", resolved);
+  return strlen(resolved) < n;
+}
+
 static int convert_path(loader *L, int k, const char *text) {
   const key_info *ki = hfdea_key_get(k);
   char joined[2 * HFDEA_PATH_LEN], resolved[PATH_MAX];
@@ -99,8 +111,7 @@ static int convert_path(loader *L, int k, const char *text) {
     snprintf(joined, sizeof joined, "%s", text);
   else
     snprintf(joined, sizeof joined, "%s/%s", L->folder, text);
-  struct stat st;
-  if (!realpath(joined, resolved) || stat(resolved, &st) != 0 || !S_ISREG(st.st_mode)) {
+  if (!hfdea_ld_resolve_file(L, text, resolved, sizeof resolved)) {
     hfdea_ld_error(L, &L->src[k], L->src[k].node, ki->path, "file not found (found '%s', looked "
                    "for '%s'; expected an existing file, relative to the scenario's folder)", text,
                    joined);
@@ -601,6 +612,7 @@ int hfdea_ld_convert(loader *L, int k) {
     case KEY_BRANCHES: return convert_branches(L, k);
     case KEY_EXPECT: return convert_expect(L, k);
     case KEY_TERMS: return convert_terms(L, k);
+    case KEY_INVERSE: return hfdea_ld_convert_inverse(L, k);
     default: break;
   }
   if (hfdea_key_is_list(L->s, k)) return convert_terms(L, k);
@@ -684,4 +696,15 @@ void hfdea_ld_set_default(loader *L, int k) {
       return;
     default: return; /* strings "", lists empty */
   }
+}
+
+/* The list-item helpers above, for the converters of other files. */
+int hfdea_ld_item_members(loader *L, const key_src *o, const ynode *map, const char *path,
+                          const char *const *names, int n_names, const ynode **val) {
+  return item_members(L, o, map, path, names, n_names, val);
+}
+
+int hfdea_ld_item_number(loader *L, const key_src *o, const ynode *n, const char *path,
+                         hfdea_dimension d, double *v) {
+  return item_number(L, o, n, path, d, v);
 }

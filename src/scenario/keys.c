@@ -128,10 +128,11 @@ enum {
 /* Studies that need a model with unknowns in time (values of `study`). */
 static const key_use study_use_[] = {
     {KEY_M_FEM, KEY_S_ALL}, {KEY_M_ALL, KEY_S_ALL}, {KEY_M_FEM, KEY_S_ALL},
-    {KEY_M_ALL, KEY_S_ALL}};
+    {KEY_M_ALL, KEY_S_ALL}, {KEY_M_ALL, KEY_S_ALL}, {KEY_M_ALL, KEY_S_ALL}};
 static const char *const study_why_[] = {
     "model analytic is quasi-static (the long tube's equilibrium: no unknowns in time)", NULL,
-    "model analytic is quasi-static (the long tube's equilibrium: no unknowns in time)", NULL};
+    "model analytic is quasi-static (the long tube's equilibrium: no unknowns in time)", NULL,
+    NULL, NULL};
 /* The protocols each study steps through (values of protocol.type). */
 static const key_use protocol_use_[] = {
     {KEY_M_ALL, S_LEVELS},    {KEY_M_ALL, S_TIME_ONLY}, {KEY_M_ALL, S_TIME_ONLY},
@@ -145,7 +146,14 @@ static const char *const protocol_why_[] = {
  * refused by check.c). */
 static const key_use inner_use_[] = {
     {KEY_M_FEM, KEY_S_ALL}, {KEY_M_ALL, KEY_S_ALL}, {KEY_M_ALL, KEY_S_ALL},
-    {KEY_M_ALL, KEY_S_ALL}};
+    {KEY_M_ALL, KEY_S_ALL}, {KEY_M_ALL, KEY_S_ALL}, {KEY_M_ALL, KEY_S_ALL}};
+/* The inner study of calibrate: and optimize: (other values: check_inverse). */
+static const key_use calibrate_inner_use_[] = {
+    {KEY_M_FEM, KEY_S_CALIBRATE}, {KEY_M_ALL, KEY_S_CALIBRATE}, {KEY_M_ALL, KEY_S_CALIBRATE},
+    {KEY_M_ALL, KEY_S_CALIBRATE}, {KEY_M_ALL, KEY_S_CALIBRATE}, {KEY_M_ALL, KEY_S_CALIBRATE}};
+static const key_use optimize_inner_use_[] = {
+    {KEY_M_FEM, KEY_S_OPTIMIZE}, {KEY_M_ALL, KEY_S_OPTIMIZE}, {KEY_M_ALL, KEY_S_OPTIMIZE},
+    {KEY_M_ALL, KEY_S_OPTIMIZE}, {KEY_M_ALL, KEY_S_OPTIMIZE}, {KEY_M_ALL, KEY_S_OPTIMIZE}};
 
 #define OFF(m) offsetof(hfdea_scenario, m)
 #define SZ(m) sizeof(((hfdea_scenario *)0)->m)
@@ -173,6 +181,22 @@ static const key_use inner_use_[] = {
 #define SINE_CTX "protocol.type=sine;protocol.amplitude=100 V;protocol.frequency=1 Hz"
 #define FR_CTX "study=frequency-response"
 #define TD_CTX "study=frequency-response;frequency_response.method=time-domain"
+#define CAL_PARAMS "[{key: material.relative_permittivity, min: 1.5, max: 8}]"
+#define CAL_DATA "[{file: table.csv}]"
+#define CAL_CTX "study=calibrate;calibrate.parameters=" CAL_PARAMS ";calibrate.data=" CAL_DATA
+#define OPT_PARAMS "[{key: geometry.inner_radius, min: 50 um, max: 200 um}]"
+#define OPT_OBJECTIVE "{quantity: axial_strain, at: 250 V, goal: maximize}"
+#define OPT_CTX "study=optimize;optimize.parameters=" OPT_PARAMS ";optimize.objective=" \
+                OPT_OBJECTIVE
+#define MAX_STARTS 64
+#define MAX_LM_ITERATIONS 10000
+#define DEF_LM_ITERATIONS 100
+#define DEF_FD_STEP 1e-7          /* relative, in the search coordinate        */
+#define MAX_FD_STEP 0.1
+#define DEF_OPT_TOLERANCE 1e-6    /* of each parameter's box                   */
+#define MAX_OPT_TOLERANCE 0.5
+#define DEF_OPT_EVALUATIONS 2000
+#define MAX_OPT_EVALUATIONS 1e6
 
 static const key_info keys_[] = {
     {INT("hfdea", schema_version), .def = 1, .lo = 1, .hi = 1, .flags = REQ, .use = ALL,
@@ -546,6 +570,81 @@ static const key_info keys_[] = {
             "lines over one key", .default_text = "[pullin_voltage_V]",
      .rule_text = "1..8 numeric columns of points.csv"},
 
+    {SPECIAL("calibrate.parameters", KEY_INVERSE), .flags = REQ, .when = WHEN_CALIBRATE,
+     .use = {KEY_M_ALL, KEY_S_CALIBRATE},
+     .example = "[{key: material.hyperelastic.C10, min: 10 kPa, max: 500 kPa, log: true}]",
+     .context = "study=calibrate;calibrate.data=" CAL_DATA,
+     .doc = "the numeric keys to fit, each with its bounds in its own unit (log: search "
+            "ln of the value); each starts from the scenario's own value",
+     .default_text = "(required in calibrate:)",
+     .rule_text = "1..8 items {key, min, max[, log]}; min < value < max (min > 0 with log); "
+                  "a numeric key the model and inner study use"},
+    {SPECIAL("calibrate.data", KEY_INVERSE), .flags = REQ, .when = WHEN_CALIBRATE,
+     .use = {KEY_M_ALL, KEY_S_CALIBRATE}, .example = "[{file: table.csv, weight: 2}]",
+     .context = "study=calibrate;calibrate.parameters=" CAL_PARAMS,
+     .doc = "measured CSV files (units in the header, sigma_ columns optional), each with "
+            "`set:` overrides of its own scenario (a voltage abscissa is compared with "
+            "steady.csv, a time with history.csv)",
+     .default_text = "(required in calibrate:)",
+     .rule_text = "1..8 items {file[, set: {key: value, ...}][, weight]}; at most 6 keys in "
+                  "set; weight > 0"},
+    {ENUM("calibrate.inner_study", inverse.inner_study, study_names_),
+     .def = HFDEA_STUDY_STATIC, .when = WHEN_CALIBRATE, .use = {KEY_M_ALL, KEY_S_CALIBRATE},
+     .value_use = calibrate_inner_use_, .value_why = study_why_, .example = "transient",
+     .context = CAL_CTX ";model=long-fiber",
+     .doc = "the study every evaluation runs (a file's set: may change it)",
+     .rule_text = "static | transient"},
+    {INT("calibrate.multistart", inverse.multistart), .def = 1, .lo = 1, .hi = MAX_STARTS,
+     .when = WHEN_CALIBRATE, .use = {KEY_M_ALL, KEY_S_CALIBRATE}, .example = "4",
+     .context = CAL_CTX,
+     .doc = "fits from this many starts: the scenario's values, then quasi-random points of "
+            "the bounds; the best is kept"},
+    {INT("calibrate.max_iterations", inverse.max_iterations), .def = DEF_LM_ITERATIONS,
+     .lo = 1, .hi = MAX_LM_ITERATIONS, .when = WHEN_CALIBRATE,
+     .use = {KEY_M_ALL, KEY_S_CALIBRATE}, .example = "20", .context = CAL_CTX,
+     .doc = "Levenberg-Marquardt iterations (Jacobians) per start"},
+    {NUM("calibrate.fd_step", inverse.fd_step, PLAIN), .def = DEF_FD_STEP, .hi = MAX_FD_STEP,
+     .flags = LO_OPEN, .when = WHEN_CALIBRATE, .use = {KEY_M_ALL, KEY_S_CALIBRATE},
+     .example = "1e-5", .context = CAL_CTX,
+     .doc = "forward-difference step of the Jacobian, relative, in the search coordinate "
+            "(raise it above the model's own noise: transient runs)"},
+
+    {SPECIAL("optimize.objective", KEY_INVERSE), .flags = REQ, .when = WHEN_OPTIMIZE,
+     .use = {KEY_M_ALL, KEY_S_OPTIMIZE},
+     .example = "{quantity: thickness_strain, at: 1 kV, goal: minimize}",
+     .context = "study=optimize;optimize.parameters=" OPT_PARAMS,
+     .doc = "the design quantity to maximize or minimize, at a voltage level (else the top "
+            "level); `hfdea keys` lists the quantities under optimize",
+     .default_text = "(required in optimize:)",
+     .rule_text = "{quantity, goal: maximize | minimize[, at]}"},
+    {SPECIAL("optimize.parameters", KEY_INVERSE), .flags = REQ, .when = WHEN_OPTIMIZE,
+     .use = {KEY_M_ALL, KEY_S_OPTIMIZE},
+     .example = "[{key: geometry.wall_thickness, min: 40 um, max: 120 um}]",
+     .context = "study=optimize;optimize.objective=" OPT_OBJECTIVE,
+     .doc = "the design keys, each with its bounds (log: search ln of the value); the search "
+            "starts from the scenario's own values",
+     .default_text = "(required in optimize:)",
+     .rule_text = "1..8 items {key, min, max[, log]}; min <= value <= max"},
+    {SPECIAL("optimize.constraints", KEY_INVERSE), .when = WHEN_OPTIMIZE,
+     .use = {KEY_M_ALL, KEY_S_OPTIMIZE},
+     .example = "[{quantity: max_field_V_m, max: 60 V/um}]", .context = OPT_CTX,
+     .doc = "design quantities held within limits (in their own units)", .default_text = "[]",
+     .rule_text = "at most 8 items {quantity[, at], min and/or max}"},
+    {ENUM("optimize.inner_study", inverse.inner_study, study_names_),
+     .def = HFDEA_STUDY_STATIC, .when = WHEN_OPTIMIZE, .use = {KEY_M_ALL, KEY_S_OPTIMIZE},
+     .value_use = optimize_inner_use_, .value_why = study_why_, .example = "transient",
+     .context = OPT_CTX ";model=long-fiber",
+     .doc = "the study every evaluation runs", .rule_text = "static | transient"},
+    {NUM("optimize.tolerance", inverse.tolerance, HFDEA_DIM_FRACTION),
+     .def = DEF_OPT_TOLERANCE, .hi = MAX_OPT_TOLERANCE, .flags = LO_OPEN,
+     .when = WHEN_OPTIMIZE, .use = {KEY_M_ALL, KEY_S_OPTIMIZE}, .example = "1e-4",
+     .context = OPT_CTX,
+     .doc = "the search stops when its poll step is below this fraction of every box"},
+    {INT("optimize.max_evaluations", inverse.max_evaluations), .def = DEF_OPT_EVALUATIONS,
+     .lo = 1, .hi = MAX_OPT_EVALUATIONS, .when = WHEN_OPTIMIZE,
+     .use = {KEY_M_ALL, KEY_S_OPTIMIZE}, .example = "200", .context = OPT_CTX,
+     .doc = "at most this many runs of the inner study"},
+
     {SPECIAL("expect", KEY_EXPECT), .use = ALL,
      .example = "[{quantity: steady.axial_strain, at: 2 kV, value: 0.015, rel_tol: 0.02}]",
      .doc = "values and trends `hfdea check` compares (README)", .default_text = "[]",
@@ -556,7 +655,7 @@ enum { N_KEYS = (int)(sizeof keys_ / sizeof keys_[0]) };
 static const char *const sections_[] = {
     "", "geometry", "material", "material.hyperelastic", "core", "ends", "electrodes",
     "load", "protocol", "mesh", "solver", "output", "compare", "frequency_response",
-    "frequency_response.frequencies", "sweep"};
+    "frequency_response.frequencies", "sweep", "calibrate", "optimize"};
 enum { N_SECTIONS = (int)(sizeof sections_ / sizeof sections_[0]) };
 
 int hfdea_key_count(void) { return N_KEYS; }
@@ -604,6 +703,8 @@ int hfdea_key_active(const hfdea_scenario *s, int i) {
     case WHEN_COMPARE: return s->has_compare;
     case WHEN_MASS: return !s->load.prestretch_given;
     case WHEN_PRESTRETCH: return s->load.prestretch_given;
+    case WHEN_CALIBRATE: return s->study == HFDEA_STUDY_CALIBRATE || s->inverse.has_calibrate;
+    case WHEN_OPTIMIZE: return s->study == HFDEA_STUDY_OPTIMIZE || s->inverse.has_optimize;
   }
   return 0;
 }
@@ -687,6 +788,8 @@ void hfdea_key_when_text(int i, char *buf, size_t size) {
     case WHEN_SEALED: snprintf(buf, size, "Sealed core only. "); return;
     case WHEN_SWEEP: snprintf(buf, size, "In `sweep:`. "); return;
     case WHEN_COMPARE: snprintf(buf, size, "In `compare:`. "); return;
+    case WHEN_CALIBRATE: snprintf(buf, size, "In `calibrate:`. "); return;
+    case WHEN_OPTIMIZE: snprintf(buf, size, "In `optimize:`. "); return;
     default: return;
   }
 }

@@ -488,14 +488,18 @@ static int run_loader(loader *L, const ynode *root, const hfdea_override *ov, in
   /* the keys that decide which others are meaningful and used, in this order:
    * whether the later ones are used depends on the earlier ones */
   static const char *const first[] = {"model", "study", "sweep.inner_study",
+                                      "calibrate.inner_study", "optimize.inner_study",
                                       "frequency_response.method", "protocol.type",
                                       "material.hyperelastic.model", "core.type"};
-  enum { N_SELECTORS = 4 }; /* model .. frequency_response.method */
+  enum { N_SELECTORS = 6 }; /* model .. frequency_response.method */
   s->has_sweep = L->sec[hfdea_section_find("sweep")].origin != SRC_DEFAULT;
+  s->inverse.has_calibrate = L->sec[hfdea_section_find("calibrate")].origin != SRC_DEFAULT;
+  s->inverse.has_optimize = L->sec[hfdea_section_find("optimize")].origin != SRC_DEFAULT;
   s->has_compare = L->sec[hfdea_section_find("compare")].origin != SRC_DEFAULT;
   s->load.prestretch_given = given(L, hfdea_key_find("load.prestretch"));
   /* a sweep's inner study is known before it is converted: default static */
   s->sweep.inner_study = HFDEA_STUDY_STATIC;
+  s->inverse.inner_study = HFDEA_STUDY_STATIC;
   for (size_t i = 0; i < sizeof first / sizeof first[0]; i++) {
     int k = hfdea_key_find(first[i]);
     resolve_key(L, k);
@@ -517,6 +521,7 @@ static int run_loader(loader *L, const ynode *root, const hfdea_override *ov, in
   if (!L->selectors_bad) hfdea_check_capabilities(s, &L->c, L->bad);
   resolve_custom(L);
   hfdea_check_scenario(s, &L->c);
+  if (L->c.n_errors == 0) hfdea_check_inverse(s, &L->c);
   HFDEA_CALL(hfdea_ld_finish_sweep(L));
   return HFDEA_OK;
 }

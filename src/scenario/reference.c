@@ -135,6 +135,9 @@ static void kind_text(const key_info *k, char *buf, size_t size) {
     case KEY_BRANCHES: snprintf(buf, size, "list of mappings"); return;
     case KEY_TERMS: snprintf(buf, size, "list of numbers, one per term"); return;
     case KEY_EXPECT: snprintf(buf, size, "list of mappings"); return;
+    case KEY_INVERSE:
+      snprintf(buf, size, "%s", strstr(k->path, "objective") ? "mapping" : "list of mappings");
+      return;
   }
   snprintf(buf, size, "?");
 }
@@ -339,10 +342,29 @@ static void write_units(FILE *out) {
   }
 }
 
+/* The design quantities of optimize.objective and optimize.constraints. */
+static void write_quantities(FILE *out) {
+  fputs("## Design quantities (study optimize)\n\n"
+        "`optimize.objective` and `optimize.constraints` name one of these. A quantity is\n"
+        "read from the inner study's steady.csv at the level `at` (interpolated linearly\n"
+        "along the rising voltage branch; without `at`: the top level). Limits are in the\n"
+        "quantity's dimension, with units.\n\n"
+        "| quantity | limits in | what it is |\n|---|---|---|\n", out);
+  for (int i = 0; i < hfdea_design_quantity_count(); i++) {
+    const hfdea_design_quantity_info *q = hfdea_design_quantity_get(i);
+    fprintf(out, "| `%s` ", q->name);
+    cell(out, q->dim == HFDEA_DIM_FRACTION ? "fraction (or %)" : hfdea_dimension_name(q->dim));
+    cell(out, q->doc);
+    fputs("|\n", out);
+  }
+  fputs("\n", out);
+}
+
 int hfdea_scenario_write_reference(FILE *out) {
   fputs(intro_, out);
   write_models(out);
   write_keys(out);
+  write_quantities(out);
   write_units(out);
   if (ferror(out)) HFDEA_ERROR(HFDEA_ERR_IO, "writing the scenario reference failed");
   return HFDEA_OK;

@@ -52,6 +52,33 @@ void hfdea_diag_addf(hfdea_diagnostics *d, const char *fmt, ...)
  * `out` (reference.c).  Returns HFDEA_OK or HFDEA_ERR_IO. */
 int hfdea_scenario_write_reference(FILE *out);
 
+/* ---- calibrate: and optimize: (inverse_keys.c) ---------------------------- */
+
+/* The study a calibration or optimization repeats, a sweep's inner study, or
+ * the scenario's own study. */
+hfdea_study_type hfdea_scenario_inner_study(const hfdea_scenario *s);
+
+/* The value (SI) of numeric key `key` in s: a parameter's start.  Returns
+ * HFDEA_OK, or HFDEA_ERR_INTERNAL for a key that is not a numeric scalar. */
+int hfdea_scenario_get_number(const hfdea_scenario *s, const char *key, double *value);
+
+/* v, a value of numeric key `key` in s, as "150 um"-style text (buf). */
+void hfdea_scenario_format_value(const hfdea_scenario *s, const char *key, double v, char *buf,
+                                 size_t size);
+
+/* A design quantity optimize can read from a run. */
+typedef struct hfdea_design_quantity_info {
+  const char *name;       /* as written: "axial_strain", "pullin_voltage_V"      */
+  hfdea_dimension dim;    /* of its limits (HFDEA_DIM_FRACTION: a strain)        */
+  const char *column;     /* the steady.csv column it is read from, or NULL      */
+  const char *doc;        /* what it is                                          */
+} hfdea_design_quantity_info;
+
+/* The design quantities: count, the i-th, index by name (or -1). */
+int hfdea_design_quantity_count(void);
+const hfdea_design_quantity_info *hfdea_design_quantity_get(int i);
+int hfdea_design_quantity_find(const char *name);
+
 /* Write the resolved scenario as a JSON object, the next value of `j` (after
  * a key or inside an array), in the writer's style (summary.json).
  * HFDEA_ERR_IO if the stream failed. */

@@ -83,7 +83,9 @@ typedef enum {
   KEY_COLUMNS,   /* sweep.map: [points.csv column names]             */
   KEY_BRANCHES,  /* material.viscoelastic                            */
   KEY_TERMS,     /* material.hyperelastic.alpha: 1..3 numbers (ogden) */
-  KEY_EXPECT     /* expect                                           */
+  KEY_EXPECT,    /* expect                                           */
+  KEY_INVERSE    /* calibrate.parameters, .data; optimize.parameters,
+                    .objective, .constraints (inverse_keys.c)         */
 } key_kind;
 
 /* When a key is meaningful ("active") within the scenario's own choices
@@ -97,7 +99,9 @@ typedef enum {
   WHEN_SWEEP,    /* a sweep: section was given                        */
   WHEN_COMPARE,  /* a compare: section was given                      */
   WHEN_MASS,     /* load.prestretch not given                         */
-  WHEN_PRESTRETCH /* load.prestretch given                            */
+  WHEN_PRESTRETCH, /* load.prestretch given                           */
+  WHEN_CALIBRATE, /* study calibrate, or a calibrate: section given    */
+  WHEN_OPTIMIZE   /* study optimize, or an optimize: section given     */
 } key_when;
 
 enum {
@@ -124,7 +128,9 @@ enum {
  * both, after its method.  Inside a sweep the keys of the inner study are
  * used, provided their mask has KEY_S_SWEEP too (compare and checkpoints are
  * not available inside a sweep); a mask of KEY_S_SWEEP alone marks the
- * sweep's own keys. */
+ * sweep's own keys.  Calibrate and optimize repeat their inner study the
+ * same way: their own keys have the mask KEY_S_CALIBRATE (KEY_S_OPTIMIZE)
+ * alone, the inner study's keys need KEY_S_SWEEP too. */
 enum {
   KEY_M_AXI = 1u << HFDEA_MODEL_AXISYMMETRIC,
   KEY_M_LONG = 1u << HFDEA_MODEL_LONG_FIBER,
@@ -138,6 +144,8 @@ enum {
   KEY_S_SMALL_SIGNAL = 1u << 2, /* frequency response, small-signal (or both) */
   KEY_S_TIME_DOMAIN = 1u << 3,  /* frequency response, time-domain (or both)  */
   KEY_S_SWEEP = 1u << 4,
+  KEY_S_CALIBRATE = 1u << 5,
+  KEY_S_OPTIMIZE = 1u << 6,
   KEY_S_FREQUENCY = KEY_S_SMALL_SIGNAL | KEY_S_TIME_DOMAIN,
   KEY_S_ALL = KEY_S_STATIC | KEY_S_TRANSIENT | KEY_S_FREQUENCY | KEY_S_SWEEP
 };
@@ -280,6 +288,22 @@ void hfdea_key_off_text(int i, char *buf, size_t size);
 /* Every range and cross-field rule that the struct alone decides.  Errors are
  * reported through `c`; returns the number of errors found. */
 int hfdea_check_scenario(const hfdea_scenario *s, check_ctx *c);
+
+/* A string as a double-quoted YAML scalar (write.c). */
+void hfdea_yaml_write_string(FILE *out, const char *text);
+
+/* ---- calibrate: and optimize: (inverse_keys.c) ---------------------------------- */
+
+/* Write the value of KEY_INVERSE key k (YAML flow text, or the JSON value). */
+void hfdea_inverse_write_yaml(FILE *out, const hfdea_scenario *s, int k);
+struct hfdea_json;
+void hfdea_inverse_write_json(struct hfdea_json *j, const hfdea_scenario *s, int k);
+
+/* The rules of calibrate: and optimize: against the resolved scenario: the
+ * block the study needs, its inner study, every parameter a numeric key the
+ * model and inner study use with the scenario's value inside [min, max], the
+ * design quantities available.  Reports through c; returns the count. */
+int hfdea_check_inverse(const hfdea_scenario *s, check_ctx *c);
 
 
 #endif /* HFDEA_SCENARIO_IMPL_H */

@@ -22,22 +22,24 @@ typedef struct emitter {
   int json;
 } emitter;
 
-static void write_string(const emitter *E, const char *t) {
-  fputc('"', E->out);
+void hfdea_yaml_write_string(FILE *out, const char *t) {
+  fputc('"', out);
   for (const unsigned char *p = (const unsigned char *)t; *p; p++) {
     if (*p == '"' || *p == '\\')
-      fprintf(E->out, "\\%c", *p);
+      fprintf(out, "\\%c", *p);
     else if (*p == '\n')
-      fputs("\\n", E->out);
+      fputs("\\n", out);
     else if (*p == '\t')
-      fputs("\\t", E->out);
+      fputs("\\t", out);
     else if (*p < 0x20 || *p == 0x7f)
-      fprintf(E->out, "\\x%02x", *p);
+      fprintf(out, "\\x%02x", *p);
     else
-      fputc(*p, E->out);
+      fputc(*p, out);
   }
-  fputc('"', E->out);
+  fputc('"', out);
 }
+
+static void write_string(const emitter *E, const char *t) { hfdea_yaml_write_string(E->out, t); }
 
 /* A plain word (enum value): bare in YAML. */
 static void write_word(const emitter *E, const char *w) { fputs(w, E->out); }
@@ -163,6 +165,7 @@ static void write_value(const emitter *E, const hfdea_scenario *s, int k) {
       }
       fputc(']', o);
       return;
+    case KEY_INVERSE: hfdea_inverse_write_yaml(o, s, k); return;
     case KEY_BRANCHES:
       fputc('[', o);
       for (int i = 0; i < s->material.n_branches; i++) {
@@ -329,6 +332,7 @@ static void json_value(hfdea_json *j, const hfdea_scenario *s, int k) {
       for (int i = 0; i < s->sweep.n_maps; i++) hfdea_json_string(j, s->sweep.maps[i]);
       hfdea_json_close_array(j);
       return;
+    case KEY_INVERSE: hfdea_inverse_write_json(j, s, k); return;
     case KEY_BRANCHES:
       hfdea_json_array(j);
       for (int i = 0; i < s->material.n_branches; i++) {

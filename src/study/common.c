@@ -27,8 +27,7 @@ void hfdea_steady_row(const hfdea_reference *ref, const hfdea_observables *o, do
   memcpy(row, values, sizeof values);
 }
 
-void hfdea_summary_common(hfdea_json *j, const hfdea_scenario *s, const hfdea_reference *ref,
-                          int exit_status) {
+void hfdea_summary_head(hfdea_json *j, const hfdea_scenario *s, int exit_status) {
   hfdea_json_key(j, "hfdea_version");
   hfdea_json_string(j, hfdea_version());
   hfdea_json_key(j, "study");
@@ -37,6 +36,11 @@ void hfdea_summary_common(hfdea_json *j, const hfdea_scenario *s, const hfdea_re
   hfdea_json_string(j, hfdea_model_name(s->model));
   hfdea_json_key(j, "exit_status");
   hfdea_json_integer(j, exit_status);
+}
+
+void hfdea_summary_common(hfdea_json *j, const hfdea_scenario *s, const hfdea_reference *ref,
+                          int exit_status) {
+  hfdea_summary_head(j, s, exit_status);
   hfdea_json_key(j, "hanging_mass_kg");
   hfdea_json_number(j, ref->hanging_mass);
   hfdea_json_key(j, "prestretch");

@@ -15,6 +15,8 @@
 #include "hfdea/status.h"
 #include "hfdea/study.h"
 #include "scenario/scenario.h"
+#include "study/calibrate_data.h"
+#include "study/inverse_run.h"
 #include "study_io/compare.h"
 #include "scenario/source.h"
 #include "study/study_impl.h"
@@ -104,12 +106,39 @@ static void check_sweep(const hfdea_scenario *s, hfdea_diagnostics *diag, found 
   free(run);
 }
 
+/* Every measured file of a calibration, and the scenario it is run with. */
+static void check_calibrate(const hfdea_scenario *s, hfdea_diagnostics *diag, found *f) {
+  for (int i = 0; i < s->inverse.n_data; i++) {
+    hfdea_calibrate_set d;
+    collect(hfdea_calibrate_set_load(s, i, &d), "", diag, f);
+    hfdea_calibrate_set_release(&d);
+  }
+}
+
+/* The scenario an optimization evaluates, and that its study can run. */
+static void check_optimize(const hfdea_scenario *s, hfdea_diagnostics *diag, found *f) {
+  hfdea_scenario *base = NULL;
+  const int rc = hfdea_inverse_base(s, NULL, 0, &base, diag);
+  if (rc == HFDEA_OK) {
+    collect(hfdea_study_can_run(base, base->study), "", diag, f);
+  } else {
+    f->n++;
+    f->memory |= rc == HFDEA_ERR_MEMORY;
+    hfdea_error_clear();
+  }
+  hfdea_scenario_free(&base);
+}
+
 int hfdea_study_check_inputs(const hfdea_scenario *s, hfdea_diagnostics *diag) {
   found f = {0, 0};
   collect(check_checkpoint(s), "", diag, &f);
   collect(hfdea_compare_check(s), "", diag, &f);
   if (s->study == HFDEA_STUDY_SWEEP) {
     check_sweep(s, diag, &f);
+  } else if (s->study == HFDEA_STUDY_CALIBRATE) {
+    check_calibrate(s, diag, &f);
+  } else if (s->study == HFDEA_STUDY_OPTIMIZE) {
+    check_optimize(s, diag, &f);
   } else {
     const int rc = hfdea_study_can_run(s, s->study);
     collect(rc, "", diag, &f);

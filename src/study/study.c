@@ -48,6 +48,8 @@ static int run_in(const hfdea_scenario *s, const char *dir, const hfdea_run_opti
     case HFDEA_STUDY_TRANSIENT: rc = hfdea_study_transient(s, rd, &con, opt); break;
     case HFDEA_STUDY_SWEEP: rc = hfdea_study_sweep(s, rd, &con, opt); break;
     case HFDEA_STUDY_FREQUENCY_RESPONSE: rc = hfdea_study_frequency(s, rd, &con, opt); break;
+    case HFDEA_STUDY_CALIBRATE: rc = hfdea_study_calibrate(s, rd, &con, opt); break;
+    case HFDEA_STUDY_OPTIMIZE: rc = hfdea_study_optimize(s, rd, &con, opt); break;
   }
   const int frc = hfdea_rundir_finish(rd, hfdea_status_exit_code(rc));
   if (rc == HFDEA_OK) rc = frc;

@@ -23,8 +23,11 @@ void hfdea_steady_row(const hfdea_reference *ref, const hfdea_observables *o, do
                       int fixed_length, int newton, double settling,
                       double row[HFDEA_STEADY_COLUMNS]);
 
-/* summary.json: the members every study writes first, and the scenario. */
+/* summary.json: the members every study writes first, and the scenario.
+ * The head (version, study, model, exit status) alone serves the studies
+ * without one loaded reference (calibrate, optimize). */
 struct hfdea_json;
+void hfdea_summary_head(struct hfdea_json *j, const hfdea_scenario *s, int exit_status);
 void hfdea_summary_common(struct hfdea_json *j, const hfdea_scenario *s,
                           const hfdea_reference *ref, int exit_status);
 int hfdea_summary_scenario(struct hfdea_json *j, const hfdea_scenario *s);
@@ -69,6 +72,17 @@ int hfdea_study_sweep(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *
 /* Frequency-response study: bode.csv, summary.json, plots/bode.png. */
 int hfdea_study_frequency(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *con,
                           const hfdea_run_options *opt);
+
+/* Calibration: the parameters that fit the measured files (calibrate_study.c);
+ * summary.json, residuals.csv, calibrated.yaml, data-N/ (the fitted runs). */
+int hfdea_study_calibrate(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *con,
+                          const hfdea_run_options *opt);
+
+/* Optimization: the design keys that maximize or minimize a design quantity
+ * under constraints (optimize_study.c); summary.json, path.csv,
+ * optimized.yaml, optimum/ (the optimum's run). */
+int hfdea_study_optimize(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *con,
+                         const hfdea_run_options *opt);
 
 /* Transient study: history.csv, steady.csv (end of each dwell), summary.json. */
 int hfdea_study_transient(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *con,

@@ -131,6 +131,22 @@ static double cell(const hfdea_table *t, int row, int col) {
   return t->data[(size_t)row * (size_t)t->n_columns + (size_t)col];
 }
 
+int hfdea_compare_rising(const hfdea_table *sim, int cx) {
+  int n = sim->n_rows > 0 ? 1 : 0;
+  while (n < sim->n_rows && cell(sim, n, cx) > cell(sim, n - 1, cx)) n++;
+  return n;
+}
+
+double hfdea_compare_at(const hfdea_table *sim, int cx, int cy, int n, double x) {
+  if (n == 0 || x < cell(sim, 0, cx) || x > cell(sim, n - 1, cx)) return NAN;
+  if (n == 1) return cell(sim, 0, cy);
+  int k = 0; /* the segment [k, k+1] holding x */
+  while (k + 2 < n && x > cell(sim, k + 1, cx)) k++;
+  const double x0 = cell(sim, k, cx), x1 = cell(sim, k + 1, cx);
+  const double w = (x - x0) / (x1 - x0);
+  return (1.0 - w) * cell(sim, k, cy) + w * cell(sim, k + 1, cy);
+}
+
 int hfdea_compare_score_table(const hfdea_compare *c, const hfdea_table *sim,
                               hfdea_compare_score score[HFDEA_COMPARE_QUANTITIES]) {
   const int cx = hfdea_table_column(sim, c->history ? TIME_COLUMN : VOLTAGE_COLUMN);
@@ -138,9 +154,7 @@ int hfdea_compare_score_table(const hfdea_compare *c, const hfdea_table *sim,
     /* exit2: after-run (summary.json: compare.error) */
     HFDEA_ERROR(HFDEA_ERR_INPUT, "the simulated table has no %s column",
                 c->history ? TIME_COLUMN : VOLTAGE_COLUMN);
-  /* the rising branch: the rows up to the first one that does not increase */
-  int n = sim->n_rows > 0 ? 1 : 0;
-  while (n < sim->n_rows && cell(sim, n, cx) > cell(sim, n - 1, cx)) n++;
+  const int n = hfdea_compare_rising(sim, cx); /* the rising branch */
   for (int q = 0; q < HFDEA_COMPARE_QUANTITIES; q++) {
     hfdea_compare_score *sc = &score[q];
     *sc = (hfdea_compare_score){0, 0, NAN, NAN, NAN, NAN};
@@ -154,19 +168,10 @@ int hfdea_compare_score_table(const hfdea_compare *c, const hfdea_table *sim,
     for (int i = 0; i < c->n; i++) {
       const double x = c->x[i], y = c->y[q][i];
       if (!isfinite(y)) continue;
-      if (n == 0 || x < cell(sim, 0, cx) || x > cell(sim, n - 1, cx)) {
+      const double ys = hfdea_compare_at(sim, cx, cy, n, x);
+      if (isnan(ys)) {
         sc->skipped++;
         continue;
-      }
-      int k = 0; /* the segment [k, k+1] holding x */
-      while (k + 2 < n && x > cell(sim, k + 1, cx)) k++;
-      double ys;
-      if (n == 1) {
-        ys = cell(sim, 0, cy);
-      } else {
-        const double x0 = cell(sim, k, cx), x1 = cell(sim, k + 1, cx);
-        const double w = (x - x0) / (x1 - x0);
-        ys = (1.0 - w) * cell(sim, k, cy) + w * cell(sim, k + 1, cy);
       }
       const double d = ys - y;
       sum2 += d * d;

@@ -79,6 +79,15 @@ int hfdea_compare_check(const hfdea_scenario *s);
 int hfdea_compare_score_table(const hfdea_compare *c, const hfdea_table *sim,
                               hfdea_compare_score score[HFDEA_COMPARE_QUANTITIES]);
 
+/* The rising branch of a simulated table: the number of rows up to the
+ * first one whose abscissa (column cx) does not increase. */
+int hfdea_compare_rising(const hfdea_table *sim, int cx);
+
+/* Column cy of the first n rows of sim (rising in column cx), interpolated
+ * linearly at x; NaN outside [first, last] abscissa.  One row: its value at
+ * exactly its abscissa. */
+double hfdea_compare_at(const hfdea_table *sim, int cx, int cy, int n, double x);
+
 /* Write the member "compare" of summary.json for the run in `dir` (nothing
  * when the scenario has no compare:).  Never fails: a comparison that cannot
  * be made is written as {"error": "..."} in that object. */

@@ -1,6 +1,7 @@
 /* Capabilities: no setting is silently ignored.  Generated from the key
  * table, for every key and every model x study (static, transient, the three
- * frequency-response methods, a sweep of a static and of a transient study):
+ * frequency-response methods, a sweep of a static and of a transient study, a
+ * calibration and an optimization of a static study):
  *   - giving the key's example loads exactly when the key (and its enum value)
  *     is used by that model and study, as the table says (the rule evaluated
  *     here independently of capability.c);
@@ -45,7 +46,7 @@ typedef struct context {
   int model;             /* hfdea_model_type                             */
   int study;             /* hfdea_study_type                             */
   int method;            /* frequency response: hfdea_fr_method, else -1  */
-  int inner;             /* sweep: the inner study, else -1               */
+  int inner;             /* sweep, calibrate, optimize: the inner study, else -1 */
 } context;
 
 static const char *const method_names_[] = {"small-signal", "time-domain", "both"};
@@ -58,6 +59,8 @@ static int n_contexts(context *c) {
     for (int f = 0; f < 3; f++) c[n++] = (context){m, HFDEA_STUDY_FREQUENCY_RESPONSE, f, -1};
     c[n++] = (context){m, HFDEA_STUDY_SWEEP, -1, HFDEA_STUDY_STATIC};
     c[n++] = (context){m, HFDEA_STUDY_SWEEP, -1, HFDEA_STUDY_TRANSIENT};
+    c[n++] = (context){m, HFDEA_STUDY_CALIBRATE, -1, HFDEA_STUDY_STATIC};
+    c[n++] = (context){m, HFDEA_STUDY_OPTIMIZE, -1, HFDEA_STUDY_STATIC};
   }
   return n;
 }
@@ -71,7 +74,16 @@ static int context_overrides(const context *c, hfdea_override *ov, char store[][
   ov[n] = (hfdea_override){"study", store[n]}, n++;
   if (c->method >= 0)
     ov[n++] = (hfdea_override){"frequency_response.method", method_names_[c->method]};
-  if (c->inner >= 0) {
+  if (c->study == HFDEA_STUDY_CALIBRATE) {
+    ov[n++] = (hfdea_override){"calibrate.parameters",
+                               "[{key: material.relative_permittivity, min: 1.5, max: 8}]"};
+    ov[n++] = (hfdea_override){"calibrate.data", "[{file: table.csv}]"};
+  } else if (c->study == HFDEA_STUDY_OPTIMIZE) {
+    ov[n++] = (hfdea_override){"optimize.parameters",
+                               "[{key: geometry.inner_radius, min: 50 um, max: 200 um}]"};
+    ov[n++] = (hfdea_override){"optimize.objective",
+                               "{quantity: axial_strain, at: 250 V, goal: maximize}"};
+  } else if (c->inner >= 0) {
     ov[n++] = (hfdea_override){"sweep.parameter", "geometry.length"};
     ov[n++] = (hfdea_override){"sweep.values", "[20 mm]"};
     snprintf(store[n], 64, "%s", hfdea_study_name((hfdea_study_type)c->inner));
@@ -106,6 +118,8 @@ static unsigned study_bit(int study, int method) {
     case HFDEA_STUDY_FREQUENCY_RESPONSE:
       return method == HFDEA_FR_SMALL_SIGNAL ? KEY_S_SMALL_SIGNAL
              : method == HFDEA_FR_TIME_DOMAIN ? KEY_S_TIME_DOMAIN : KEY_S_FREQUENCY;
+    case HFDEA_STUDY_CALIBRATE: return KEY_S_CALIBRATE;
+    case HFDEA_STUDY_OPTIMIZE: return KEY_S_OPTIMIZE;
     default: return KEY_S_SWEEP;
   }
 }
@@ -113,10 +127,14 @@ static unsigned study_bit(int study, int method) {
 /* Documented: a sweep uses its own keys (mask sweep alone) and the keys of
  * its inner study whose mask includes the sweep bit. */
 static int covers(key_use u, const context *c) {
+  const int inverse = c->study == HFDEA_STUDY_CALIBRATE || c->study == HFDEA_STUDY_OPTIMIZE;
   if (!((u.models >> c->model) & 1u)) return 0;
-  if (c->study != HFDEA_STUDY_SWEEP) return (u.studies & study_bit(c->study, c->method)) != 0;
+  if (c->study != HFDEA_STUDY_SWEEP && !inverse)
+    return (u.studies & study_bit(c->study, c->method)) != 0;
+  /* calibrate and optimize: their own keys, and the inner study's as in a sweep */
+  if (inverse && (u.studies & study_bit(c->study, -1))) return 1;
   if (!(u.studies & KEY_S_SWEEP)) return 0;
-  return u.studies == KEY_S_SWEEP || (u.studies & study_bit(c->inner, -1)) != 0;
+  return (u.studies == KEY_S_SWEEP && !inverse) || (u.studies & study_bit(c->inner, -1)) != 0;
 }
 
 static int index_of(const char *const *names, const char *v) {
@@ -127,7 +145,8 @@ static int index_of(const char *const *names, const char *v) {
 
 /* The context after the overrides (the last model/study/method/inner wins). */
 static context effective(const hfdea_override *ov, int n) {
-  static const char *const studies[] = {"transient", "static", "frequency-response", "sweep", NULL};
+  static const char *const studies[] = {"transient", "static", "frequency-response", "sweep",
+                                        "calibrate", "optimize", NULL};
   static const char *const models[] = {"axisymmetric", "long-fiber", "analytic", NULL};
   context c = {HFDEA_MODEL_AXISYMMETRIC, HFDEA_STUDY_TRANSIENT, HFDEA_FR_SMALL_SIGNAL,
                HFDEA_STUDY_STATIC};
@@ -136,7 +155,9 @@ static context effective(const hfdea_override *ov, int n) {
     if (!strcmp(ov[i].key, "study")) c.study = index_of(studies, ov[i].value);
     if (!strcmp(ov[i].key, "frequency_response.method"))
       c.method = index_of(method_names_, ov[i].value);
-    if (!strcmp(ov[i].key, "sweep.inner_study")) c.inner = index_of(studies, ov[i].value);
+    if (!strcmp(ov[i].key, "sweep.inner_study") || !strcmp(ov[i].key, "calibrate.inner_study") ||
+        !strcmp(ov[i].key, "optimize.inner_study"))
+      c.inner = index_of(studies, ov[i].value);
   }
   return c;
 }

@@ -82,3 +82,14 @@ add_dependencies(study_section_view hfdea_cli)
 hfdea_add_test(study_sweep_design SOURCES test_sweep_design.c LABELS study verification
   ARGS $<TARGET_FILE:hfdea_cli> ${PROJECT_SOURCE_DIR}/scenarios)
 add_dependencies(study_sweep_design hfdea_cli)
+# study calibrate: exact recovery of eps_r and C10 from long-tube data made
+# here, the coverage of its 95 % intervals over noisy seeds, an unidentifiable
+# pair flagged, a transient (creep) calibration, and its bad inputs.
+hfdea_add_test(study_calibrate SOURCES test_calibrate.c LABELS study verification
+  ARGS $<TARGET_FILE:hfdea_cli>)
+add_dependencies(study_calibrate hfdea_cli)
+# study optimize: an optimum on a bound, exactly; one where a field
+# constraint is active, against the long tube's own bisection; bad inputs.
+hfdea_add_test(study_optimize SOURCES test_optimize.c LABELS study verification
+  ARGS $<TARGET_FILE:hfdea_cli>)
+add_dependencies(study_optimize hfdea_cli)

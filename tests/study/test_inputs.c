@@ -49,7 +49,8 @@ typedef struct input_case {
   const char *id;        /* the tag it reaches                                */
   case_kind kind;
   const char *scenario;  /* under tests/study                                 */
-  const char *file_key;  /* the key given the data file, or NULL              */
+  const char *file_key;  /* the key given the data file (or, with %s, the whole
+                            KEY=VALUE with the file's path at %s), or NULL    */
   const char *data;      /* the data file (NULL: none)                        */
   size_t data_len;       /* its length when it holds a NUL byte, else 0       */
   const char *sets[MAX_SETS];
@@ -59,6 +60,8 @@ typedef struct input_case {
 #define TRANSIENT "transient-base.yaml"
 #define STATIC "compare/analytic.yaml"
 #define TABLE "protocol.type=table"
+#define CALIBRATE "calibrate-base.yaml"
+#define CAL_DATA "calibrate.data=[{file: %s}]"
 
 static const input_case cases_[] = {
     /* the shared reader, through the protocol table or compare: */
@@ -135,6 +138,30 @@ static const input_case cases_[] = {
     {"compare-study", BOTH, TRANSIENT, "compare.file", "voltage_V,axial_strain\n2000,0.04\n", 0,
      {"study=frequency-response", "!output.history_interval"},
      "--set compare.file: compare.file: not used by study frequency-response"},
+    /* calibrate: its measured files */
+    {"calibrate-abscissa", BOTH, CALIBRATE, CAL_DATA, "axial_strain\n0.01\n", 0, {NULL},
+     ":1:1: no abscissa column (found 1 column; expected one of voltage_<unit>"},
+    {"calibrate-abscissa", BOTH, CALIBRATE, CAL_DATA, "voltage_V,time_s,axial_strain\n1,2,3\n",
+     0, {NULL}, ":1:11: column 'time_s': a second abscissa (found 3 columns"},
+    {"calibrate-column", BOTH, CALIBRATE, CAL_DATA, "voltage_V,current_uA\n2000,1\n", 0, {NULL},
+     ":1:11: column 'current_uA': not in steady.csv (found 'current_uA' with a voltage abscissa"},
+    {"calibrate-sigma", BOTH, CALIBRATE, CAL_DATA,
+     "voltage_kV,axial_strain_pct,sigma_axial_strain_pct\n2,4.1,0\n", 0, {NULL},
+     ":2:7: column 'sigma_axial_strain_pct': not a positive uncertainty (found 0"},
+    {"calibrate-no-data", BOTH, CALIBRATE, CAL_DATA, "voltage_V,axial_strain_pct\n2000,\n", 0,
+     {NULL}, ":1:1: no measured number (found 1 data row and 1 measured column"},
+    {"calibrate-time-static", BOTH, CALIBRATE, CAL_DATA, "time_s,axial_strain\n1,0.01\n", 0,
+     {NULL}, "--set calibrate.data: calibrate.data[0]: column 'time_s': a time is compared with "
+     "history.csv, which only a transient study writes (found study static"},
+    {"calibrate-data-scenario", BOTH, CALIBRATE,
+     "calibrate.data=[{file: %s, set: {protocol.step: 0.7 V}}]",
+     "voltage_V,axial_strain\n2000,0.04\n", 0, {NULL},
+     "--set calibrate.data: calibrate.data[0]: this file's scenario is invalid: protocol.max: "
+     "max is not reached in whole steps from start"},
+    {"calibrate-data-scenario", BOTH, CALIBRATE, "calibrate.data=[{file: %s, set: {study: "
+     "transient}}]", "voltage_V,axial_strain\n2000,0.04\n", 0, {NULL},
+     "--set calibrate.data: calibrate.data[0].set.study: this file's scenario is invalid: "
+     "study: transient is not available with model analytic"},
     /* what a study can run */
     {"analytic-transient", BOTH, TRANSIENT, NULL, NULL, 0, {"model=analytic"},
      "--set model: model: cannot be combined with study transient: model analytic is "
@@ -317,7 +344,10 @@ static int command(const input_case *c, const char *hfdea, const char *src, cons
   for (; extra && *extra; extra++) av[n++] = (char *)*extra;
   if (c->file_key && data[0]) {
     av[n++] = "--set";
-    snprintf(buf[b], PATH, "%s=%s", c->file_key, data);
+    if (strstr(c->file_key, "%s"))
+      snprintf(buf[b], PATH, c->file_key, data);
+    else
+      snprintf(buf[b], PATH, "%s=%s", c->file_key, data);
     av[n++] = buf[b++];
   }
   for (int i = 0; i < MAX_SETS && c->sets[i]; i++) {

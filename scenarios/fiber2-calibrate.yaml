@@ -1,0 +1,34 @@
+# Fiber II: which permittivity explains the measured 2.5 % axial strain at 2 kV?
+# The static 0 -> 2 kV staircase of fiber2-measured.yaml (Table 1 and Table 2
+# of the paper; see fiber1-staircase.yaml for every value the paper does not
+# give), calibrated on that one measured point (data/fiber2-measured.csv).
+# One number identifies one parameter: the permittivity here, or equally a
+# modulus (the strain at small fields goes as eps V^2 / mu, so the data fix
+# only their ratio; README, "Calibration").  With one point and one parameter
+# there are no residual degrees of freedom: the fit is exact and carries no
+# uncertainty, which summary.json says.  Writes calibrated.yaml, the scenario
+# at the fitted permittivity, and data-1/, the fitted run.
+hfdea: 1
+name: fiber2-calibrate
+description: Fiber II, the permittivity fitted to the measured 2.5 % at 2 kV
+geometry:
+  outer_radius: 303 um        # paper, Table 1 (fiber II)
+  inner_radius: 222 um        # paper, Table 1 (fiber II)
+  length: 20 mm               # as in fiber1-staircase.yaml
+material:
+  hyperelastic: {model: mooney-rivlin, C10: 64.5 kPa, C01: 17.3 kPa}   # paper, Table 2
+  bulk_modulus: 163.6 MPa     # ~1000 mu0: nearly incompressible
+  density: 1000 kg/m^3
+  relative_permittivity: 2.8  # the start: see fiber1-staircase.yaml
+load:
+  hanging_mass: 0.6 g         # paper; --set load.prestretch=1.2 for its 20 %
+protocol: {type: staircase, start: 0 V, step: 250 V, max: 2 kV}   # paper
+study: calibrate
+model: axisymmetric
+mesh: {radial_elements: 4, axial_elements: 8}
+calibrate:
+  parameters: [{key: material.relative_permittivity, min: 1.5, max: 20}]
+  data: [{file: data/fiber2-measured.csv}]
+  fd_step: 1e-6               # above the FEM's round-off in the strain
+output:
+  directory: out/fiber2-calibrate

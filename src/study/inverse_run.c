@@ -1,0 +1,144 @@
+/* One evaluation of a calibration or an optimization (see inverse_run.h). */
+#include "study/inverse_run.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hfdea/status.h"
+#include "output/schema.h"
+#include "scenario/scenario.h"
+#include "study/study_impl.h"
+
+/* Messages and titles are built in bounded buffers and truncated on purpose
+ * when a user writes absurdly long keys, names or paths. */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wformat-truncation"
+#endif
+
+enum { MAX_BASE_OVERRIDES = HFDEA_MAX_DATA_SETS + 4 };
+
+/* s as YAML text (malloc'd, *len bytes). */
+static int scenario_text(const hfdea_scenario *s, char **text, size_t *len) {
+  *text = NULL;
+  *len = 0;
+  FILE *f = open_memstream(text, len);
+  if (!f) HFDEA_ERROR(HFDEA_ERR_MEMORY, "the scenario's text");
+  const int rc = hfdea_scenario_write_yaml(s, f);
+  if (fclose(f) != 0 || rc != HFDEA_OK) {
+    free(*text);
+    *text = NULL;
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "the scenario's text");
+  }
+  return HFDEA_OK;
+}
+
+int hfdea_inverse_base(const hfdea_scenario *s, const char *const *sets, int n_sets,
+                       hfdea_scenario **out, hfdea_diagnostics *diag) {
+  *out = NULL;
+  if (n_sets > HFDEA_MAX_DATA_SETS)
+    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "%d overrides of a data file", n_sets);
+  hfdea_override ov[MAX_BASE_OVERRIDES];
+  char keys[HFDEA_MAX_DATA_SETS][HFDEA_SET_TEXT_LEN];
+  int n = 0;
+  ov[n++] = (hfdea_override){"calibrate", HFDEA_UNSET};
+  ov[n++] = (hfdea_override){"optimize", HFDEA_UNSET};
+  ov[n++] = (hfdea_override){"study", hfdea_study_name(s->inverse.inner_study)};
+  for (int i = 0; i < n_sets; i++) {
+    const char *eq = strchr(sets[i], '=');
+    if (!eq) HFDEA_ERROR(HFDEA_ERR_INTERNAL, "override '%s' without '='", sets[i]);
+    snprintf(keys[i], sizeof keys[i], "%.*s", (int)(eq - sets[i]), sets[i]);
+    ov[n++] = (hfdea_override){keys[i], eq + 1};
+  }
+  char *text = NULL;
+  size_t len = 0;
+  HFDEA_CALL(scenario_text(s, &text, &len));
+  /* named as the file, so a relative path in `sets` starts at its folder */
+  const char *name = s->source_path[0] ? s->source_path : "scenario.yaml";
+  const int rc = hfdea_scenario_load_string(text, len, name, ov, n, out, diag);
+  free(text);
+  if (rc != HFDEA_OK) HFDEA_ERROR(rc, "the scenario of the evaluations"); /* exit2: sink (the loader) */
+  return HFDEA_OK;
+}
+
+int hfdea_inverse_point(const hfdea_scenario *base, const hfdea_inverse *inv, const double *x,
+                        hfdea_scenario *run, char *why, size_t why_size) {
+  *run = *base;
+  hfdea_diagnostics *d = hfdea_diagnostics_create();
+  if (!d) HFDEA_ERROR(HFDEA_ERR_MEMORY, "diagnostics");
+  int invalid = 0;
+  for (int j = 0; j < inv->n_parameters && !invalid; j++)
+    invalid = hfdea_scenario_set_number(run, inv->parameter[j].key, x[j], NULL, d) != HFDEA_OK;
+  hfdea_error_clear();
+  if (invalid)
+    snprintf(why, why_size, "%s", hfdea_diagnostics_count(d) ? hfdea_diagnostics_message(d, 0)
+                                                             : "an invalid scenario");
+  hfdea_diagnostics_free(&d);
+  return invalid ? HFDEA_INVERSE_INVALID : HFDEA_OK;
+}
+
+void hfdea_inverse_outcome_release(hfdea_inverse_outcome *o) {
+  hfdea_table_free(&o->table);
+  memset(o, 0, sizeof *o);
+}
+
+/* An event of the inner run: the outcome says what; the trace is cleared. */
+static int is_event(int rc) { return rc == HFDEA_ERR_PHYSICS || rc == HFDEA_ERR_SOLVER; }
+
+int hfdea_inverse_run(hfdea_rundir *rd, const char *folder, const hfdea_scenario *run,
+                      const hfdea_run_options *opt, int plots, int history,
+                      hfdea_inverse_outcome *out) {
+  memset(out, 0, sizeof *out);
+  hfdea_scenario *s = malloc(sizeof *s);
+  if (!s) HFDEA_ERROR(HFDEA_ERR_MEMORY, "an evaluation's scenario");
+  *s = *run;
+  if (!plots) {
+    s->output.plots = 0;
+    s->output.fields = HFDEA_FIELDS_NONE;
+    s->output.fields_end = 0;
+  }
+  hfdea_run_options o = {NULL, 1, 0, 0, opt ? opt->force : 0, opt ? opt->debug : 0};
+  hfdea_console con;
+  hfdea_console_init(&con, &o, 1);
+  const hfdea_rundir_info info = {hfdea_version(), s->name, hfdea_study_name(s->study)};
+  hfdea_rundir *child = NULL;
+  int rc = hfdea_rundir_open_run(rd, folder, &info, &child);
+  if (rc == HFDEA_OK)
+    rc = s->study == HFDEA_STUDY_TRANSIENT ? hfdea_study_transient(s, child, &con, &o)
+                                           : hfdea_study_static(s, child, &con, &o);
+  out->status = rc;
+  if (rc != HFDEA_OK) snprintf(out->message, sizeof out->message, "%s", hfdea_error_message());
+  if (is_event(rc)) hfdea_error_clear();
+  int frc = child ? hfdea_rundir_finish(child, hfdea_status_exit_code(rc)) : HFDEA_OK;
+  char path[HFDEA_PATH_LEN + 64];
+  if (frc == HFDEA_OK && child && (rc == HFDEA_OK || is_event(rc))) {
+    frc = hfdea_rundir_path(child, history ? HFDEA_FILE_HISTORY : HFDEA_FILE_STEADY, path,
+                            sizeof path);
+    FILE *f = frc == HFDEA_OK ? fopen(path, "rb") : NULL;
+    if (f) fclose(f);
+    if (f) frc = hfdea_table_read(path, &out->table); /* a run stopped at once has none */
+  }
+  out->summary = con.summary;
+  hfdea_rundir_free(&child);
+  free(s);
+  if (rc != HFDEA_OK && !is_event(rc)) return rc; /* its trace says what */
+  if (frc != HFDEA_OK) HFDEA_ERROR(frc, "reading back the run in %s", folder);
+  return HFDEA_OK;
+}
+
+void hfdea_inverse_values_text(const hfdea_scenario *s, const hfdea_inverse *inv, const double *x,
+                               char *buf, size_t size) {
+  size_t used = 0;
+  buf[0] = '\0';
+  for (int j = 0; j < inv->n_parameters && used < size; j++) {
+    char v[64];
+    hfdea_inverse_value_text(s, inv->parameter[j].key, x[j], v, sizeof v);
+    used += (size_t)snprintf(buf + used, size - used, "%s%s = %s", j ? ", " : "",
+                             inv->parameter[j].key, v);
+  }
+}
+
+void hfdea_inverse_value_text(const hfdea_scenario *s, const char *key, double v, char *buf,
+                              size_t size) {
+  hfdea_scenario_format_value(s, key, v, buf, size);
+}

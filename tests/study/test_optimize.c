@@ -1,0 +1,134 @@
+/* study optimize through the real command, on the analytic long tube
+ * (fiber I, outer radius fixed, 0 -> 2 kV), with optima known here:
+ *   1. the axial strain at 2 kV grows as the wall thins: maximized over the
+ *      inner radius in [50, 170] um it is at the upper bound, exactly;
+ *   2. with the true field at 2 kV held to at most 60 V/um the optimum is
+ *      where that constraint is active: the inner radius at which the long
+ *      tube (src/analytic, called directly) has E(a) = 60 V/um at 2 kV,
+ *      found here by bisection; the search finds it to its stated tolerance
+ *      (1e-6 of the box, so 2 x 1e-6 x 170 um), reports the constraint
+ *      active and writes path.csv, optimized.yaml (which runs) and the plot;
+ *   3. bad input (an unknown quantity, a pull-in at a level) is exit 2 at
+ *      validate with file:line:col.
+ *
+ * usage: test_optimize WORKDIR HFDEA_EXECUTABLE */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "analytic/longtube.h"
+#include "check.h"
+#include "cli_run.h"
+#include "core/constants.h"
+#include "hfdea/status.h"
+#include "workdir.h"
+
+enum { OPT_TEXT = 4096, BISECTIONS = 200 };
+#define OUTER 235e-6       /* m   */
+#define FIELD_LIMIT 60e6   /* V/m */
+#define BOX (220e-6 - 50e-6)
+
+static const char *hfdea_;
+
+static const char HEAD[] =
+    "hfdea: 1\nname: opt\n"
+    "geometry: {inner_radius: 142 um, outer_radius: 235 um, length: 20 mm}\n"
+    "material:\n  hyperelastic: {model: mooney-rivlin, C10: 64.5 kPa, C01: 17.3 kPa}\n"
+    "  relative_permittivity: 2.8\n  density: 0\n"
+    "load: {hanging_mass: 0.6 g}\n"
+    "protocol: {type: staircase, step: 250 V, max: 2 kV}\n"
+    "study: optimize\nmodel: analytic\noptimize:\n";
+
+/* E(a) of the long tube with inner radius A at 2 kV. */
+static double field_at_2kV(double A) {
+  hfdea_longtube_params p = {{0}, A, OUTER, HFDEA_EPSILON0 * 2.8, 0, 0};
+  p.hyper.model = HFDEA_HYPER_MOONEY_RIVLIN;
+  p.hyper.C10 = 64.5e3;
+  p.hyper.C01 = 17.3e3;
+  hfdea_longtube_state s;
+  if (hfdea_longtube_solve_force(&p, 2000.0, 0.6e-3 * 9.81, NULL, &s) != HFDEA_OK) return NAN;
+  return s.max_field;
+}
+
+static void test_bound(void) {
+  char text[OPT_TEXT];
+  snprintf(text, sizeof text, "%s  objective: {quantity: axial_strain, at: 2 kV, goal: "
+           "maximize}\n  parameters: [{key: geometry.inner_radius, min: 50 um, max: 170 um}]\n",
+           HEAD);
+  cli_write_file("bound.yaml", text);
+  spawn_result r;
+  CHECK(cli_run(hfdea_, "run", "bound.yaml", "out-bound", &r) == 0);
+  spawn_free(&r);
+  const double a = cli_summary_number("out-bound", "optimization.parameters.0.value");
+  printf("bound: inner radius %.17g m (the bound 170 um)\n", a);
+  CHECK(a == 170e-6);
+  char *json = spawn_slurp("out-bound/summary.json");
+  CHECK(json && strstr(json, "\"at_bound\": \"max\""));
+  free(json);
+}
+
+static void test_active_constraint(void) {
+  double lo = 100e-6, hi = 220e-6; /* E(lo) < limit < E(hi) or no equilibrium */
+  for (int k = 0; k < BISECTIONS && hi - lo > 1e-18; k++) {
+    const double mid = 0.5 * (lo + hi), e = field_at_2kV(mid);
+    if (!isnan(e) && e < FIELD_LIMIT) lo = mid;
+    else hi = mid;
+  }
+  const double want = 0.5 * (lo + hi);
+  char text[OPT_TEXT];
+  snprintf(text, sizeof text, "%s  objective: {quantity: axial_strain, at: 2 kV, goal: "
+           "maximize}\n  parameters: [{key: geometry.inner_radius, min: 50 um, max: 220 um}]\n"
+           "  constraints: [{quantity: max_field_V_m, at: 2 kV, max: 60 V/um}]\n", HEAD);
+  cli_write_file("field.yaml", text);
+  spawn_result r;
+  CHECK(cli_run(hfdea_, "run", "field.yaml", "out-field", &r) == 0);
+  spawn_free(&r);
+  const double a = cli_summary_number("out-field", "optimization.parameters.0.value");
+  const double tol = cli_summary_number("out-field", "scenario.optimize.tolerance");
+  printf("field: inner radius %.12g um, the long tube's E(a) = 60 V/um at %.12g um (difference "
+         "%.3g of the box, tolerance %g); E there %.9g V/m\n", a * 1e6, want * 1e6,
+         (a - want) / BOX, tol, cli_summary_number("out-field", "optimization.constraints.0.value"));
+  CHECK(fabs(a - want) <= 2.0 * tol * BOX);
+  CHECK(a <= want); /* feasible */
+  CHECK(cli_summary_number("out-field", "optimization.constraints.0.active") == 1);
+  CHECK(cli_summary_number("out-field", "optimization.feasible") == 1);
+  struct stat st;
+  CHECK(stat("out-field/path.csv", &st) == 0 && stat("out-field/plots/objective.png", &st) == 0);
+  CHECK(cli_run(hfdea_, "run", "out-field/optimized.yaml", "out-field-rerun", &r) == 0);
+  spawn_free(&r);
+}
+
+static void test_bad_input(void) {
+  static const struct {
+    const char *block, *want;
+  } cases[] = {
+      {"  objective: {quantity: axial_stain, at: 2 kV, goal: maximize}\n"
+       "  parameters: [{key: geometry.inner_radius, min: 50 um, max: 170 um}]\n",
+       "bad.yaml:13:25: optimize.objective.quantity: unknown quantity; did you mean "
+       "'axial_strain'?"},
+      {"  objective: {quantity: axial_strain, at: 2 kV, goal: maximize}\n"
+       "  parameters: [{key: geometry.inner_radius, min: 50 um, max: 170 um}]\n"
+       "  constraints: [{quantity: pullin_voltage_V, at: 1 kV, min: 2.5 kV}]\n",
+       "bad.yaml:15:17: optimize.constraints[0]: pullin_voltage_V is not read at a level"}};
+  for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+    char text[OPT_TEXT];
+    snprintf(text, sizeof text, "%s%s", HEAD, cases[k].block);
+    cli_write_file("bad.yaml", text);
+    spawn_result v;
+    const int cv = cli_run(hfdea_, "validate", "bad.yaml", "", &v);
+    printf("bad %zu: validate %d: %s", k, cv, v.err);
+    CHECKF(cv == 2 && strstr(v.err, cases[k].want), "case %zu wants %s", k, cases[k].want);
+    spawn_free(&v);
+  }
+}
+
+int main(int argc, char **argv) {
+  test_enter_workdir(&argc, argv);
+  if (argc < 2) return TEST_USAGE_EXIT;
+  hfdea_ = argv[1];
+  test_bound();
+  test_active_constraint();
+  test_bad_input();
+  CHECK_DONE();
+}
