@@ -28,6 +28,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/words.h"
 #include "hfdea/status.h"
 #include "output/output.h"
 #include "scenario/loader.h"

@@ -588,7 +588,7 @@ static const key_info keys_[] = {
      .default_text = "(required in calibrate:)",
      .rule_text = "1..8 items {file[, set: {key: value, ...}][, weight]}; at most 6 keys in "
                   "set; weight > 0"},
-    {ENUM("calibrate.inner_study", inverse.inner_study, study_names_),
+    {ENUM("calibrate.inner_study", inverse.inner_study, hfdea_study_names_),
      .def = HFDEA_STUDY_STATIC, .when = WHEN_CALIBRATE, .use = {KEY_M_ALL, KEY_S_CALIBRATE},
      .value_use = calibrate_inner_use_, .value_why = study_why_, .example = "transient",
      .context = CAL_CTX ";model=long-fiber",
@@ -630,7 +630,7 @@ static const key_info keys_[] = {
      .example = "[{quantity: max_field_V_m, max: 60 V/um}]", .context = OPT_CTX,
      .doc = "design quantities held within limits (in their own units)", .default_text = "[]",
      .rule_text = "at most 8 items {quantity[, at], min and/or max}"},
-    {ENUM("optimize.inner_study", inverse.inner_study, study_names_),
+    {ENUM("optimize.inner_study", inverse.inner_study, hfdea_study_names_),
      .def = HFDEA_STUDY_STATIC, .when = WHEN_OPTIMIZE, .use = {KEY_M_ALL, KEY_S_OPTIMIZE},
      .value_use = optimize_inner_use_, .value_why = study_why_, .example = "transient",
      .context = OPT_CTX ";model=long-fiber",

@@ -10,7 +10,7 @@
 
 #include "check.h"
 #include "check/check.h"
-#include "cli/spawn.h"
+#include "spawn.h"
 #include "hfdea/status.h"
 
 static inline void cli_write_file(const char *path, const char *text) {
