@@ -9,11 +9,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/search1d.h"
 #include "hfdea/status.h"
 #include "inverse/dense.h"
 
 enum { BETA_MAX_TERMS = 500, QUANTILE_BISECTIONS = 200 };
 #define BETA_TINY 1e-300  /* Lentz's guard against a zero denominator */
+#define QUANTILE_LOW 1e-12 /* the quantile's bracket starts here (p > 0.5: t > 0) */
 
 /* The continued fraction of I_x(a, b) (converges for x < (a + 1)/(a + b + 2)). */
 static double beta_fraction(double a, double b, double x) {
@@ -54,19 +56,21 @@ double hfdea_student_t_cdf(double t, double dof) {
   return t >= 0 ? 1.0 - tail : tail;
 }
 
+/* The CDF as a function of t for the bisection (ctx: the degrees of freedom). */
+static int cdf_of(void *ctx, double t, double *y) {
+  *y = hfdea_student_t_cdf(t, *(const double *)ctx);
+  return HFDEA_OK;
+}
+
 double hfdea_student_t_quantile(double p, double dof) {
   if (!(p > 0.0 && p < 1.0) || !(dof > 0)) return NAN;
+  if (p == 0.5) return 0.0;
   if (p < 0.5) return -hfdea_student_t_quantile(1.0 - p, dof);
-  double lo = 0.0, hi = 1.0;
+  double lo = QUANTILE_LOW, hi = 1.0, t = NAN;
   while (hfdea_student_t_cdf(hi, dof) < p && hi < 1e300) lo = hi, hi *= 2.0;
-  for (int k = 0; k < QUANTILE_BISECTIONS && hi - lo > DBL_EPSILON * hi; k++) {
-    const double mid = 0.5 * (lo + hi);
-    if (hfdea_student_t_cdf(mid, dof) < p)
-      lo = mid;
-    else
-      hi = mid;
-  }
-  return 0.5 * (lo + hi);
+  if (hfdea_bisect_geometric(cdf_of, &dof, lo, hi, p, DBL_EPSILON, QUANTILE_BISECTIONS, &t))
+    return NAN;
+  return t;
 }
 
 /* The near-singular directions of J D^-1 (s, v) into st. */
