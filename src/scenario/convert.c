@@ -698,13 +698,3 @@ void hfdea_ld_set_default(loader *L, int k) {
   }
 }
 
-/* The list-item helpers above, for the converters of other files. */
-int hfdea_ld_item_members(loader *L, const key_src *o, const ynode *map, const char *path,
-                          const char *const *names, int n_names, const ynode **val) {
-  return item_members(L, o, map, path, names, n_names, val);
-}
-
-int hfdea_ld_item_number(loader *L, const key_src *o, const ynode *n, const char *path,
-                         hfdea_dimension d, double *v) {
-  return item_number(L, o, n, path, d, v);
-}

@@ -14,6 +14,7 @@
 #include "hfdea/status.h"
 #include "output/output.h"
 #include "scenario/scenario_impl.h"
+#include "scenario/sweep_space.h"
 
 /* Messages are built in bounded buffers and truncated on purpose when a user
  * writes absurdly long keys or values. */
@@ -184,23 +185,17 @@ static void report(check_ctx *c, hfdea_source_loc loc, const char *path, const c
 static void check_parameter(const hfdea_scenario *s, hfdea_scenario *t, check_ctx *c, int i,
                             const char *block) {
   const hfdea_inverse_parameter *p = &s->inverse.parameter[i];
-  const int k = hfdea_key_find(p->key), calibrate = s->study == HFDEA_STUDY_CALIBRATE;
+  const int calibrate = s->study == HFDEA_STUDY_CALIBRATE;
   char path[2 * HFDEA_KEY_LEN], why[TEXT_LEN], v[TEXT_LEN], lo[TEXT_LEN], hi[TEXT_LEN];
   snprintf(path, sizeof path, "%s.parameters[%d].key", block, i);
-  if (!hfdea_key_active(t, k)) {
-    hfdea_key_inactive_reason(t, k, why, sizeof why);
+  sweep_key_ref ref;
+  hfdea_sweep_key_parse(p->key, &ref); /* (the loader took only numeric keys) */
+  if (!hfdea_sweep_key_settable(t, p->key, &ref, why, sizeof why)) {
     report(c, p->loc, path, "%s: %s", p->key, why);
     return;
   }
-  if (!hfdea_key_used(t, k) || hfdea_key_is_list(t, k)) {
-    hfdea_scenario_study_text(t, why, sizeof why);
-    report(c, p->loc, path, "%s is not used by model %s with study %s (found %s; expected a "
-           "key the inner study uses)%s", p->key, hfdea_model_name(s->model), why, p->key,
-           hfdea_key_is_list(t, k) ? ": model ogden takes a list of moduli" : "");
-    return;
-  }
-  const double x = *hfdea_key_number(t, k);
-  const hfdea_dimension d = hfdea_key_dimension(s, k);
+  const double x = *hfdea_sweep_key_slot(t, &ref);
+  const hfdea_dimension d = hfdea_sweep_key_dimension(t, p->key);
   hfdea_format_quantity(x, d, v, sizeof v);
   hfdea_format_quantity(p->min, d, lo, sizeof lo);
   hfdea_format_quantity(p->max, d, hi, sizeof hi);

@@ -32,6 +32,7 @@
 #include "hfdea/status.h"
 #include "output/output.h"
 #include "scenario/loader.h"
+#include "scenario/sweep_space.h"
 
 /* Messages are built in bounded buffers and truncated on purpose when a user
  * writes absurdly long keys or values. */
@@ -71,17 +72,18 @@ int hfdea_design_quantity_find(const char *name) {
 }
 
 int hfdea_scenario_get_number(const hfdea_scenario *s, const char *key, double *value) {
-  const int k = hfdea_key_find(key);
-  if (k < 0 || hfdea_key_get(k)->kind != KEY_NUMBER)
-    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "%s is not a numeric key", key);
-  *value = *hfdea_key_number((hfdea_scenario *)s, k);
+  sweep_key_ref ref;
+  char why[LIST_LEN];
+  if (!hfdea_sweep_key_parse(key, &ref) || ref.integer ||
+      !hfdea_sweep_key_settable(s, key, &ref, why, sizeof why))
+    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "%s is not a numeric key of this scenario", key);
+  *value = *hfdea_sweep_key_slot((hfdea_scenario *)s, &ref);
   return HFDEA_OK;
 }
 
 void hfdea_scenario_format_value(const hfdea_scenario *s, const char *key, double v, char *buf,
                                  size_t size) {
-  const int k = hfdea_key_find(key);
-  hfdea_format_quantity(v, k >= 0 ? hfdea_key_dimension(s, k) : HFDEA_DIM_NONE, buf, size);
+  hfdea_format_quantity(v, hfdea_sweep_key_dimension(s, key), buf, size);
 }
 
 hfdea_study_type hfdea_scenario_inner_study(const hfdea_scenario *s) {
@@ -171,17 +173,18 @@ static int one_parameter(loader *L, const key_src *o, const ynode *it, const cha
   snprintf(q, sizeof q, "%s.key", p);
   const char *key = member_text(L, o, val[0], q);
   if (!key) return HFDEA_ERR_INPUT;
-  const int k = hfdea_key_find(key);
-  if (k < 0 || hfdea_key_get(k)->kind != KEY_NUMBER || !strcmp(key, "hfdea")) {
+  sweep_key_ref ref;
+  if (!hfdea_sweep_key_parse(key, &ref) || ref.integer) {
     char hint[FULL_KEY + 32];
     key_hint(key, hint, sizeof hint);
     hfdea_ld_error(L, o, val[0], q, "not a numeric scenario key%s (found '%s'; expected a key "
-                   "with a number value, as sweep.parameter takes it, e.g. "
-                   "material.relative_permittivity)", hint, key);
+                   "with a number value, as a sweep takes it, e.g. "
+                   "material.relative_permittivity or material.viscoelastic[0].relaxation_time)",
+                   hint, key);
     return HFDEA_ERR_INPUT;
   }
   snprintf(par->key, sizeof par->key, "%s", key);
-  const hfdea_dimension d = hfdea_key_dimension(L->s, k);
+  const hfdea_dimension d = hfdea_sweep_key_dimension(L->s, key);
   double *bound[2] = {&par->min, &par->max};
   for (int j = 1; j < 3; j++) {
     snprintf(q, sizeof q, "%s.%s", p, names[j]);

@@ -47,16 +47,6 @@ void hfdea_ld_expected_text(const hfdea_scenario *s, int k, char *buf, size_t si
  * reported; returns HFDEA_OK or HFDEA_ERR_INPUT. */
 int hfdea_ld_convert(loader *L, int k);
 
-/* One list item's members against `names` (convert.c): val[j] the value
- * of names[j] or NULL; an unknown or duplicate member is reported.
- * Returns HFDEA_OK or HFDEA_ERR_INPUT. */
-int hfdea_ld_item_members(loader *L, const key_src *o, const ynode *map, const char *path,
-                          const char *const *names, int n_names, const ynode **val);
-
-/* One number of a list item in dimension d into *v (convert.c). */
-int hfdea_ld_item_number(loader *L, const key_src *o, const ynode *n, const char *path,
-                         hfdea_dimension d, double *v);
-
 /* Resolve a data file's path `text` against the scenario's folder into
  * `out` (size n); 0 when it is no existing file (not reported). */
 int hfdea_ld_resolve_file(const loader *L, const char *text, char *out, size_t n);

@@ -17,6 +17,8 @@
 #endif
 
 enum { MAX_BASE_OVERRIDES = HFDEA_MAX_DATA_SETS + 4 };
+_Static_assert((int)HFDEA_MAX_INVERSE_PARAMETERS <= (int)HFDEA_MAX_SWEEP_KEYS,
+               "the parameters are set at once as a sweep point's keys");
 
 /* s as YAML text (malloc'd, *len bytes). */
 static int scenario_text(const hfdea_scenario *s, char **text, size_t *len) {
@@ -66,9 +68,11 @@ int hfdea_inverse_point(const hfdea_scenario *base, const hfdea_inverse *inv, co
   *run = *base;
   hfdea_diagnostics *d = hfdea_diagnostics_create();
   if (!d) HFDEA_ERROR(HFDEA_ERR_MEMORY, "diagnostics");
-  int invalid = 0;
-  for (int j = 0; j < inv->n_parameters && !invalid; j++)
-    invalid = hfdea_scenario_set_number(run, inv->parameter[j].key, x[j], NULL, d) != HFDEA_OK;
+  const char *keys[HFDEA_MAX_INVERSE_PARAMETERS];
+  for (int j = 0; j < inv->n_parameters; j++) keys[j] = inv->parameter[j].key;
+  /* all at once: the radii are set together, whatever their order */
+  const int invalid =
+      hfdea_scenario_set_numbers(run, inv->n_parameters, keys, x, NULL, d) != HFDEA_OK;
   hfdea_error_clear();
   if (invalid)
     snprintf(why, why_size, "%s", hfdea_diagnostics_count(d) ? hfdea_diagnostics_message(d, 0)
@@ -97,7 +101,7 @@ int hfdea_inverse_run(hfdea_rundir *rd, const char *folder, const hfdea_scenario
     s->output.fields = HFDEA_FIELDS_NONE;
     s->output.fields_end = 0;
   }
-  hfdea_run_options o = {NULL, 1, 0, 0, opt ? opt->force : 0, opt ? opt->debug : 0};
+  hfdea_run_options o = {NULL, 1, 0, 0, opt ? opt->force : 0, opt ? opt->debug : 0, 1};
   hfdea_console con;
   hfdea_console_init(&con, &o, 1);
   const hfdea_rundir_info info = {hfdea_version(), s->name, hfdea_study_name(s->study)};

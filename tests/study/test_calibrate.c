@@ -12,8 +12,10 @@
  *      4 standard errors of the mean of the truth;
  *   3. a deliberately unidentifiable pair, C10 and C01 from one voltage
  *      level: flagged, naming both keys, and no std errors;
- *   4. a transient: the creep history of a long-fiber run at eps_r 2.8 (the
- *      data) and a calibration with inner_study transient from 4.0: to 1e-6;
+ *   4. a transient: the creep history of a long-fiber run at eps_r 2.8 and
+ *      tau 0.2 s (the data), calibrations with inner_study transient of eps_r
+ *      from 4.0 and of the branch's relaxation time (a list element,
+ *      log: true) from 0.3 s: both to 1e-6;
  *   5. bad input -- unknown key, min >= max, missing data file, a unit-less
  *      column, a start outside its bounds -- is exit 2 at validate and at run
  *      with file:line:col, and run writes nothing.
@@ -203,13 +205,13 @@ static void test_transient(void) {
       "geometry: {inner_radius: 142 um, outer_radius: 235 um, length: 20 mm}\n"
       "material:\n  hyperelastic: {model: mooney-rivlin, C10: 64.5 kPa, C01: 17.3 kPa}\n"
       "  relative_permittivity: %s\n"
-      "  viscoelastic: [{shear_modulus: 24.5 kPa, relaxation_time: 0.2 s}]\n"
+      "  viscoelastic: [{shear_modulus: 24.5 kPa, relaxation_time: %s}]\n"
       "load: {hanging_mass: 0.6 g, mass_damping: 0.01 N s/m}\n"
       "protocol: {type: staircase, step: 2 kV, max: 2 kV, dwell: 1 s}\n"
       "model: long-fiber\nmesh: {radial_elements: 2}\nsolver: {rtol: 1e-9}\n"
       "output: {history_interval: 50 ms}\n%s";
   char text[CAL_TEXT];
-  snprintf(text, sizeof text, base, "2.8", "study: transient\n");
+  snprintf(text, sizeof text, base, "2.8", "0.2 s", "study: transient\n");
   cli_write_file("creep-truth.yaml", text);
   spawn_result r;
   CHECK(cli_run(hfdea_, "run", "creep-truth.yaml", "out-creep-truth", &r) == 0);
@@ -228,7 +230,7 @@ static void test_transient(void) {
   }
   free(h);
   cli_write_file("creep.csv", text);
-  snprintf(text, sizeof text, base, "4.0",
+  snprintf(text, sizeof text, base, "4.0", "0.2 s",
            "study: calibrate\ncalibrate:\n  parameters: [{key: material.relative_permittivity, "
            "min: 1.5, max: 8}]\n  data: [{file: creep.csv}]\n  inner_study: transient\n"
            "  fd_step: 1e-6\n");
@@ -238,6 +240,18 @@ static void test_transient(void) {
   const double eps = cli_summary_number("out-creep-fit", "calibration.parameters.0.value");
   printf("transient: eps_r %.15g (error %.2g) from the creep history\n", eps, eps / EPS_TRUE - 1);
   CHECK_REL(eps, EPS_TRUE, CAL_RECOVERY, 0);
+  /* the branch's relaxation time, a list element, searched in ln tau from 50 % off */
+  snprintf(text, sizeof text, base, "2.8", "0.3 s",
+           "study: calibrate\ncalibrate:\n  parameters: [{key: "
+           "\"material.viscoelastic[0].relaxation_time\", min: 10 ms, max: 100 s, log: true}]\n"
+           "  data: [{file: creep.csv}]\n  inner_study: transient\n  fd_step: 1e-6\n");
+  cli_write_file("creep-tau.yaml", text);
+  CHECK(cli_run(hfdea_, "run", "creep-tau.yaml", "out-creep-tau", &r) == 0);
+  spawn_free(&r);
+  const double tau = cli_summary_number("out-creep-tau", "calibration.parameters.0.value");
+  printf("transient: relaxation time %.15g s (error %.2g) from the creep history\n", tau,
+         tau / 0.2 - 1);
+  CHECK_REL(tau, 0.2, CAL_RECOVERY, 0);
 }
 
 /* 5. bad input: exit 2 at validate and run, with the place, nothing written. */
