@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 
 #define RC_MANIFEST ".hfdea-manifest"
+#define RC_MANIFEST_TEMP RC_MANIFEST ".tmp" /* the manifest mid-rewrite (atomic: temp, rename) */
 enum { RC_PATH = 4096 };
 
 typedef struct rc_list {
@@ -113,7 +114,7 @@ static inline int rc_temp_of_listed(const rc_list *files, const char *path) {
  *   killed  0: exactly -- every file and folder there is listed (sub-runs
  *           by their own manifests), every listed one is there;
  *           1: a run killed at any moment -- also allowed are temporaries
- *           of listed files, the last listed file missing (listed just
+ *           of listed files and of the manifest itself, the last listed file missing (listed just
  *           before it was to be created), empty unlisted folders (made just
  *           before they were to be listed)
  * Prints each disagreement to stderr; returns 1 if there is none. */
@@ -132,7 +133,7 @@ static inline int rc_manifest_consistent(const char *dir, const char *const *use
     int user_file = 0;
     for (int k = 0; user && user[k]; k++) user_file |= !strcmp(user[k], p);
     if (!strcmp(p, RC_MANIFEST) || user_file || rc_list_has(&files, p) || rc_inside(&runs, p) ||
-        (killed && rc_temp_of_listed(&files, p)))
+        (killed && (rc_temp_of_listed(&files, p) || !strcmp(p, RC_MANIFEST_TEMP))))
       continue;
     fprintf(stderr, "%s: %s is there but not listed\n", dir, p);
     ok = 0;

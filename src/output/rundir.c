@@ -248,6 +248,9 @@ static int clean_run(const char *dir, const char *rel, int depth) {
     HFDEA_CALL(join(path, sizeof path, sub, HFDEA_FILE_MANIFEST, ""));
     remove_regular(path);
   }
+  /* a kill during the sub-run's manifest rewrite leaves its temporary */
+  HFDEA_CALL(join(path, sizeof path, sub, HFDEA_FILE_MANIFEST, HFDEA_TEMP_SUFFIX));
+  remove_regular(path);
   rmdir(sub); /* fails, as it should, if anything else is in it */
   return HFDEA_OK;
 }
@@ -286,6 +289,8 @@ static int list_foreign(const char *dir, int *count, char *names, size_t n) {
   int n_shown = 0;
   for (struct dirent *e; (e = readdir(d));) {
     if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+    if (!strcmp(e->d_name, HFDEA_FILE_MANIFEST HFDEA_TEMP_SUFFIX))
+      continue; /* hfdea's: a run killed while it wrote its first manifest */
     (*count)++;
     char name[RUNDIR_TEXT], path[RUNDIR_PATH];
     struct stat st;

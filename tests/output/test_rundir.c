@@ -6,7 +6,9 @@
  * deletes nothing; a manifest with a path outside the directory is not
  * hfdea's; RESUME deletes nothing and writes only when the run does; a
  * non-writer (MPI rank > 0) never touches the disk; sub-runs (sweep points)
- * are cleaned with their parent; a failed whole-file write leaves nothing.
+ * are cleaned with their parent (a killed point's manifest temporary too);
+ * a run killed while it wrote its first manifest leaves a directory that
+ * is still hfdea's; a failed whole-file write leaves nothing.
  * The manifest is read back by tests/rundir_check.h, not by the library. */
 #include <stdlib.h>
 #include <string.h>
@@ -200,6 +202,7 @@ static void sub_runs(const char *dir) {
   CHECK(hfdea_rundir_write(rd, "sweep.csv", write_text, "v\n") == HFDEA_OK);
   hfdea_rundir_free(&rd);
   rc_write(dir, "sweep-002/mine.txt", "mine");
+  rc_write(dir, "sweep-001/" RC_MANIFEST_TEMP, "killed mid-rewrite"); /* goes with its point */
   const char *const user[] = {"sweep-002/mine.txt", NULL};
   CHECK(rc_exists(dir, "sweep-001/steady.csv") && rc_exists(dir, "sweep-003/steady.csv"));
   /* the next run: every point's files and folders go, but the user's */
@@ -209,6 +212,18 @@ static void sub_runs(const char *dir) {
   CHECK(rc_exists(dir, user[0]) && !rc_exists(dir, "sweep-002/steady.csv") &&
         !rc_exists(dir, "sweep-002/plots"));
   hfdea_rundir_free(&rd);
+}
+
+/* A run killed while it wrote its first manifest leaves only the
+ * manifest's temporary: the directory is still hfdea's, not foreign. */
+static void killed_first_manifest(const char *dir) {
+  mkdir(dir, 0777);
+  rc_write(dir, RC_MANIFEST_TEMP, "hfdea-manifest 1\n");
+  hfdea_rundir *rd = NULL;
+  CHECK(hfdea_rundir_open(dir, HFDEA_RUNDIR_NEW, &info, 1, &rd) == HFDEA_OK);
+  CHECK(hfdea_rundir_write(rd, "summary.json", write_text, "{}\n") == HFDEA_OK);
+  hfdea_rundir_free(&rd);
+  CHECK(rc_manifest_consistent(dir, NULL, 0)); /* the temporary was replaced */
 }
 
 static void failed_write(const char *dir) {
@@ -232,7 +247,7 @@ int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
   /* every case in a fresh directory: what a case leaves is its own */
   if (system("rm -rf rd-two rd-foreign rd-tampered rd-resume rd-none rd-sweep rd-fail "
-             "outside.txt") != 0)
+             "rd-killed outside.txt") != 0)
     return 2;
   two_runs("rd-two");
   foreign("rd-foreign");
@@ -240,6 +255,7 @@ int main(int argc, char **argv) {
   resume("rd-resume");
   not_writer("rd-none");
   sub_runs("rd-sweep");
+  killed_first_manifest("rd-killed");
   failed_write("rd-fail");
   CHECK_DONE();
 }
