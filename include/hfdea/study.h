@@ -25,9 +25,11 @@ typedef struct hfdea_run_options {
                                    run wrote (overwriting files of the same names,
                                    deleting nothing); 0: refuse it (HFDEA_ERR_INPUT)  */
   int debug;                    /* 1: warnings carry the whole error trace            */
-  int jobs;                     /* sweep: worker processes on this machine (0: one
-                                   per processor online, 1: this process alone);
-                                   not used under MPI (one process per rank)          */
+  int jobs;                     /* sweep, calibrate, optimize: worker processes on
+                                   this machine (1: this process alone; 0: one per
+                                   processor online for a sweep, one for the
+                                   others); not used under MPI (a sweep: one process
+                                   per rank; the others: serial)                      */
 } hfdea_run_options;
 
 /* Every check `hfdea run` makes before it computes, beyond the scenario's

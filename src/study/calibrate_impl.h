@@ -14,6 +14,9 @@
 typedef struct hfdea_calibration {
   const hfdea_scenario *s;
   hfdea_rundir *rd;
+  hfdea_rundir *view;                  /* rd as a non-writer: the evaluations open
+                                          their folders (listed in rd) from it   */
+  hfdea_inverse_batch batch;           /* the batches on the points engine       */
   hfdea_console *con;
   const hfdea_run_options *opt;
   int n_sets;

@@ -33,13 +33,15 @@
 _Static_assert((int)HFDEA_MAX_INVERSE_PARAMETERS == (int)HFDEA_INVERSE_MAX_PARAMETERS,
                "the scenario's parameters fit the inverse methods");
 
-/* The folder of data file i's runs. */
-static void data_folder(int i, char *buf, size_t size) {
-  snprintf(buf, size, HFDEA_CALIBRATE_DATA_FORMAT, i + 1);
+/* The folder of data file i's runs in batch slot `slot`. */
+static void data_folder(int i, int slot, char *buf, size_t size) {
+  char base[32];
+  snprintf(base, sizeof base, HFDEA_CALIBRATE_DATA_FORMAT, i + 1);
+  hfdea_inverse_slot_folder(base, slot, buf, size);
 }
 
 /* The residuals of every file at x into r; *ok 0 when the model fails. */
-static int evaluate_point(hfdea_calibration *c, const double *x, int plots, double *r,
+static int evaluate_point(hfdea_calibration *c, const double *x, int slot, int plots, double *r,
                           double *simulated, int *ok) {
   *ok = 1;
   int offset = 0;
@@ -52,10 +54,10 @@ static int evaluate_point(hfdea_calibration *c, const double *x, int plots, doub
       break;
     }
     HFDEA_CALL(rc);
-    char folder[32];
-    data_folder(i, folder, sizeof folder);
+    char folder[64];
+    data_folder(i, slot, folder, sizeof folder);
     hfdea_inverse_outcome o;
-    HFDEA_CALL(hfdea_inverse_run(c->rd, folder, c->run, c->opt, plots, d->history, &o));
+    HFDEA_CALL(hfdea_inverse_run(c->view, folder, c->run, c->opt, plots, d->history, &o));
     rc = o.status == HFDEA_OK ? hfdea_calibrate_residuals(d, &o.table, r + offset,
                                                           simulated ? simulated + offset : NULL)
                               : HFDEA_INVERSE_INVALID;
@@ -69,7 +71,15 @@ static int evaluate_point(hfdea_calibration *c, const double *x, int plots, doub
     else HFDEA_CALL(rc);
     offset += d->n_residuals;
   }
-  c->failures += !*ok;
+  return HFDEA_OK;
+}
+
+/* One evaluation of a batch (study/inverse_run.h), in a worker or here. */
+static int batch_point(void *ctx, const double *x, int slot, double *out, int *ok, char *why,
+                       size_t why_size) {
+  hfdea_calibration *c = ctx;
+  HFDEA_CALL(evaluate_point(c, x, slot, 0, out, NULL, ok));
+  if (!*ok) snprintf(why, why_size, "%s", c->last_failure);
   return HFDEA_OK;
 }
 
@@ -77,13 +87,13 @@ static int evaluate_point(hfdea_calibration *c, const double *x, int plots, doub
 static int evaluate(void *ctx, int n_points, const double *x, double *out, int *ok) {
   hfdea_calibration *c = ctx;
   const int n = c->s->inverse.n_parameters;
+  HFDEA_CALL(hfdea_inverse_batch_run(&c->batch, n_points, x, out, ok));
   for (int p = 0; p < n_points; p++) {
-    HFDEA_CALL(evaluate_point(c, x + (size_t)p * n, 0, out + (size_t)p * c->m, NULL, &ok[p]));
-    if (!ok[p]) {
-      char v[512];
-      hfdea_inverse_values_text(c->s, &c->s->inverse, x + (size_t)p * n, v, sizeof v);
-      hfdea_console_line(c->con, "  evaluation failed at %s: %s", v, c->last_failure);
-    }
+    if (ok[p]) continue;
+    c->failures++;
+    char v[512];
+    hfdea_inverse_values_text(c->s, &c->s->inverse, x + (size_t)p * n, v, sizeof v);
+    hfdea_console_line(c->con, "  evaluation failed at %s: %s", v, c->batch.why);
   }
   return HFDEA_OK;
 }
@@ -123,7 +133,19 @@ static int prepare(hfdea_calibration *c) {
   c->run = malloc(sizeof *c->run);
   c->simulated = malloc(sizeof(double) * (size_t)(c->m ? c->m : 1));
   if (!c->run || !c->simulated) HFDEA_ERROR(HFDEA_ERR_MEMORY, "calibration");
-  return HFDEA_OK;
+  c->batch = (hfdea_inverse_batch){inv->n_parameters, c->m, hfdea_inverse_jobs(c->opt),
+                                   batch_point, c, NULL, ""};
+  /* every folder a batch may use is the run's before a worker writes one */
+  for (int i = 0; i < inv->n_data; i++)
+    for (int slot = 0; slot < (c->batch.jobs > 1 ? inv->n_parameters : 1); slot++) {
+      char folder[64];
+      data_folder(i, slot, folder, sizeof folder);
+      HFDEA_CALL(hfdea_rundir_add_run(c->rd, folder));
+    }
+  const hfdea_rundir_info info = {hfdea_version(), c->s->name, hfdea_study_name(c->s->study)};
+  return hfdea_rundir_open(hfdea_rundir_dir(c->rd), c->opt->force ? HFDEA_RUNDIR_FORCE
+                                                                  : HFDEA_RUNDIR_NEW,
+                           &info, 0, &c->view);
 }
 
 /* The fit, its statistics, and the final runs at the fitted values. */
@@ -141,7 +163,7 @@ static int fit(hfdea_calibration *c) {
   int ok = 0;
   double *r = malloc(sizeof(double) * (size_t)c->m);
   if (!r) HFDEA_ERROR(HFDEA_ERR_MEMORY, "calibration");
-  const int rc = evaluate_point(c, c->fit.x, c->s->output.plots, r, c->simulated, &ok);
+  const int rc = evaluate_point(c, c->fit.x, 0, c->s->output.plots, r, c->simulated, &ok);
   free(r);
   HFDEA_CALL(rc);
   if (!ok) HFDEA_ERROR(HFDEA_ERR_SOLVER, "the run at the fitted values failed: %s",
@@ -219,6 +241,7 @@ int hfdea_study_calibrate(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_conso
   }
   for (int i = 0; i < c->n_sets; i++) hfdea_calibrate_set_release(&c->sets[i]);
   hfdea_lm_result_free(&c->fit);
+  hfdea_rundir_free(&c->view);
   free(c->run), free(c->simulated), free(c);
   return rc;
 }

@@ -8,6 +8,8 @@
 #include "hfdea/status.h"
 #include "output/schema.h"
 #include "scenario/scenario.h"
+#include "study/distribute.h"
+#include "study/points.h"
 #include "study/study_impl.h"
 
 /* Messages and titles are built in bounded buffers and truncated on purpose
@@ -128,6 +130,73 @@ int hfdea_inverse_run(hfdea_rundir *rd, const char *folder, const hfdea_scenario
   if (rc != HFDEA_OK && !is_event(rc)) return rc; /* its trace says what */
   if (frc != HFDEA_OK) HFDEA_ERROR(frc, "reading back the run in %s", folder);
   return HFDEA_OK;
+}
+
+int hfdea_inverse_jobs(const hfdea_run_options *opt) {
+  if (hfdea_distribute_size() > 1) return 1; /* the study runs on rank 0 alone */
+  /* serial unless asked: a batch is small (n or 2n points) and forks its
+   * workers anew, which costs more than it saves on the paper's fits
+   * (bench/README.md, Calibration) */
+  return opt && opt->jobs > 1 ? opt->jobs : 1;
+}
+
+void hfdea_inverse_slot_folder(const char *base, int slot, char *buf, size_t size) {
+  if (slot == 0)
+    snprintf(buf, size, "%s", base);
+  else
+    snprintf(buf, size, "%s-%d", base, slot + 1);
+}
+
+/* One point of a batch for the points engine: the bytes are [ok, m
+ * outputs] as doubles, then the reason of a failure ('\0'-terminated). */
+static int batch_point(void *ctx, int i, void **data, size_t *size) {
+  hfdea_inverse_batch *b = ctx;
+  const size_t values = sizeof(double) * (size_t)(1 + b->m);
+  *data = NULL;
+  *size = 0;
+  double *p = malloc(values + HFDEA_INVERSE_MESSAGE);
+  if (!p) HFDEA_ERROR(HFDEA_ERR_MEMORY, "a batch's result");
+  int ok = 0;
+  char *why = (char *)p + values;
+  why[0] = '\0';
+  /* serial: one after the other in slot 0's folder; in workers each its own */
+  const int rc = b->point(b->ctx, b->x + (size_t)i * b->n, b->jobs > 1 ? i : 0, p + 1, &ok, why,
+                          HFDEA_INVERSE_MESSAGE);
+  p[0] = ok;
+  *data = p;
+  *size = values + strlen(why) + 1;
+  return rc;
+}
+
+int hfdea_inverse_batch_run(hfdea_inverse_batch *b, int np, const double *x, double *out,
+                            int *ok) {
+  b->x = x;
+  hfdea_point_result *res = calloc((size_t)np, sizeof *res);
+  if (!res) HFDEA_ERROR(HFDEA_ERR_MEMORY, "a batch of %d evaluations", np);
+  const hfdea_points_plan plan = {np, batch_point, b, np > 1 ? b->jobs : 1, NULL};
+  int rc = hfdea_points_run(&plan, res);
+  const size_t values = sizeof(double) * (size_t)(1 + b->m);
+  for (int i = 0; i < np && rc == HFDEA_OK; i++) {
+    const hfdea_point_result *r = &res[i];
+    if (r->status < 0) {
+      rc = hfdea_error_push(r->status, __FILE__, __LINE__, __func__, "evaluation %d of a "
+                            "batch: %s", i + 1, r->message[0] ? r->message : "failed");
+      break;
+    }
+    if (!r->data || r->size <= values)
+      rc = hfdea_error_push(HFDEA_ERR_INTERNAL, __FILE__, __LINE__, __func__, "a batch's "
+                            "result of %zu bytes", r->size);
+    if (rc != HFDEA_OK) break;
+    double head;
+    memcpy(&head, r->data, sizeof head);
+    ok[i] = head != 0;
+    memcpy(out + (size_t)i * b->m, (const char *)r->data + sizeof(double),
+           sizeof(double) * (size_t)b->m);
+    if (!ok[i]) snprintf(b->why, sizeof b->why, "%s", (const char *)r->data + values);
+  }
+  hfdea_point_results_free(res, np);
+  free(res);
+  return rc;
 }
 
 void hfdea_inverse_values_text(const hfdea_scenario *s, const hfdea_inverse *inv, const double *x,

@@ -11,9 +11,12 @@
  * solver failure is an outcome (what converged is kept); only I/O, memory
  * and internal errors end the study.
  *
- * These evaluations are independent and run one after the other here; the
- * points engine of the design studies (src/study/points.h, when it lands)
- * is meant to run each batch in parallel. */
+ * A batch of evaluations (the columns of a Jacobian, a poll) runs on the
+ * points engine of the design studies (study/points.h): with --jobs N in N
+ * forked worker processes, each point of the batch in its own folder (slot
+ * k of the batch: its own name), the results packed as bytes; serial
+ * otherwise, and always under MPI (a calibration runs on rank 0 alone).  A
+ * point computes the same numbers in either mode, so the fit is the same. */
 #ifndef HFDEA_STUDY_INVERSE_RUN_H
 #define HFDEA_STUDY_INVERSE_RUN_H
 
@@ -73,6 +76,38 @@ void hfdea_inverse_outcome_release(hfdea_inverse_outcome *o);
 /* A parameter's value in its key's unit for messages ("150 um"). */
 void hfdea_inverse_value_text(const hfdea_scenario *s, const char *key, double v, char *buf,
                               size_t size);
+
+/* ---- batches of evaluations on the points engine ------------------------- */
+
+/* One evaluation in batch slot `slot` (its folder's name depends on it).
+ *   x    in   the n parameter values
+ *   out  out  the m outputs
+ *   ok   out  1 evaluated; 0 the model failed there (why says how)
+ * Returns HFDEA_OK or an error that ends the study. */
+typedef int (*hfdea_inverse_point_fn)(void *ctx, const double *x, int slot, double *out,
+                                      int *ok, char *why, size_t why_size);
+
+typedef struct hfdea_inverse_batch {
+  int n, m;                     /* parameters, outputs of one evaluation          */
+  int jobs;                     /* worker processes (1: this process alone)        */
+  hfdea_inverse_point_fn point;
+  void *ctx;
+  const double *x;              /* the batch being run (set by hfdea_inverse_batch_run) */
+  char why[HFDEA_INVERSE_MESSAGE]; /* the last failed point's reason               */
+} hfdea_inverse_batch;
+
+/* The worker processes of a calibration or optimization: opt->jobs when it
+ * is 2 or more, else 1 (not one per processor: see inverse_run.c); 1 under
+ * MPI. */
+int hfdea_inverse_jobs(const hfdea_run_options *opt);
+
+/* Evaluate np points x (np x n) into out (np x m) and ok (np).
+ * Returns HFDEA_OK, or the first point's error that ends the study. */
+int hfdea_inverse_batch_run(hfdea_inverse_batch *b, int np, const double *x, double *out, int *ok);
+
+/* The folder of batch slot `slot` of a run folder `base` ("data-1", then
+ * "data-1-2", "data-1-3", ... for the other slots of a batch). */
+void hfdea_inverse_slot_folder(const char *base, int slot, char *buf, size_t size);
 
 /* The parameters of inv at x as "key = value, ..." in their units (buf). */
 void hfdea_inverse_values_text(const hfdea_scenario *s, const hfdea_inverse *inv, const double *x,

@@ -41,6 +41,8 @@ enum { TEXT = 512, PATH_COLUMNS_MAX = 3 + HFDEA_MAX_INVERSE_PARAMETERS };
 typedef struct optimization {
   const hfdea_scenario *s;
   hfdea_rundir *rd;
+  hfdea_rundir *view;                      /* rd as a non-writer (inverse_run.h) */
+  hfdea_inverse_batch batch;               /* the polls on the points engine     */
   hfdea_console *con;
   const hfdea_run_options *opt;
   hfdea_scenario *base, *run;
@@ -103,7 +105,8 @@ static int search_outputs(const optimization *o, const double *v, double *out) {
 }
 
 /* One point: run it, read its quantities into v; *ok 0 when it fails. */
-static int evaluate_point(optimization *o, const double *x, int plots, double *v, int *ok) {
+static int evaluate_point(optimization *o, const double *x, int slot, int plots, double *v,
+                          int *ok) {
   const hfdea_inverse *inv = &o->s->inverse;
   *ok = 0;
   const int rc = hfdea_inverse_point(o->base, inv, x, o->run, o->last_failure,
@@ -111,7 +114,9 @@ static int evaluate_point(optimization *o, const double *x, int plots, double *v
   if (rc == HFDEA_INVERSE_INVALID) return HFDEA_OK;
   HFDEA_CALL(rc);
   hfdea_inverse_outcome out;
-  HFDEA_CALL(hfdea_inverse_run(o->rd, HFDEA_OPTIMUM_DIR, o->run, o->opt, plots, 0, &out));
+  char folder[64];
+  hfdea_inverse_slot_folder(HFDEA_OPTIMUM_DIR, slot, folder, sizeof folder);
+  HFDEA_CALL(hfdea_inverse_run(o->view, folder, o->run, o->opt, plots, 0, &out));
   v[0] = quantity(o, &inv->objective, &out);
   for (int k = 0; k < inv->n_constraints; k++) v[k + 1] = quantity(o, &inv->constraint[k], &out);
   *ok = 1;
@@ -120,18 +125,24 @@ static int evaluate_point(optimization *o, const double *x, int plots, double *v
     snprintf(o->last_failure, sizeof o->last_failure, "%s", out.status != HFDEA_OK
              ? out.message : "a quantity's level was not reached");
   hfdea_inverse_outcome_release(&out);
-  o->failures += !*ok;
+  return HFDEA_OK;
+}
+
+/* One evaluation of a batch (study/inverse_run.h): the search's outputs. */
+static int batch_point(void *ctx, const double *x, int slot, double *out, int *ok, char *why,
+                       size_t why_size) {
+  optimization *o = ctx;
+  double v[1 + HFDEA_MAX_CONSTRAINTS];
+  HFDEA_CALL(evaluate_point(o, x, slot, 0, v, ok));
+  if (*ok) *ok = search_outputs(o, v, out);
+  if (!*ok) snprintf(why, why_size, "%s", o->last_failure);
   return HFDEA_OK;
 }
 
 static int evaluate(void *ctx, int n_points, const double *x, double *out, int *ok) {
   optimization *o = ctx;
-  const int n = o->s->inverse.n_parameters;
-  for (int p = 0; p < n_points; p++) {
-    double v[1 + HFDEA_MAX_CONSTRAINTS];
-    HFDEA_CALL(evaluate_point(o, x + (size_t)p * n, 0, v, &ok[p]));
-    if (ok[p]) ok[p] = search_outputs(o, v, out + (size_t)p * o->m);
-  }
+  HFDEA_CALL(hfdea_inverse_batch_run(&o->batch, n_points, x, out, ok));
+  for (int p = 0; p < n_points; p++) o->failures += !ok[p];
   return HFDEA_OK;
 }
 
@@ -346,6 +357,18 @@ static int prepare(optimization *o) {
   o->run = malloc(sizeof *o->run);
   if (!o->run) HFDEA_ERROR(HFDEA_ERR_MEMORY, "optimization");
   o->m = 1 + inv->n_constraints;
+  o->batch = (hfdea_inverse_batch){inv->n_parameters, o->m, hfdea_inverse_jobs(o->opt),
+                                   batch_point, o, NULL, ""};
+  /* every folder a poll may use is the run's before a worker writes one */
+  for (int slot = 0; slot < (o->batch.jobs > 1 ? 2 * inv->n_parameters : 1); slot++) {
+    char folder[64];
+    hfdea_inverse_slot_folder(HFDEA_OPTIMUM_DIR, slot, folder, sizeof folder);
+    HFDEA_CALL(hfdea_rundir_add_run(o->rd, folder));
+  }
+  const hfdea_rundir_info info = {hfdea_version(), o->s->name, hfdea_study_name(o->s->study)};
+  HFDEA_CALL(hfdea_rundir_open(hfdea_rundir_dir(o->rd), o->opt->force ? HFDEA_RUNDIR_FORCE
+                                                                      : HFDEA_RUNDIR_NEW,
+                               &info, 0, &o->view));
   for (int j = 0; j < inv->n_parameters; j++) {
     const hfdea_inverse_parameter *p = &inv->parameter[j];
     o->bounds[j] = (hfdea_bound){p->min, p->max, p->log};
@@ -362,7 +385,7 @@ static int search(optimization *o) {
   const hfdea_inverse_problem p = {inv->n_parameters, o->m, o->bounds, evaluate, o, progress};
   HFDEA_CALL(hfdea_pattern_search(&p, o->x0, &po, &o->res));
   int ok = 0; /* the optimum's run, with the scenario's plots, stays in optimum/ */
-  HFDEA_CALL(evaluate_point(o, o->res.x, o->s->output.plots, o->values, &ok));
+  HFDEA_CALL(evaluate_point(o, o->res.x, 0, o->s->output.plots, o->values, &ok));
   if (!ok) HFDEA_ERROR(HFDEA_ERR_SOLVER, "the run at the optimum failed: %s", o->last_failure);
   return HFDEA_OK;
 }
@@ -404,6 +427,7 @@ int hfdea_study_optimize(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_consol
   if (rc == HFDEA_OK) rc = report(o);
   hfdea_pattern_result_free(&o->res);
   hfdea_scenario_free(&o->base);
+  hfdea_rundir_free(&o->view);
   free(o->run), free(o);
   return rc;
 }

@@ -19,17 +19,34 @@ static inline void cli_write_file(const char *path, const char *text) {
   if (f) fputs(text, f), fclose(f);
 }
 
-/* `hfdea validate FILE`, or `hfdea run FILE -o DIR --quiet`: the exit code;
- * r holds what it printed (spawn_free). */
-static inline int cli_run(const char *hfdea, const char *cmd, const char *file, const char *dir,
-                          spawn_result *r) {
-  char *av[] = {(char *)hfdea, (char *)cmd, (char *)file, "-o", (char *)dir, "--quiet", NULL};
+/* `hfdea validate FILE`, or `hfdea run FILE -o DIR --quiet [--jobs N]`
+ * (jobs > 0): the exit code; r holds what it printed (spawn_free). */
+static inline int cli_run_jobs(const char *hfdea, const char *cmd, const char *file,
+                               const char *dir, int jobs, spawn_result *r) {
+  char n[16];
+  snprintf(n, sizeof n, "%d", jobs);
+  char *av[] = {(char *)hfdea, (char *)cmd, (char *)file, "-o", (char *)dir, "--quiet",
+                "--jobs", n, NULL};
   if (!strcmp(cmd, "validate")) av[3] = NULL;
+  if (jobs <= 0) av[6] = NULL;
   char scratch[512];
   snprintf(scratch, sizeof scratch, "spawn-%s-%s-%s", cmd, file, dir[0] ? dir : "v");
   for (char *p = scratch; *p; p++)
     if (*p == '/') *p = '-';
   return spawn_run(av, scratch, r);
+}
+
+static inline int cli_run(const char *hfdea, const char *cmd, const char *file, const char *dir,
+                          spawn_result *r) {
+  return cli_run_jobs(hfdea, cmd, file, dir, 0, r);
+}
+
+/* 1 if the two files have the same bytes. */
+static inline int cli_same_file(const char *a, const char *b) {
+  char *x = spawn_slurp(a), *y = spawn_slurp(b);
+  const int same = x && y && !strcmp(x, y);
+  free(x), free(y);
+  return same;
 }
 
 /* A number of DIR/summary.json by dotted path (NaN when absent). */

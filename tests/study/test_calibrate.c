@@ -4,7 +4,8 @@
  *      through the study) at eps_r 2.8, C10 64.5 kPa; the calibration starts
  *      from 4.0 and 90 kPa (43 % and 40 % off) and recovers both to 1e-6;
  *      residuals.csv, calibrated.yaml (which runs and reproduces the data)
- *      and the plot are written;
+ *      and the plot are written; with --jobs 2 (the Jacobian's columns in
+ *      two worker processes) residuals.csv is the same to the byte;
  *   2. noise: the same data with Gaussian noise (sd 2e-4 strain) over 20
  *      seeds; the 95 % intervals of eps_r (Student t, 7 degrees of freedom)
  *      cover the truth at the expected rate (>= 16 of 20: binomial(20, 0.95)
@@ -117,6 +118,12 @@ static void test_exact(void) {
   struct stat st;
   CHECK(stat("out-exact/residuals.csv", &st) == 0 && stat("out-exact/calibrated.yaml", &st) == 0);
   CHECK(stat("out-exact/plots/calibration-1.png", &st) == 0);
+  /* the Jacobians' columns in two worker processes: the same fit, bit for bit */
+  CHECK(cli_run_jobs(hfdea_, "run", "exact.yaml", "out-exact-jobs2", 2, &r) == 0);
+  spawn_free(&r);
+  CHECK(cli_same_file("out-exact/residuals.csv", "out-exact-jobs2/residuals.csv"));
+  CHECK(cli_summary_number("out-exact-jobs2", "calibration.parameters.1.value") == c10);
+  CHECK(stat("out-exact-jobs2/data-1-2/steady.csv", &st) == 0); /* the second worker's folder */
   /* calibrated.yaml runs as it is and reproduces the data */
   CHECK(cli_run(hfdea_, "run", "out-exact/calibrated.yaml", "out-exact-rerun", &r) == 0);
   spawn_free(&r);

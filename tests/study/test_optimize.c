@@ -8,6 +8,8 @@
  *      found here by bisection; the search finds it to its stated tolerance
  *      (1e-6 of the box, so 2 x 1e-6 x 170 um), reports the constraint
  *      active and writes path.csv, optimized.yaml (which runs) and the plot;
+ *      with --jobs 2 (each poll in two worker processes) path.csv is the
+ *      same to the byte;
  *   3. bad input (an unknown quantity, a pull-in at a level) is exit 2 at
  *      validate with file:line:col.
  *
@@ -97,6 +99,10 @@ static void test_active_constraint(void) {
   CHECK(stat("out-field/path.csv", &st) == 0 && stat("out-field/plots/objective.png", &st) == 0);
   CHECK(cli_run(hfdea_, "run", "out-field/optimized.yaml", "out-field-rerun", &r) == 0);
   spawn_free(&r);
+  /* each poll in two worker processes: the same search, point for point */
+  CHECK(cli_run_jobs(hfdea_, "run", "field.yaml", "out-field-jobs2", 2, &r) == 0);
+  spawn_free(&r);
+  CHECK(cli_same_file("out-field/path.csv", "out-field-jobs2/path.csv"));
 }
 
 static void test_bad_input(void) {
