@@ -59,6 +59,14 @@ enum { HFDEA_STEADY_COLUMNS = 18, HFDEA_STEADY_SETTLED = 17 };
 /* The run's report (JSON). */
 #define HFDEA_FILE_SUMMARY "summary.json"
 
+/* The "type" of an event in summary.json's "events" (what stopped a run). */
+#define HFDEA_EVENT_INSTABILITY "electromechanical_instability" /* pull-in: static, or
+                                                        a transient's rate-dependent one  */
+#define HFDEA_EVENT_BREAKDOWN "dielectric_breakdown"  /* the breakdown field reached    */
+#define HFDEA_EVENT_PHYSICAL "physical_event"         /* a stall of a stable wall, an
+                                                         element inverted               */
+#define HFDEA_EVENT_SOLVER "solver_failure"           /* the solver failed              */
+
 /* Transient restart state (src/study_io/checkpoint.h). */
 #define HFDEA_FILE_CHECKPOINT "checkpoint"
 

@@ -237,6 +237,7 @@ int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
   if (rc == HFDEA_OK) rc = solver_vectors(tr, x0);
   if (rc == HFDEA_OK) rc = initial_state(tr, x0);
   if (rc == HFDEA_OK) rc = integrator_setup(tr);
+  if (rc == HFDEA_OK) rc = hfdea_tr_stability_reference(tr);
   if (rc != HFDEA_OK) {
     hfdea_transient_free(&tr);
     return HFDEA_RECORD(rc, "setting up IDA/KLU at t = %g s", t0);
@@ -291,11 +292,46 @@ static const char *ida_flag_hint(int flag) {
   }
 }
 
+/* The error of an advance that stopped at tr->t on `cause` (what IDA did;
+ * `flag` its flag for the hint, `code` the error code of a stall): the
+ * rate-dependent pull-in when the stability test says the wall lost its
+ * stability, else the stall or failure itself ("stalled: ..." when
+ * `stalled`, "stopped: ..." otherwise). */
+static int stop_error(hfdea_transient *tr, int code, int flag, int stalled, const char *cause) {
+  if (hfdea_tr_unstable(tr)) {
+    const hfdea_transient_instability *in = &tr->instability;
+    char why[96];
+    if (in->det_flipped && !(in->sigma_ratio < HFDEA_TR_FOLD_SIGMA_RATIO))
+      snprintf(why, sizeof why, "is no longer positive definite (past the fold)");
+    else
+      snprintf(why, sizeof why, "became singular (σ_min %.2g of its start value)",
+               in->sigma_ratio);
+    tr->event = HFDEA_TR_EVENT_INSTABILITY;
+    /* the trace keeps 512 characters: this message stays below */
+    HFDEA_ERROR(HFDEA_ERR_PHYSICS,
+                "rate-dependent pull-in at t = %.9g s, %.6g V: the wall's instantaneous tangent "
+                "stiffness %s and the wall collapses (IDA: %s). %s; lower protocol.max to stay "
+                "below", in->time, in->source_voltage, why, cause,
+                tr->na ? "A viscoelastic wall pulls in between the relaxed material's static "
+                         "pull-in and the instantaneous modulus's, by the rate"
+                       : "An elastic wall pulls in at its static pull-in (a static study), or "
+                         "below it when its inertia overshoots a fast step");
+  }
+  tr->event = stalled ? HFDEA_TR_EVENT_STALL : HFDEA_TR_EVENT_NONE;
+  if (stalled)
+    HFDEA_ERROR(code, "the transient integration stalled at t = %.9g s: %s, as when the wall "
+                "collapses (electromechanical instability) or an element is about to invert. "
+                "Try: %s.", tr->t, cause, ida_flag_hint(flag));
+  HFDEA_ERROR(code, "the transient integration stopped at t = %.9g s: %s (IDA flag %d). Try: %s.",
+              tr->t, cause, flag, ida_flag_hint(flag));
+}
+
 int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached) {
   const double t0 = hfdea_wall_clock();
   double tret = tr->t, t_chunk = tr->t;
   long steps = 0;
   int flag, stalled = 0;
+  tr->event = HFDEA_TR_EVENT_NONE;
   for (;;) {
     flag = IDASolve(tr->ida, t_out, &tret, tr->y, tr->yp, IDA_NORMAL);
     if (flag != IDA_TOO_MUCH_WORK) break;
@@ -307,36 +343,46 @@ int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached
   tr->wall_seconds += hfdea_wall_clock() - t0;
   tr->t = tret;
   *t_reached = tret;
-  if (flag == IDA_ROOT_RETURN)
+  if (flag == IDA_ROOT_RETURN) {
+    tr->event = HFDEA_TR_EVENT_BREAKDOWN;
     HFDEA_ERROR(HFDEA_ERR_PHYSICS,
                 "dielectric breakdown at t = %.9g s: the true field reached the breakdown field "
                 "%.4g V/m. To see past it, raise or remove material.breakdown_field", tret,
                 tr->prm.breakdown_field);
+  }
+  char cause[160];
   if (stalled) {
     double h = 0.0;
     IDAGetLastStep(tr->ida, &h);
-    HFDEA_ERROR(HFDEA_ERR_PHYSICS,
-                "the transient integration stalled at t = %.9g s: %d steps advanced less than "
-                "%g s (last step %.3g s), as when the wall collapses (electromechanical "
-                "instability) or an element is about to invert. Try: %s.", tret, IDA_STEP_CHUNK,
-                IDA_STALL_ADVANCE, h, ida_flag_hint(IDA_TOO_MUCH_WORK));
+    snprintf(cause, sizeof cause, "%d steps advanced less than %g s (last step %.3g s)",
+             IDA_STEP_CHUNK, IDA_STALL_ADVANCE, h);
+    return stop_error(tr, HFDEA_ERR_PHYSICS, IDA_TOO_MUCH_WORK, 1, cause);
   }
   /* Newton failing at a step as short as a stalled one's: the same singularity */
   double h_now = 0.0;
   if ((flag == IDA_CONV_FAIL || flag == IDA_ERR_FAIL) &&
       IDAGetCurrentStep(tr->ida, &h_now) == IDA_SUCCESS &&
-      h_now < IDA_STALL_ADVANCE / IDA_STEP_CHUNK)
-    HFDEA_ERROR(HFDEA_ERR_PHYSICS,
-                "the transient integration stalled at t = %.9g s: %s at steps of %.3g s, as "
-                "when the wall collapses (electromechanical instability) or an element is about "
-                "to invert. Try: %s.", tret, ida_flag_text(flag), h_now, ida_flag_hint(flag));
+      h_now < IDA_STALL_ADVANCE / IDA_STEP_CHUNK) {
+    snprintf(cause, sizeof cause, "%s at steps of %.3g s", ida_flag_text(flag), h_now);
+    return stop_error(tr, HFDEA_ERR_PHYSICS, flag, 1, cause);
+  }
   if (flag < 0) {
-    const int physical = flag == IDA_REP_RES_ERR;
-    HFDEA_ERROR(physical ? HFDEA_ERR_PHYSICS : HFDEA_ERR_SOLVER,
-                "the transient integration stopped at t = %.9g s: %s (IDA flag %d). Try: %s.",
-                tret, ida_flag_text(flag), flag, ida_flag_hint(flag));
+    snprintf(cause, sizeof cause, "%s", ida_flag_text(flag));
+    /* inverted elements or a singular iteration matrix: where the wall
+     * collapses too, so the stability test tells */
+    if (flag == IDA_REP_RES_ERR || flag == IDA_LSETUP_FAIL)
+      return stop_error(tr, flag == IDA_REP_RES_ERR ? HFDEA_ERR_PHYSICS : HFDEA_ERR_SOLVER,
+                        flag, 0, cause);
+    HFDEA_ERROR(HFDEA_ERR_SOLVER, "the transient integration stopped at t = %.9g s: %s (IDA "
+                "flag %d). Try: %s.", tret, cause, flag, ida_flag_hint(flag));
   }
   return HFDEA_OK;
+}
+
+hfdea_transient_event hfdea_transient_last_event(const hfdea_transient *tr,
+                                                 hfdea_transient_instability *info) {
+  if (info) *info = tr->instability;
+  return tr->event;
 }
 
 int hfdea_transient_reinit_jump(hfdea_transient *tr) {

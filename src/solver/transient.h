@@ -49,6 +49,22 @@ typedef struct hfdea_transient_observables {
 
 typedef struct hfdea_transient hfdea_transient;
 
+/* What the last hfdea_transient_advance ended on. */
+typedef enum hfdea_transient_event {
+  HFDEA_TR_EVENT_NONE = 0,     /* reached t_out, or an IDA failure (HFDEA_ERR_SOLVER)  */
+  HFDEA_TR_EVENT_BREAKDOWN,    /* the true field reached the breakdown field          */
+  HFDEA_TR_EVENT_INSTABILITY,  /* the wall lost stability: the rate-dependent pull-in  */
+  HFDEA_TR_EVENT_STALL         /* the steps shrank without end, the wall still stable  */
+} hfdea_transient_event;
+
+/* The stability test where an integration stalled (transient_stability.c). */
+typedef struct hfdea_transient_instability {
+  double time;            /* s, the last state the integration reached          */
+  double source_voltage;  /* V, the source then                                  */
+  double sigma_ratio;     /* σ_min of the instantaneous tangent K_V there / at t0  */
+  int det_flipped;        /* 1: det K_V changed sign since t0 (past the fold)    */
+} hfdea_transient_instability;
+
 /* Create the integrator at t0 from a static equilibrium x0 of `m` under the
  * control that the source gives at t0 (model borrowed).
  *   m       in   model whose control (mass, length mode) is already set
@@ -64,9 +80,18 @@ int hfdea_transient_set_stop(hfdea_transient *tr, double t_stop);
 /* Advance to t_out (<= the stop time); *t_reached is where it stopped.
  * Returns HFDEA_OK; HFDEA_ERR_PHYSICS when the breakdown field was reached
  * (at *t_reached), an element inverted for good, or the integration stalled
- * (steps shrinking without end: the wall collapsing); HFDEA_ERR_SOLVER on
- * another IDA failure.  The message says what, when and what to try. */
+ * (steps shrinking without end); HFDEA_ERR_SOLVER on another IDA failure.
+ * Where it stalled or elements inverted, the stability test of the state
+ * tells the wall's collapse past its electromechanical instability (the
+ * rate-dependent pull-in, HFDEA_TR_EVENT_INSTABILITY) from another stall
+ * (hfdea_transient_last_event).  The message says what, when and what to
+ * try. */
 int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached);
+
+/* What the last advance ended on; with HFDEA_TR_EVENT_INSTABILITY or
+ * _STALL, *info (may be NULL) gets the stability test's data. */
+hfdea_transient_event hfdea_transient_last_event(const hfdea_transient *tr,
+                                                 hfdea_transient_instability *info);
 
 /* Re-initialize after a jump of the source at the current time: algebraic
  * unknowns and all derivatives are recomputed (IDAReInit + IDACalcIC). */

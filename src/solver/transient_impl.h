@@ -96,6 +96,13 @@ struct hfdea_transient {
   /* IDA counters of the integrators before the last (re)initialization:
    * IDAReInit and a restart zero IDA's own counters */
   long base_steps, base_res, base_jac, base_nni, base_ncf, base_netf;
+  /* the stability test (transient_stability.c) at the start of the run: the
+   * sign of det K_V and its smallest singular value */
+  int stab_sign0;
+  double stab_sigma0;
+  /* what the last advance ended on, and the instability's data */
+  hfdea_transient_event event;
+  hfdea_transient_instability instability;
 };
 
 
@@ -142,6 +149,29 @@ void hfdea_tr_internal_rhs(const hfdea_transient *tr, const double *bA, double *
 void hfdea_tr_internal_recover(const hfdea_transient *tr, const double *bA, const double *dx,
                                double *dA);
 void hfdea_tr_internal_release(hfdea_transient *tr);
+
+/* The stability test of the DAE state y (transient_stability.c): the
+ * instantaneous tangent K_V at its static part and internal variables.
+ *   sign   out  sign of det K_V (0: K_V is exactly singular or, with *sigma
+ *               NaN, an element is inverted)
+ *   sigma  out  estimate of K_V's smallest singular value (non-dimensional) */
+int hfdea_tr_stability(hfdea_transient *tr, const double *y, int *sign, double *sigma);
+
+/* A fold is a singular value of K_V this far below its value at the start
+ * (a stable equilibrium).  Along a stable branch σ_min ∝ √(V_c - V), so the
+ * ratio 1e-2 is a state within ~1e-4 of the fold voltage: at the fold.  The
+ * stalls measured give 2e-10 to 2e-8 for a massless wall (the integration
+ * ends within round-off of the fold) and 6e-5 to 2e-4 for inertial walls
+ * caught in their collapse (docs/viscoelasticity.md, §5a). */
+#define HFDEA_TR_FOLD_SIGMA_RATIO 1e-2
+
+/* The test at the start state (tr->y at creation): stab_sign0, stab_sigma0. */
+int hfdea_tr_stability_reference(hfdea_transient *tr);
+
+/* The test at the current state (tr->t, tr->y): fills tr->instability and
+ * returns 1 when the wall has lost stability (K_V singular against its start,
+ * or det K_V flipped), 0 otherwise (also when the test cannot run). */
+int hfdea_tr_unstable(hfdea_transient *tr);
 
 /* The source voltage at t (left-continuous at the segment's stop time) and
  * the control at (t, y). */

@@ -7,12 +7,12 @@ if(HFDEA_HAVE_MPI)
 endif()
 hfdea_module(study
   SOURCES calibrate_data.c calibrate_report.c calibrate_study.c common.c distribute.c
-          frequency_report.c frequency_study.c inputs.c inverse_run.c loss_peak.c
+          frequency_report.c frequency_study.c inputs.c instability.c inverse_run.c loss_peak.c
           optimize_study.c points.c pullin.c response.c response_plots.c settle.c
           static_study.c study.c sweep_plots.c sweep_point.c sweep_study.c sweep_table.c
           transient_study.c
   HEADERS distribute.h loss_peak.h points.h pullin.h response.h settle.h
-  PRIVATE_HEADERS calibrate_data.h calibrate_impl.h frequency_impl.h inverse_run.h study_impl.h
-                  sweep_impl.h
+  PRIVATE_HEADERS calibrate_data.h calibrate_impl.h frequency_impl.h instability.h inverse_run.h
+                  study_impl.h sweep_impl.h
   USES study_io equilibrium inverse scenario output solver model core
   LIBS ${HFDEA_STUDY_LIBS} DEFINITIONS ${HFDEA_STUDY_DEFINITIONS})

@@ -323,7 +323,8 @@ int hfdea_fr_write_summary(FILE *f, void *ctx) {
   if (r->event) {
     hfdea_json_object(&j);
     hfdea_json_key(&j, "type");
-    hfdea_json_string(&j, r->event == HFDEA_ERR_PHYSICS ? "physical_event" : "solver_failure");
+    hfdea_json_string(&j, r->event == HFDEA_ERR_PHYSICS ? HFDEA_EVENT_PHYSICAL
+                                                     : HFDEA_EVENT_SOLVER);
     hfdea_json_key(&j, "frequency_Hz"); /* null: at the operating point */
     if (r->event_frequency > 0.0) hfdea_json_number(&j, r->event_frequency);
     else hfdea_json_null(&j);

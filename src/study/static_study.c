@@ -252,9 +252,9 @@ static int write_summary(FILE *f, void *ctx) {
   if (r->event) {
     hfdea_json_object(&j);
     hfdea_json_key(&j, "type");
-    hfdea_json_string(&j, r->event == EVENT_PULL_IN     ? "electromechanical_instability"
-                          : r->event == EVENT_BREAKDOWN ? "dielectric_breakdown"
-                                                        : "solver_failure");
+    hfdea_json_string(&j, r->event == EVENT_PULL_IN     ? HFDEA_EVENT_INSTABILITY
+                          : r->event == EVENT_BREAKDOWN ? HFDEA_EVENT_BREAKDOWN
+                                                        : HFDEA_EVENT_SOLVER);
     hfdea_json_key(&j, "quantity");
     hfdea_json_string(&j, r->s->protocol.type == HFDEA_PROTOCOL_CHARGE ? "charge_C" : "voltage_V");
     hfdea_json_key(&j, "last_converged");

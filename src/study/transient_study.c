@@ -16,6 +16,7 @@
 #include "solver/transient.h"
 #include "study_io/checkpoint.h"
 #include "scenario/history_interval.h"
+#include "study/instability.h"
 #include "study/settle.h"
 #include "scenario/source.h"
 #include "study_io/compare.h"
@@ -45,9 +46,9 @@ typedef struct transient_run {
   hfdea_csv *history, *steady;
   long history_rows, steady_rows;
   double history_t;          /* s, time of the last history row */
-  int event;                 /* 0 none, else the failing status */
-  double event_time;
-  char event_message[1024];
+  int history_observed;      /* 1 when this process wrote a row: its strains */
+  double history_strain[4];
+  hfdea_tr_event event;      /* what stopped the run (event.code 0: nothing) */
   double wall_start;
   int status;
   double *x_ref;             /* static state at t = 0 (plots) */
@@ -117,6 +118,8 @@ static int write_history(transient_run *r) {
   HFDEA_CALL(hfdea_csv_row(r->history, row));
   r->history_rows++;
   r->history_t = t.time;
+  memcpy(r->history_strain, e, sizeof r->history_strain);
+  r->history_observed = 1;
   hfdea_console_final(r->con, t.time, t.source_voltage, e);
   return HFDEA_OK;
 }
@@ -278,14 +281,17 @@ static int integrate(transient_run *r) {
       if (field_due) tout = s->output.field_times[r->k_field];
       int rc = hfdea_transient_advance(r->tr, tout, &r->t);
       if (rc != HFDEA_OK) {
-        r->event = rc;
-        r->event_time = r->t;
-        snprintf(r->event_message, sizeof r->event_message, "%s", hfdea_error_message());
+        char message[sizeof r->event.message];
+        snprintf(message, sizeof message, "%s", hfdea_error_message());
+        hfdea_error_clear();
+        hfdea_tr_event_record(&r->event, r->tr, &r->ref, rc, r->t, message);
         /* the state where it stopped, if it can still be evaluated (a
          * collapsed wall may not be); the event alone is reported */
         if (r->t > r->history_t) write_history(r);
         hfdea_error_clear();
-        return HFDEA_RECORD(rc, "%s", r->event_message);
+        if (r->history_observed)
+          hfdea_tr_event_strains(&r->event, r->history_t, r->history_strain);
+        return HFDEA_RECORD(rc, "%s", r->event.message);
       }
       if (field_due && r->t >= tout) {
         HFDEA_CALL(snapshot(r, r->t));
@@ -350,12 +356,10 @@ static void settle_report(transient_run *r) {
  * voltage then on the steady plots. */
 static hfdea_study_event plot_event(const transient_run *r) {
   hfdea_study_event ev = {NULL, NAN, 0.0, NAN};
-  if (!r->event || !r->started) return ev;
-  ev.label = strstr(r->event_message, "dielectric breakdown at") ? "dielectric breakdown at"
-             : r->event == HFDEA_ERR_PHYSICS ? "integration stalled (wall collapse?) at"
-                                             : "solver failure at";
-  ev.time_s = r->event_time;
-  if (r->source) ev.voltage_V = hfdea_source_voltage(r->source, r->event_time);
+  if (!r->event.code || !r->started) return ev;
+  ev.label = hfdea_tr_event_label(&r->event);
+  ev.time_s = r->event.time_s;
+  if (r->source) ev.voltage_V = hfdea_source_voltage(r->source, r->event.time_s);
   return ev;
 }
 
@@ -425,19 +429,7 @@ static int write_summary(FILE *f, void *ctx) {
   }
   hfdea_json_key(&j, "events");
   hfdea_json_array(&j);
-  if (r->event) {
-    hfdea_json_object(&j);
-    hfdea_json_key(&j, "type");
-    const int breakdown = strstr(r->event_message, "dielectric breakdown at") != NULL;
-    hfdea_json_string(&j, breakdown ? "dielectric_breakdown"
-                          : r->event == HFDEA_ERR_PHYSICS ? "physical_event"
-                                                          : "solver_failure");
-    hfdea_json_key(&j, "time_s");
-    hfdea_json_number(&j, r->event_time);
-    hfdea_json_key(&j, "message");
-    hfdea_json_string(&j, r->event_message);
-    hfdea_json_close_object(&j);
-  }
+  if (r->event.code) hfdea_tr_event_json(&j, &r->event);
   hfdea_json_close_array(&j);
   hfdea_console_json_warnings(&j, r->con, r->first_warning);
   hfdea_compare_summary(&j, r->s, hfdea_rundir_dir(r->rd));
@@ -549,14 +541,12 @@ int hfdea_study_transient(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_conso
                      .first_warning = con->n_warnings};
   r.wall_start = hfdea_wall_clock();
   int rc = run(&r);
-  if ((rc == HFDEA_ERR_SOLVER || rc == HFDEA_ERR_PHYSICS) && !r.event) {
+  if ((rc == HFDEA_ERR_SOLVER || rc == HFDEA_ERR_PHYSICS) && !r.event.code)
     /* stopped before the integration (the initial equilibrium): the
      * summary names the event all the same */
-    r.event = rc;
-    r.event_time = r.t;
-    snprintf(r.event_message, sizeof r.event_message, "%s", hfdea_error_message());
-  }
-  if (r.event) snprintf(con->summary.event, sizeof con->summary.event, "%s", r.event_message);
+    hfdea_tr_event_record(&r.event, NULL, &r.ref, rc, r.t, hfdea_error_message());
+  if (r.event.code)
+    snprintf(con->summary.event, sizeof con->summary.event, "%s", r.event.message);
   int crc = hfdea_csv_close(&r.history);
   if (crc == HFDEA_OK) crc = hfdea_csv_close(&r.steady);
   else hfdea_csv_close(&r.steady);

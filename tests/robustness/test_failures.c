@@ -4,8 +4,10 @@
  * and the event).
  *   pull-in (static)               exit 3  "electromechanical instability (pull-in)"
  *   dielectric breakdown           exit 3  "dielectric breakdown at t = "
- *   wall collapse past pull-in     exit 3  "the transient integration stalled at t = "
- *     (long-fiber; axisymmetric: elements about to invert)
+ *   wall collapse past pull-in     exit 3  "rate-dependent pull-in at t = "
+ *     (long-fiber, axisymmetric: the stall where the wall collapses, named
+ *     by the stability test; the dynamic pull-in's own verification is
+ *     tests/study/test_dynamic_pullin.c)
  *   IDA: tolerances impossible     exit 3  "the tolerances cannot be met"
  *   KINSOL: no initial equilibrium exit 3  "no equilibrium under the hanging mass"
  *   out of memory (address limit)  exit 4  "out of memory"
@@ -99,23 +101,25 @@ int main(int argc, char **argv) {
   CHECK(summary_says(&o, 3, "\"dielectric_breakdown\""));
   free(o.err);
 
-  /* a jump far past pull-in: the wall collapses, the integration stalls */
+  /* a jump far past pull-in: the wall collapses, the integration stalls there */
   const char *collapse[] = {"protocol.step=20 kV", "protocol.max=20 kV", "protocol.rise_time=0",
                             "protocol.dwell=0.1 s"};
   run("collapse-long-fiber", "robust-long.yaml", collapse, 4, 0, &o);
   CHECK(o.code == 3);
-  CHECK(strstr(o.first_line, "the transient integration stalled at t = ") != NULL);
-  CHECK(strstr(o.first_line, "pull-in") != NULL);
+  /* the stability test names it: the wall lost its stability (its
+   * tangent past the fold), the dynamic pull-in, not a failure */
+  CHECK(strstr(o.first_line, "rate-dependent pull-in at t = ") != NULL);
+  CHECK(strstr(o.first_line, "An elastic wall") != NULL);
   CHECK(history_rows(&o, &t_last) >= 100);
   CHECK(t_last >= 0.1 && t_last < 0.101);
-  CHECK(summary_says(&o, 3, "\"physical_event\""));
+  CHECK(summary_says(&o, 3, "\"electromechanical_instability\""));
   free(o.err);
 #ifndef HFDEA_TEST_SANITIZE /* the same path as above, minutes under the sanitizers */
   run("collapse-axisymmetric", "robust-axi.yaml", collapse, 4, 0, &o);
   CHECK(o.code == 3);
-  CHECK(strstr(o.first_line, "the transient integration stalled at t = ") != NULL);
+  CHECK(strstr(o.first_line, "rate-dependent pull-in at t = ") != NULL);
   CHECK(history_rows(&o, &t_last) >= 100);
-  CHECK(summary_says(&o, 3, "\"physical_event\""));
+  CHECK(summary_says(&o, 3, "\"electromechanical_instability\""));
   free(o.err);
 #endif
 

@@ -93,3 +93,11 @@ add_dependencies(study_calibrate hfdea_cli)
 hfdea_add_test(study_optimize SOURCES test_optimize.c LABELS study verification
   ARGS $<TARGET_FILE:hfdea_cli>)
 add_dependencies(study_optimize hfdea_cli)
+# The rate-dependent pull-in of a viscoelastic wall (transient ramps): fast
+# ramps reach the instantaneous modulus's elastic pull-in, slow ones the
+# relaxed one (the exact long tube's fold), rates between lie between,
+# monotonically; the axisymmetric model and an inertial wall once.
+hfdea_add_test(study_dynamic_pullin SOURCES test_dynamic_pullin.c LABELS study verification transient)
+if(HFDEA_SANITIZE)
+  target_compile_definitions(study_dynamic_pullin PRIVATE HFDEA_TEST_SANITIZE=1)
+endif()
