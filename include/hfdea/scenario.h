@@ -24,6 +24,7 @@ HFDEA_PUBLIC_BEGIN
  * that fills the struct itself must stay within them too. */
 enum {
   HFDEA_MAX_BRANCHES = 8,       /* viscoelastic Maxwell branches (material.viscoelastic) */
+  HFDEA_MAX_DEBYE_TERMS = 8,    /* Debye terms (material.dielectric_relaxation)          */
   HFDEA_MAX_OGDEN_TERMS = 3,    /* terms of an Ogden strain energy                      */
   HFDEA_MAX_SWEEP_POINTS = 100000, /* points of a sweep, any form (sweep.values, .grid,
                                       .points, .sample; held outside the struct)      */
@@ -88,13 +89,22 @@ typedef struct hfdea_maxwell_branch {
   double relaxation_time;  /* s  */
 } hfdea_maxwell_branch;
 
+/* A Debye term of the wall's permittivity: ε*(ω) = ε∞ + Σ Δε/(1 + iωτ). */
+typedef struct hfdea_debye_term {
+  double delta_permittivity; /* 1  Δε, relative (> 0) */
+  double relaxation_time;    /* s  τ                  */
+} hfdea_debye_term;
+
 typedef struct hfdea_material {
   hfdea_hyperelastic hyperelastic;
   double bulk_modulus;           /* Pa                                    */
   double density;                /* kg/m^3                                */
-  double relative_permittivity;  /* 1 (>= 1)                              */
+  double relative_permittivity;  /* 1 (>= 1); with Debye terms the
+                                    instantaneous (high-frequency) ε∞/ε0  */
   int n_branches;
   hfdea_maxwell_branch branch[HFDEA_MAX_BRANCHES];
+  int n_debye;                   /* 0: an ideal dielectric                 */
+  hfdea_debye_term debye[HFDEA_MAX_DEBYE_TERMS];
   double breakdown_field;        /* V/m; 0 = no breakdown event           */
   int wall_damping;              /* 1: damp the wall's own vibration modes  */
 } hfdea_material;

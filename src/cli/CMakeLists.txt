@@ -1,6 +1,7 @@
 # cli: the hfdea command, the top floor (it may use every floor's non-private
 # headers, and is the one place that starts and ends MPI).
-add_executable(hfdea_cli check_command.c commands.c fit_command.c help.c main.c parallel.c)
+add_executable(hfdea_cli check_command.c commands.c fit_command.c fit_dielectric_command.c help.c
+               main.c parallel.c)
 # build/hfdea, where the README and scripts run it
 set_target_properties(hfdea_cli PROPERTIES OUTPUT_NAME hfdea
                       RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -22,6 +22,7 @@ static const command commands_[] = {
     {"validate", cli_validate, cli_help_validate},
     {"check", cli_check, cli_help_check},
     {"fit", cli_fit, cli_help_fit},
+    {"fit-dielectric", cli_fit_dielectric, cli_help_fit_dielectric},
     {"keys", cli_keys, cli_help_keys},
 };
 enum { N_COMMANDS = (int)(sizeof commands_ / sizeof commands_[0]) };
@@ -40,6 +41,7 @@ void cli_help_main(FILE *out) {
           "  hfdea validate FILE... [--set KEY=VALUE]... [--unset KEY]...\n"
           "  hfdea check FILE|DIR... [--work DIR] [--keep]\n"
           "  hfdea fit DATA.csv [--model NAME|all]... [-o DIR] [--plot PNG]\n"
+          "  hfdea fit-dielectric DRS.csv [--terms N]\n"
           "  hfdea keys [--format md]\n"
           "  hfdea COMMAND --help\n"
           "  hfdea --help | --version\n"
@@ -53,6 +55,7 @@ void cli_help_main(FILE *out) {
           "  validate   check scenario files and print each one fully resolved (YAML)\n"
           "  check      run the scenarios that have expect: and report PASS/FAIL per value\n"
           "  fit        fit hyperelastic constants to uniaxial tension data (R²)\n"
+          "  fit-dielectric  fit Debye terms to a dielectric spectrum (R²)\n"
           "  keys       print the scenario reference: every key, unit, default, range\n"
           "             and the models and studies that use it (Markdown)\n"
           "\n"
@@ -133,6 +136,6 @@ int main(int argc, char **argv) {
   const char *best = hfdea_closest_word(cmd, names, n);
   fprintf(stderr, "hfdea: unknown %s '%s'", cmd[0] == '-' ? "option" : "command", cmd);
   if (best) fprintf(stderr, "; did you mean '%s'?", best);
-  fprintf(stderr, "\nCommands: run, validate, check, fit, keys. Try 'hfdea --help'.\n");
+  fprintf(stderr, "\nCommands: run, validate, check, fit, fit-dielectric, keys. Try 'hfdea --help'.\n");
   return HFDEA_EXIT_BAD_INPUT;
 }

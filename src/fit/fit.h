@@ -1,5 +1,6 @@
 /* Hyperelastic constants from incompressible uniaxial tension data
- * (the paper's §3.4: Mooney-Rivlin fitted to a stress-stretch curve, with R²).
+ * (the paper's §3.4: Mooney-Rivlin fitted to a stress-stretch curve, with R²),
+ * and Debye terms from a dielectric spectrum (the end of this header).
  *
  * Uniaxial tension of an incompressible isotropic solid has the principal
  * stretches λ1 = λ, λ2 = λ3 = λ^(-1/2), hence
@@ -46,7 +47,11 @@
 #include "hfdea/scenario.h"
 
 enum {
-  HFDEA_FIT_MAX_PARAMS = 2 * HFDEA_MAX_OGDEN_TERMS, /* constants of the largest model */
+  /* columns of the largest linear least-squares problem: Ogden's constants,
+   * or ε∞ and the Δε of the most Debye terms */
+  HFDEA_FIT_MAX_PARAMS = 2 * HFDEA_MAX_OGDEN_TERMS > HFDEA_MAX_DEBYE_TERMS + 1
+                             ? 2 * HFDEA_MAX_OGDEN_TERMS
+                             : HFDEA_MAX_DEBYE_TERMS + 1,
   HFDEA_FIT_OGDEN_DEFAULT_TERMS = 2, /* terms of an Ogden fit unless told otherwise */
   HFDEA_FIT_COLUMN_LEN = 64    /* stored header names                     */
 };
@@ -133,5 +138,54 @@ int hfdea_fit_n_params(hfdea_hyper_model model);
 /* Model from its scenario name ("neo-hookean", "mooney-rivlin", "yeoh",
  * "gent", "arruda-boyce", "ogden").  Returns HFDEA_OK or HFDEA_ERR_INPUT (no message recorded). */
 int hfdea_fit_model_parse(const char *name, hfdea_hyper_model *model);
+
+/* ---- Debye terms from a dielectric spectrum (fit_debye.c) ------------------ */
+
+/* A spectrum: the relative permittivity ε* = ε' − iε'' at n frequencies.
+ * Filled by hfdea_dielectric_read (release with hfdea_dielectric_free) or by
+ * the caller with its own arrays (line and source may be NULL). */
+typedef struct hfdea_dielectric_data {
+  int n;
+  double *frequency;   /* Hz (> 0)                                 */
+  double *eps_real;    /* ε'                                       */
+  double *eps_imag;    /* ε'' (the loss, >= 0 for a passive wall)  */
+  int *line;           /* 1-based line of each point, or NULL      */
+  int header_line;
+  char *source;        /* file name for messages, or NULL          */
+} hfdea_dielectric_data;
+
+/* A fit: ε*(ω) = ε∞ + Σ Δε_k/(1 + iωτ_k), the terms by increasing τ. */
+typedef struct hfdea_debye_fit {
+  double eps_inf;                                /* ε∞ (relative)              */
+  int n_terms;
+  hfdea_debye_term term[HFDEA_MAX_DEBYE_TERMS];  /* Δε_k, τ_k (s)              */
+  int n_points;
+  double r_squared;      /* 1 − SS_res/SS_tot over ε' and ε'' together        */
+  double rms_residual;   /* √(SS_res / 2n)                                     */
+  double max_residual;   /* max |fit − data| of either part                   */
+} hfdea_debye_fit;
+
+/* Read a spectrum through the shared data reader (output/csv_read.h):
+ * columns frequency_<unit>, permittivity_real, permittivity_imag, no other.
+ * Returns HFDEA_OK; HFDEA_ERR_IO; HFDEA_ERR_INPUT with "file:line:col:
+ * column ...: what (found ...; expected ...)" for a bad file, a missing
+ * column or a frequency <= 0; HFDEA_ERR_MEMORY. */
+int hfdea_dielectric_read(const char *path, hfdea_dielectric_data *d);
+
+/* Free what hfdea_dielectric_read allocated and zero d (NULL-safe). */
+void hfdea_dielectric_free(hfdea_dielectric_data *d);
+
+/* Fit n_terms (1..HFDEA_MAX_DEBYE_TERMS) Debye terms to the spectrum.
+ *   out  out  the fit; zeroed on error
+ * Returns HFDEA_OK; HFDEA_ERR_INPUT when the data cannot determine the terms
+ * (fewer distinct frequencies than n_terms + 1, all zero); HFDEA_ERR_SOLVER
+ * if no fit is found; HFDEA_ERR_MEMORY.  The amplitudes are not constrained:
+ * a Δε <= 0 or an ε∞ < 1 is reported as fitted (the caller says what a
+ * scenario would refuse). */
+int hfdea_fit_debye(const hfdea_dielectric_data *d, int n_terms, hfdea_debye_fit *out);
+
+/* The fitted model at one frequency (Hz): ε' and ε''. */
+void hfdea_debye_spectrum(const hfdea_debye_fit *fit, double frequency, double *eps_real,
+                          double *eps_imag);
 
 #endif /* HFDEA_FIT_H */

@@ -147,10 +147,50 @@ static int isochoric_ogden(const hfdea_hyperelastic *h, const point_kin *k, int 
   return HFDEA_OK;
 }
 
+/* f = J C⁻¹ : (E0 ⊗ E0) = t q / j2 with q = |k|², k = j2 F⁻ᵀ E0, and its
+ * gradient and (want_hessian) Hessian: the field invariant of the ideal
+ * dielectric's enthalpy -(ε/2) f, shared with the Debye terms (dielectric.c). */
+void hfdea_field_invariant(const double x[HFDEA_PT_NVAR], int want_hessian, double *f,
+                           vec7 df, mat7 Hf) {
+  const double a = x[A_], b = x[B_], c = x[C_], d = x[D_], t = x[T_];
+  const double er = x[ER_], ez = x[EZ_];
+  const double j2 = a * d - b * c;
+  vec7 dj2 = {0}, dk1 = {0}, dk2 = {0}, dq = {0}, dt = {0};
+  dj2[A_] = d; dj2[B_] = -c; dj2[C_] = -b; dj2[D_] = a;
+  const double k1 = d * er - c * ez, k2 = -b * er + a * ez;
+  dk1[C_] = -ez; dk1[D_] = er; dk1[ER_] = d; dk1[EZ_] = -c;
+  dk2[A_] = ez; dk2[B_] = -er; dk2[ER_] = -b; dk2[EZ_] = a;
+  const double q = k1 * k1 + k2 * k2;
+  for (int i = 0; i < NV; i++) dq[i] = 2.0 * (k1 * dk1[i] + k2 * dk2[i]);
+  dt[T_] = 1.0;
+  *f = t * q / j2;
+  const double f_t = q / j2, f_q = t / j2, f_j = -t * q / (j2 * j2);
+  for (int i = 0; i < NV; i++) df[i] = f_t * dt[i] + f_q * dq[i] + f_j * dj2[i];
+  if (!want_hessian) return;
+  /* Hf = f_q Hq + f_j Hj2 + mixed second derivatives of f(t, q, j2) */
+  mat7 Hq = {{0}}, Hj2 = {{0}};
+  memset(Hf, 0, sizeof(mat7));
+  set_pair(Hj2, A_, D_, 1.0);
+  set_pair(Hj2, B_, C_, -1.0);
+  add_outer(Hq, 2.0, dk1);
+  add_outer(Hq, 2.0, dk2);
+  set_pair(Hq, D_, ER_, Hq[D_][ER_] + 2.0 * k1);
+  set_pair(Hq, C_, EZ_, Hq[C_][EZ_] - 2.0 * k1);
+  set_pair(Hq, B_, ER_, Hq[B_][ER_] - 2.0 * k2);
+  set_pair(Hq, A_, EZ_, Hq[A_][EZ_] + 2.0 * k2);
+  add_scaled(Hf, f_q, Hq);
+  add_scaled(Hf, f_j, Hj2);
+  const double f_tq = 1.0 / j2, f_tj = -q / (j2 * j2), f_qj = -t / (j2 * j2);
+  const double f_jj = 2.0 * t * q / (j2 * j2 * j2);
+  add_sym_outer(Hf, f_tq, dt, dq);
+  add_sym_outer(Hf, f_tj, dt, dj2);
+  add_sym_outer(Hf, f_qj, dq, dj2);
+  add_outer(Hf, f_jj, dj2);
+}
+
 int hfdea_point_enthalpy(const hfdea_point_params *prm, const double x[HFDEA_PT_NVAR], double p,
                          int want_hessian, hfdea_point_eval *out) {
   const double a = x[A_], b = x[B_], c = x[C_], d = x[D_], t = x[T_];
-  const double er = x[ER_], ez = x[EZ_];
   point_kin k = {.x = x, .j2 = a * d - b * c};
   const double j2 = k.j2;
   const double J = k.J = t * j2;
@@ -182,24 +222,18 @@ int hfdea_point_enthalpy(const hfdea_point_params *prm, const double x[HFDEA_PT_
                : isochoric_invariants(&prm->hyper, &k, want_hessian, &Wiso, dWiso, *H);
   if (rc != HFDEA_OK) return rc;
 
-  /* --- electric part: Ψe = -(ε/2) t q / j2, q = |k|² --- */
-  vec7 dk1 = {0}, dk2 = {0}, dq = {0}, dt = {0};
-  const double k1 = d * er - c * ez, k2 = -b * er + a * ez;
-  dk1[C_] = -ez; dk1[D_] = er; dk1[ER_] = d; dk1[EZ_] = -c;
-  dk2[A_] = ez; dk2[B_] = -er; dk2[ER_] = -b; dk2[EZ_] = a;
-  const double q = k1 * k1 + k2 * k2;
-  for (int i = 0; i < NV; i++) dq[i] = 2.0 * (k1 * dk1[i] + k2 * dk2[i]);
-  dt[T_] = 1.0;
-  const double f = t * q / j2;
-  const double f_t = q / j2, f_q = t / j2, f_j = -t * q / (j2 * j2);
+  /* --- electric part: Ψe = -(ε/2) f, f = J C⁻¹ : (E0 ⊗ E0) --- */
+  double f;
+  vec7 df;
+  mat7 Hf;
+  hfdea_field_invariant(x, want_hessian, &f, df, Hf);
   const double half_eps = 0.5 * prm->permittivity;
   const double kappa = prm->bulk_modulus;
 
   out->J = J;
   out->psi = Wiso + p * (J - 1.0) - p * p / (2.0 * kappa) - half_eps * f;
   for (int i = 0; i < NV; i++) {
-    const double dfi = f_t * dt[i] + f_q * dq[i] + f_j * dj2[i];
-    out->dpsi[i] = dWiso[i] + p * dJ[i] - half_eps * dfi;
+    out->dpsi[i] = dWiso[i] + p * dJ[i] - half_eps * df[i];
     out->d2psi_dxdp[i] = dJ[i];
   }
   out->dpsi_dp = J - 1.0 - p / kappa;
@@ -208,22 +242,6 @@ int hfdea_point_enthalpy(const hfdea_point_params *prm, const double x[HFDEA_PT_
 
   /* volumetric (the isochoric Hessian is in H already) */
   add_scaled(*H, p, HJ);
-  /* electric: Hf = f_q Hq + f_j Hj2 + mixed second derivatives of f(t, q, j2) */
-  mat7 Hf = {{0}}, Hq = {{0}};
-  add_outer(Hq, 2.0, dk1);
-  add_outer(Hq, 2.0, dk2);
-  set_pair(Hq, D_, ER_, Hq[D_][ER_] + 2.0 * k1);
-  set_pair(Hq, C_, EZ_, Hq[C_][EZ_] - 2.0 * k1);
-  set_pair(Hq, B_, ER_, Hq[B_][ER_] - 2.0 * k2);
-  set_pair(Hq, A_, EZ_, Hq[A_][EZ_] + 2.0 * k2);
-  add_scaled(Hf, f_q, Hq);
-  add_scaled(Hf, f_j, Hj2);
-  const double f_tq = 1.0 / j2, f_tj = -q / (j2 * j2), f_qj = -t / (j2 * j2);
-  const double f_jj = 2.0 * t * q / (j2 * j2 * j2);
-  add_sym_outer(Hf, f_tq, dt, dq);
-  add_sym_outer(Hf, f_tj, dt, dj2);
-  add_sym_outer(Hf, f_qj, dq, dj2);
-  add_outer(Hf, f_jj, dj2);
   add_scaled(*H, -half_eps, Hf);
   /* Round-off in the outer products leaves the two triangles a few ulps apart;
    * make the Hessian exactly symmetric, as the global Jacobian should be. */

@@ -225,6 +225,47 @@ int hfdea_cbar_inverse(const double x[HFDEA_PT_NVAR], double cinv[HFDEA_SYM4_N],
 int hfdea_maxwell_relaxed(const double x[HFDEA_PT_NVAR], double A[HFDEA_SYM4_N]);
 /* ==== end viscoelasticity ==== */
 
+/* ==== Debye dielectric relaxation at a point (dielectric.c) ====
+ *
+ * A term of permittivity increment Δε and relaxation time τ carries a nominal
+ * polarization P = (P_R, P_Z) (reference configuration, like D0).  The
+ * models' static equations use the relaxed (static) permittivity
+ * ε_s = ε∞ + Σ Δε; each term adds the over-polarization energy
+ *   Ψ_D(F, E0; P) = (1/(2 Δε J)) (P - Δε d) · C (P - Δε d),  d = J C⁻¹ E0,
+ * >= 0 and 0 when relaxed, and relaxes as dP/dt = (Δε d - P)/τ (dielectric.c
+ * derives both from one enthalpy). */
+enum { HFDEA_DEBYE_NP = 2 };
+
+typedef struct hfdea_debye_eval {
+  double psi;                                     /* Ψ_D                            */
+  double dpsi[HFDEA_PT_NVAR];                     /* ∂Ψ_D/∂x                        */
+  double dpsi_dP[HFDEA_DEBYE_NP];                 /* ∂Ψ_D/∂P                        */
+  double d2psi[HFDEA_PT_NVAR][HFDEA_PT_NVAR];     /* ∂²Ψ_D/∂x² (symmetric)          */
+  double d2psi_dxdP[HFDEA_PT_NVAR][HFDEA_DEBYE_NP]; /* ∂²Ψ_D/∂x∂P                   */
+  double target[HFDEA_DEBYE_NP];                  /* Δε d: the relaxed P            */
+  double dtarget[HFDEA_DEBYE_NP][HFDEA_PT_NVAR];  /* ∂(Δε d)/∂x                     */
+} hfdea_debye_eval;
+
+/* One Debye term at one point.
+ *   delta_eps     in   Δε (consistent units, the models scale it by ε_s)
+ *   x             in   the 7 point variables
+ *   P             in   the term's polarization
+ *   want_hessian  in   0: skip d2psi and d2psi_dxdP
+ *   out           out  the evaluation
+ * Returns HFDEA_OK, or HFDEA_RECOVERABLE_INVERTED when J <= 0 or F_θθ <= 0. */
+int hfdea_debye_point(double delta_eps, const double x[HFDEA_PT_NVAR],
+                      const double P[HFDEA_DEBYE_NP], int want_hessian, hfdea_debye_eval *out);
+
+/* The relaxed polarization P = Δε J C⁻¹ E0 of a term at point x.
+ * Returns HFDEA_OK or HFDEA_RECOVERABLE_INVERTED. */
+int hfdea_debye_relaxed(double delta_eps, const double x[HFDEA_PT_NVAR],
+                        double P[HFDEA_DEBYE_NP]);
+/* The static (relaxed) relative permittivity ε_s/ε0 of a wall: its
+ * relative_permittivity (ε∞) plus every Debye term's Δε; without terms the
+ * relative_permittivity itself.  What every equilibrium uses. */
+double hfdea_static_relative_permittivity(const hfdea_material *m);
+/* ==== end Debye ==== */
+
 /* Kelvin-Voigt viscous stress of the wall, P_v = η F Ċ with Ċ = ḞᵀF + FᵀḞ
  * (objective; dissipation P_v : Ḟ = (η/2) Ċ : Ċ >= 0).
  *   eta      in   viscosity (consistent units)

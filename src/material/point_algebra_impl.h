@@ -33,4 +33,10 @@ static inline void set_pair(mat7 H, int i, int j, double v) {
   H[j][i] = v;
 }
 
+/* The ideal dielectric's field invariant f = J C⁻¹ : (E0 ⊗ E0) of the point
+ * variables x, its gradient df and, if want_hessian, its Hessian Hf
+ * (enthalpy.c; the Debye terms of dielectric.c use it too). */
+void hfdea_field_invariant(const double x[HFDEA_PT_NVAR], int want_hessian, double *f,
+                           vec7 df, mat7 Hf);
+
 #endif

@@ -291,6 +291,7 @@ static const hfdea_model_ops axi_ops = {
     .rate_jacobian = axi_rate_jacobian,
     .energy = axi_energy,
     .internal_energy = axi_internal_energy,
+    .internal_charge = hfdea_axi_internal_charge,
     .destroy = axi_destroy,
 };
 
@@ -463,7 +464,7 @@ int hfdea_model_axisymmetric_create(const hfdea_scenario *s, hfdea_model **out) 
   am->B = s->geometry.outer_radius / H;
   am->L0 = s->geometry.length / H;
   am->gravity = s->load.gravity;
-  am->permittivity = HFDEA_EPSILON0 * s->material.relative_permittivity;
+  am->permittivity = HFDEA_EPSILON0 * hfdea_static_relative_permittivity(&s->material);
   hfdea_hyperelastic_scale(&s->material.hyperelastic, mu0, &am->prm.hyper);
   am->prm.bulk_modulus = s->material.bulk_modulus / mu0;
   am->prm.permittivity = 1.0;
@@ -476,6 +477,7 @@ int hfdea_model_axisymmetric_create(const hfdea_scenario *s, hfdea_model **out) 
     am->branch_G[k] = s->material.branch[k].shear_modulus / mu0;
     am->branch_tau[k] = s->material.branch[k].relaxation_time;
   }
+  hfdea_model_debye_terms(s, &am->debye);
   am->sealed = s->core.type == HFDEA_CORE_SEALED;
   if (am->sealed) {
     am->G0 = 0.5 * am->A * am->A * am->L0;
@@ -539,20 +541,6 @@ int hfdea_model_axisymmetric_nodal(const hfdea_model *m, const double *x, int no
 
 /* ---- dynamics ------------------------------------------------------------ */
 
-enum { AXI_NU = 18 }; /* displacement dofs of an element: u_r(9), u_z(9) */
-
-/* Local element dof of displacement dof k (0..17). */
-static int axi_udof(int k) { return k < 9 ? WALL_UR + k : WALL_UZ + (k - 9); }
-
-/* B columns of the 18 displacement dofs at a point. */
-static void axi_ucols(const hfdea_wall_qp *q, hfdea_bcol B[AXI_NU]) {
-  for (int k = 0; k < 9; k++) {
-    B[k] = (hfdea_bcol){3, {HFDEA_PT_FRR, HFDEA_PT_FRZ, HFDEA_PT_FTT},
-                        {q->dNdR[k], q->dNdZ[k], q->N[k] / q->R}};
-    B[9 + k] = (hfdea_bcol){2, {HFDEA_PT_FZR, HFDEA_PT_FZZ, 0}, {q->dNdR[k], q->dNdZ[k], 0}};
-  }
-}
-
 /* Internal-variable index of (element, Gauss point, branch, component). */
 static hfdea_index axi_aidx(const axi_model *am, int e, int g, int k, int c) {
   return (((hfdea_index)e * HFDEA_GAUSS_2D + g) * am->n_branches + k) * HFDEA_SYM4_N + c;
@@ -598,11 +586,14 @@ static int axi_build_dynamics(axi_model *am) {
   am->mass_row[c] = am->mass_col[c] = am->base.w_index;
   am->mass_val[c++] = 0.0;
   am->n_mass = c;
-  /* internal variables and their Jacobian pairs */
-  am->n_int = am->n_branches ? axi_aidx(am, mesh->n_elements, 0, 0, 0) : 0;
-  if (!am->n_branches) return HFDEA_OK;
-  const hfdea_index per = axi_pairs_per_element(am);
-  am->n_int_pairs = per * mesh->n_elements;
+  /* internal variables and their Jacobian pairs: the branches', the terms' */
+  am->n_int_branch = am->n_branches ? axi_aidx(am, mesh->n_elements, 0, 0, 0) : 0;
+  am->n_int = hfdea_axi_pidx(am, mesh->n_elements, 0, 0, 0);
+  const hfdea_index per = am->n_branches ? axi_pairs_per_element(am) : 0;
+  const hfdea_index per_d = hfdea_axi_debye_pairs_per_element(am);
+  am->n_pairs_branch = per * mesh->n_elements;
+  am->n_int_pairs = am->n_pairs_branch + per_d * mesh->n_elements;
+  if (!am->n_int) return HFDEA_OK;
   am->int_row = malloc(sizeof(hfdea_index) * (size_t)am->n_int_pairs);
   am->int_col = malloc(sizeof(hfdea_index) * (size_t)am->n_int_pairs);
   if (!am->int_row || !am->int_col) HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal pattern");
@@ -612,8 +603,11 @@ static int axi_build_dynamics(axi_model *am) {
     int q = 0;
     for (int g = 0; g < HFDEA_GAUSS_2D; g++)
       for (int k = 0; k < am->n_branches; k++) a0[q++] = n + axi_aidx(am, e, g, k, 0);
-    hfdea_model_internal_pairs(udof, AXI_NU, a0, q, am->int_row + per * e,
-                               am->int_col + per * e);
+    if (q)
+      hfdea_model_internal_pairs(udof, AXI_NU, a0, q, HFDEA_SYM4_N, am->int_row + per * e,
+                                 am->int_col + per * e);
+    const hfdea_index o = am->n_pairs_branch + per_d * e;
+    if (per_d) hfdea_axi_debye_pairs(am, e, am->int_row + o, am->int_col + o);
   }
   return HFDEA_OK;
 }
@@ -626,7 +620,8 @@ static int axi_dynamics(hfdea_model *m, hfdea_dynamics *d) {
                         .mass_row = am->mass_row, .mass_col = am->mass_col,
                         .mass_val = am->mass_val, .w_damping = am->damping,
                         .n_internal = am->n_int, .n_internal_pairs = am->n_int_pairs,
-                        .internal_row = am->int_row, .internal_col = am->int_col};
+                        .internal_row = am->int_row, .internal_col = am->int_col,
+                        .charged_internal = am->debye.n > 0};
   return HFDEA_OK;
 }
 
@@ -643,6 +638,8 @@ static int axi_internal_relaxed(hfdea_model *m, const double *x, double *A) {
       for (int k = 0; k < am->n_branches; k++)
         for (int c = 0; c < HFDEA_SYM4_N; c++) A[axi_aidx(am, e, g, k, c)] = cinv[c];
     }
+    if (am->debye.n && hfdea_axi_debye_relaxed(am, e, A + hfdea_axi_pidx(am, e, 0, 0, 0)))
+      HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element %d in the initial state", e);
   }
   return HFDEA_OK;
 }
@@ -650,9 +647,16 @@ static int axi_internal_relaxed(hfdea_model *m, const double *x, double *A) {
 static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, double *r,
                              double *gA, double *jac) {
   axi_model *am = (axi_model *)m;
-  const hfdea_index per = axi_pairs_per_element(am);
+  const hfdea_index per = axi_pairs_per_element(am), per_d = hfdea_axi_debye_pairs_per_element(am);
   for (int e = 0; e < am->mesh->n_elements; e++) {
     gather(am->ldof[e], WALL_NLOC, x, am->ue);
+    if (am->debye.n) {
+      const hfdea_index p0 = hfdea_axi_pidx(am, e, 0, 0, 0);
+      const int rc = hfdea_axi_debye_element(am, e, A + p0, r, gA + p0,
+                                             jac ? jac + am->n_pairs_branch + per_d * e : NULL);
+      if (rc != HFDEA_OK) return rc;
+    }
+    if (!am->n_branches) continue;
     double r_u[AXI_NU] = {0};
     double *J = jac ? jac + per * e : NULL;
     double *K_uu = J, *blocks = J ? J + AXI_NU * AXI_NU : NULL;
@@ -688,9 +692,12 @@ static int axi_internal_energy(hfdea_model *m, const double *x, const double *A,
                                double *stored, double *dissipation) {
   axi_model *am = (axi_model *)m;
   double e2[2] = {0.0, 0.0};
-  for (int e = 0; e < am->mesh->n_elements && am->n_branches; e++) {
+  for (int e = 0; e < am->mesh->n_elements; e++) {
     gather(am->ldof[e], WALL_NLOC, x, am->ue);
-    for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
+    if (am->debye.n &&
+        hfdea_axi_debye_energy(am, e, A + hfdea_axi_pidx(am, e, 0, 0, 0), e2) != HFDEA_OK)
+      HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element %d", e);
+    for (int g = 0; g < HFDEA_GAUSS_2D && am->n_branches; g++) {
       const hfdea_wall_qp *q = &am->qp[e][g];
       double pt[HFDEA_PT_NVAR];
       hfdea_wall_point_state(q, am->ue, pt, NULL);

@@ -8,11 +8,13 @@
 #ifndef HFDEA_MODEL_AXISYMMETRIC_IMPL_H
 #define HFDEA_MODEL_AXISYMMETRIC_IMPL_H
 
+#include "fem/bmatrix.h"
+#include "fem/csc_pattern.h"
 #include "fem/wall_element.h"
 #include "material/material.h"
 #include "mesh/mesh.h"
 #include "model/model.h"
-#include "fem/csc_pattern.h"
+#include "model/model_impl.h"
 
 enum {
   DOF_FIXED = -1,     /* eliminated, value 0                              */
@@ -57,6 +59,8 @@ typedef struct axi_model {
   double damping;         /* scaled drag on w (s)                          */
   int n_branches;
   double branch_G[HFDEA_MAX_BRANCHES], branch_tau[HFDEA_MAX_BRANCHES];
+  hfdea_debye_terms debye;     /* Debye terms (axi_debye.c): P after the branches' A */
+  hfdea_index n_int_branch, n_pairs_branch;
   unsigned char *is_disp;
   hfdea_index n_mass, *mass_row, *mass_col;
   double *mass_val;
@@ -70,6 +74,20 @@ typedef struct axi_model {
   /* mid-length node row */
   int mid_row;
 } axi_model;
+
+enum { AXI_NU = 18 }; /* displacement dofs of an element: u_r(9), u_z(9) */
+
+/* Local element dof of displacement dof k (0..17). */
+static inline int axi_udof(int k) { return k < 9 ? WALL_UR + k : WALL_UZ + (k - 9); }
+
+/* B columns of the 18 displacement dofs at a point. */
+static inline void axi_ucols(const hfdea_wall_qp *q, hfdea_bcol B[AXI_NU]) {
+  for (int k = 0; k < 9; k++) {
+    B[k] = (hfdea_bcol){3, {HFDEA_PT_FRR, HFDEA_PT_FRZ, HFDEA_PT_FTT},
+                        {q->dNdR[k], q->dNdZ[k], q->N[k] / q->R}};
+    B[9 + k] = (hfdea_bcol){2, {HFDEA_PT_FZR, HFDEA_PT_FZZ, 0}, {q->dNdR[k], q->dNdZ[k], 0}};
+  }
+}
 
 /* ue = x at the element's local dofs ld (0 where a dof is eliminated). */
 static inline void gather(const hfdea_index *ld, int nloc, const double *x, double *ue) {
@@ -93,6 +111,33 @@ int hfdea_axi_observe_setup(axi_model *am);
 
 /* Free what hfdea_axi_observe_setup allocated. */
 void hfdea_axi_observe_release(axi_model *am);
+
+/* ---- Debye terms (axi_debye.c) ---------------------------------------------
+ * Each point's terms act on the element's 18 displacement and 9 potential
+ * dofs (AXI_ND); their variables follow the branches' in the internal vector
+ * and their pairs follow the branches' pairs. */
+enum { AXI_ND = AXI_NU + 9 };
+
+/* Internal-variable index of (element, Gauss point, term, component). */
+hfdea_index hfdea_axi_pidx(const axi_model *am, int e, int g, int k, int c);
+
+/* Pairs of one element's terms (0 without terms). */
+hfdea_index hfdea_axi_debye_pairs_per_element(const axi_model *am);
+
+/* Element e's pairs (n: static unknowns) into row, col. */
+void hfdea_axi_debye_pairs(const axi_model *am, int e, hfdea_index *row, hfdea_index *col);
+
+/* Element e's terms at (x in am->ue, P): r (global) += forces and charges;
+ * gP, jac (the element's pairs, or NULL) as hfdea_model_debye_element. */
+int hfdea_axi_debye_element(axi_model *am, int e, const double *P, double *r, double *gP,
+                            double *jac);
+
+/* Element e's relaxed P (am->ue gathered), and its energy (+= e2). */
+int hfdea_axi_debye_relaxed(axi_model *am, int e, double *P);
+int hfdea_axi_debye_energy(axi_model *am, int e, const double *P, double e2[2]);
+
+/* The model's internal_charge operation (model.h). */
+int hfdea_axi_internal_charge(hfdea_model *m, const double *x, const double *A, double *charge);
 
 /* The model's observe and charge operations (model.h). */
 int hfdea_axi_observe(hfdea_model *m, const double *x, hfdea_observables *o);

@@ -45,6 +45,8 @@ typedef struct lf_model {
   double mass_density, hanging_mass_scale, damping, wall_mass;
   int n_branches;
   double branch_G[HFDEA_MAX_BRANCHES], branch_tau[HFDEA_MAX_BRANCHES];
+  hfdea_debye_terms debye;     /* Debye terms: their P follow the branches' A */
+  hfdea_index n_int_branch, n_pairs_branch;
   unsigned char *is_disp;
   hfdea_index n_mass, *mass_row, *mass_col;
   double *mass_val;
@@ -256,6 +258,7 @@ static int lf_rate_jacobian(hfdea_model *m, const double *x, const double *xdot,
 static int lf_energy(hfdea_model *m, const double *x, double *potential);
 static int lf_internal_energy(hfdea_model *m, const double *x, const double *A,
                               double *stored, double *dissipation);
+static int lf_internal_charge(hfdea_model *m, const double *x, const double *A, double *charge);
 
 static const hfdea_model_ops lf_ops = {
     .name = "long-fiber",
@@ -272,6 +275,7 @@ static const hfdea_model_ops lf_ops = {
     .rate_jacobian = lf_rate_jacobian,
     .energy = lf_energy,
     .internal_energy = lf_internal_energy,
+    .internal_charge = lf_internal_charge,
     .destroy = lf_destroy,
 };
 
@@ -381,7 +385,7 @@ int hfdea_model_long_fiber_create(const hfdea_scenario *s, hfdea_model **out) {
   lm->B = s->geometry.outer_radius / H;
   lm->L0 = s->geometry.length / H;
   lm->gravity = s->load.gravity;
-  lm->permittivity = HFDEA_EPSILON0 * s->material.relative_permittivity;
+  lm->permittivity = HFDEA_EPSILON0 * hfdea_static_relative_permittivity(&s->material);
   hfdea_hyperelastic_scale(&s->material.hyperelastic, mu0, &lm->prm.hyper);
   lm->prm.bulk_modulus = s->material.bulk_modulus / mu0;
   lm->prm.permittivity = 1.0;
@@ -410,6 +414,7 @@ int hfdea_model_long_fiber_create(const hfdea_scenario *s, hfdea_model **out) {
     lm->branch_G[k] = s->material.branch[k].shear_modulus / mu0;
     lm->branch_tau[k] = s->material.branch[k].relaxation_time;
   }
+  hfdea_model_debye_terms(s, &lm->debye);
   if (rc == HFDEA_OK) rc = lf_build(lm);
   if (rc != HFDEA_OK) {
     lf_destroy(&lm->base);
@@ -433,6 +438,54 @@ static void lf_ucols(const hfdea_radial_qp *q, double L0, hfdea_bcol B[LF_NU]) {
 
 static hfdea_index lf_aidx(const lf_model *lm, int e, int g, int k, int c) {
   return (((hfdea_index)e * HFDEA_GAUSS_1D + g) * lm->n_branches + k) * HFDEA_SYM4_N + c;
+}
+
+/* The Debye terms act on the displacement dofs and the potentials: u_r(3), w, φ(3). */
+enum { LF_ND = LF_NU + 3 };
+
+static int lf_xdof(int k) { return k < LF_NU ? lf_udof(k) : RAD_PHI + (k - LF_NU); }
+
+/* Debye variable index of (element, Gauss point, term, component), after the branches'. */
+static hfdea_index lf_pidx(const lf_model *lm, int e, int g, int k, int c) {
+  return lm->n_int_branch +
+         (((hfdea_index)e * HFDEA_GAUSS_1D + g) * lm->debye.n + k) * HFDEA_DEBYE_NP + c;
+}
+
+static hfdea_index lf_debye_pairs_per_element(const lf_model *lm) {
+  if (!lm->debye.n) return 0;
+  return LF_ND * LF_ND + (hfdea_index)HFDEA_GAUSS_1D * lm->debye.n *
+                             (2 * LF_ND * HFDEA_DEBYE_NP + HFDEA_DEBYE_NP);
+}
+
+/* Element e's point states, weights and B columns over its LF_ND dofs
+ * (lm->ue gathered). */
+static void lf_debye_points(const lf_model *lm, int e, double pt[][HFDEA_PT_NVAR], double *w,
+                            hfdea_bcol *B) {
+  for (int g = 0; g < HFDEA_GAUSS_1D; g++) {
+    const hfdea_radial_qp *q = &lm->qp[e][g];
+    hfdea_radial_point_state(q, lm->L0, lm->ue, pt[g], NULL);
+    w[g] = q->weight * lm->L0;
+    lf_ucols(q, lm->L0, B + g * LF_ND);
+    for (int k = 0; k < 3; k++)
+      B[g * LF_ND + LF_NU + k] = (hfdea_bcol){1, {HFDEA_PT_ER, 0, 0}, {-q->dNdR[k], 0, 0}};
+  }
+}
+
+/* Element e's Debye terms at (x in lm->ue, P): r (global) += forces and
+ * charges; gP, jac (the element's pairs, or NULL) as hfdea_model_debye_element. */
+static int lf_debye_element(lf_model *lm, int e, const double *P, double *r, double *gP,
+                            double *jac) {
+  double pt[HFDEA_GAUSS_1D][HFDEA_PT_NVAR], w[HFDEA_GAUSS_1D], r_x[LF_ND] = {0};
+  hfdea_bcol B[HFDEA_GAUSS_1D * LF_ND];
+  lf_debye_points(lm, e, pt, w, B);
+  const int rc = hfdea_model_debye_element(&lm->debye, HFDEA_GAUSS_1D,
+                                           (const double (*)[HFDEA_PT_NVAR])pt, w, B, LF_ND, P,
+                                           r_x, gP, jac);
+  for (int i = 0; i < LF_ND && rc == HFDEA_OK; i++) {
+    const hfdea_index gi = lm->ldof[e][lf_xdof(i)];
+    if (gi >= 0) r[gi] += r_x[i];
+  }
+  return rc;
 }
 
 static hfdea_index lf_pairs_per_element(const lf_model *lm) {
@@ -466,21 +519,35 @@ static int lf_build_dynamics(lf_model *lm) {
   lm->mass_row[c] = lm->mass_col[c] = lm->base.w_index;
   lm->mass_val[c++] = 0.0;
   lm->n_mass = c;
-  lm->n_int = lm->n_branches ? lf_aidx(lm, lm->nr, 0, 0, 0) : 0;
-  if (!lm->n_branches) return HFDEA_OK;
-  const hfdea_index per = lf_pairs_per_element(lm);
-  lm->n_int_pairs = per * lm->nr;
+  /* internal variables: the branches' A, then the Debye terms' P */
+  lm->n_int_branch = lm->n_branches ? lf_aidx(lm, lm->nr, 0, 0, 0) : 0;
+  lm->n_int = lf_pidx(lm, lm->nr, 0, 0, 0);
+  const hfdea_index per = lm->n_branches ? lf_pairs_per_element(lm) : 0;
+  const hfdea_index per_d = lf_debye_pairs_per_element(lm);
+  lm->n_pairs_branch = per * lm->nr;
+  lm->n_int_pairs = lm->n_pairs_branch + per_d * lm->nr;
+  if (!lm->n_int) return HFDEA_OK;
   lm->int_row = malloc(sizeof(hfdea_index) * (size_t)lm->n_int_pairs);
   lm->int_col = malloc(sizeof(hfdea_index) * (size_t)lm->n_int_pairs);
   if (!lm->int_row || !lm->int_col) HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal pattern");
-  hfdea_index udof[LF_NU], a0[HFDEA_GAUSS_1D * HFDEA_MAX_BRANCHES];
+  hfdea_index udof[LF_ND],
+      a0[HFDEA_GAUSS_1D * (HFDEA_MAX_BRANCHES > HFDEA_MAX_DEBYE_TERMS ? HFDEA_MAX_BRANCHES
+                                                                     : HFDEA_MAX_DEBYE_TERMS)];
   for (int e = 0; e < lm->nr; e++) {
-    for (int i = 0; i < LF_NU; i++) udof[i] = lm->ldof[e][lf_udof(i)];
+    for (int i = 0; i < LF_ND; i++) udof[i] = lm->ldof[e][lf_xdof(i)];
     int q = 0;
     for (int g = 0; g < HFDEA_GAUSS_1D; g++)
       for (int k = 0; k < lm->n_branches; k++) a0[q++] = n + lf_aidx(lm, e, g, k, 0);
-    hfdea_model_internal_pairs(udof, LF_NU, a0, q, lm->int_row + per * e,
-                               lm->int_col + per * e);
+    if (q)
+      hfdea_model_internal_pairs(udof, LF_NU, a0, q, HFDEA_SYM4_N, lm->int_row + per * e,
+                                 lm->int_col + per * e);
+    q = 0;
+    for (int g = 0; g < HFDEA_GAUSS_1D; g++)
+      for (int k = 0; k < lm->debye.n; k++) a0[q++] = n + lf_pidx(lm, e, g, k, 0);
+    const hfdea_index o = lm->n_pairs_branch + per_d * e;
+    if (q)
+      hfdea_model_internal_pairs(udof, LF_ND, a0, q, HFDEA_DEBYE_NP, lm->int_row + o,
+                                 lm->int_col + o);
   }
   return HFDEA_OK;
 }
@@ -494,7 +561,8 @@ static int lf_dynamics(hfdea_model *m, hfdea_dynamics *d) {
                         .mass_row = lm->mass_row, .mass_col = lm->mass_col,
                         .mass_val = lm->mass_val, .w_damping = lm->damping,
                         .n_internal = lm->n_int, .n_internal_pairs = lm->n_int_pairs,
-                        .internal_row = lm->int_row, .internal_col = lm->int_col};
+                        .internal_row = lm->int_row, .internal_col = lm->int_col,
+                        .charged_internal = lm->debye.n > 0};
   return HFDEA_OK;
 }
 
@@ -510,6 +578,14 @@ static int lf_internal_relaxed(hfdea_model *m, const double *x, double *A) {
       for (int k = 0; k < lm->n_branches; k++)
         for (int c = 0; c < HFDEA_SYM4_N; c++) A[lf_aidx(lm, e, g, k, c)] = cinv[c];
     }
+    if (!lm->debye.n) continue;
+    double pt[HFDEA_GAUSS_1D][HFDEA_PT_NVAR], w[HFDEA_GAUSS_1D];
+    hfdea_bcol B[HFDEA_GAUSS_1D * LF_ND];
+    lf_debye_points(lm, e, pt, w, B);
+    if (hfdea_model_debye_relaxed(&lm->debye, HFDEA_GAUSS_1D,
+                                  (const double (*)[HFDEA_PT_NVAR])pt,
+                                  A + lf_pidx(lm, e, 0, 0, 0)) != HFDEA_OK)
+      HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element %d in the initial state", e);
   }
   return HFDEA_OK;
 }
@@ -517,9 +593,16 @@ static int lf_internal_relaxed(hfdea_model *m, const double *x, double *A) {
 static int lf_internal_eval(hfdea_model *m, const double *x, const double *A, double *r,
                             double *gA, double *jac) {
   lf_model *lm = (lf_model *)m;
-  const hfdea_index per = lf_pairs_per_element(lm);
+  const hfdea_index per = lf_pairs_per_element(lm), per_d = lf_debye_pairs_per_element(lm);
   for (int e = 0; e < lm->nr; e++) {
     gather(lm->ldof[e], x, lm->ue);
+    if (lm->debye.n) {
+      const hfdea_index p0 = lf_pidx(lm, e, 0, 0, 0);
+      const int rc = lf_debye_element(lm, e, A + p0, r, gA + p0,
+                                      jac ? jac + lm->n_pairs_branch + per_d * e : NULL);
+      if (rc != HFDEA_OK) return rc;
+    }
+    if (!lm->n_branches) continue;
     double r_u[LF_NU] = {0};
     double *J = jac ? jac + per * e : NULL;
     double *K_uu = J, *blocks = J ? J + LF_NU * LF_NU : NULL;
@@ -627,9 +710,18 @@ static int lf_internal_energy(hfdea_model *m, const double *x, const double *A,
                               double *stored, double *dissipation) {
   lf_model *lm = (lf_model *)m;
   double e2[2] = {0.0, 0.0};
-  for (int e = 0; e < lm->nr && lm->n_branches; e++) {
+  for (int e = 0; e < lm->nr; e++) {
     gather(lm->ldof[e], x, lm->ue);
-    for (int g = 0; g < HFDEA_GAUSS_1D; g++) {
+    if (lm->debye.n) {
+      double pt[HFDEA_GAUSS_1D][HFDEA_PT_NVAR], w[HFDEA_GAUSS_1D];
+      hfdea_bcol B[HFDEA_GAUSS_1D * LF_ND];
+      lf_debye_points(lm, e, pt, w, B);
+      if (hfdea_model_debye_energy(&lm->debye, HFDEA_GAUSS_1D,
+                                   (const double (*)[HFDEA_PT_NVAR])pt, w,
+                                   A + lf_pidx(lm, e, 0, 0, 0), e2) != HFDEA_OK)
+        HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element %d", e);
+    }
+    for (int g = 0; g < HFDEA_GAUSS_1D && lm->n_branches; g++) {
       const hfdea_radial_qp *q = &lm->qp[e][g];
       double pt[HFDEA_PT_NVAR];
       hfdea_radial_point_state(q, lm->L0, lm->ue, pt, NULL);
@@ -643,6 +735,34 @@ static int lf_internal_energy(hfdea_model *m, const double *x, const double *A,
   const double H = m->length_scale, scale = HFDEA_TWO_PI * m->stress_scale * H * H * H;
   *stored = scale * e2[0];
   *dissipation = scale * e2[1];
+  return HFDEA_OK;
+}
+
+/* The Debye polarization's part of the inner electrode's charge: the V_e
+ * row of the terms' free residual, in C (0 without terms). */
+static int lf_internal_charge(hfdea_model *m, const double *x, const double *A, double *charge) {
+  lf_model *lm = (lf_model *)m;
+  *charge = 0.0;
+  if (!lm->debye.n) return HFDEA_OK;
+  const hfdea_index ve = m->ve_index;
+  double gP[HFDEA_GAUSS_1D * HFDEA_MAX_DEBYE_TERMS * HFDEA_DEBYE_NP], q = 0.0;
+  for (int e = 0; e < lm->nr; e++) {
+    int holds = 0;
+    for (int i = 0; i < 3; i++) holds |= lm->ldof[e][RAD_PHI + i] == ve;
+    if (!holds) continue;
+    gather(lm->ldof[e], x, lm->ue);
+    /* the element's own residual: only its V_e entries are kept */
+    double pt[HFDEA_GAUSS_1D][HFDEA_PT_NVAR], w[HFDEA_GAUSS_1D], r_x[LF_ND] = {0};
+    hfdea_bcol B[HFDEA_GAUSS_1D * LF_ND];
+    lf_debye_points(lm, e, pt, w, B);
+    if (hfdea_model_debye_element(&lm->debye, HFDEA_GAUSS_1D,
+                                  (const double (*)[HFDEA_PT_NVAR])pt, w, B, LF_ND,
+                                  A + lf_pidx(lm, e, 0, 0, 0), r_x, gP, NULL) != HFDEA_OK)
+      HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element %d", e);
+    for (int i = 0; i < LF_ND; i++)
+      if (lm->ldof[e][lf_xdof(i)] == ve) q += r_x[i];
+  }
+  *charge = -HFDEA_TWO_PI * lm->permittivity * m->voltage_scale * m->length_scale * q;
   return HFDEA_OK;
 }
 

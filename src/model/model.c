@@ -8,7 +8,8 @@
 int hfdea_model_scales(const hfdea_scenario *s, hfdea_model *m) {
   const double H = s->geometry.outer_radius - s->geometry.inner_radius;
   const double mu0 = hfdea_material_mu0(&s->material.hyperelastic);
-  const double eps = HFDEA_EPSILON0 * s->material.relative_permittivity;
+  /* the equilibria carry the relaxed permittivity (Debye terms relax to it) */
+  const double eps = HFDEA_EPSILON0 * hfdea_static_relative_permittivity(&s->material);
   if (!(H > 0.0) || !(mu0 > 0.0) || !(eps > 0.0))
     HFDEA_ERROR(HFDEA_ERR_INPUT, "model scales need a wall, a modulus and a permittivity");
   m->length_scale = H;

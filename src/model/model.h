@@ -55,10 +55,12 @@ typedef struct hfdea_dynamics {
   const hfdea_index *mass_row, *mass_col;
   const double *mass_val;               /* scaled: ρ H²/μ0 ∫ N N R, s²              */
   double w_damping;                     /* drag on w, scaled (s)                    */
-  hfdea_index n_internal;               /* Maxwell-branch variables                 */
+  hfdea_index n_internal;               /* Maxwell-branch, then Debye-term variables */
   hfdea_index n_internal_pairs;         /* Jacobian entries of the internal terms   */
   const hfdea_index *internal_row;      /* extended row, or -1 (skipped entry)      */
   const hfdea_index *internal_col;      /* extended column, or -1                   */
+  int charged_internal;                 /* 1: the internal variables carry charge
+                                           (Debye terms: internal_charge)          */
 } hfdea_dynamics;
 
 typedef struct hfdea_model_ops {
@@ -99,6 +101,10 @@ typedef struct hfdea_model_ops {
    * dissipates (both 0 without branches).  > 0 return: inverted element. */
   int (*internal_energy)(hfdea_model *m, const double *x, const double *A, double *stored,
                          double *dissipation);
+  /* The internal variables' part of the inner electrode's charge at (x, A),
+   * C: the Debye terms' polarization (the ideal dielectric's is observe's;
+   * *charge = 0 without terms).  NULL: none.  > 0 return: inverted element. */
+  int (*internal_charge)(hfdea_model *m, const double *x, const double *A, double *charge);
   /* The transient's static rows: the residual with the wall's viscous rate
    * terms at (x, ẋ) (the Kelvin-Voigt stress in the momentum rows, the bulk
    * viscosity κ τ_b J̇ in the pressure rows), rows' loads and replacements as

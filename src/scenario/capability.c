@@ -81,6 +81,7 @@ int hfdea_key_is_off(const hfdea_scenario *s, int i) {
     case KEY_COVERAGE:
       return s->electrodes.outer_coverage[0] == 0.0 && s->electrodes.outer_coverage[1] == 1.0;
     case KEY_BRANCHES: return s->material.n_branches == 0;
+    case KEY_DEBYE: return s->material.n_debye == 0;
     case KEY_FIELDS: return s->output.fields == HFDEA_FIELDS_NONE;
     default: return 0;
   }

@@ -331,6 +331,14 @@ static void check_misc(const hfdea_scenario *s, check_ctx *c) {
       hfdea_check_report(c, kn, "not usable in file names (found '%s'; expected letters, "
                          "digits, '-', '_' and '.', not starting with '.')", s->name);
   }
+  /* a relaxing dielectric's ohmic current is not modelled (docs/dielectric-relaxation.md) */
+  const int kl = K("electrodes.leakage_conductivity"), kdr = K("material.dielectric_relaxation");
+  if (usable(c, kl) && usable(c, kdr) && s->material.n_debye > 0 &&
+      s->electrodes.leakage_conductivity > 0.0 && hfdea_key_used(s, kl))
+    hfdea_check_report(c, kl, "not modelled with material.dielectric_relaxation (found %g S/m "
+                       "and %d Debye term%s; expected 0 S/m, or no Debye terms)",
+                       s->electrodes.leakage_conductivity, s->material.n_debye,
+                       s->material.n_debye == 1 ? "" : "s");
   if (usable(c, ko) && !s->output.directory[0])
     hfdea_check_report(c, ko, "empty directory (found ''; expected a path such as out/run)");
   /* a revolved body needs at least 3 segments to enclose the axis */

@@ -254,19 +254,39 @@ int hfdea_ld_item_members(loader *L, const key_src *o, const ynode *map, const c
   return rc;
 }
 
-static int convert_branches(loader *L, int k) {
-  static const char *const names[] = {"shear_modulus", "relaxation_time"};
+/* A list of mappings of two positive numbers each: the Maxwell branches
+ * (material.viscoelastic) and the Debye terms (material.dielectric_relaxation). */
+typedef struct pair_list {
+  const char *what;              /* "branches", "terms"                          */
+  const char *example;           /* a valid list, for messages                  */
+  const char *names[2];          /* the members                                 */
+  hfdea_dimension dims[2];
+  double maxima[2];              /* each 0 < value <= maximum                    */
+  int max_items;
+} pair_list;
+
+static const pair_list branch_list = {
+    "branches", "[{shear_modulus: 20 kPa, relaxation_time: 0.5 s}]",
+    {"shear_modulus", "relaxation_time"}, {HFDEA_DIM_PRESSURE, HFDEA_DIM_TIME},
+    {HFDEA_MAX_BRANCH_MODULUS, HFDEA_MAX_BRANCH_TIME}, HFDEA_MAX_BRANCHES};
+static const pair_list debye_list = {
+    "terms", "[{delta_permittivity: 1.2, relaxation_time: 1 ms}]",
+    {"delta_permittivity", "relaxation_time"}, {HFDEA_DIM_NONE, HFDEA_DIM_TIME},
+    {HFDEA_MAX_DEBYE_DELTA, HFDEA_MAX_BRANCH_TIME}, HFDEA_MAX_DEBYE_TERMS};
+
+/* Read key k as list `d` into v (2 values per item) and *count. */
+static int convert_pairs(loader *L, int k, const pair_list *d, double (*v)[2], int *count) {
   const key_src *o = &L->src[k];
   const ynode *n = o->node;
   const char *path = hfdea_key_get(k)->path;
   if (n->type != YN_SEQ) {
-    hfdea_ld_error(L, o, n, path, "must be a list of branches (found %s; expected e.g. "
-                   "[{shear_modulus: 20 kPa, relaxation_time: 0.5 s}])", hfdea_ld_node_kind(n));
+    hfdea_ld_error(L, o, n, path, "must be a list of %s (found %s; expected e.g. %s)", d->what,
+                   hfdea_ld_node_kind(n), d->example);
     return HFDEA_ERR_INPUT;
   }
-  if (n->n_kids > HFDEA_MAX_BRANCHES) {
-    hfdea_ld_error(L, o, n, path, "too many branches (found %d; expected at most %d)", n->n_kids,
-                   HFDEA_MAX_BRANCHES);
+  if (n->n_kids > d->max_items) {
+    hfdea_ld_error(L, o, n, path, "too many %s (found %d; expected at most %d)", d->what,
+                   n->n_kids, d->max_items);
     return HFDEA_ERR_INPUT;
   }
   int rc = HFDEA_OK;
@@ -274,42 +294,62 @@ static int convert_branches(loader *L, int k) {
     const ynode *it = n->kid[i];
     char p[FULL_KEY];
     snprintf(p, sizeof p, "%s[%d]", path, i);
+    v[i][0] = v[i][1] = 0.0;
     if (it->type != YN_MAP) {
-      hfdea_ld_error(L, o, it, p, "must be a mapping (found %s; expected {shear_modulus: ..., "
-                     "relaxation_time: ...})", hfdea_ld_node_kind(it));
+      hfdea_ld_error(L, o, it, p, "must be a mapping (found %s; expected {%s: ..., %s: ...})",
+                     hfdea_ld_node_kind(it), d->names[0], d->names[1]);
       rc = HFDEA_ERR_INPUT;
       continue;
     }
     const ynode *val[2];
-    if (hfdea_ld_item_members(L, o, it, p, names, 2, val)) rc = HFDEA_ERR_INPUT;
-    static const hfdea_dimension dims[2] = {HFDEA_DIM_PRESSURE, HFDEA_DIM_TIME};
-    static const double maxima[2] = {HFDEA_MAX_BRANCH_MODULUS, HFDEA_MAX_BRANCH_TIME};
-    double v[2] = {0, 0};
+    if (hfdea_ld_item_members(L, o, it, p, d->names, 2, val)) rc = HFDEA_ERR_INPUT;
     for (int j = 0; j < 2; j++) {
       char q[FULL_KEY];
-      snprintf(q, sizeof q, "%s.%s", p, names[j]);
+      snprintf(q, sizeof q, "%s.%s", p, d->names[j]);
       if (!val[j]) {
         hfdea_ld_error(L, o, it, q, "required key missing (found no %s; expected a positive %s)",
-                       names[j], hfdea_dimension_name(dims[j]));
+                       d->names[j], hfdea_dimension_name(d->dims[j]));
         rc = HFDEA_ERR_INPUT;
         continue;
       }
-      if (hfdea_ld_item_number(L, o, val[j], q, dims[j], &v[j])) {
+      if (hfdea_ld_item_number(L, o, val[j], q, d->dims[j], &v[i][j])) {
         rc = HFDEA_ERR_INPUT;
         continue;
       }
-      if (!(v[j] > 0 && v[j] <= maxima[j])) {
+      if (!(v[i][j] > 0 && v[i][j] <= d->maxima[j])) {
         char a[64];
-        hfdea_format_quantity(maxima[j], dims[j], a, sizeof a);
+        hfdea_format_quantity(d->maxima[j], d->dims[j], a, sizeof a);
         hfdea_ld_error(L, o, val[j], q, "out of range (found %s; expected 0 < value <= %s)",
                        val[j]->text, a);
         rc = HFDEA_ERR_INPUT;
       }
     }
-    L->s->material.branch[i].shear_modulus = v[0];
-    L->s->material.branch[i].relaxation_time = v[1];
   }
-  L->s->material.n_branches = n->n_kids;
+  *count = n->n_kids;
+  return rc;
+}
+
+static int convert_branches(loader *L, int k) {
+  double v[HFDEA_MAX_BRANCHES][2];
+  int n = 0;
+  const int rc = convert_pairs(L, k, &branch_list, v, &n);
+  for (int i = 0; i < n; i++) {
+    L->s->material.branch[i].shear_modulus = v[i][0];
+    L->s->material.branch[i].relaxation_time = v[i][1];
+  }
+  L->s->material.n_branches = n;
+  return rc;
+}
+
+static int convert_debye(loader *L, int k) {
+  double v[HFDEA_MAX_DEBYE_TERMS][2];
+  int n = 0;
+  const int rc = convert_pairs(L, k, &debye_list, v, &n);
+  for (int i = 0; i < n; i++) {
+    L->s->material.debye[i].delta_permittivity = v[i][0];
+    L->s->material.debye[i].relaxation_time = v[i][1];
+  }
+  L->s->material.n_debye = n;
   return rc;
 }
 
@@ -610,6 +650,7 @@ int hfdea_ld_convert(loader *L, int k) {
     case KEY_VOLTAGES:
     case KEY_COLUMNS: return hfdea_ld_convert_sweep(L, k);
     case KEY_BRANCHES: return convert_branches(L, k);
+    case KEY_DEBYE: return convert_debye(L, k);
     case KEY_EXPECT: return convert_expect(L, k);
     case KEY_TERMS: return convert_terms(L, k);
     case KEY_INVERSE: return hfdea_ld_convert_inverse(L, k);

@@ -281,13 +281,24 @@ static const key_info keys_[] = {
      .doc = "density of the wall: its weight and inertia (0: weightless, massless wall)"},
     {NUM("material.relative_permittivity", material.relative_permittivity, PLAIN), .lo = 1,
      .hi = MAX_PERMITTIVITY, .flags = REQ, .use = ALL, .example = "3.2",
-     .doc = "relative permittivity of the wall"},
+     .doc = "relative permittivity of the wall; with material.dielectric_relaxation its "
+            "instantaneous (high-frequency) value eps_inf"},
     {SPECIAL("material.viscoelastic", KEY_BRANCHES), .flags = KEYF_OFF,
      .use = {KEY_M_FEM, S_DYN}, .example = "[{shear_modulus: 20 kPa, relaxation_time: 0.5 s}]",
      .doc = "Maxwell branches {shear_modulus, relaxation_time} in parallel with the "
             "hyperelastic wall; an equilibrium is their relaxed state",
      .default_text = "[] (elastic)",
      .rule_text = "at most 8 branches; 0 < G <= 10 GPa, 0 < tau <= 1e9 s"},
+    {SPECIAL("material.dielectric_relaxation", KEY_DEBYE), .flags = KEYF_OFF, .use = ALL,
+     .example = "[{delta_permittivity: 1.2, relaxation_time: 1 ms}]",
+     .doc = "Debye terms {delta_permittivity, relaxation_time} of the wall's permittivity, "
+            "eps(w) = eps_inf + sum delta/(1 + i w tau) with relative_permittivity the "
+            "instantaneous eps_inf; each term a relaxing polarization (an internal variable "
+            "of the transient and small-signal DAE); an equilibrium (a static study, the "
+            "analytic model) is relaxed: eps_s = eps_inf + sum delta (docs/dielectric-relaxation.md)",
+     .default_text = "[] (an ideal dielectric)",
+     .rule_text = "at most 8 terms; 0 < delta <= 1e5, 0 < tau <= 1e9 s; not with "
+                  "electrodes.leakage_conductivity"},
     {NUM("material.breakdown_field", material.breakdown_field, HFDEA_DIM_FIELD),
      .hi = MAX_FIELD, .flags = KEYF_OFF, .use = {KEY_M_ALL, S_NOT_SMALL_SIGNAL},
      .example = "80 V/um",

@@ -48,7 +48,7 @@ void hfdea_key_off_text(int i, char *buf, size_t size) {
   const key_kind kind = hfdea_key_get(i)->kind;
   if (kind == KEY_FIELDS)
     snprintf(buf, size, "none");
-  else if (kind == KEY_BRANCHES)
+  else if (kind == KEY_BRANCHES || kind == KEY_DEBYE)
     snprintf(buf, size, "[]");
   else
     hfdea_key_default_text(i, buf, size);
@@ -132,7 +132,8 @@ static void kind_text(const key_info *k, char *buf, size_t size) {
     case KEY_SAMPLE: snprintf(buf, size, "mapping"); return;
     case KEY_VOLTAGES: snprintf(buf, size, "list of voltages (V)"); return;
     case KEY_COLUMNS: snprintf(buf, size, "column name or list of them"); return;
-    case KEY_BRANCHES: snprintf(buf, size, "list of mappings"); return;
+    case KEY_BRANCHES:
+    case KEY_DEBYE: snprintf(buf, size, "list of mappings"); return;
     case KEY_TERMS: snprintf(buf, size, "list of numbers, one per term"); return;
     case KEY_EXPECT: snprintf(buf, size, "list of mappings"); return;
     case KEY_INVERSE:

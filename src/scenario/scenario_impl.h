@@ -31,7 +31,9 @@ enum {
 
 /* Bounds of a viscoelastic branch (its list items have no key-table entry). */
 #define HFDEA_MAX_BRANCH_MODULUS 1e10 /* Pa */
-#define HFDEA_MAX_BRANCH_TIME 1e9     /* s  */
+#define HFDEA_MAX_BRANCH_TIME 1e9     /* s  (a Debye term's relaxation time too) */
+/* Bound of a Debye term's delta_permittivity (as relative_permittivity's). */
+#define HFDEA_MAX_DEBYE_DELTA 1e5
 
 /* ---- diagnostics ------------------------------------------------------------ */
 
@@ -82,6 +84,7 @@ typedef enum {
   KEY_VOLTAGES,  /* sweep.report_at: [voltages]                      */
   KEY_COLUMNS,   /* sweep.map: [points.csv column names]             */
   KEY_BRANCHES,  /* material.viscoelastic                            */
+  KEY_DEBYE,     /* material.dielectric_relaxation                   */
   KEY_TERMS,     /* material.hyperelastic.alpha: 1..3 numbers (ogden) */
   KEY_EXPECT,    /* expect                                           */
   KEY_INVERSE    /* calibrate.parameters, .data; optimize.parameters,

@@ -94,6 +94,22 @@ static void write_expectations(const emitter *E, const hfdea_scenario *s) {
   fputc(']', o);
 }
 
+/* The items of a list of pairs (material.viscoelastic, or .dielectric_relaxation
+ * for kind KEY_DEBYE) into v, with their member names; returns the count. */
+static int pair_items(const hfdea_scenario *s, key_kind kind, double (*v)[2],
+                      const char *const **names) {
+  static const char *const branch_names[2] = {"shear_modulus", "relaxation_time"};
+  static const char *const debye_names[2] = {"delta_permittivity", "relaxation_time"};
+  const hfdea_material *m = &s->material;
+  *names = kind == KEY_DEBYE ? debye_names : branch_names;
+  const int n = kind == KEY_DEBYE ? m->n_debye : m->n_branches;
+  for (int i = 0; i < n; i++) {
+    v[i][0] = kind == KEY_DEBYE ? m->debye[i].delta_permittivity : m->branch[i].shear_modulus;
+    v[i][1] = kind == KEY_DEBYE ? m->debye[i].relaxation_time : m->branch[i].relaxation_time;
+  }
+  return n;
+}
+
 static void write_value(const emitter *E, const hfdea_scenario *s, int k) {
   const key_info *ki = hfdea_key_get(k);
   const char *base = (const char *)s + ki->offset;
@@ -167,17 +183,21 @@ static void write_value(const emitter *E, const hfdea_scenario *s, int k) {
       return;
     case KEY_INVERSE: hfdea_inverse_write_yaml(o, s, k); return;
     case KEY_BRANCHES:
+    case KEY_DEBYE: {
+      double v[HFDEA_MAX_BRANCHES + HFDEA_MAX_DEBYE_TERMS][2];
+      const char *const *names;
+      const int n = pair_items(s, ki->kind, v, &names);
       fputc('[', o);
-      for (int i = 0; i < s->material.n_branches; i++) {
-        fputs(i ? ", {" : "{", o);
-        fputs("shear_modulus: ", o);
-        write_number(E, s->material.branch[i].shear_modulus);
-        fputs(", relaxation_time: ", o);
-        write_number(E, s->material.branch[i].relaxation_time);
+      for (int i = 0; i < n; i++) {
+        fprintf(o, "%s%s: ", i ? ", {" : "{", names[0]);
+        write_number(E, v[i][0]);
+        fprintf(o, ", %s: ", names[1]);
+        write_number(E, v[i][1]);
         fputc('}', o);
       }
       fputc(']', o);
       return;
+    }
     case KEY_EXPECT: write_expectations(E, s); return;
   }
 }
@@ -334,17 +354,22 @@ static void json_value(hfdea_json *j, const hfdea_scenario *s, int k) {
       return;
     case KEY_INVERSE: hfdea_inverse_write_json(j, s, k); return;
     case KEY_BRANCHES:
+    case KEY_DEBYE: {
+      double v[HFDEA_MAX_BRANCHES + HFDEA_MAX_DEBYE_TERMS][2];
+      const char *const *names;
+      const int n = pair_items(s, ki->kind, v, &names);
       hfdea_json_array(j);
-      for (int i = 0; i < s->material.n_branches; i++) {
+      for (int i = 0; i < n; i++) {
         hfdea_json_object(j);
-        hfdea_json_key(j, "shear_modulus");
-        hfdea_json_number(j, s->material.branch[i].shear_modulus);
-        hfdea_json_key(j, "relaxation_time");
-        hfdea_json_number(j, s->material.branch[i].relaxation_time);
+        hfdea_json_key(j, names[0]);
+        hfdea_json_number(j, v[i][0]);
+        hfdea_json_key(j, names[1]);
+        hfdea_json_number(j, v[i][1]);
         hfdea_json_close_object(j);
       }
       hfdea_json_close_array(j);
       return;
+    }
     case KEY_EXPECT:
       hfdea_json_array(j);
       for (int i = 0; i < hfdea_scenario_expect_count(s); i++)

@@ -408,12 +408,26 @@ int hfdea_transient_reinit_jump(hfdea_transient *tr) {
 
 /* The electrode charge of state x (C), by the model's charge-only
  * evaluation where it has one. */
-static int charge_of(hfdea_model *m, const double *x, double *q) {
-  if (m->ops->charge) return m->ops->charge(m, x, q);
-  hfdea_observables o;
-  HFDEA_CALL(m->ops->observe(m, x, &o));
-  *q = o.charge;
+static int charge_of(hfdea_transient *tr, const double *y, double *q) {
+  hfdea_model *m = tr->model;
+  if (m->ops->charge) {
+    HFDEA_CALL(m->ops->charge(m, y, q));
+  } else {
+    hfdea_observables o;
+    HFDEA_CALL(m->ops->observe(m, y, &o));
+    *q = o.charge;
+  }
+  double qi;
+  HFDEA_CALL(hfdea_tr_internal_charge(tr, y, &qi));
+  *q += qi;
   return HFDEA_OK;
+}
+
+int hfdea_tr_internal_charge(hfdea_transient *tr, const double *y, double *q) {
+  hfdea_model *m = tr->model;
+  *q = 0.0;
+  if (!tr->dyn.charged_internal || !m->ops->internal_charge) return HFDEA_OK;
+  return m->ops->internal_charge(m, y, y + tr->n + tr->nv, q);
 }
 
 int hfdea_transient_observe(hfdea_transient *tr, hfdea_transient_observables *out) {
@@ -423,6 +437,9 @@ int hfdea_transient_observe(hfdea_transient *tr, hfdea_transient_observables *ou
   const hfdea_control c = hfdea_tr_control_at(tr, tr->t, y);
   HFDEA_CALL(m->ops->set_control(m, &c));
   HFDEA_CALL(m->ops->observe(m, y, &out->o));
+  double qi;
+  HFDEA_CALL(hfdea_tr_internal_charge(tr, y, &qi));
+  out->o.charge += qi; /* the Debye terms' polarization */
   out->time = tr->t;
   out->source_voltage = hfdea_tr_source_at(tr, tr->t);
   out->mass_velocity = -yp[m->w_index] * m->length_scale;
@@ -433,8 +450,14 @@ int hfdea_transient_observe(hfdea_transient *tr, hfdea_transient_observables *ou
   }
   /* dq/dt = ∇q · ẋ by a forward directional difference from the state's own
    * charge: one more charge per history row instead of two */
+  /* (and along Ṗ when the internal variables carry charge: Debye terms) */
+  const hfdea_index a0 = tr->n + tr->nv, a1 = tr->dyn.charged_internal ? a0 + tr->na : a0;
   double norm = 0.0, xnorm = 0.0;
   for (hfdea_index i = 0; i < tr->n; i++) {
+    norm = fmax(norm, fabs(yp[i]));
+    xnorm = fmax(xnorm, fabs(y[i]));
+  }
+  for (hfdea_index i = a0; i < a1; i++) {
     norm = fmax(norm, fabs(yp[i]));
     xnorm = fmax(xnorm, fabs(y[i]));
   }
@@ -443,7 +466,8 @@ int hfdea_transient_observe(hfdea_transient *tr, hfdea_transient_observables *ou
     const double h = CURRENT_FD_STEP * fmax(1.0, xnorm) / norm;
     double qp;
     for (hfdea_index i = 0; i < tr->n; i++) tr->x_work[i] = y[i] + h * yp[i];
-    HFDEA_CALL(charge_of(m, tr->x_work, &qp));
+    for (hfdea_index i = a0; i < a1; i++) tr->x_work[i] = y[i] + h * yp[i];
+    HFDEA_CALL(charge_of(tr, tr->x_work, &qp));
     dqdt = (qp - out->o.charge) / h;
   }
   out->current = dqdt + tr->prm.leakage_rate * out->o.charge;

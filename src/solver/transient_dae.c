@@ -75,8 +75,14 @@ int hfdea_tr_residual(double t, N_Vector yy, N_Vector ypv, N_Vector rr, void *us
   const hfdea_control c = hfdea_tr_control_at(tr, t, y);
   m->ops->set_control(m, &c);
   int rc = m->ops->rate_residual(m, y, yp, tr->r_static);
-  if (rc == HFDEA_OK && tr->na)
+  if (rc == HFDEA_OK && tr->na) {
+    /* a replaced row (w held, V_e prescribed) stays the replacement: the
+     * internal variables' forces and charges go to the free rows only */
+    const double rw = tr->r_static[m->w_index], rve = tr->r_static[m->ve_index];
     rc = m->ops->internal_eval(m, y, y + tr->n + tr->nv, tr->r_static, tr->gA, NULL);
+    if (tr->prm.control.length_control) tr->r_static[m->w_index] = rw;
+    if (!tr->nq) tr->r_static[m->ve_index] = rve;
+  }
   if (rc != HFDEA_OK) {
     tr->residual_seconds += hfdea_wall_clock() - t0;
     return rc > 0 ? 1 : -1;
@@ -118,8 +124,16 @@ static int jacobian_pieces(hfdea_transient *tr, double t, double cj, const doubl
   const hfdea_control c = hfdea_tr_control_at(tr, t, y);
   m->ops->set_control(m, &c);
   int rc = m->ops->rate_jacobian(m, y, yp, cj, tr->s_colptr, tr->s_rowval, tr->s_val);
-  if (rc == HFDEA_OK && tr->na)
+  if (rc == HFDEA_OK && tr->na) {
     rc = m->ops->internal_eval(m, y, y + tr->n + tr->nv, tr->r_static, tr->gA, tr->internal_val);
+    /* as the residual: no internal entries in a replaced row */
+    const hfdea_index w = tr->prm.control.length_control ? m->w_index : -1;
+    const hfdea_index ve = tr->nq ? -1 : m->ve_index;
+    for (hfdea_index k = 0; k < tr->dyn.n_internal_pairs; k++) {
+      const hfdea_index row = tr->dyn.internal_row[k];
+      if (row >= 0 && (row == w || row == ve)) tr->internal_val[k] = 0.0;
+    }
+  }
   return rc == HFDEA_OK ? 0 : rc > 0 ? 1 : -1;
 }
 

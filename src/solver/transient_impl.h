@@ -173,6 +173,11 @@ int hfdea_tr_stability_reference(hfdea_transient *tr);
  * or det K_V flipped), 0 otherwise (also when the test cannot run). */
 int hfdea_tr_unstable(hfdea_transient *tr);
 
+/* The internal variables' part of the inner electrode's charge at the DAE
+ * state y (C; the Debye terms' polarization, 0 without): what observe's
+ * charge of the static part lacks. */
+int hfdea_tr_internal_charge(hfdea_transient *tr, const double *y, double *q);
+
 /* The source voltage at t (left-continuous at the segment's stop time) and
  * the control at (t, y). */
 double hfdea_tr_source_at(const hfdea_transient *tr, double t);

@@ -214,6 +214,9 @@ int hfdea_transient_observe_state(hfdea_transient *tr, double V, const double *y
   release_source(tr, &h);
   HFDEA_CALL(tr->model->ops->set_control(tr->model, &c));
   HFDEA_CALL(tr->model->ops->observe(tr->model, y, out));
+  double qi;
+  HFDEA_CALL(hfdea_tr_internal_charge(tr, y, &qi));
+  out->charge += qi; /* the Debye terms' polarization */
   return HFDEA_OK;
 }
 
