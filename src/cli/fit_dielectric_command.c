@@ -66,10 +66,15 @@ static int parse(int argc, char **argv, const char **file, int *terms, int *help
     }
     if (!strcmp(arg, "--terms")) v = i + 1 < argc ? argv[++i] : NULL;
     else if (!strncmp(arg, "--terms=", 8)) v = arg + 8;
-    else return cli_unknown_option("fit-dielectric", arg, known);
+    else {
+      char name[64]; /* "--tems=2" is matched as "--tems" */
+      snprintf(name, sizeof name, "%.*s", (int)strcspn(arg, "="), arg);
+      return cli_unknown_option("fit-dielectric", name, known);
+    }
     char *end = NULL;
     const long t = v ? strtol(v, &end, 10) : 0;
-    if (!v || !*v || *end || t < 1 || t > HFDEA_MAX_DEBYE_TERMS) {
+    /* the range is the fit's to refuse, with the file named */
+    if (!v || !*v || *end || t < 0 || t > HFDEA_MAX_DEBYE_TERMS + 1) {
       fprintf(stderr, "hfdea fit-dielectric: --terms: '%s' is not a number of terms (expected "
               "1 to %d)\n", v ? v : "", HFDEA_MAX_DEBYE_TERMS);
       return HFDEA_EXIT_BAD_INPUT;

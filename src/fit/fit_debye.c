@@ -77,7 +77,7 @@ int hfdea_dielectric_read(const char *path, hfdea_dielectric_data *d) {
   for (int r = 0; r < t.n_rows && rc == HFDEA_OK; r++) {
     const double f = hfdea_data_value(&t, r, col[DRS_FREQUENCY]);
     if (!(f > 0.0)) /* exit2: drs-frequency-range */
-      rc = hfdea_data_error(&t, r, col[DRS_FREQUENCY], "not a frequency (found %g; expected a "
+      rc = hfdea_data_error(&t, r, col[DRS_FREQUENCY], "not a frequency (found %g Hz; expected a "
                             "frequency > 0)", f);
     d->frequency[r] = f;
     d->eps_real[r] = hfdea_data_value(&t, r, col[DRS_REAL]);
@@ -256,7 +256,7 @@ static double search(debye_problem *q, int n_terms, double *th, double *J) {
 int hfdea_fit_debye(const hfdea_dielectric_data *d, int n_terms, hfdea_debye_fit *out) {
   memset(out, 0, sizeof *out);
   const char *src = d->source ? d->source : "the spectrum";
-  if (n_terms < 1 || n_terms > HFDEA_MAX_DEBYE_TERMS)
+  if (n_terms < 1 || n_terms > HFDEA_MAX_DEBYE_TERMS) /* exit2: drs-terms */
     HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: %d Debye terms (expected 1 to %d)", src, n_terms,
                 HFDEA_MAX_DEBYE_TERMS);
   /* each term needs two numbers beyond ε∞: distinct frequencies count */
@@ -266,14 +266,15 @@ int hfdea_fit_debye(const hfdea_dielectric_data *d, int n_terms, hfdea_debye_fit
     for (int j = 0; j < i && !seen; j++) seen = d->frequency[j] == d->frequency[i];
     distinct += !seen;
   }
-  if (distinct < n_terms + 1 || 2 * d->n > DEBYE_MAX_ROWS)
+  if (distinct < n_terms + 1 || 2 * d->n > DEBYE_MAX_ROWS) /* exit2: drs-too-few */
     HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: %d distinct frequencies cannot determine %d Debye "
                 "term%s (expected at least %d, at most %d points)", src, distinct, n_terms,
                 n_terms == 1 ? "" : "s", n_terms + 1, DEBYE_MAX_ROWS / 2);
   debye_problem q = {.d = d, .scale = 0.0};
   for (int i = 0; i < d->n; i++)
     q.scale = fmax(q.scale, hypot(d->eps_real[i], d->eps_imag[i]));
-  if (!(q.scale > 0.0)) HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: every permittivity is 0", src);
+  if (!(q.scale > 0.0)) /* exit2: drs-all-zero */
+    HFDEA_ERROR(HFDEA_ERR_INPUT, "%s: every permittivity is 0 (expected a spectrum)", src);
   const size_t rows = 2 * (size_t)d->n;
   q.A = malloc(sizeof(double) * rows * (HFDEA_MAX_DEBYE_TERMS + 2));
   q.b = malloc(sizeof(double) * rows);

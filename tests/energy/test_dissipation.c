@@ -17,7 +17,10 @@
  * (hysteresis.source_work_J, the trapezoid over history.csv rows 1 ms
  * apart) reports the same number to 1e-4 (measured: 2e-6).
  * Both FEM models (the axisymmetric one on a short 2 x 2 mesh), the wall
- * massless so that the weight is the only inertia. */
+ * massless so that the weight is the only inertia.  With Debye terms too
+ * (long-fiber): E gains their over-polarization energy Σ∫Ψ_D and D their
+ * relaxation's 2Ψ_D/τ, q their polarization (docs/dielectric-relaxation.md),
+ * each from its own code again. */
 #include <stdlib.h>
 
 #include "check.h"
@@ -65,7 +68,9 @@ static int take(hfdea_transient *tr, hfdea_model *m, hfdea_index n_int, double c
 
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
-  for (int model = 0; model < 2; model++) {
+  for (int run = 0; run < 3; run++) {
+    /* runs: long-fiber, axisymmetric, long-fiber with two Debye terms too */
+    const int model = run == 1, debye = run == 2;
     hfdea_scenario s;
     fixture_fiber1(&s);
     s.model = model ? HFDEA_MODEL_AXISYMMETRIC : HFDEA_MODEL_LONG_FIBER;
@@ -82,6 +87,12 @@ int main(int argc, char **argv) {
     s.material.branch[0] = (hfdea_maxwell_branch){24.5e3, 1.0};
     s.material.branch[1] = (hfdea_maxwell_branch){8.2e3, 10.0};
     s.load.mass_damping = 0.015;
+    if (debye) {
+      /* relaxing at the drive's time scale: their loss is a large part */
+      s.material.n_debye = 2;
+      s.material.debye[0] = (hfdea_debye_term){0.8, 0.3};
+      s.material.debye[1] = (hfdea_debye_term){0.4, 3.0};
+    }
     const double c = s.load.mass_damping;
     hfdea_equilibrium *eq = NULL;
     hfdea_reference ref;
@@ -136,9 +147,9 @@ int main(int argc, char **argv) {
       a = b;
     }
     const double dE_cycle = b.E - at_cycle.E;
-    printf("%s: over %.0f s, source work %.6e J, energy change %.6e J, dissipated %.6e J; "
+    printf("%s%s: over %.0f s, source work %.6e J, energy change %.6e J, dissipated %.6e J; "
            "worst |work - change - dissipated| %.2e J = %.2e of the dissipated\n",
-           m->ops->name, t_end, work, b.E - first.E, diss, worst, worst / diss);
+           m->ops->name, debye ? " with Debye terms" : "", t_end, work, b.E - first.E, diss, worst, worst / diss);
     printf("  last cycle: loop area ∮V dq %.6e J, energy change %.2e J, dissipated %.6e J "
            "(%+.2e)\n", work_cycle, dE_cycle, diss_cycle,
            (work_cycle - dE_cycle) / diss_cycle - 1.0);
@@ -148,7 +159,7 @@ int main(int argc, char **argv) {
     CHECK(fabs(dE_cycle) < 0.1 * diss_cycle); /* nearly periodic: the loop ~ closed */
     hfdea_transient_free(&tr);
     hfdea_equilibrium_free(&eq);
-    if (model) continue;
+    if (run) continue;
 
     /* the transient study's loop over the last cycle, from history.csv */
     s.study = HFDEA_STUDY_TRANSIENT;

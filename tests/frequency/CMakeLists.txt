@@ -11,3 +11,7 @@ hfdea_add_test(frequency_pure_ac SOURCES test_pure_ac.c
 hfdea_add_test(frequency_cli SOURCES test_frequency_cli.c LABELS frequency study
   ARGS $<TARGET_FILE:hfdea_cli> ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(frequency_cli hfdea_cli)
+# Debye terms on a stiff wall: the small-signal charge per volt (both
+# models), a step's charge and current, the relaxed static capacitance,
+# against the relaxing cylindrical capacitor's closed forms.
+hfdea_add_test(frequency_debye SOURCES test_debye.c LABELS frequency verification)

@@ -1,3 +1,4 @@
 hfdea_add_test(material_enthalpy SOURCES test_enthalpy.c LABELS material)
 hfdea_add_test(material_viscoelastic SOURCES test_viscoelastic.c LABELS material)
 hfdea_add_test(material_hyper_models SOURCES test_hyper_models.c LABELS material verification)
+hfdea_add_test(material_dielectric SOURCES test_dielectric.c LABELS material verification)

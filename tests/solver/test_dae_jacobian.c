@@ -1,6 +1,9 @@
 /* The transient DAE's iteration matrix ∂F/∂y + cj ∂F/∂ẏ equals central
  * differences of its residual, for both FEM models, elastic and with two
- * Maxwell branches, with and without the RC circuit, open and sealed core,
+ * Maxwell branches, two Debye terms (their polarizations: the entries of the
+ * displacements and potentials with them), or both, with and without the RC
+ * circuit (leakage only without Debye terms: a scenario refuses the two
+ * together), open and sealed core,
  * at a perturbed non-equilibrium state.  And the condensed solver that IDA's
  * Newton iteration uses (the velocities and the Maxwell branches' internal
  * variables eliminated) solves that matrix's
@@ -23,7 +26,7 @@ static double constant_source(void *ctx, double t) {
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
   for (int model = 0; model < 2; model++)
-    for (int visco = 0; visco < 2; visco++)
+    for (int visco = 0; visco < 4; visco++) /* bit 0: Maxwell branches, bit 1: Debye terms */
       for (int rc_circuit = 0; rc_circuit < 2; rc_circuit++)
         for (int sealed = 0; sealed < 2; sealed++) {
           hfdea_scenario s;
@@ -33,10 +36,15 @@ int main(int argc, char **argv) {
           s.mesh.radial_elements = 2;
           s.mesh.axial_elements = 2;
           s.load.mass_damping = 0.01;
-          if (visco) {
+          if (visco & 1) {
             s.material.n_branches = 2;
             s.material.branch[0] = (hfdea_maxwell_branch){20e3, 0.5};
             s.material.branch[1] = (hfdea_maxwell_branch){50e3, 0.01};
+          }
+          if (visco & 2) {
+            s.material.n_debye = 2;
+            s.material.debye[0] = (hfdea_debye_term){1.2, 1e-3};
+            s.material.debye[1] = (hfdea_debye_term){0.4, 0.2};
           }
           if (sealed) {
             s.core.type = HFDEA_CORE_SEALED;
@@ -49,7 +57,7 @@ int main(int argc, char **argv) {
           hfdea_transient_params prm = {.control = {.hanging_mass = 0.6e-3},
                                         .rtol = 1e-6, .atol = 1e-10,
                                         .series_resistance = rc_circuit ? 1e9 : 0.0,
-                                        .leakage_rate = rc_circuit ? 0.3 : 0.0,
+                                        .leakage_rate = rc_circuit && !(visco & 2) ? 0.3 : 0.0,
                                         .source = constant_source};
           hfdea_transient *tr = NULL;
           CHECK(hfdea_transient_create(m, x0, 0.0, &prm, &tr) == HFDEA_OK);
@@ -60,7 +68,7 @@ int main(int argc, char **argv) {
           const hfdea_index N = hfdea_transient_size(tr);
           double *y = malloc(sizeof(double) * (size_t)N), *yp = malloc(sizeof(double) * (size_t)N);
           const double *y0 = hfdea_transient_static_state(tr);
-          srand(777u + (unsigned)(model * 8 + visco * 4 + rc_circuit * 2 + sealed));
+          srand(777u + (unsigned)(model * 16 + visco * 4 + rc_circuit * 2 + sealed));
           for (hfdea_index i = 0; i < N; i++) {
             y[i] = y0[i] + 0.02 * ((double)rand() / RAND_MAX - 0.5);
             yp[i] = 0.5 * ((double)rand() / RAND_MAX - 0.5);

@@ -3,14 +3,14 @@
  * The source of truth is the code: every error site of the study layer and
  * the data readers (the .c files of src/study, src/study_io,
  * src/equilibrium, src/output/csv_read.c, src/scenario/source.c,
- * src/fit/fit_read.c) that returns an input error carries a tag
+ * src/fit/fit_read.c, src/fit/fit_debye.c) that returns an input error carries a tag
  * "exit2: ID".  This test
  *   1. scans those files: a site without a tag fails, and so does a tag
  *      without a case below (a new exit-2 path must come with its case);
  *   2. runs each case: a bad input through `hfdea validate` and `hfdea run`,
  *      both exit 2 with the same stderr, which names the file, line, column
  *      and what is wrong, and run wrote nothing;
- *   3. cases that only `hfdea run --resume` or `hfdea fit` can reach run
+ *   3. cases that only `hfdea run --resume`, `hfdea fit` or `hfdea fit-dielectric` can reach run
  *      through those, and the reader's sites no consumer reaches yet
  *      (uncertainty columns) or that need an unreadable file (the tests run
  *      as root) through the library.
@@ -42,6 +42,7 @@ typedef enum {
   BOTH,     /* validate and run: exit 2, the same stderr, nothing written */
   RESUME,   /* run --resume DIR only                                       */
   FIT,      /* hfdea fit DATA                                              */
+  FIT_DIELECTRIC, /* hfdea fit-dielectric DATA [sets[0]: one option]       */
   LIBRARY   /* hfdea_data_read (see the header)                            */
 } case_kind;
 
@@ -214,6 +215,21 @@ static const input_case cases_[] = {
     {"csv-no-unit", FIT, NULL, NULL, "stretch,stress\n1.1,100\n", 0, {NULL},
      ":1:9: column 'stress': no unit (found 'stress'; expected stress_<unit> (a pressure: Pa, "
      "kPa, MPa, GPa))"},
+    /* hfdea fit-dielectric */
+    {"drs-missing-column", FIT_DIELECTRIC, NULL, NULL, "frequency_Hz,permittivity_real\n1,3\n",
+     0, {NULL}, ":1:1: no permittivity_imag column (expected permittivity_imag"},
+    {"drs-frequency-range", FIT_DIELECTRIC, NULL, NULL,
+     "frequency_kHz,permittivity_real,permittivity_imag\n1,3,0.1\n-2,2.9,0.1\n", 0, {NULL},
+     ":3:1: column 'frequency_kHz': not a frequency (found -2000 Hz; expected a frequency > 0)"},
+    {"drs-terms", FIT_DIELECTRIC, NULL, NULL,
+     "frequency_Hz,permittivity_real,permittivity_imag\n1,3,0.1\n2,2.9,0.1\n", 0,
+     {"--terms=9"}, ": 9 Debye terms (expected 1 to 8)"},
+    {"drs-too-few", FIT_DIELECTRIC, NULL, NULL,
+     "frequency_Hz,permittivity_real,permittivity_imag\n1,3,0.1\n1,2.9,0.1\n", 0, {NULL},
+     ": 1 distinct frequencies cannot determine 1 Debye term (expected at least 2"},
+    {"drs-all-zero", FIT_DIELECTRIC, NULL, NULL,
+     "frequency_Hz,permittivity_real,permittivity_imag\n1,0,0\n2,0,0\n", 0, {NULL},
+     ": every permittivity is 0"},
     /* the library */
     {"csv-sigma-alone", LIBRARY, NULL, NULL, "voltage_V,sigma_axial_strain_pct\n1,2\n", 0,
      {NULL}, ":1:11: column 'sigma_axial_strain_pct': an uncertainty without its values"},
@@ -290,6 +306,8 @@ static void scan_sources(const char *project, tag_list *tags) {
   snprintf(path, sizeof path, "%s/src/scenario/source.c", project);
   scan_file(path, tags);
   snprintf(path, sizeof path, "%s/src/fit/fit_read.c", project);
+  scan_file(path, tags);
+  snprintf(path, sizeof path, "%s/src/fit/fit_debye.c", project);
   scan_file(path, tags);
 }
 
@@ -411,7 +429,8 @@ static void run_resume(const input_case *c, int k, const char *hfdea, const char
 
 static void run_fit(const input_case *c, int k, const char *hfdea, const char *data) {
   char scratch[PATH];
-  char *av[] = {(char *)hfdea, "fit", (char *)data, NULL};
+  char *av[] = {(char *)hfdea, c->kind == FIT ? "fit" : "fit-dielectric", (char *)data,
+                (char *)c->sets[0], NULL};
   snprintf(scratch, sizeof scratch, "spawn-%02d", k);
   spawn_result r;
   const int code = spawn_run(av, scratch, &r);
@@ -451,7 +470,8 @@ int main(int argc, char **argv) {
     switch (c->kind) {
       case BOTH: run_both(c, k, hfdea, src, data); break;
       case RESUME: run_resume(c, k, hfdea, src); break;
-      case FIT: run_fit(c, k, hfdea, data); break;
+      case FIT:
+      case FIT_DIELECTRIC: run_fit(c, k, hfdea, data); break;
       case LIBRARY: run_library(c, c->data && c->data[0] ? data : ""); break;
     }
   }
