@@ -49,8 +49,9 @@ static hfdea_longtube_params tube_params(const hfdea_scenario *s) {
   return (hfdea_longtube_params){.hyper = s->material.hyperelastic,
                                  .A = s->geometry.inner_radius,
                                  .B = s->geometry.outer_radius,
-                                 .permittivity =
-                                     HFDEA_EPSILON0 * s->material.relative_permittivity,
+                                 /* relaxed: Debye terms are at rest */
+                                 .permittivity = HFDEA_EPSILON0 *
+                                                 hfdea_static_relative_permittivity(&s->material),
                                  .sealed = s->core.type == HFDEA_CORE_SEALED,
                                  .sealed_a2lz = 0.0};
 }

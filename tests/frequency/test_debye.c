@@ -11,7 +11,8 @@
  *  - a voltage step V at t0 (long-fiber transient, no series resistance):
  *    q(t) = C∞ V (1 + Σ (Δε_k/ε∞)(1 − e^(−(t−t0)/τ_k))) and the current
  *    i(t) = C∞ V Σ (Δε_k/ε∞)/τ_k e^(−(t−t0)/τ_k) in history.csv;
- *  - a static study: the relaxed capacitance C∞ ε_s/ε∞, ε_s = ε∞ + Σ Δε.
+ *  - a static study: the relaxed capacitance C∞ ε_s/ε∞, ε_s = ε∞ + Σ Δε
+ *    (long-fiber and the analytic long tube).
  * The FEM's capacitor differs from C∞ by its Q2 approximation of ln r; the
  * limits below are what the integrator and the models reach (measured:
  * small-signal 1.8e-9 and 1e-13°, the step's charge 3.2e-6 and current
@@ -59,9 +60,13 @@ static int run(const char *model, const char *extra, const char *dir) {
   /* the history's interval is a transient's only */
   const int transient = strstr(extra, "study: transient") != NULL;
   /* the long fiber has no axial mesh: its key is dropped there */
-  hfdea_override ov[3] = {{.key = "model", .value = model}};
+  hfdea_override ov[4] = {{.key = "model", .value = model}};
   int n = 1;
   if (!strcmp(model, "long-fiber")) ov[n++] = (hfdea_override){"mesh.axial_elements", HFDEA_UNSET};
+  if (!strcmp(model, "analytic")) { /* exactly incompressible, no mesh */
+    ov[n++] = (hfdea_override){"mesh", HFDEA_UNSET};
+    ov[n++] = (hfdea_override){"material.bulk_modulus", HFDEA_UNSET};
+  }
   if (!transient) ov[n++] = (hfdea_override){"output.history_interval", HFDEA_UNSET};
   const int rc = fr_run(text, ov, n, dir, NULL);
   CHECKF(rc == HFDEA_OK, "%s: %s", dir, model);
@@ -135,19 +140,22 @@ static void step_response(void) {
   CHECK(worst_i < STEP_I_RTOL);
 }
 
-static void relaxed_static(void) {
-  if (run("long-fiber", "study: static\nprotocol: {type: staircase, start: 0 V, step: 100 V, "
-                        "max: 100 V}\n", "static") != HFDEA_OK)
+static void relaxed_static(const char *model) {
+  char dir[64], path[96];
+  snprintf(dir, sizeof dir, "static-%s", model);
+  snprintf(path, sizeof path, "%s/steady.csv", dir);
+  if (run(model, "study: static\nprotocol: {type: staircase, start: 0 V, step: 100 V, "
+                 "max: 100 V}\n", dir) != HFDEA_OK)
     return;
   hfdea_table t;
-  CHECK(hfdea_table_read("static/steady.csv", &t) == HFDEA_OK);
+  CHECK(hfdea_table_read(path, &t) == HFDEA_OK);
   const int cc = hfdea_table_column(&t, "capacitance_F");
   CHECK(cc >= 0 && t.n_rows == 2);
   if (cc >= 0 && t.n_rows == 2) {
     const double C = t.data[(size_t)1 * t.n_columns + cc];
     const double Cs = c_inf() * (EPS_INF + DE1 + DE2) / EPS_INF;
-    printf("static: capacitance %.10e F, relaxed C_inf eps_s/eps_inf %.10e F (%+.2e)\n", C, Cs,
-           C / Cs - 1.0);
+    printf("%-12s static: capacitance %.10e F, relaxed C_inf eps_s/eps_inf %.10e F (%+.2e)\n",
+           model, C, Cs, C / Cs - 1.0);
     CHECK(fabs(C / Cs - 1.0) < STATIC_RTOL);
   }
   hfdea_table_free(&t);
@@ -158,6 +166,7 @@ int main(int argc, char **argv) {
   small_signal("long-fiber");
   small_signal("axisymmetric");
   step_response();
-  relaxed_static();
+  relaxed_static("long-fiber");
+  relaxed_static("analytic");
   CHECK_DONE();
 }
