@@ -15,27 +15,10 @@ int hfdea_debye_qp(double delta_eps, double tau, const double x[HFDEA_PT_NVAR],
   const int rc = hfdea_debye_point(delta_eps, x, P, K_xx != NULL, &ev);
   if (rc != HFDEA_OK) return rc;
   for (int m = 0; m < HFDEA_DEBYE_NP; m++) g_P[m] = (P[m] - ev.target[m]) / tau;
-  for (int i = 0; i < nloc; i++) {
-    double s = 0;
-    for (int a = 0; a < B[i].n; a++) s += B[i].coef[a] * ev.dpsi[B[i].var[a]];
-    r[i] += weight * s;
-  }
+  hfdea_bcol_gradient(B, nloc, ev.dpsi, weight, r);
   if (!K_xx) return HFDEA_OK;
-  /* K_xx += w Bᵀ H B through H B (7 x nloc) first */
-  double HB[HFDEA_PT_NVAR][DEBYE_MAX_NLOC];
-  for (int v = 0; v < HFDEA_PT_NVAR; v++)
-    for (int j = 0; j < nloc; j++) {
-      double h = 0;
-      for (int b = 0; b < B[j].n; b++) h += ev.d2psi[v][B[j].var[b]] * B[j].coef[b];
-      HB[v][j] = weight * h;
-    }
+  hfdea_bcol_hessian(B, nloc, &ev.d2psi[0][0], weight, K_xx);
   for (int i = 0; i < nloc; i++) {
-    double *row = K_xx + (size_t)i * nloc;
-    for (int a = 0; a < B[i].n; a++) {
-      const double c = B[i].coef[a];
-      const double *hb = HB[B[i].var[a]];
-      for (int j = 0; j < nloc; j++) row[j] += c * hb[j];
-    }
     for (int m = 0; m < HFDEA_DEBYE_NP; m++) {
       double h = 0, d = 0;
       for (int a = 0; a < B[i].n; a++) {

@@ -11,7 +11,7 @@
 #include "material/material.h"
 
 /* Element dofs a point's Debye term may couple (axisymmetric: 18 u + 9 φ). */
-enum { DEBYE_MAX_NLOC = 27 };
+enum { DEBYE_MAX_NLOC = HFDEA_BCOL_MAX_NLOC };
 
 /* Blocks of one term at one point, accumulated (+=) into caller arrays.
  *   delta_eps, tau  in   Δε (scaled by ε_s) and τ (s)

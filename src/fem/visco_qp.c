@@ -17,28 +17,10 @@ int hfdea_visco_qp(double G, double tau, const double x[HFDEA_PT_NVAR],
   rc = hfdea_cbar_inverse(x, cinv, K_uu ? dcinv : NULL);
   if (rc != HFDEA_OK) return rc;
   for (int m = 0; m < HFDEA_SYM4_N; m++) g_A[m] = (A[m] - cinv[m]) / tau;
-  for (int i = 0; i < nloc; i++) {
-    double s = 0;
-    for (int a = 0; a < B[i].n; a++) s += B[i].coef[a] * ev.dpsi[B[i].var[a]];
-    r_u[i] += weight * s;
-  }
+  hfdea_bcol_gradient(B, nloc, ev.dpsi, weight, r_u);
   if (!K_uu) return HFDEA_OK;
-  /* K_uu += w Bᵀ H B through H B (7 x nloc) first, each B column's few
-   * coefficients applied once, instead of a 4-deep loop per dof pair */
-  double HB[HFDEA_PT_NVAR][VISCO_MAX_NLOC];
-  for (int v = 0; v < HFDEA_PT_NVAR; v++)
-    for (int j = 0; j < nloc; j++) {
-      double h = 0;
-      for (int b = 0; b < B[j].n; b++) h += ev.d2psi[v][B[j].var[b]] * B[j].coef[b];
-      HB[v][j] = weight * h;
-    }
+  hfdea_bcol_hessian(B, nloc, &ev.d2psi[0][0], weight, K_uu);
   for (int i = 0; i < nloc; i++) {
-    double *row = K_uu + (size_t)i * nloc;
-    for (int a = 0; a < B[i].n; a++) {
-      const double c = B[i].coef[a];
-      const double *hb = HB[B[i].var[a]];
-      for (int j = 0; j < nloc; j++) row[j] += c * hb[j];
-    }
     for (int m = 0; m < HFDEA_SYM4_N; m++) {
       double h = 0;
       for (int a = 0; a < B[i].n; a++) h += B[i].coef[a] * ev.d2psi_dA[B[i].var[a]][m];
