@@ -48,6 +48,7 @@ typedef enum { HFDEA_HYPER_NEO_HOOKEAN, HFDEA_HYPER_MOONEY_RIVLIN, HFDEA_HYPER_Y
                HFDEA_HYPER_OGDEN } hfdea_hyper_model;
 typedef enum { HFDEA_CORE_OPEN, HFDEA_CORE_SEALED } hfdea_core_type;
 typedef enum { HFDEA_END_SLIDING, HFDEA_END_CLAMPED } hfdea_end_type;
+typedef enum { HFDEA_FEED_TOP, HFDEA_FEED_BOTTOM, HFDEA_FEED_BOTH } hfdea_feed_end;
 typedef enum { HFDEA_PROTOCOL_STAIRCASE, HFDEA_PROTOCOL_RAMP, HFDEA_PROTOCOL_SINE,
                HFDEA_PROTOCOL_TABLE, HFDEA_PROTOCOL_CHARGE } hfdea_protocol_type;
 typedef enum { HFDEA_STUDY_TRANSIENT, HFDEA_STUDY_STATIC, HFDEA_STUDY_FREQUENCY_RESPONSE,
@@ -131,6 +132,10 @@ typedef struct hfdea_electrodes {
   double outer_coverage[2];      /* fractions of L0, 0 <= c0 < c1 <= 1  */
   double series_resistance;      /* ohm                                  */
   double leakage_conductivity;   /* S/m                                  */
+  /* resistive electrodes along the fiber (0: ideal conductors) */
+  double core_conductivity;      /* S/m  the ionic-liquid core            */
+  double outer_sheet_resistance; /* ohm per square, the outer electrode   */
+  hfdea_feed_end feed;           /* where the source connects             */
 } hfdea_electrodes;
 
 typedef struct hfdea_load {

@@ -142,6 +142,7 @@ static int analytic_solve(hfdea_equilibrium *e, const hfdea_control *c, hfdea_ob
   e->analytic_iterations += st.newton_iterations;
   memset(o, 0, sizeof *o);
   o->voltage = st.voltage;
+  o->far_voltage = st.voltage; /* ideal electrodes */
   o->length = st.lambda_z * L0;
   o->inner_radius = st.a;
   o->outer_radius = st.b;

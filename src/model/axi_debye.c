@@ -80,11 +80,13 @@ int hfdea_axi_internal_charge(hfdea_model *m, const double *x, const double *A, 
   axi_model *am = (axi_model *)m;
   *charge = 0.0;
   if (!am->debye.n) return HFDEA_OK;
-  const hfdea_index ve = m->ve_index;
   double gP[HFDEA_GAUSS_2D * HFDEA_MAX_DEBYE_TERMS * HFDEA_DEBYE_NP], q = 0.0;
   for (int e = 0; e < am->mesh->n_elements; e++) {
     int holds = 0;
-    for (int i = 0; i < 9; i++) holds |= am->ldof[e][WALL_PHI + i] == ve;
+    for (int i = 0; i < 9; i++) {
+      const hfdea_index d = am->ldof[e][WALL_PHI + i];
+      holds |= d >= 0 && am->inner_phi[d]; /* V_e, or a resistive core's node */
+    }
     if (!holds) continue;
     gather(am->ldof[e], WALL_NLOC, x, am->ue);
     /* the element's own residual: only its V_e entries are kept */
@@ -96,7 +98,8 @@ int hfdea_axi_internal_charge(hfdea_model *m, const double *x, const double *A, 
                                   A + hfdea_axi_pidx(am, e, 0, 0, 0), r_x, gP, NULL) != HFDEA_OK)
       HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element %d", e);
     for (int i = 0; i < AXI_ND; i++)
-      if (am->ldof[e][axi_xdof(i)] == ve) q += r_x[i];
+      if (am->ldof[e][axi_xdof(i)] >= 0 && am->inner_phi[am->ldof[e][axi_xdof(i)]])
+        q += r_x[i];
   }
   *charge = -HFDEA_TWO_PI * am->permittivity * m->voltage_scale * m->length_scale * q;
   return HFDEA_OK;

@@ -154,7 +154,7 @@ static int holds_reaction(const axi_model *am, int e) {
 
 static int observed_rows(axi_model *am, const double *x, int inner_only, free_rows *f) {
   const hfdea_mesh *mesh = am->mesh;
-  const hfdea_index w = am->base.w_index, ve = am->base.ve_index;
+  const hfdea_index w = am->base.w_index;
   *f = (free_rows){0.0, 0.0, 0.0, 0.0};
   for (int e = 0; e < mesh->n_elements; e++) {
     const int er = e % mesh->nr, ez = e / mesh->nr;
@@ -166,14 +166,15 @@ static int observed_rows(axi_model *am, const double *x, int inner_only, free_ro
       double re_phi[9];
       int rc = hfdea_wall_element_potential(&am->prm, am->qp[e], am->ue, re_phi);
       if (rc != HFDEA_OK) return rc;
+      /* the inner electrode's potentials: V_e, and a resistive core's nodes */
       for (int k = 0; k < 9; k++)
-        if (ld[WALL_PHI + k] == ve) f->ve += re_phi[k];
+        if (ld[WALL_PHI + k] >= 0 && am->inner_phi[ld[WALL_PHI + k]]) f->ve += re_phi[k];
       continue;
     }
     int rc = hfdea_wall_element(&am->prm, am->qp[e], am->body_force, am->ue, am->re, NULL);
     if (rc != HFDEA_OK) return rc;
     for (int i = 0; i < WALL_NLOC; i++) {
-      if (ld[i] == ve) f->ve += am->re[i];
+      if (ld[i] >= 0 && am->inner_phi[ld[i]]) f->ve += am->re[i];
       else if (ld[i] == w) f->w += am->re[i];
       else if (ld[i] == DOF_FIXED_TOP) f->clamp += am->re[i];
     }
@@ -219,6 +220,7 @@ int hfdea_axi_observe(hfdea_model *m, const double *x, hfdea_observables *o) {
   o->inner_radius = (mesh->R[in] + x[am->node_dof[in][0]]) * H;
   o->outer_radius = (mesh->R[out] + x[am->node_dof[out][0]]) * H;
   o->charge = charge_of(am, f.ve);
+  o->far_voltage = (am->lines ? hfdea_axi_lines_far_voltage(am, x) : x[m->ve_index]) * Vr;
   const double force_scale = HFDEA_TWO_PI * mu0 * H * H;
   o->clamp_force = f.clamp * force_scale;
   o->hold_force = -f.w * force_scale;
@@ -282,7 +284,7 @@ int hfdea_model_axisymmetric_point(hfdea_model *m, const double *x, int element,
    * on the inner electrode and -e_R on the outer one */
   const int i = node % mesh->nodes_r;
   const int inner = i == 0;
-  const int outer = i == mesh->nodes_r - 1 && am->node_dof[node][2] == DOF_FIXED;
+  const int outer = i == mesh->nodes_r - 1 && am->node_electrode[node] == 2;
   out->electrode = inner ? 1 : outer ? 2 : 0;
   const double sigma = -ev.dpsi[HFDEA_PT_ER] / (pt[HFDEA_PT_FTT] * sqrt(b * b + d * d)) *
                        am->permittivity * Vr / H;

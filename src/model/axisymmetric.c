@@ -127,6 +127,7 @@ static int residual_at(hfdea_model *m, const double *x, const double *xdot, doub
   double G;
   int rc = assemble_free_residual(am, x, xdot, r, NULL, &G);
   if (rc != HFDEA_OK) return rc;
+  if (am->lines && !am->control.lines_open) hfdea_axi_lines_static_residual(am, x, r);
   const hfdea_index w = m->w_index, ve = m->ve_index;
   r[w] = am->control.length_control ? x[w] - am->w_target
                                     : r[w] + am->mass_force + am->liquid_weight;
@@ -174,6 +175,7 @@ static int jacobian_at(hfdea_model *m, const double *x, const double *xdot, doub
     hfdea_index d = hfdea_csc_slot(P, am->p_index, am->p_index);
     val[d] -= am->G0_over_K;
   }
+  if (am->lines && !am->control.lines_open) hfdea_axi_lines_static_jacobian(am, val);
   if (am->control.length_control) {
     for (hfdea_index k = 0; k < am->n_w_row_slots; k++) val[am->w_row_slots[k]] = 0.0;
     val[am->w_diag_slot] = 1.0;
@@ -254,6 +256,7 @@ static void axi_destroy(hfdea_model *m) {
   free(am->edge_Z);
   free(am->edge_slot);
   hfdea_axi_observe_release(am);
+  hfdea_axi_lines_release(am);
   free(am->is_disp);
   free(am->mass_row);
   free(am->mass_col);
@@ -319,6 +322,7 @@ static int axi_number_dofs(axi_model *am, const hfdea_scenario *s) {
   const double c0 = s->electrodes.outer_coverage[0] * am->L0;
   const double c1 = s->electrodes.outer_coverage[1] * am->L0;
   const double ctol = COVERAGE_TOL * am->L0;
+  HFDEA_CALL(hfdea_axi_lines_setup(am, s)); /* resistive electrodes untie their nodes */
   am->node_dof = malloc(sizeof(*am->node_dof) * (size_t)mesh->n_nodes);
   if (!am->node_dof) HFDEA_ERROR(HFDEA_ERR_MEMORY, "dof map");
   hfdea_index n = 0;
@@ -333,7 +337,8 @@ static int axi_number_dofs(axi_model *am, const hfdea_scenario *s) {
       d[0] = clamped ? DOF_FIXED : n++;
       d[1] = top ? DOF_FIXED_TOP : bottom ? TIE_W : n++;
       const double Z = mesh->Z[nd];
-      if (i == 0) d[2] = TIE_VE;
+      if (hfdea_axi_line_untied(am, i, j)) d[2] = n++;
+      else if (i == 0) d[2] = TIE_VE;
       else if (i == mesh->nodes_r - 1 && Z >= c0 - ctol && Z <= c1 + ctol) d[2] = DOF_FIXED;
       else d[2] = n++;
       d[3] = mesh->pressure_node[nd] >= 0 ? n++ : DOF_FIXED;
@@ -347,7 +352,7 @@ static int axi_number_dofs(axi_model *am, const hfdea_scenario *s) {
       if (am->node_dof[nd][f] == TIE_W) am->node_dof[nd][f] = am->base.w_index;
       if (am->node_dof[nd][f] == TIE_VE) am->node_dof[nd][f] = am->base.ve_index;
     }
-  return HFDEA_OK;
+  return hfdea_axi_lines_build(am);
 }
 
 /* Element dof lists, Gauss data and (sealed core) the edges along R = A. */
@@ -410,6 +415,7 @@ static int axi_pattern(axi_model *am) {
         rc = hfdea_pair_list_add(&pairs, am->edof[k][i], am->edof[k][j]);
   if (rc == HFDEA_OK) rc = hfdea_pair_list_add(&pairs, am->base.w_index, am->base.w_index);
   if (rc == HFDEA_OK) rc = hfdea_pair_list_add(&pairs, am->base.ve_index, am->base.ve_index);
+  if (rc == HFDEA_OK) rc = hfdea_axi_lines_pairs(am, &pairs);
   if (rc == HFDEA_OK) rc = hfdea_csc_pattern_build(&pairs, &am->pattern);
   hfdea_pair_list_release(&pairs);
   HFDEA_CALL(rc);
@@ -437,6 +443,7 @@ static int axi_pattern(axi_model *am) {
   HFDEA_CALL(row_slots(&am->pattern, am->base.ve_index, &am->ve_row_slots, &am->n_ve_row_slots));
   am->w_diag_slot = hfdea_csc_slot(&am->pattern, am->base.w_index, am->base.w_index);
   am->ve_diag_slot = hfdea_csc_slot(&am->pattern, am->base.ve_index, am->base.ve_index);
+  HFDEA_CALL(hfdea_axi_lines_slots(am));
   am->base.unknown_scale = malloc(sizeof(double) * (size_t)n);
   am->base.is_potential = calloc((size_t)n, 1);
   if (!am->base.unknown_scale || !am->base.is_potential)
@@ -588,11 +595,13 @@ static int axi_build_dynamics(axi_model *am) {
   am->n_mass = c;
   /* internal variables and their Jacobian pairs: the branches', the terms' */
   am->n_int_branch = am->n_branches ? axi_aidx(am, mesh->n_elements, 0, 0, 0) : 0;
-  am->n_int = hfdea_axi_pidx(am, mesh->n_elements, 0, 0, 0);
+  am->line_int0 = hfdea_axi_pidx(am, mesh->n_elements, 0, 0, 0);
+  am->n_int = am->line_int0 + am->n_line;
   const hfdea_index per = am->n_branches ? axi_pairs_per_element(am) : 0;
   const hfdea_index per_d = hfdea_axi_debye_pairs_per_element(am);
   am->n_pairs_branch = per * mesh->n_elements;
-  am->n_int_pairs = am->n_pairs_branch + per_d * mesh->n_elements;
+  am->line_pair0 = am->n_pairs_branch + per_d * mesh->n_elements;
+  am->n_int_pairs = am->line_pair0 + hfdea_axi_lines_pair_count(am);
   if (!am->n_int) return HFDEA_OK;
   am->int_row = malloc(sizeof(hfdea_index) * (size_t)am->n_int_pairs);
   am->int_col = malloc(sizeof(hfdea_index) * (size_t)am->n_int_pairs);
@@ -609,6 +618,7 @@ static int axi_build_dynamics(axi_model *am) {
     const hfdea_index o = am->n_pairs_branch + per_d * e;
     if (per_d) hfdea_axi_debye_pairs(am, e, am->int_row + o, am->int_col + o);
   }
+  hfdea_axi_lines_fill_pairs(am, am->int_row + am->line_pair0, am->int_col + am->line_pair0);
   return HFDEA_OK;
 }
 
@@ -621,7 +631,9 @@ static int axi_dynamics(hfdea_model *m, hfdea_dynamics *d) {
                         .mass_val = am->mass_val, .w_damping = am->damping,
                         .n_internal = am->n_int, .n_internal_pairs = am->n_int_pairs,
                         .internal_row = am->int_row, .internal_col = am->int_col,
-                        .charged_internal = am->debye.n > 0};
+                        .charged_internal = am->debye.n > 0,
+                        .static_constraint = am->lines ? am->constraint : NULL,
+                        .resistive_electrodes = am->lines};
   return HFDEA_OK;
 }
 
@@ -641,6 +653,14 @@ static int axi_internal_relaxed(hfdea_model *m, const double *x, double *A) {
     if (am->debye.n && hfdea_axi_debye_relaxed(am, e, A + hfdea_axi_pidx(am, e, 0, 0, 0)))
       HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element %d in the initial state", e);
   }
+  if (!am->n_line) return HFDEA_OK;
+  /* the lines' nodes hold the charges of the equilibrium's free rows */
+  double *r = malloc(sizeof(double) * (size_t)m->n);
+  if (!r) HFDEA_ERROR(HFDEA_ERR_MEMORY, "initial line charges");
+  const int rc = assemble_free_residual(am, x, NULL, r, NULL, NULL);
+  if (rc == HFDEA_OK) hfdea_axi_lines_relaxed(am, r, A + am->line_int0);
+  free(r);
+  if (rc != HFDEA_OK) HFDEA_ERROR(HFDEA_ERR_PHYSICS, "inverted element in the initial state");
   return HFDEA_OK;
 }
 
@@ -685,6 +705,9 @@ static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, d
       if (gi >= 0) r[gi] += r_u[i];
     }
   }
+  if (am->n_line)
+    hfdea_axi_lines_eval(am, x, A + am->line_int0, r, gA + am->line_int0,
+                         jac ? jac + am->line_pair0 : NULL);
   return HFDEA_OK;
 }
 
@@ -710,7 +733,7 @@ static int axi_internal_energy(hfdea_model *m, const double *x, const double *A,
   /* scaled energy density μ0, volume H³ per radian */
   const double H = m->length_scale, scale = HFDEA_TWO_PI * m->stress_scale * H * H * H;
   *stored = scale * e2[0];
-  *dissipation = scale * e2[1];
+  *dissipation = scale * e2[1] + (am->n_line ? hfdea_axi_lines_power(am, x) : 0.0);
   return HFDEA_OK;
 }
 

@@ -22,6 +22,16 @@ enum {
   EDGE_NLOC = 7       /* sealed-core edge: u_r, u_z of 3 nodes and P       */
 };
 
+/* An edge of a resistive electrode (axi_lines.c): three nodes along Z on
+ * the bore (R = A) or the outer surface (R = B). */
+typedef struct axi_line_edge {
+  int inner;              /* 1: the core (bore), 0: the outer electrode      */
+  double R;               /* scaled reference radius of the surface          */
+  double Z[3];            /* scaled reference Z of its nodes                 */
+  hfdea_index dof[9];     /* u_r(3), u_z(3), φ(3) of its nodes (-1: fixed)   */
+  hfdea_index node[3];    /* each node's line index, or -1 (a feed node)     */
+} axi_line_edge;
+
 typedef struct axi_model {
   hfdea_model base;
   hfdea_mesh *mesh;
@@ -61,6 +71,24 @@ typedef struct axi_model {
   double branch_G[HFDEA_MAX_BRANCHES], branch_tau[HFDEA_MAX_BRANCHES];
   hfdea_debye_terms debye;     /* Debye terms (axi_debye.c): P after the branches' A */
   hfdea_index n_int_branch, n_pairs_branch;
+  /* resistive electrodes (axi_lines.c): the untied potentials of their nodes
+   * (line nodes) and, in the DAE, those nodes' charges after the terms' P */
+  int lines;                   /* 1: a resistive electrode                      */
+  double line_k[2];            /* 1/s: inner σ/(2ε), outer 1/(R_s ε H); 0 ideal */
+  int feed;                    /* hfdea_feed_end                                */
+  int outer_rows[2];           /* covered node rows of the outer surface (lo, hi) */
+  hfdea_index n_line, *line_dof; /* line nodes, inner first, and their φ dofs    */
+  unsigned char *line_inner;   /* n_line: 1 on the bore                         */
+  int n_line_edges;
+  axi_line_edge *line_edge;
+  unsigned char *inner_phi;    /* n: the inner electrode's potentials (V_e, line) */
+  unsigned char *constraint;   /* n: line dofs (an equilibrium's constraints)    */
+  unsigned char *node_electrode; /* mesh nodes: 0, 1 inner, 2 outer electrode    */
+  hfdea_index line_int0, line_pair0; /* first line charge, first line pair        */
+  hfdea_index *line_move_start;  /* n_line + 1: each inner node's entries of    */
+  hfdea_index *line_move_from, *line_move_to; /* its row and V_e's row (slots)  */
+  hfdea_index *line_diag, *line_dve; /* n_line: slots (d, d) and (d, V_e)        */
+  int far_node[2];             /* mesh nodes of the far-end potentials          */
   unsigned char *is_disp;
   hfdea_index n_mass, *mass_row, *mass_col;
   double *mass_val;
@@ -138,6 +166,44 @@ int hfdea_axi_debye_energy(axi_model *am, int e, const double *P, double e2[2]);
 
 /* The model's internal_charge operation (model.h). */
 int hfdea_axi_internal_charge(hfdea_model *m, const double *x, const double *A, double *charge);
+
+/* ---- resistive electrodes (axi_lines.c) --------------------------------------
+ * setup    from the scenario, before the dofs are numbered
+ * untied   whether node (i, j)'s potential is a line dof
+ * build    after numbering: the line nodes, edges, flags, far-end nodes
+ * pairs    the pattern's extra pairs (an equilibrium moves each inner line
+ *          node's row onto V_e's), and slots their slots */
+int hfdea_axi_lines_setup(axi_model *am, const hfdea_scenario *s);
+int hfdea_axi_line_untied(const axi_model *am, int i, int j);
+int hfdea_axi_lines_build(axi_model *am);
+int hfdea_axi_lines_pairs(const axi_model *am, hfdea_pair_list *pl);
+int hfdea_axi_lines_slots(axi_model *am);
+void hfdea_axi_lines_release(axi_model *am);
+
+/* An equilibrium's rows (control.lines_open 0): each inner line node's free
+ * row is added to V_e's and replaced by φ_d - V_e = 0, each outer one by
+ * φ_d = 0; in r (residual) or val (Jacobian on the pattern, before the
+ * control's replacements). */
+void hfdea_axi_lines_static_residual(const axi_model *am, const double *x, double *r);
+void hfdea_axi_lines_static_jacobian(const axi_model *am, double *val);
+
+/* The lines' internal variables in the DAE (their nodes' charges):
+ *   count   how many (the internal vector's tail), and their pairs
+ *   pairs   fill the pairs (row, col) from line_pair0
+ *   relaxed the charges of the equilibrium x (r_free: its free residual)
+ *   eval    r += the charges in their rows (and -Σ inner in V_e's), gA =
+ *           the lines' conduction, jac (pair values from line_pair0) */
+hfdea_index hfdea_axi_lines_pair_count(const axi_model *am);
+void hfdea_axi_lines_fill_pairs(const axi_model *am, hfdea_index *row, hfdea_index *col);
+void hfdea_axi_lines_relaxed(const axi_model *am, const double *r_free, double *q);
+void hfdea_axi_lines_eval(const axi_model *am, const double *x, const double *q, double *r,
+                          double *gA, double *jac);
+
+/* Joule heating of the lines at x (W). */
+double hfdea_axi_lines_power(const axi_model *am, const double *x);
+
+/* The far-end potential difference (scaled) of state x. */
+double hfdea_axi_lines_far_voltage(const axi_model *am, const double *x);
 
 /* The model's observe and charge operations (model.h). */
 int hfdea_axi_observe(hfdea_model *m, const double *x, hfdea_observables *o);

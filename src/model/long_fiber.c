@@ -206,6 +206,7 @@ static int lf_observe(hfdea_model *m, const double *x, hfdea_observables *o) {
   o->clamp_force = o->hold_force + lm->wall_weight_si;
   if (lm->sealed) o->lumen_pressure = x[lm->p_index] * mu0;
   o->bore_volume = HFDEA_PI * o->inner_radius * o->inner_radius * o->length;
+  o->far_voltage = o->voltage; /* ideal electrodes */
   const double sigma = eps * Vr / H;
   double pt[HFDEA_PT_NVAR], emax = 0.0;
   hfdea_point_eval ev;

@@ -26,6 +26,9 @@ typedef struct hfdea_control {
   int length_control;  /* 0: hanging mass hangs free, 1: bottom held at `length`      */
   double hanging_mass; /* kg (force control)                                          */
   double length;       /* m, distance between the end caps (length control)          */
+  int lines_open;      /* resistive electrodes: 0 (an equilibrium) each electrode is one
+                          potential; 1 (the transient's DAE) its nodes' rows are free and
+                          their charges internal variables that the lines carry       */
 } hfdea_control;
 
 /* Quantities of one state, SI. */
@@ -42,6 +45,9 @@ typedef struct hfdea_observables {
   double hold_force;            /* N   force holding the bottom cap (length control) */
   double lumen_pressure;        /* Pa  sealed core                                 */
   double bore_volume;           /* m^3 sealed or open: current bore volume          */
+  double far_voltage;           /* V   inner minus outer electrode potential at the
+                                   end away from the feed (resistive electrodes;
+                                   else the electrode voltage)                      */
 } hfdea_observables;
 
 typedef struct hfdea_model hfdea_model;
@@ -61,6 +67,10 @@ typedef struct hfdea_dynamics {
   const hfdea_index *internal_col;      /* extended column, or -1                   */
   int charged_internal;                 /* 1: the internal variables carry charge
                                            (Debye terms: internal_charge)          */
+  const unsigned char *static_constraint; /* n or NULL: rows that an equilibrium
+                                           replaces by a constraint (the nodes of a
+                                           resistive electrode: equipotential)     */
+  int resistive_electrodes;             /* 1: the far-end potential differs       */
 } hfdea_dynamics;
 
 typedef struct hfdea_model_ops {

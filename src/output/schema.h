@@ -46,6 +46,9 @@ enum { HFDEA_STEADY_COLUMNS = 18, HFDEA_STEADY_SETTLED = 17 };
   HFDEA_COL_TIME, "voltage_source_V", "voltage_electrode_V", HFDEA_STRAIN_COLUMN_NAMES,  \
       "length_m", "mass_velocity_m_s", "charge_C", "current_A", "capacitance_F",         \
       "max_field_V_m", "clamp_force_N", "hold_force_N", "lumen_pressure_Pa"
+/* ... and with resistive electrodes (electrodes.core_conductivity or
+ * outer_sheet_resistance) one more: the electrode voltage at the far end */
+#define HFDEA_COL_FAR_VOLTAGE "voltage_far_end_V"
 
 /* bode.csv: one row per frequency, method and harmonic. */
 #define HFDEA_BODE_COLUMN_NAMES                                                           \

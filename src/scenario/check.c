@@ -331,6 +331,13 @@ static void check_misc(const hfdea_scenario *s, check_ctx *c) {
       hfdea_check_report(c, kn, "not usable in file names (found '%s'; expected letters, "
                          "digits, '-', '_' and '.', not starting with '.')", s->name);
   }
+  /* a feed end means something only for a resistive electrode */
+  const int kf = K("electrodes.feed");
+  if (usable(c, kf) && s->electrodes.feed != HFDEA_FEED_TOP && hfdea_key_used(s, kf) &&
+      !(s->electrodes.core_conductivity > 0.0) && !(s->electrodes.outer_sheet_resistance > 0.0))
+    hfdea_check_report(c, kf, "has no effect on ideal electrodes (found %s; expected top, or "
+                       "electrodes.core_conductivity or outer_sheet_resistance given)",
+                       s->electrodes.feed == HFDEA_FEED_BOTH ? "both" : "bottom");
   /* a relaxing dielectric's ohmic current is not modelled (docs/dielectric-relaxation.md) */
   const int kl = K("electrodes.leakage_conductivity"), kdr = K("material.dielectric_relaxation");
   if (usable(c, kl) && usable(c, kdr) && s->material.n_debye > 0 &&

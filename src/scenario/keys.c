@@ -43,6 +43,7 @@
 
 static const char *const core_names_[] = {"open", "sealed", NULL};
 static const char *const end_names_[] = {"sliding", "clamped", NULL};
+static const char *const feed_names_[] = {"top", "bottom", "both", NULL};
 static const char *const fr_names_[] = {"small-signal", "time-domain", "both", NULL};
 static const char *const spacing_names_[] = {"log", "linear", NULL};
 
@@ -56,6 +57,7 @@ static const char *const spacing_names_[] = {"log", "linear", NULL};
 #define MAX_FIELD 1e12          /* V/m                                      */
 #define MAX_RESISTANCE 1e15     /* ohm                                      */
 #define MAX_CONDUCTIVITY 1e3    /* S/m                                      */
+#define MAX_CORE_CONDUCTIVITY 1e8 /* S/m: beyond any metal                  */
 #define MAX_MASS 100.0          /* kg                                       */
 #define MAX_PRESTRETCH 10.0     /* 1                                        */
 #define MAX_GRAVITY 1000.0      /* m/s^2                                    */
@@ -341,6 +343,23 @@ static const key_info keys_[] = {
          HFDEA_DIM_CONDUCTIVITY), .hi = MAX_CONDUCTIVITY, .flags = KEYF_OFF,
      .use = {KEY_M_FEM, S_DYN}, .example = "1e-12 S/m",
      .doc = "conductivity of the wall: the charge leaks through it"},
+    {NUM("electrodes.core_conductivity", electrodes.core_conductivity,
+         HFDEA_DIM_CONDUCTIVITY), .hi = MAX_CORE_CONDUCTIVITY, .flags = KEYF_OFF,
+     .use = {KEY_M_AXI, S_DYN}, .example = "0.5 S/m",
+     .doc = "conductivity of the ionic-liquid core as a conductor along the fiber: "
+            "resistance per length 1/(sigma pi a^2) of the deformed bore; the inner "
+            "electrode's potential then varies along z (an RC line, README); 0: an ideal "
+            "conductor"},
+    {NUM("electrodes.outer_sheet_resistance", electrodes.outer_sheet_resistance,
+         HFDEA_DIM_RESISTANCE), .hi = MAX_RESISTANCE, .flags = KEYF_OFF,
+     .use = {KEY_M_AXI, S_DYN}, .example = "10 kohm",
+     .doc = "sheet resistance of the outer electrode (ohm per square): resistance per "
+            "length R_s/(2 pi b) along the fiber; 0: an ideal conductor"},
+    {ENUM("electrodes.feed", electrodes.feed, feed_names_), .def = HFDEA_FEED_TOP,
+     .flags = KEYF_OFF, .use = {KEY_M_AXI, S_DYN}, .example = "both",
+     .doc = "where the source connects to resistive electrodes: the top (clamped) end, the "
+            "bottom (weight's) end or both",
+     .rule_text = "bottom or both need a resistive electrode"},
 
     {NUM("load.hanging_mass", load.hanging_mass, HFDEA_DIM_MASS), .hi = MAX_MASS,
      .flags = CUSTOM, .when = WHEN_MASS, .use = ALL, .example = "1 g",

@@ -56,6 +56,7 @@ double hfdea_tr_source_at(const hfdea_transient *tr, double t) {
 /* The control at time t and state y (charge comes from the circuit). */
 hfdea_control hfdea_tr_control_at(const hfdea_transient *tr, double t, const double *y) {
   hfdea_control c = tr->prm.control;
+  c.lines_open = 1; /* resistive electrodes: the lines carry their nodes' charges */
   if (tr->nq) {
     c.charge_control = 1;
     c.charge = y[tr->q_index] * tr->charge_scale;

@@ -81,6 +81,9 @@ static int assemble_tangent(hfdea_transient *tr, const double *x, const double *
       const hfdea_index i = tr->dyn.internal_row[k], j = tr->dyn.internal_col[k];
       if (i < 0 || j < 0 || i >= tr->n || j >= tr->n) continue;
       if (i == m->ve_index || (i == m->w_index && c.length_control)) continue;
+      /* a resistive electrode's node row is the equilibrium's constraint
+       * (equipotential): the internal terms there are left out */
+      if (tr->dyn.static_constraint && tr->dyn.static_constraint[i]) continue;
       for (hfdea_index s = tr->s_colptr[j]; s < tr->s_colptr[j + 1]; s++)
         if (tr->s_rowval[s] == i) {
           tr->s_val[s] += tr->internal_val[k];

@@ -29,8 +29,16 @@
  * breakpoint at most every 1/SEGMENT_LINES of its duration. */
 enum { SEGMENT_LINES = 20 };
 
-static const char *const history_columns[] = {HFDEA_HISTORY_COLUMN_NAMES};
-enum { N_HISTORY = sizeof history_columns / sizeof history_columns[0] };
+static const char *const history_columns[] = {HFDEA_HISTORY_COLUMN_NAMES,
+                                              HFDEA_COL_FAR_VOLTAGE};
+/* the far end's column only with resistive electrodes (history_count) */
+enum { N_HISTORY = sizeof history_columns / sizeof history_columns[0] - 1 };
+
+/* history.csv's columns of scenario s. */
+static int history_count(const hfdea_scenario *s) {
+  return N_HISTORY + (s->electrodes.core_conductivity > 0.0 ||
+                      s->electrodes.outer_sheet_resistance > 0.0);
+}
 
 typedef struct transient_run {
   const hfdea_scenario *s;
@@ -111,10 +119,11 @@ static int write_history(transient_run *r) {
   hfdea_transient_observables t;
   double e[4];
   HFDEA_CALL(observe(r, &t, e));
-  const double row[N_HISTORY] = {t.time, t.source_voltage, t.o.voltage, e[0], e[1], e[2], e[3],
-                                 t.o.length, t.mass_velocity, t.o.charge, t.current,
-                                 capacitance_of(r, &t.o), t.o.max_field, t.o.clamp_force,
-                                 t.o.hold_force, t.o.lumen_pressure};
+  /* (the last value is written only with resistive electrodes: history_count) */
+  const double row[N_HISTORY + 1] = {t.time, t.source_voltage, t.o.voltage, e[0], e[1], e[2],
+                                     e[3], t.o.length, t.mass_velocity, t.o.charge, t.current,
+                                     capacitance_of(r, &t.o), t.o.max_field, t.o.clamp_force,
+                                     t.o.hold_force, t.o.lumen_pressure, t.o.far_voltage};
   HFDEA_CALL(hfdea_csv_row(r->history, row));
   r->history_rows++;
   r->history_t = t.time;
@@ -520,13 +529,14 @@ static int run(transient_run *r) {
   if (r->resumed) {
     HFDEA_CALL(resume_state(r));
     HFDEA_CALL(hfdea_rundir_claim(r->rd, HFDEA_FILE_HISTORY, path, sizeof path));
-    HFDEA_CALL(hfdea_csv_resume(path, history_columns, N_HISTORY, r->history_rows, &r->history));
+    HFDEA_CALL(hfdea_csv_resume(path, history_columns, history_count(s), r->history_rows,
+                                &r->history));
     HFDEA_CALL(hfdea_rundir_claim(r->rd, HFDEA_FILE_STEADY, path, sizeof path));
     HFDEA_CALL(hfdea_csv_resume(path, hfdea_steady_columns, HFDEA_STEADY_COLUMNS,
                                 r->steady_rows, &r->steady));
   } else {
     HFDEA_CALL(hfdea_rundir_claim(r->rd, HFDEA_FILE_HISTORY, path, sizeof path));
-    HFDEA_CALL(hfdea_csv_open(path, history_columns, N_HISTORY, &r->history));
+    HFDEA_CALL(hfdea_csv_open(path, history_columns, history_count(s), &r->history));
     HFDEA_CALL(hfdea_rundir_claim(r->rd, HFDEA_FILE_STEADY, path, sizeof path));
     HFDEA_CALL(hfdea_csv_open(path, hfdea_steady_columns, HFDEA_STEADY_COLUMNS, &r->steady));
   }
