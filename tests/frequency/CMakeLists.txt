@@ -15,3 +15,8 @@ add_dependencies(frequency_cli hfdea_cli)
 # models), a step's charge and current, the relaxed static capacitance,
 # against the relaxing cylindrical capacitor's closed forms.
 hfdea_add_test(frequency_debye SOURCES test_debye.c LABELS frequency verification)
+# Resistive electrodes along the fiber on a stiff wall: a step's charge and
+# far-end potential, the small-signal admittance tanh(γL)/Z0, against the RC
+# transmission line (core, outer electrode, both; feeds top, bottom, both).
+hfdea_add_test(frequency_resistive_electrodes SOURCES test_resistive_electrodes.c
+  LABELS frequency verification)
