@@ -353,6 +353,15 @@ double hfdea_axi_lines_power(const axi_model *am, const double *x) {
          m->length_scale * p;
 }
 
+double hfdea_axi_lines_field_work(const axi_model *am, const double *x, const double *q) {
+  const hfdea_model *m = &am->base;
+  double w = 0.0;
+  for (hfdea_index l = 0; l < am->n_line; l++)
+    w += q[l] * (x[am->line_dof[l]] - (am->line_inner[l] ? x[m->ve_index] : 0.0));
+  return HFDEA_TWO_PI * am->permittivity * m->voltage_scale * m->voltage_scale *
+         m->length_scale * w;
+}
+
 double hfdea_axi_lines_far_voltage(const axi_model *am, const double *x) {
   const hfdea_index di = am->node_dof[am->far_node[0]][2];
   const hfdea_index dn = am->far_node[1] >= 0 ? am->node_dof[am->far_node[1]][2] : -1;

@@ -732,7 +732,9 @@ static int axi_internal_energy(hfdea_model *m, const double *x, const double *A,
   }
   /* scaled energy density μ0, volume H³ per radian */
   const double H = m->length_scale, scale = HFDEA_TWO_PI * m->stress_scale * H * H * H;
-  *stored = scale * e2[0];
+  /* the lines: their charges' share of the field energy, their Joule heat */
+  const double *q = A + am->line_int0;
+  *stored = scale * e2[0] + (am->n_line ? hfdea_axi_lines_field_work(am, x, q) : 0.0);
   *dissipation = scale * e2[1] + (am->n_line ? hfdea_axi_lines_power(am, x) : 0.0);
   return HFDEA_OK;
 }

@@ -202,6 +202,12 @@ void hfdea_axi_lines_eval(const axi_model *am, const double *x, const double *q,
 /* Joule heating of the lines at x (W). */
 double hfdea_axi_lines_power(const axi_model *am, const double *x);
 
+/* The lines' part of the electrodes' work Σ Q_i φ_i beyond Q V_e (J):
+ * Σ q_d (φ_d − V_e) of the inner line nodes, Σ q_d φ_d of the outer ones
+ * (q: the line charges), so that the stored field energy is −Π_field +
+ * Q V_e + this. */
+double hfdea_axi_lines_field_work(const axi_model *am, const double *x, const double *q);
+
 /* The far-end potential difference (scaled) of state x. */
 double hfdea_axi_lines_far_voltage(const axi_model *am, const double *x);
 

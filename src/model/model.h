@@ -61,7 +61,7 @@ typedef struct hfdea_dynamics {
   const hfdea_index *mass_row, *mass_col;
   const double *mass_val;               /* scaled: ρ H²/μ0 ∫ N N R, s²              */
   double w_damping;                     /* drag on w, scaled (s)                    */
-  hfdea_index n_internal;               /* Maxwell-branch, then Debye-term variables */
+  hfdea_index n_internal;               /* Maxwell-branch, Debye-term, line variables */
   hfdea_index n_internal_pairs;         /* Jacobian entries of the internal terms   */
   const hfdea_index *internal_row;      /* extended row, or -1 (skipped entry)      */
   const hfdea_index *internal_col;      /* extended column, or -1                   */
@@ -108,7 +108,11 @@ typedef struct hfdea_model_ops {
                        double *gA, double *jac);
   /* Energy of the Maxwell branches at (x, A), SI: *stored = Σ ∫ Ψ_v dV (J)
    * and *dissipation = Σ ∫ Ψ_v/τ dV (W), the rate at which the relaxation
-   * dissipates (both 0 without branches).  > 0 return: inverted element. */
+   * dissipates (both 0 without branches); the Debye terms' likewise; the
+   * resistive electrodes' lines add to *stored their charges' share of the
+   * electrodes' work, Σ q_d (φ_d − V_e) (the field energy is then
+   * −Π_field + Q V_e + *stored), and to *dissipation their Joule heat.
+   * > 0 return: inverted element. */
   int (*internal_energy)(hfdea_model *m, const double *x, const double *A, double *stored,
                          double *dissipation);
   /* The internal variables' part of the inner electrode's charge at (x, A),

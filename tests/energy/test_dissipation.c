@@ -20,7 +20,10 @@
  * massless so that the weight is the only inertia.  With Debye terms too
  * (long-fiber): E gains their over-polarization energy Σ∫Ψ_D and D their
  * relaxation's 2Ψ_D/τ, q their polarization (docs/dielectric-relaxation.md),
- * each from its own code again. */
+ * each from its own code again.  With resistive electrodes (axisymmetric,
+ * core and outer electrode, their line's time ~ the drive's period): E gains
+ * the line charges' share of the electrodes' work Σ q_d (φ_d − V_e), D the
+ * lines' Joule heat ∫ G φ,z² (docs/resistive-electrodes.md). */
 #include <stdlib.h>
 
 #include "check.h"
@@ -38,6 +41,8 @@
 #define AMP 500.0      /* V   amplitude                              */
 #define FREQ 0.5       /* Hz                                         */
 #define SAMPLE 1e-3    /* s   between samples (Simpson pairs)         */
+#define LINE_SIGMA 3e-8  /* S/m    the core: a line time of ~0.3 s    */
+#define LINE_SHEET 1e12  /* ohm/sq the outer electrode, about as slow */
 enum { CYCLES = 3 };
 
 static double sine_source(void *ctx, double t) {
@@ -68,9 +73,10 @@ static int take(hfdea_transient *tr, hfdea_model *m, hfdea_index n_int, double c
 
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
-  for (int run = 0; run < 3; run++) {
-    /* runs: long-fiber, axisymmetric, long-fiber with two Debye terms too */
-    const int model = run == 1, debye = run == 2;
+  for (int run = 0; run < 4; run++) {
+    /* runs: long-fiber, axisymmetric, long-fiber with two Debye terms too,
+     * axisymmetric with resistive electrodes */
+    const int model = run == 1 || run == 3, debye = run == 2, lines = run == 3;
     hfdea_scenario s;
     fixture_fiber1(&s);
     s.model = model ? HFDEA_MODEL_AXISYMMETRIC : HFDEA_MODEL_LONG_FIBER;
@@ -92,6 +98,10 @@ int main(int argc, char **argv) {
       s.material.n_debye = 2;
       s.material.debye[0] = (hfdea_debye_term){0.8, 0.3};
       s.material.debye[1] = (hfdea_debye_term){0.4, 3.0};
+    }
+    if (lines) {
+      s.electrodes.core_conductivity = LINE_SIGMA;
+      s.electrodes.outer_sheet_resistance = LINE_SHEET;
     }
     const double c = s.load.mass_damping;
     hfdea_equilibrium *eq = NULL;
@@ -149,7 +159,7 @@ int main(int argc, char **argv) {
     const double dE_cycle = b.E - at_cycle.E;
     printf("%s%s: over %.0f s, source work %.6e J, energy change %.6e J, dissipated %.6e J; "
            "worst |work - change - dissipated| %.2e J = %.2e of the dissipated\n",
-           m->ops->name, debye ? " with Debye terms" : "", t_end, work, b.E - first.E, diss, worst, worst / diss);
+           m->ops->name, debye ? " with Debye terms" : lines ? " with resistive electrodes" : "", t_end, work, b.E - first.E, diss, worst, worst / diss);
     printf("  last cycle: loop area ∮V dq %.6e J, energy change %.2e J, dissipated %.6e J "
            "(%+.2e)\n", work_cycle, dE_cycle, diss_cycle,
            (work_cycle - dE_cycle) / diss_cycle - 1.0);
