@@ -348,8 +348,8 @@ static const key_info keys_[] = {
      .use = {KEY_M_AXI, S_DYN}, .example = "0.5 S/m",
      .doc = "conductivity of the ionic-liquid core as a conductor along the fiber: "
             "resistance per length 1/(sigma pi a^2) of the deformed bore; the inner "
-            "electrode's potential then varies along z (an RC line, README); 0: an ideal "
-            "conductor"},
+            "electrode's potential then varies along z (an RC line, "
+            "docs/resistive-electrodes.md); 0: an ideal conductor"},
     {NUM("electrodes.outer_sheet_resistance", electrodes.outer_sheet_resistance,
          HFDEA_DIM_RESISTANCE), .hi = MAX_RESISTANCE, .flags = KEYF_OFF,
      .use = {KEY_M_AXI, S_DYN}, .example = "10 kohm",
@@ -357,6 +357,7 @@ static const key_info keys_[] = {
             "length R_s/(2 pi b) along the fiber; 0: an ideal conductor"},
     {ENUM("electrodes.feed", electrodes.feed, feed_names_), .def = HFDEA_FEED_TOP,
      .flags = KEYF_OFF, .use = {KEY_M_AXI, S_DYN}, .example = "both",
+     .context = "electrodes.core_conductivity=0.5 S/m",
      .doc = "where the source connects to resistive electrodes: the top (clamped) end, the "
             "bottom (weight's) end or both",
      .rule_text = "bottom or both need a resistive electrode"},

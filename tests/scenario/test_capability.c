@@ -460,6 +460,35 @@ static void test_issue_13_settings(void) {
   remove("measured.csv");
 }
 
+/* Resistive electrodes along the fiber (model/axi_lines.c): lines along z of
+ * the axisymmetric model's surfaces, carrying charge in time (the long fiber
+ * has no z, the analytic tube no time; an equilibrium carries no current). */
+static void test_resistive_electrodes(void) {
+  static const char *const keys[] = {"electrodes.core_conductivity=1 S/m",
+                                     "electrodes.outer_sheet_resistance=10 kohm"};
+  for (int k = 0; k < 2; k++) {
+    char sets[CTX_TEXT], key[128];
+    const int kl = (int)strcspn(keys[k], "=");
+    snprintf(sets, sizeof sets, "model=long-fiber;%s", keys[k]);
+    snprintf(key, sizeof key, "%.*s", kl, keys[k]);
+    loads(sets, key);
+    snprintf(sets, sizeof sets, "model=axisymmetric;study=static;%s", keys[k]);
+    snprintf(key, sizeof key, "%.*s: not used by study static", kl, keys[k]);
+    loads(sets, key);
+    snprintf(sets, sizeof sets, "model=analytic;study=static;%s", keys[k]);
+    snprintf(key, sizeof key, "%.*s: not used by model analytic", kl, keys[k]);
+    loads(sets, key);
+    snprintf(sets, sizeof sets, "model=axisymmetric;study=frequency-response;%s", keys[k]);
+    CHECKF(loads(sets, NULL), "%s", sets);
+    snprintf(sets, sizeof sets, "model=axisymmetric;electrodes.feed=both;%s", keys[k]);
+    CHECKF(loads(sets, NULL), "%s", sets);
+  }
+  /* a feed end of ideal electrodes would change nothing */
+  loads("model=axisymmetric;electrodes.feed=bottom", "electrodes.feed: has no effect on ideal "
+                                                     "electrodes");
+  CHECKF(loads("model=axisymmetric;electrodes.feed=top", NULL), "the default feed");
+}
+
 /* ---- blocks, --unset, did you mean --------------------------------------------------- */
 
 static const char block_base_[] =
@@ -590,6 +619,7 @@ int main(int argc, char **argv) {
   test_off_values();
   test_model_study_pairs();
   test_issue_13_settings();
+  test_resistive_electrodes();
   test_blocks_and_unset();
   test_set_did_you_mean();
   remove("table.csv");
