@@ -312,10 +312,13 @@ static int stop_error(hfdea_transient *tr, int code, int flag, int stalled, cons
                 "rate-dependent pull-in at t = %.9g s, %.6g V: the wall's instantaneous tangent "
                 "stiffness %s and the wall collapses (IDA: %s). %s; lower protocol.max to stay "
                 "below", in->time, in->source_voltage, why, cause,
-                tr->na ? "A viscoelastic wall pulls in between the relaxed material's static "
-                         "pull-in and the instantaneous modulus's, by the rate"
-                       : "An elastic wall pulls in at its static pull-in (a static study), or "
-                         "below it when its inertia overshoots a fast step");
+                tr->dyn.resistive_electrodes
+                    ? "With resistive electrodes the fed end takes the source's voltage "
+                      "first and the far end lags (history.csv: voltage_far_end_V)"
+                : tr->na ? "A viscoelastic wall pulls in between the relaxed material's static "
+                           "pull-in and the instantaneous modulus's, by the rate"
+                         : "An elastic wall pulls in at its static pull-in (a static study), or "
+                           "below it when its inertia overshoots a fast step");
   }
   tr->event = stalled ? HFDEA_TR_EVENT_STALL : HFDEA_TR_EVENT_NONE;
   if (stalled)

@@ -20,7 +20,11 @@
  * The axisymmetric model runs one intermediate rate and must agree with the
  * long-fiber model there; an inertial wall (density 1000 kg/m³) at the same
  * rate must be caught as the same instability, its collapse delayed by its
- * axial inertia by little. */
+ * axial inertia by little.  With resistive electrodes (axisymmetric, the
+ * same rate): a core line fast against the ramp (the paper's liquid, ~1 µs)
+ * pulls in where ideal electrodes do; a slow one (~50 s, the ramp's time)
+ * is caught as the same instability, at a source voltage no lower, with
+ * the far end behind the source. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,6 +37,7 @@
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
 #include "hfdea/study.h"
+#include "output/output.h"
 #include "workdir.h"
 
 #define INNER_RADIUS 1e-3  /* m  A                                     */
@@ -50,6 +55,10 @@
 /* A fold's thickness strain, and the fast ramp's at its event (measured
  * 2e-4 apart: the branch relaxes by ~ramp time / τ). */
 #define FOLD_THICKNESS_TOL 2e-3
+#define FAST_LINE "{core_conductivity: 0.5 S/m}"  /* r c L^2 ~ 1 us  */
+#define SLOW_LINE "{core_conductivity: 1e-8 S/m}" /* r c L^2 ~ 50 s  */
+#define LAG_AT 0.9     /* the slow line's far end: at 90 % of the pull-in   */
+#define LAG_BELOW 0.9  /* ... below 90 % of the source (measured 46 %)      */
 
 /* V at inner-electrode charge Q per reference length (C/m), F = 0. */
 static double tube_voltage(const hfdea_longtube_params *p, double Q, hfdea_longtube_state *st) {
@@ -90,11 +99,12 @@ static double elastic_pullin(double mu, double *thickness_strain) {
   return V;
 }
 
-/* Ramp the tube at `rate` (V/s) with `model` and the wall `density`; return
- * the event's voltage (NaN if the run did not end on the instability) and
- * its thickness strain. */
-static double ramp_pullin(const char *model, double rate, double density, const char *dir,
-                          double *thickness) {
+/* Ramp the tube at `rate` (V/s) with `model`, the wall `density` and
+ * `electrodes` (a YAML flow map, or NULL for ideal ones); return the event's
+ * voltage (NaN if the run did not end on the instability) and its thickness
+ * strain. */
+static double ramp_pullin(const char *model, double rate, double density, const char *electrodes,
+                          const char *dir, double *thickness) {
   char text[2048];
   snprintf(text, sizeof text,
            "hfdea: 1\nname: dynamic-pullin\n"
@@ -105,9 +115,10 @@ static double ramp_pullin(const char *model, double rate, double density, const 
            "load: {hanging_mass: 0 kg}\n"
            "protocol: {type: ramp, start: 0 V, max: 1 kV, rate: %.17g}\n"
            "study: transient\nmodel: %s\nmesh: {radial_elements: 2%s}\n"
-           "output: {plots: false, fields: none}\n",
+           "output: {plots: false, fields: none}\nelectrodes: %s\n",
            INNER_RADIUS, OUTER_RADIUS, MU_EQ, BRANCH_G, BRANCH_TAU, 1e5 * MU_EQ, density, EPS_R,
-           rate, model, strcmp(model, "axisymmetric") ? "" : ", axial_elements: 2");
+           rate, model, strcmp(model, "axisymmetric") ? "" : ", axial_elements: 2",
+           electrodes ? electrodes : "{}");
   hfdea_scenario *s = NULL;
   hfdea_diagnostics *diag = hfdea_diagnostics_create();
   CHECK(hfdea_scenario_load_string(text, strlen(text), "ramp.yaml", NULL, 0, &s, diag) ==
@@ -123,7 +134,8 @@ static double ramp_pullin(const char *model, double rate, double density, const 
          model, rate, rc);
   const char *msg = hfdea_error_message();
   CHECKF(msg && strstr(msg, "rate-dependent pull-in at t = ") &&
-             strstr(msg, "A viscoelastic wall pulls in between"),
+             strstr(msg, electrodes ? "With resistive electrodes the fed end"
+                                    : "A viscoelastic wall pulls in between"),
          "message: %s", msg ? msg : "(none)");
   hfdea_error_clear();
   char path[HFDEA_PATH_LEN + 16];
@@ -171,7 +183,7 @@ int main(int argc, char **argv) {
   for (int k = 0; k < N_RATES; k++) {
     char dir[64];
     snprintf(dir, sizeof dir, "long-fiber-%d", k);
-    v[k] = ramp_pullin("long-fiber", rates[k], 0.0, dir, &th);
+    v[k] = ramp_pullin("long-fiber", rates[k], 0.0, NULL, dir, &th);
     if (k == 0) CHECK_CLOSE(th, th_inst, FOLD_THICKNESS_TOL);
   }
   CHECKF(fabs(v[0] - v_inst) <= LIMIT_RTOL * v_inst, "fast ramp %.6f V, instantaneous %.6f V",
@@ -186,11 +198,35 @@ int main(int argc, char **argv) {
   }
 
   /* the axisymmetric model once, at an intermediate rate */
-  const double v_axi = ramp_pullin("axisymmetric", 1e1, 0.0, "axisymmetric", &th);
+  const double v_axi = ramp_pullin("axisymmetric", 1e1, 0.0, NULL, "axisymmetric", &th);
   CHECK_CLOSE(v_axi, v[3], MODELS_RTOL * v[3]);
+  /* resistive electrodes: a fast line is the ideal electrode, a slow one lags */
+  const double v_fast = ramp_pullin("axisymmetric", 1e1, 0.0, FAST_LINE, "fast-line", &th);
+  CHECK_CLOSE(v_fast, v_axi, MODELS_RTOL * v_axi);
+  const double v_slow = ramp_pullin("axisymmetric", 1e1, 0.0, SLOW_LINE, "slow-line", &th);
+  CHECKF(v_slow >= v_axi * (1.0 - MODELS_RTOL), "slow line %.6f V, ideal %.6f V", v_slow, v_axi);
+  hfdea_table h;
+  CHECK(hfdea_table_read("slow-line/history.csv", &h) == HFDEA_OK);
+  const int cs = hfdea_table_column(&h, "voltage_source_V"),
+            cf = hfdea_table_column(&h, "voltage_far_end_V");
+  CHECK(cs >= 0 && cf >= 0 && h.n_rows > 1);
+  const double *lag = NULL;
+  /* behind before the collapse (in the runaway the 2-element line's last
+   * state is no measure of it) */
+  for (int i = 0; cs >= 0 && cf >= 0 && i < h.n_rows; i++) {
+    const double *row = &h.data[(size_t)i * h.n_columns];
+    if (row[cs] > LAG_AT * v_slow) break;
+    lag = row;
+  }
+  CHECK(lag != NULL);
+  if (lag) {
+    printf("slow line: the far end at %.6f V when the source is at %.6f V\n", lag[cf], lag[cs]);
+    CHECK(lag[cf] < LAG_BELOW * lag[cs]);
+  }
+  hfdea_table_free(&h);
 #ifndef HFDEA_TEST_SANITIZE /* 65 000 steps through the collapse: long under the sanitizers */
   /* an inertial wall: the same instability, reached a little later */
-  const double v_inertial = ramp_pullin("long-fiber", 1e1, 1000.0, "inertial", &th);
+  const double v_inertial = ramp_pullin("long-fiber", 1e1, 1000.0, NULL, "inertial", &th);
   CHECK(v_inertial >= v[3] && v_inertial < v[2]);
 #endif
   CHECK_DONE();
