@@ -12,6 +12,7 @@
 #include <stdlib.h>
 
 #include "check.h"
+#include "dae_state.h"
 #include "fixtures.h"
 #include "hfdea/status.h"
 #include "model/model_impl.h"
@@ -67,14 +68,8 @@ int main(int argc, char **argv) {
           }
           const hfdea_index N = hfdea_transient_size(tr);
           double *y = malloc(sizeof(double) * (size_t)N), *yp = malloc(sizeof(double) * (size_t)N);
-          const double *y0 = hfdea_transient_static_state(tr);
-          srand(777u + (unsigned)(model * 16 + visco * 4 + rc_circuit * 2 + sealed));
-          for (hfdea_index i = 0; i < N; i++) {
-            y[i] = y0[i] + 0.02 * ((double)rand() / RAND_MAX - 0.5);
-            yp[i] = 0.5 * ((double)rand() / RAND_MAX - 0.5);
-          }
-          y[m->w_index] = -0.2;
-          y[m->ve_index] = 0.05;
+          dae_perturbed_state(tr, m, 777u + (unsigned)(model * 16 + visco * 4 + rc_circuit * 2 +
+                                                      sealed), y, yp);
           double err = 1.0;
           CHECK(hfdea_transient_check_jacobian(tr, 0.001, 350.0, y, yp, &err) == HFDEA_OK);
           printf("%-12s visco %d  RC %d  sealed %d: N = %lld, relative error %.2e\n", m->ops->name,

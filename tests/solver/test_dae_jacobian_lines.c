@@ -17,6 +17,7 @@
 #include <stdlib.h>
 
 #include "check.h"
+#include "dae_state.h"
 #include "fixtures.h"
 #include "hfdea/status.h"
 #include "model/model_impl.h"
@@ -83,15 +84,9 @@ static void one_case(int resist, hfdea_feed_end feed, int partial, int visco, in
   }
   const hfdea_index N = hfdea_transient_size(tr);
   double *y = malloc(sizeof(double) * (size_t)N), *yp = malloc(sizeof(double) * (size_t)N);
-  const double *y0 = hfdea_transient_static_state(tr);
-  srand(4242u + (unsigned)(resist * 64 + (int)feed * 16 + partial * 8 + visco * 2 + rc_circuit));
   /* the same state for both speeds: the lines' entries scale with k */
-  for (hfdea_index i = 0; i < N; i++) {
-    y[i] = y0[i] + 0.02 * ((double)rand() / RAND_MAX - 0.5);
-    yp[i] = 0.5 * ((double)rand() / RAND_MAX - 0.5);
-  }
-  y[m->w_index] = -0.2;
-  y[m->ve_index] = 0.05;
+  dae_perturbed_state(tr, m, 4242u + (unsigned)(resist * 64 + (int)feed * 16 + partial * 8 +
+                                                visco * 2 + rc_circuit), y, yp);
   double err = 1.0;
   CHECK(hfdea_transient_check_jacobian(tr, 0.001, 350.0, y, yp, &err) == HFDEA_OK);
   printf("%s resist %d feed %d partial %d visco %d RC %d: N = %lld, relative error %.2e\n",
