@@ -197,7 +197,7 @@ static int snapshot(transient_run *r, double t) {
  * [t0, t1]. */
 static int settle_sample(transient_run *r, double t0, double t1) {
   if (r->t < hfdea_settle_window(t0, t1) - OUTPUT_TIME_TOL * (t1 - t0)) return HFDEA_OK;
-  double q;
+  double q = 0.0; /* set by quantity_now (gcc -O3 cannot see it through HFDEA_CALL) */
   HFDEA_CALL(quantity_now(r, &q));
   hfdea_settle_add(&r->settle, t0, t1, r->t, q);
   return HFDEA_OK;
@@ -316,7 +316,7 @@ static int integrate(transient_run *r) {
     if (r->t >= B->t) {
       HFDEA_CALL(at_breakpoint(r, B, dwells, r->b == nbp - 1, t_end));
       r->b++;
-      double q;
+      double q = 0.0;
       HFDEA_CALL(quantity_now(r, &q));
       hfdea_settle_begin(&r->settle, q); /* the next dwell starts here */
     }
