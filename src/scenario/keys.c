@@ -332,8 +332,9 @@ static const key_info keys_[] = {
 
     {SPECIAL("electrodes.outer_coverage", KEY_COVERAGE), .flags = KEYF_OFF,
      .use = {KEY_M_AXI, KEY_S_ALL}, .example = "[0.1, 0.9]",
-     .doc = "the part of the length the outer electrode covers, as fractions of L0 from the "
-            "top (each may be written in %)",
+     .doc = "the part of the length the outer electrode covers, as fractions of L0 measured "
+            "from the bottom end (Z = 0, where the weight hangs; the clamp is at Z = L0; each "
+            "may be written in %)",
      .default_text = "[0, 1]", .rule_text = "0 <= c0 < c1 <= 1"},
     {NUM("electrodes.series_resistance", electrodes.series_resistance,
          HFDEA_DIM_RESISTANCE), .hi = MAX_RESISTANCE, .flags = KEYF_OFF,

@@ -269,11 +269,14 @@ int main(int argc, char **argv) {
     CHECK(fclose(f) == 0);
   }
 
-  /* a partial outer electrode: charge only on the covered outer nodes */
-  {
+  /* a partial outer electrode: charge only on the covered outer nodes; the
+   * fractions count from the bottom end Z = 0 (the one-sided [0, 0.5] is
+   * charged at the bottom, bare at the clamp) */
+  const double coverages[][2] = {{0.25, 0.75}, {0.0, 0.5}};
+  for (size_t c = 0; c < sizeof coverages / sizeof coverages[0]; c++) {
     hfdea_scenario part = s;
-    part.electrodes.outer_coverage[0] = 0.25;
-    part.electrodes.outer_coverage[1] = 0.75;
+    part.electrodes.outer_coverage[0] = coverages[c][0];
+    part.electrodes.outer_coverage[1] = coverages[c][1];
     hfdea_equilibrium *ep = NULL;
     hfdea_reference rp;
     CHECK(hfdea_equilibrium_create(&part, &ep) == HFDEA_OK);
@@ -289,7 +292,7 @@ int main(int argc, char **argv) {
       nodal_gradients g;
       average_at(mp, hfdea_equilibrium_state(ep), node, &g);
       const double zf = (double)j / (nodes_z - 1); /* uniform mesh: Z / L0 */
-      if (zf >= 0.25 - 1e-9 && zf <= 0.75 + 1e-9) {
+      if (zf >= coverages[c][0] - 1e-9 && zf <= coverages[c][1] + 1e-9) {
         CHECK(g.electrode == 2 && g.sigma < 0.0);
         covered++;
       } else {
@@ -297,8 +300,8 @@ int main(int argc, char **argv) {
         bare++;
       }
     }
-    printf("partial outer electrode [0.25, 0.75]: %d covered outer nodes charged, %d bare "
-           "ones at 0\n", covered, bare);
+    printf("partial outer electrode [%g, %g] (from Z = 0): %d covered outer nodes charged, "
+           "%d bare ones at 0\n", coverages[c][0], coverages[c][1], covered, bare);
     CHECK(covered == 5 && bare == 4);
     hfdea_equilibrium_free(&ep);
   }
