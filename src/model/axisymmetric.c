@@ -633,7 +633,8 @@ static int axi_dynamics(hfdea_model *m, hfdea_dynamics *d) {
                         .internal_row = am->int_row, .internal_col = am->int_col,
                         .charged_internal = am->debye.n > 0,
                         .static_constraint = am->lines ? am->constraint : NULL,
-                        .resistive_electrodes = am->lines};
+                        .resistive_electrodes = am->lines,
+                        .maxwell_branches = am->n_branches > 0};
   return HFDEA_OK;
 }
 

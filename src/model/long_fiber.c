@@ -563,7 +563,8 @@ static int lf_dynamics(hfdea_model *m, hfdea_dynamics *d) {
                         .mass_val = lm->mass_val, .w_damping = lm->damping,
                         .n_internal = lm->n_int, .n_internal_pairs = lm->n_int_pairs,
                         .internal_row = lm->int_row, .internal_col = lm->int_col,
-                        .charged_internal = lm->debye.n > 0};
+                        .charged_internal = lm->debye.n > 0,
+                        .maxwell_branches = lm->n_branches > 0};
   return HFDEA_OK;
 }
 

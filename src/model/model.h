@@ -71,6 +71,8 @@ typedef struct hfdea_dynamics {
                                            replaces by a constraint (the nodes of a
                                            resistive electrode: equipotential)     */
   int resistive_electrodes;             /* 1: the far-end potential differs       */
+  int maxwell_branches;                 /* 1: Maxwell branches among them (a
+                                           viscoelastic wall; messages say so)     */
 } hfdea_dynamics;
 
 typedef struct hfdea_model_ops {

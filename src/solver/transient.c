@@ -315,9 +315,13 @@ static int stop_error(hfdea_transient *tr, int code, int flag, int stalled, cons
                 tr->dyn.resistive_electrodes
                     ? "With resistive electrodes the fed end takes the source's voltage "
                       "first and the far end lags (history.csv: voltage_far_end_V)"
-                : tr->na ? "A viscoelastic wall pulls in between the relaxed material's static "
-                           "pull-in and the instantaneous modulus's, by the rate"
-                         : "An elastic wall pulls in at its static pull-in (a static study), or "
+                : tr->dyn.maxwell_branches
+                    ? "A viscoelastic wall pulls in between the relaxed material's static "
+                      "pull-in and the instantaneous modulus's, by the rate"
+                : tr->dyn.charged_internal
+                    ? "With dielectric relaxation the wall pulls in between its static pull-in "
+                      "at the relaxed permittivity and that at the instantaneous one, by the rate"
+                    : "An elastic wall pulls in at its static pull-in (a static study), or "
                            "below it when its inertia overshoots a fast step");
   }
   tr->event = stalled ? HFDEA_TR_EVENT_STALL : HFDEA_TR_EVENT_NONE;

@@ -24,7 +24,11 @@
  * same rate): a core line fast against the ramp (the paper's liquid, ~1 µs)
  * pulls in where ideal electrodes do; a slow one (~50 s, the ramp's time)
  * is caught as the same instability, at a source voltage no lower, with
- * the far end behind the source. */
+ * the far end behind the source.  With one Debye term (eps_s = 2 eps_inf,
+ * τ = 1 s) instead of the branch, the fast ramp pulls in at the elastic fold
+ * with eps_inf (measured 1e-6 from it), the slow one at eps_s's, sqrt 2
+ * lower (0.23 %: not quite relaxed at 0.01 V/s), each within 1 % and named
+ * as dielectric relaxation in the message. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -56,6 +60,12 @@
  * 2e-4 apart: the branch relaxes by ~ramp time / τ). */
 #define FOLD_THICKNESS_TOL 2e-3
 #define FAST_LINE "{core_conductivity: 0.5 S/m}"  /* r c L^2 ~ 1 us  */
+/* The wall's relaxation: the Maxwell branch, or instead one Debye term that
+ * doubles the permittivity when relaxed (eps_s = 2 eps_inf: the fold's
+ * voltage, as 1/sqrt(eps), drops by sqrt 2) with the same time. */
+#define BRANCH_YAML "  viscoelastic: [{shear_modulus: %.17g, relaxation_time: %.17g}]\n"
+#define DEBYE_DELTA EPS_R
+#define DEBYE_YAML "  dielectric_relaxation: [{delta_permittivity: %.17g, relaxation_time: %.17g}]\n"
 #define SLOW_LINE "{core_conductivity: 1e-8 S/m}" /* r c L^2 ~ 50 s  */
 #define LAG_AT 0.9     /* the slow line's far end: at 90 % of the pull-in   */
 #define LAG_BELOW 0.9  /* ... below 90 % of the source (measured 46 %)      */
@@ -99,24 +109,26 @@ static double elastic_pullin(double mu, double *thickness_strain) {
   return V;
 }
 
-/* Ramp the tube at `rate` (V/s) with `model`, the wall `density` and
- * `electrodes` (a YAML flow map, or NULL for ideal ones); return the event's
- * voltage (NaN if the run did not end on the instability) and its thickness
- * strain. */
+/* Ramp the tube at `rate` (V/s) with `model`, the wall `density`,
+ * `electrodes` (a YAML flow map, or NULL for ideal ones) and the Maxwell
+ * branch (debye 0) or the Debye term (1); return the event's voltage (NaN
+ * if the run did not end on the instability) and its thickness strain. */
 static double ramp_pullin(const char *model, double rate, double density, const char *electrodes,
-                          const char *dir, double *thickness) {
-  char text[2048];
+                          int debye, const char *dir, double *thickness) {
+  char relaxation[256], text[2048];
+  if (debye) snprintf(relaxation, sizeof relaxation, DEBYE_YAML, DEBYE_DELTA, BRANCH_TAU);
+  else snprintf(relaxation, sizeof relaxation, BRANCH_YAML, BRANCH_G, BRANCH_TAU);
   snprintf(text, sizeof text,
            "hfdea: 1\nname: dynamic-pullin\n"
            "geometry: {inner_radius: %.17g, outer_radius: %.17g, length: 10 mm}\n"
            "material:\n  hyperelastic: {model: neo-hookean, mu: %.17g}\n"
-           "  viscoelastic: [{shear_modulus: %.17g, relaxation_time: %.17g}]\n"
+           "%s"
            "  bulk_modulus: %.17g\n  density: %.17g\n  relative_permittivity: %.17g\n"
            "load: {hanging_mass: 0 kg}\n"
            "protocol: {type: ramp, start: 0 V, max: 1 kV, rate: %.17g}\n"
            "study: transient\nmodel: %s\nmesh: {radial_elements: 2%s}\n"
            "output: {plots: false, fields: none}\nelectrodes: %s\n",
-           INNER_RADIUS, OUTER_RADIUS, MU_EQ, BRANCH_G, BRANCH_TAU, 1e5 * MU_EQ, density, EPS_R,
+           INNER_RADIUS, OUTER_RADIUS, MU_EQ, relaxation, 1e5 * MU_EQ, density, EPS_R,
            rate, model, strcmp(model, "axisymmetric") ? "" : ", axial_elements: 2",
            electrodes ? electrodes : "{}");
   hfdea_scenario *s = NULL;
@@ -135,6 +147,7 @@ static double ramp_pullin(const char *model, double rate, double density, const 
   const char *msg = hfdea_error_message();
   CHECKF(msg && strstr(msg, "rate-dependent pull-in at t = ") &&
              strstr(msg, electrodes ? "With resistive electrodes the fed end"
+                         : debye    ? "With dielectric relaxation the wall pulls in between"
                                     : "A viscoelastic wall pulls in between"),
          "message: %s", msg ? msg : "(none)");
   hfdea_error_clear();
@@ -183,7 +196,7 @@ int main(int argc, char **argv) {
   for (int k = 0; k < N_RATES; k++) {
     char dir[64];
     snprintf(dir, sizeof dir, "long-fiber-%d", k);
-    v[k] = ramp_pullin("long-fiber", rates[k], 0.0, NULL, dir, &th);
+    v[k] = ramp_pullin("long-fiber", rates[k], 0.0, NULL, 0, dir, &th);
     if (k == 0) CHECK_CLOSE(th, th_inst, FOLD_THICKNESS_TOL);
   }
   CHECKF(fabs(v[0] - v_inst) <= LIMIT_RTOL * v_inst, "fast ramp %.6f V, instantaneous %.6f V",
@@ -197,13 +210,24 @@ int main(int argc, char **argv) {
                       v[k], v[k - 1], rates[k - 1]);
   }
 
+  /* dielectric relaxation instead of the branch: a fast ramp pulls in at the
+   * elastic fold with the instantaneous permittivity, a slow one at the
+   * relaxed permittivity's (the fold's voltage goes as 1/sqrt(eps)) */
+  const double v_debye_fast = ramp_pullin("long-fiber", FAST_RATE, 0.0, NULL, 1, "debye-fast", &th);
+  const double v_debye_slow = ramp_pullin("long-fiber", SLOW_RATE, 0.0, NULL, 1, "debye-slow", &th);
+  const double v_debye_relaxed = v_eq * sqrt(EPS_R / (EPS_R + DEBYE_DELTA));
+  CHECKF(fabs(v_debye_fast - v_eq) <= LIMIT_RTOL * v_eq, "Debye, fast ramp %.6f V, eps_inf's "
+         "fold %.6f V", v_debye_fast, v_eq);
+  CHECKF(fabs(v_debye_slow - v_debye_relaxed) <= LIMIT_RTOL * v_debye_relaxed,
+         "Debye, slow ramp %.6f V, eps_s's fold %.6f V", v_debye_slow, v_debye_relaxed);
+
   /* the axisymmetric model once, at an intermediate rate */
-  const double v_axi = ramp_pullin("axisymmetric", 1e1, 0.0, NULL, "axisymmetric", &th);
+  const double v_axi = ramp_pullin("axisymmetric", 1e1, 0.0, NULL, 0, "axisymmetric", &th);
   CHECK_CLOSE(v_axi, v[3], MODELS_RTOL * v[3]);
   /* resistive electrodes: a fast line is the ideal electrode, a slow one lags */
-  const double v_fast = ramp_pullin("axisymmetric", 1e1, 0.0, FAST_LINE, "fast-line", &th);
+  const double v_fast = ramp_pullin("axisymmetric", 1e1, 0.0, FAST_LINE, 0, "fast-line", &th);
   CHECK_CLOSE(v_fast, v_axi, MODELS_RTOL * v_axi);
-  const double v_slow = ramp_pullin("axisymmetric", 1e1, 0.0, SLOW_LINE, "slow-line", &th);
+  const double v_slow = ramp_pullin("axisymmetric", 1e1, 0.0, SLOW_LINE, 0, "slow-line", &th);
   CHECKF(v_slow >= v_axi * (1.0 - MODELS_RTOL), "slow line %.6f V, ideal %.6f V", v_slow, v_axi);
   hfdea_table h;
   CHECK(hfdea_table_read("slow-line/history.csv", &h) == HFDEA_OK);
@@ -226,7 +250,7 @@ int main(int argc, char **argv) {
   hfdea_table_free(&h);
 #ifndef HFDEA_TEST_SANITIZE /* 65 000 steps through the collapse: long under the sanitizers */
   /* an inertial wall: the same instability, reached a little later */
-  const double v_inertial = ramp_pullin("long-fiber", 1e1, 1000.0, NULL, "inertial", &th);
+  const double v_inertial = ramp_pullin("long-fiber", 1e1, 1000.0, NULL, 0, "inertial", &th);
   CHECK(v_inertial >= v[3] && v_inertial < v[2]);
 #endif
   CHECK_DONE();
