@@ -43,6 +43,12 @@ enum {
   HFDEA_QUANTITY_LEN = 48       /* a design quantity's name, with NUL                  */
 };
 
+/* The largest stretch ratio of the loaded fiber at 0 V (load.prestretch's
+ * upper bound, and the limit of what load.hanging_mass may produce): no
+ * elastomer holds more, so a larger one is a slip of units (a mass in grams
+ * written bare is read as kilograms). */
+#define HFDEA_MAX_PRESTRETCH 10.0
+
 typedef enum { HFDEA_HYPER_NEO_HOOKEAN, HFDEA_HYPER_MOONEY_RIVLIN, HFDEA_HYPER_YEOH,
                HFDEA_HYPER_GENT, HFDEA_HYPER_ARRUDA_BOYCE,
                HFDEA_HYPER_OGDEN } hfdea_hyper_model;

@@ -87,6 +87,13 @@ int hfdea_loaded_reference(hfdea_equilibrium *eq, const hfdea_scenario *s,
   }
   if (rc != HFDEA_OK) HFDEA_ERROR(rc, "no equilibrium under the hanging mass %g kg at 0 V: %s",
                                   ref->hanging_mass, why);
+  const double stretch = obs.length / s->geometry.length;
+  if (!s->load.prestretch_given && stretch > HFDEA_MAX_PRESTRETCH)
+    HFDEA_ERROR(HFDEA_ERR_PHYSICS,
+                "load.hanging_mass %g kg stretches the fiber %.4g-fold at 0 V, beyond the %g-fold "
+                "that load.prestretch allows and any elastomer holds. A bare number is read in kg "
+                "(%g means %g kg); for grams write '%g g'", ref->hanging_mass, stretch,
+                HFDEA_MAX_PRESTRETCH, ref->hanging_mass, ref->hanging_mass, ref->hanging_mass);
   ref->obs = obs;
   ref->control = p.to;
   if (s->load.fixed_length) {

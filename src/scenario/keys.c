@@ -59,7 +59,6 @@ static const char *const spacing_names_[] = {"log", "linear", NULL};
 #define MAX_CONDUCTIVITY 1e3    /* S/m                                      */
 #define MAX_CORE_CONDUCTIVITY 1e8 /* S/m: beyond any metal                  */
 #define MAX_MASS 100.0          /* kg                                       */
-#define MAX_PRESTRETCH 10.0     /* 1                                        */
 #define MAX_GRAVITY 1000.0      /* m/s^2                                    */
 #define MAX_DAMPING 1e6         /* N s/m                                    */
 #define MAX_VOLTAGE 1e6         /* V: "voltage < 1 MV"                      */
@@ -366,8 +365,9 @@ static const key_info keys_[] = {
     {NUM("load.hanging_mass", load.hanging_mass, HFDEA_DIM_MASS), .hi = MAX_MASS,
      .flags = CUSTOM, .when = WHEN_MASS, .use = ALL, .example = "1 g",
      .doc = "the weight hung from the bottom cap", .default_text = "(this or prestretch)",
-     .rule_text = "0 <= m <= 100 kg; give hanging_mass or prestretch"},
-    {NUM("load.prestretch", load.prestretch, PLAIN), .lo = 1, .hi = MAX_PRESTRETCH,
+     .rule_text = "0 <= m <= 100 kg, and the stretch it gives at 0 V at most 10 (checked by the "
+                  "run: exit 3); give hanging_mass or prestretch"},
+    {NUM("load.prestretch", load.prestretch, PLAIN), .lo = 1, .hi = HFDEA_MAX_PRESTRETCH,
      .flags = LO_OPEN | CUSTOM, .when = WHEN_PRESTRETCH, .use = ALL, .example = "1.2",
      .doc = "instead of the mass: the axial stretch lambda of the loaded 0 V state (hfdea "
             "solves for the mass); a stretch ratio, so 20 % prestretch is 1.2",

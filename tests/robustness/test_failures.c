@@ -10,6 +10,7 @@
  *     tests/study/test_dynamic_pullin.c)
  *   IDA: tolerances impossible     exit 3  "the tolerances cannot be met"
  *   KINSOL: no initial equilibrium exit 3  "no equilibrium under the hanging mass"
+ *   a bare mass in grams (as kg)   exit 3  "stretches the fiber 414-fold"
  *   out of memory (address limit)  exit 4  "out of memory"
  * The messages are printed by the test for the record. */
 #include <stdlib.h>
@@ -141,6 +142,19 @@ int main(int argc, char **argv) {
   CHECK(strstr(o.first_line, "KINSOL flag") != NULL);
   CHECK(strstr(o.first_line, "Try a smaller load.hanging_mass") != NULL);
   CHECK(summary_says(&o, 3, "\"solver_failure\""));
+  free(o.err);
+
+  /* a mass in grams written bare (0.6 read as 0.6 kg): the long tube finds
+   * its equilibrium at a 414-fold stretch, which no elastomer holds -- a slip
+   * of units, refused with what to write instead */
+  const char *bare_mass[] = {"model=analytic", "study=static", "load.hanging_mass=0.6", "mesh",
+                             "material.bulk_modulus", "load.mass_damping", "protocol.dwell",
+                             "protocol.rise_time", "output.history_interval"};
+  run("bare-mass", "robust-long.yaml", bare_mass, 9, 0, &o);
+  CHECK(o.code == 3);
+  CHECK(strstr(o.first_line, "stretches the fiber 414-fold at 0 V") != NULL);
+  CHECK(strstr(o.first_line, "for grams write '0.6 g'") != NULL);
+  CHECK(summary_says(&o, 3, NULL));
   free(o.err);
 
 #ifndef HFDEA_TEST_SANITIZE /* AddressSanitizer needs far more address space */
