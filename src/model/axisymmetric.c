@@ -314,6 +314,22 @@ static int row_slots(const hfdea_csc_pattern *P, hfdea_index row, hfdea_index **
   return HFDEA_OK;
 }
 
+/* The node row where the radial strains and charge densities are read: the
+ * one nearest the middle of the outer electrode (mid-length for a full or
+ * centred one).  Mid-length itself would be bare wall, or an electrode's
+ * singular edge, when the electrode covers only one side. */
+static int observation_row(const hfdea_mesh *mesh, const hfdea_electrodes *el) {
+  const double target = 0.5 * (el->outer_coverage[0] + el->outer_coverage[1]) *
+                        mesh->Z[hfdea_mesh_node(mesh, mesh->nodes_r - 1, mesh->nodes_z - 1)];
+  int best = 0;
+  for (int j = 1; j < mesh->nodes_z; j++) {
+    const double Z = mesh->Z[hfdea_mesh_node(mesh, mesh->nodes_r - 1, j)];
+    const double Zb = mesh->Z[hfdea_mesh_node(mesh, mesh->nodes_r - 1, best)];
+    if (fabs(Z - target) < fabs(Zb - target) - 1e-12 * fabs(target)) best = j;
+  }
+  return best;
+}
+
 /* Number the dofs node by node: w and V_e tied, fixed dofs marked, the
  * electrode coverage of the outer surface from the scenario. */
 static int axi_number_dofs(axi_model *am, const hfdea_scenario *s) {
@@ -498,7 +514,7 @@ int hfdea_model_axisymmetric_create(const hfdea_scenario *s, hfdea_model **out) 
   if (rc == HFDEA_OK)
     rc = hfdea_mesh_create(am->A, am->B, am->L0, s->mesh.radial_elements,
                            s->mesh.axial_elements, s->mesh.axial_grading, &am->mesh);
-  am->mid_row = s->mesh.axial_elements; /* node row at Z = L0/2 (symmetric grading) */
+  if (rc == HFDEA_OK) am->mid_row = observation_row(am->mesh, &s->electrodes);
   if (rc == HFDEA_OK) rc = axi_build(am, s);
   if (rc == HFDEA_OK) rc = hfdea_axi_observe_setup(am);
   if (rc != HFDEA_OK) {

@@ -31,15 +31,16 @@ typedef struct hfdea_control {
                           their charges internal variables that the lines carry       */
 } hfdea_control;
 
-/* Quantities of one state, SI. */
+/* Quantities of one state, SI.  "Mid-electrode": the node row nearest the
+ * middle of the outer electrode (mid-length for a full or centred one). */
 typedef struct hfdea_observables {
   double voltage;               /* V   electrode voltage                          */
   double length;                /* m   distance between the end caps               */
-  double inner_radius;          /* m   at mid-length                               */
-  double outer_radius;          /* m   at mid-length                               */
+  double inner_radius;          /* m   mid-electrode                                */
+  double outer_radius;          /* m   mid-electrode                                */
   double charge;                /* C   on the inner electrode                      */
-  double inner_charge_density;  /* C/m^2 current, at mid-length                    */
-  double outer_charge_density;  /* C/m^2 current, at mid-length (magnitude)        */
+  double inner_charge_density;  /* C/m^2 current, mid-electrode                    */
+  double outer_charge_density;  /* C/m^2 current, mid-electrode (magnitude)        */
   double max_field;             /* V/m max true field                              */
   double clamp_force;           /* N   force the top clamp carries                 */
   double hold_force;            /* N   force holding the bottom cap (length control) */

@@ -24,6 +24,11 @@
 #include "workdir.h"
 
 enum { NR = 4, NZ = 4, N_SNAPSHOTS = 2 };
+/* A partial electrode's middle against the full electrode, on this coarse
+ * 4 x 4 mesh of a 20 mm fiber (5 mm elements): measured 12.5, 7.9 and 12.5 %
+ * for the three coverages below; read at mid-length instead, [0.6, 1] gives
+ * the bare wall's ~0. */
+#define MID_ELECTRODE_RTOL 0.2
 static const double LENGTH = 2e-3;      /* m */
 static const double VOLTAGE = 1000.0;   /* V */
 static const double PHI_TOL = 1e-9;     /* V, electrode values are prescribed */
@@ -272,7 +277,8 @@ int main(int argc, char **argv) {
   /* a partial outer electrode: charge only on the covered outer nodes; the
    * fractions count from the bottom end Z = 0 (the one-sided [0, 0.5] is
    * charged at the bottom, bare at the clamp) */
-  const double coverages[][2] = {{0.25, 0.75}, {0.0, 0.5}};
+  const double coverages[][2] = {{0.25, 0.75}, {0.0, 0.5}, {0.6, 1.0}};
+  const int covered_rows[] = {5, 5, 4}; /* outer nodes at Z / L0 = k / 8 inside */
   for (size_t c = 0; c < sizeof coverages / sizeof coverages[0]; c++) {
     hfdea_scenario part = s;
     part.electrodes.outer_coverage[0] = coverages[c][0];
@@ -302,7 +308,14 @@ int main(int argc, char **argv) {
     }
     printf("partial outer electrode [%g, %g] (from Z = 0): %d covered outer nodes charged, "
            "%d bare ones at 0\n", coverages[c][0], coverages[c][1], covered, bare);
-    CHECK(covered == 5 && bare == 4);
+    CHECK(covered == covered_rows[c] && bare == nodes_z - covered_rows[c]);
+    /* the radial strain is read in the middle of the electrode (not at
+     * mid-length: bare wall or the singular edge for a one-sided one), where
+     * the wall is the full electrode's under the same force */
+    const double e_part = op.inner_radius / rp.obs.inner_radius - 1.0;
+    const double e_full = o.inner_radius / ref.obs.inner_radius - 1.0;
+    printf("  inner radial strain %.6g (full electrode %.6g)\n", e_part, e_full);
+    CHECK(fabs(e_part - e_full) <= MID_ELECTRODE_RTOL * fabs(e_full));
     hfdea_equilibrium_free(&ep);
   }
 
