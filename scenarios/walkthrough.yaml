@@ -28,7 +28,7 @@ material:
 core: {type: open}            # the bore is open to the air: traction-free
 ends: {top: clamped, bottom: clamped}   # glued: no radial motion at either end
 electrodes:
-  outer_coverage: [10 %, 90 %]          # from the top: 1 mm bare at each end
+  outer_coverage: [10 %, 90 %]          # from the bottom (Z = 0): 1 mm bare at each end
 load:
   hanging_mass: 0.05 g
   # A linear drag on the weight (air, rig): its 12 Hz bounce overshoots a
