@@ -89,7 +89,7 @@ if(HFDEA_HAVE_MPI)
 endif()
 include(cmake/HfdeaFloors.cmake)
 set(HFDEA_FLOORS core inverse mesh material fem analytic model solver output scenario equilibrium
-    study_io study check fit)
+    study_io study check fit api)
 foreach(floor ${HFDEA_FLOORS})
   add_subdirectory(src/${floor})
 endforeach()

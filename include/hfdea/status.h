@@ -35,7 +35,10 @@ typedef enum hfdea_status {
   HFDEA_ERR_SOLVER = -4,    /* a solver failed to converge (exit 3)             */
   HFDEA_ERR_PHYSICS = -5,   /* a physical event ended the run (exit 3)          */
   HFDEA_ERR_INTERNAL = -6,  /* a bug: an invariant did not hold (exit 4)        */
-  HFDEA_ERR_UNSUPPORTED = -7 /* a valid request this build cannot do (exit 2)    */
+  HFDEA_ERR_UNSUPPORTED = -7, /* a valid request this build cannot do (exit 2)   */
+  HFDEA_ERR_CANCELLED = -8  /* the caller stopped the run (hfdea_run's cancel flag
+                               or progress callback; exit 3): the results so far
+                               are kept and valid                                */
 } hfdea_status;
 
 /* Exit codes of the hfdea command: the contract scripts rely on. */
@@ -62,8 +65,8 @@ const char *hfdea_status_name(int code);
 int hfdea_status_exit_code(int code);
 
 /* Record one frame of an error.  `code` is returned unchanged so the macros
- * below can `return` it.  Not thread-safe: one trace per process, which is
- * what a command-line simulation needs. */
+ * below can `return` it.  The trace is thread-local: each thread has its
+ * own (a run reports on the thread that made it). */
 int hfdea_error_push(int code, const char *file, int line, const char *func,
                      const char *fmt, ...)
 #if defined(__GNUC__)
@@ -84,7 +87,8 @@ void hfdea_error_print(FILE *out);
  * Nothing is printed when no error is recorded. */
 void hfdea_error_report(FILE *out, int debug);
 
-/* Message of the innermost (first recorded) frame, or "" (static storage). */
+/* Message of the innermost (first recorded) frame, or "" (storage of the
+ * calling thread's trace, valid until its next error call). */
 const char *hfdea_error_message(void);
 
 /* Forget the recorded trace (after an error was handled). */

@@ -7,10 +7,22 @@
 
 #include "hfdea/scenario.h"
 
+#include <signal.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 HFDEA_PUBLIC_BEGIN
+
+/* Told how far a run is, at most every 0.2 s of wall time while it runs
+ * (and at the end of each level, frequency or sweep point):
+ *   ctx       in  the caller's pointer (hfdea_run_options.progress_ctx)
+ *   fraction  in  0..1 of the current task (a sweep point's own study, a method
+ *                 of a frequency response)
+ *   what      in  what is being done, e.g. "t = 3.2 / 45 s  steps 1200"
+ *                 (valid during the call)
+ * Returns 0 to go on, nonzero to stop the run (as the cancel flag does). */
+typedef int (*hfdea_progress_fn)(void *ctx, double fraction, const char *what);
 
 typedef struct hfdea_run_options {
   const char *output_directory; /* overrides scenario output.directory when non-NULL */
@@ -30,6 +42,15 @@ typedef struct hfdea_run_options {
                                    processor online for a sweep, one for the
                                    others); not used under MPI (a sweep: one process
                                    per rank; the others: serial)                      */
+  hfdea_progress_fn progress_fn; /* NULL, or told the progress (above)                */
+  void *progress_ctx;           /* passed to progress_fn                              */
+  const volatile sig_atomic_t *cancel; /* NULL, or a flag the caller owns: once it is
+                                   nonzero (set from a signal handler or another
+                                   thread) the run stops at its next check -- between
+                                   output times of a transient (a few IDA steps),
+                                   between static levels, frequencies and sweep
+                                   points -- and returns HFDEA_ERR_CANCELLED with the
+                                   results so far, as after a physical event          */
 } hfdea_run_options;
 
 /* Every check `hfdea run` makes before it computes, beyond the scenario's

@@ -36,6 +36,7 @@ const char *hfdea_status_name(int code) {
     case HFDEA_ERR_PHYSICS: return "physical event";
     case HFDEA_ERR_INTERNAL: return "internal error";
     case HFDEA_ERR_UNSUPPORTED: return "unsupported";
+    case HFDEA_ERR_CANCELLED: return "cancelled";
     default: return code > 0 ? "recoverable" : "unknown error";
   }
 }
@@ -47,7 +48,8 @@ int hfdea_status_exit_code(int code) {
     case HFDEA_ERR_IO:
     case HFDEA_ERR_UNSUPPORTED: return HFDEA_EXIT_BAD_INPUT;
     case HFDEA_ERR_SOLVER:
-    case HFDEA_ERR_PHYSICS: return HFDEA_EXIT_STOPPED;
+    case HFDEA_ERR_PHYSICS:
+    case HFDEA_ERR_CANCELLED: return HFDEA_EXIT_STOPPED;
     default: return HFDEA_EXIT_INTERNAL;
   }
 }

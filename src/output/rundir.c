@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "hfdea/status.h"
+#include "output/out_table.h"
 #include "output/output.h"
 #include "output/schema.h"
 
@@ -47,11 +48,15 @@ typedef struct manifest {
 } manifest;
 
 struct hfdea_rundir {
-  char dir[RUNDIR_PATH];
+  char dir[RUNDIR_PATH];       /* "" for a run without files                  */
   hfdea_rundir_mode mode;
   int writer;
+  int files;   /* 1: the run has a directory on disk; 0: it keeps its results only */
   int written; /* the manifest on disk is this run's (RESUME: after the first write) */
   manifest m;
+  hfdea_out_store *store;      /* the results kept in memory, or NULL           */
+  hfdea_rundir *parent;        /* a sub-run's parent: gets the store at the end */
+  char rel[RUNDIR_REL];        /* ... under this name                           */
 };
 
 /* ---- small pieces ------------------------------------------------------- */
@@ -138,6 +143,7 @@ static int write_manifest_text(FILE *f, void *ctx) {
 }
 
 static int save(hfdea_rundir *rd) {
+  if (!rd->files) return HFDEA_OK; /* nothing on disk to list */
   char path[RUNDIR_PATH];
   HFDEA_CALL(join(path, sizeof path, rd->dir, HFDEA_FILE_MANIFEST, ""));
   HFDEA_CALL(hfdea_output_write_atomic(path, write_manifest_text, &rd->m));
@@ -381,6 +387,7 @@ int hfdea_rundir_open(const char *path, hfdea_rundir_mode mode, const hfdea_rund
   }
   rd->mode = mode;
   rd->writer = writer;
+  rd->files = 1;
   copy_text(rd->m.version, sizeof rd->m.version, info ? info->version : "");
   copy_text(rd->m.scenario, sizeof rd->m.scenario, info ? info->scenario : "");
   copy_text(rd->m.study, sizeof rd->m.study, info ? info->study : "");
@@ -430,17 +437,51 @@ static int make_folders(hfdea_rundir *rd, const char *rel) {
   return HFDEA_OK;
 }
 
+int hfdea_rundir_open_memory(const hfdea_rundir_info *info, hfdea_rundir **out) {
+  *out = NULL;
+  hfdea_rundir *rd = calloc(1, sizeof *rd);
+  if (rd) rd->store = hfdea_out_store_create();
+  if (!rd || !rd->store) {
+    free(rd);
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "run results");
+  }
+  rd->writer = 1;
+  copy_text(rd->m.version, sizeof rd->m.version, info ? info->version : "");
+  copy_text(rd->m.scenario, sizeof rd->m.scenario, info ? info->scenario : "");
+  copy_text(rd->m.study, sizeof rd->m.study, info ? info->study : "");
+  *out = rd;
+  return HFDEA_OK;
+}
+
+int hfdea_rundir_keep(hfdea_rundir *rd) {
+  if (!rd->store && !(rd->store = hfdea_out_store_create()))
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "run results");
+  return HFDEA_OK;
+}
+
 int hfdea_rundir_open_run(hfdea_rundir *parent, const char *rel, const hfdea_rundir_info *info,
                           hfdea_rundir **out) {
   *out = NULL;
   char path[RUNDIR_PATH];
   if (!valid_rel(rel) || strchr(rel, '/'))
     HFDEA_ERROR(HFDEA_ERR_INTERNAL, "'%s' is not a folder name", rel);
-  HFDEA_CALL(join(path, sizeof path, parent->dir, rel, ""));
-  if (parent->writer) HFDEA_CALL(add_entry(parent, ENTRY_RUN, rel));
-  const hfdea_rundir_mode mode =
-      parent->mode == HFDEA_RUNDIR_FORCE ? HFDEA_RUNDIR_FORCE : HFDEA_RUNDIR_NEW;
-  HFDEA_CALL(hfdea_rundir_open(path, mode, info, 1, out));
+  if (!parent->files) {
+    HFDEA_CALL(hfdea_rundir_open_memory(info, out));
+  } else {
+    HFDEA_CALL(join(path, sizeof path, parent->dir, rel, ""));
+    if (parent->writer) HFDEA_CALL(add_entry(parent, ENTRY_RUN, rel));
+    const hfdea_rundir_mode mode =
+        parent->mode == HFDEA_RUNDIR_FORCE ? HFDEA_RUNDIR_FORCE : HFDEA_RUNDIR_NEW;
+    HFDEA_CALL(hfdea_rundir_open(path, mode, info, 1, out));
+    if (parent->store && hfdea_rundir_keep(*out) != HFDEA_OK) {
+      hfdea_rundir_free(out);
+      HFDEA_ERROR(HFDEA_ERR_MEMORY, "results of %s", rel);
+    }
+  }
+  if (parent->store) { /* its results go to the parent's when it is freed */
+    (*out)->parent = parent;
+    snprintf((*out)->rel, sizeof (*out)->rel, "%s", rel);
+  }
   return HFDEA_OK;
 }
 
@@ -483,6 +524,16 @@ int hfdea_rundir_run_finished(const hfdea_rundir *rd, const char *rel, int *exit
 
 int hfdea_rundir_writes(const hfdea_rundir *rd) { return rd->writer; }
 
+int hfdea_rundir_has_files(const hfdea_rundir *rd) { return rd->writer && rd->files; }
+
+hfdea_out_store *hfdea_rundir_store(const hfdea_rundir *rd) { return rd->store; }
+
+hfdea_out_store *hfdea_rundir_take_store(hfdea_rundir *rd) {
+  hfdea_out_store *st = rd->store;
+  rd->store = NULL;
+  return st;
+}
+
 const char *hfdea_rundir_dir(const hfdea_rundir *rd) { return rd->dir; }
 
 int hfdea_rundir_path(const hfdea_rundir *rd, const char *rel, char *out, size_t n) {
@@ -492,6 +543,8 @@ int hfdea_rundir_path(const hfdea_rundir *rd, const char *rel, char *out, size_t
 int hfdea_rundir_claim(hfdea_rundir *rd, const char *rel, char *out, size_t n) {
   if (!rd->writer)
     HFDEA_ERROR(HFDEA_ERR_INTERNAL, "%s: this process does not write the output directory", rel);
+  if (!rd->files)
+    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "%s: the run has no output directory", rel);
   HFDEA_CALL(join(out, n, rd->dir, rel, ""));
   HFDEA_CALL(make_folders(rd, rel));
   HFDEA_CALL(add_entry(rd, ENTRY_FILE, rel));
@@ -505,7 +558,7 @@ int hfdea_rundir_begin(hfdea_rundir *rd, const char *rel, char *tmp, size_t n) {
 }
 
 int hfdea_rundir_commit(hfdea_rundir *rd, const char *rel, int rc) {
-  if (!rd->writer) return rc;
+  if (!rd->writer || !rd->files) return rc;
   char tmp[RUNDIR_PATH], path[RUNDIR_PATH];
   HFDEA_CALL(join(tmp, sizeof tmp, rd->dir, rel, HFDEA_TEMP_SUFFIX));
   HFDEA_CALL(join(path, sizeof path, rd->dir, rel, ""));
@@ -518,9 +571,43 @@ int hfdea_rundir_commit(hfdea_rundir *rd, const char *rel, int rc) {
   return HFDEA_OK;
 }
 
+/* The text a whole-file writer made, for hfdea_output_write_atomic. */
+typedef struct kept_bytes {
+  const char *text;
+  size_t n;
+} kept_bytes;
+
+static int write_bytes(FILE *f, void *ctx) {
+  const kept_bytes *b = ctx;
+  return fwrite(b->text, 1, b->n, f) == b->n ? HFDEA_OK : HFDEA_ERR_IO;
+}
+
+/* Keep `rel` in the store: write(f, ctx) into memory once, then (with
+ * files) the same bytes into the file, so the two are the same text. */
+static int write_kept(hfdea_rundir *rd, const char *rel, int (*write)(FILE *f, void *ctx),
+                      void *ctx) {
+  char *text = NULL;
+  size_t n = 0;
+  FILE *f = open_memstream(&text, &n);
+  if (!f) HFDEA_ERROR(HFDEA_ERR_MEMORY, "%s in memory", rel);
+  int rc = write(f, ctx);
+  if (fclose(f) != 0 && rc == HFDEA_OK)
+    rc = HFDEA_RECORD(HFDEA_ERR_MEMORY, "%s in memory", rel);
+  if (rc == HFDEA_OK) rc = hfdea_out_store_add_text(rd->store, rel, text, n);
+  if (rc == HFDEA_OK && rd->files) {
+    char path[RUNDIR_PATH];
+    kept_bytes b = {text, n};
+    rc = hfdea_rundir_claim(rd, rel, path, sizeof path);
+    if (rc == HFDEA_OK) rc = hfdea_output_write_atomic(path, write_bytes, &b);
+  }
+  free(text);
+  return rc;
+}
+
 int hfdea_rundir_write(hfdea_rundir *rd, const char *rel, int (*write)(FILE *f, void *ctx),
                        void *ctx) {
   if (!rd->writer) return HFDEA_OK;
+  if (rd->store) return write_kept(rd, rel, write, ctx);
   char path[RUNDIR_PATH];
   HFDEA_CALL(hfdea_rundir_claim(rd, rel, path, sizeof path));
   HFDEA_CALL(hfdea_output_write_atomic(path, write, ctx));
@@ -538,6 +625,12 @@ int hfdea_rundir_finish(hfdea_rundir *rd, int exit_status) {
 
 void hfdea_rundir_free(hfdea_rundir **rd) {
   if (!rd || !*rd) return;
+  /* a sub-run's results become its parent's (out of memory: they are lost,
+   * as the parent's copy of the point's rows is already made) */
+  if ((*rd)->parent && (*rd)->parent->store && (*rd)->store &&
+      hfdea_out_store_add_child((*rd)->parent->store, (*rd)->rel, &(*rd)->store) != HFDEA_OK)
+    hfdea_error_clear();
+  hfdea_out_store_free(&(*rd)->store);
   manifest_release(&(*rd)->m);
   free(*rd);
   *rd = NULL;

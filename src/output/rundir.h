@@ -27,7 +27,16 @@
  *   - gates by rank: only a directory opened as the writer (MPI rank 0; the
  *     caller decides, hfdea_study_run from study/distribute.h) touches the
  *     disk.  A sweep point's folder is a sub-run with its own manifest,
- *     written by the process that runs the point and listed in the sweep's.
+ *     written by the process that runs the point and listed in the sweep's;
+ *   - owns the run's tables (output/out_table.h): each is streamed to its
+ *     CSV file and/or kept in memory, and read back from either;
+ *   - keeps the run's results in memory when asked (hfdea_rundir_keep; the
+ *     library's hfdea_run, include/hfdea/run.h): every table, every whole
+ *     document (summary.json: its text) and the results of sub-runs.  A run
+ *     opened without a directory (hfdea_rundir_open_memory) writes no file
+ *     at all: it has tables and documents only, and claiming a file there
+ *     (a VTK snapshot, a plot, a checkpoint) is an internal error, so the
+ *     studies ask hfdea_rundir_has_files first.
  *
  * Manifest format: text, one item per line, '#' lines are comments:
  *   hfdea-manifest 1        first item: the format and its version
@@ -50,6 +59,8 @@
 
 #include <stddef.h>
 #include <stdio.h>
+
+#include "output/output.h"
 
 typedef struct hfdea_rundir hfdea_rundir;
 
@@ -81,11 +92,34 @@ typedef struct hfdea_rundir_info {
 int hfdea_rundir_open(const char *path, hfdea_rundir_mode mode, const hfdea_rundir_info *info,
                       int writer, hfdea_rundir **out);
 
+/* A run without a directory: it writes no file, and keeps every table and
+ * document in memory (hfdea_rundir_take_store).  It is the writer (the
+ * process that produces the run's results).
+ *   info  in   the run's header (as for a manifest)
+ *   out   out  the run directory (hfdea_rundir_free) */
+int hfdea_rundir_open_memory(const hfdea_rundir_info *info, hfdea_rundir **out);
+
+/* Also keep the results of this run (and of its sub-runs) in memory, besides
+ * its files.  HFDEA_ERR_MEMORY. */
+int hfdea_rundir_keep(hfdea_rundir *rd);
+
+/* 1 if the run writes files (the writer of a run with a directory). */
+int hfdea_rundir_has_files(const hfdea_rundir *rd);
+
+/* The results kept so far (owned by rd), or NULL when it does not keep. */
+struct hfdea_out_store *hfdea_rundir_store(const hfdea_rundir *rd);
+
+/* Take the kept results (ownership to the caller: hfdea_out_store_free);
+ * rd keeps nothing more.  NULL when it does not keep. */
+struct hfdea_out_store *hfdea_rundir_take_store(hfdea_rundir *rd);
+
 /* Open `rel` (one folder name, e.g. "sweep-001") inside `parent` as a run
  * directory of its own, listed in the parent's manifest as a sub-run when
  * the parent is the writer.  The sub-run is always a writer: the process
  * that runs a sweep point writes its folder.  Mode as the parent's (RESUME
- * is NEW).
+ * is NEW).  A parent without files has sub-runs without files; a parent that
+ * keeps its results gets the sub-run's when the sub-run is freed (its
+ * store's child `rel`).
  *   parent  in   the enclosing run directory
  *   rel     in   folder name
  *   info    in   the sub-run's manifest header
@@ -141,6 +175,47 @@ int hfdea_rundir_write(hfdea_rundir *rd, const char *rel, int (*write)(FILE *f, 
 /* Record the end of the run (its exit status) in the manifest.  A no-op on a
  * non-writer or a RESUME directory that was never written to. */
 int hfdea_rundir_finish(hfdea_rundir *rd, int exit_status);
+
+/* ---- tables (rundir_table.c) ---------------------------------------------- */
+
+struct hfdea_out_table;
+struct hfdea_table_spec;
+
+/* How a table's file is written. */
+typedef enum hfdea_table_mode {
+  HFDEA_TABLE_STREAM = 0, /* the file itself, row by row (history.csv: a killed run
+                             leaves every row so far)                             */
+  HFDEA_TABLE_WHOLE       /* a temporary renamed into place when the table is closed
+                             (a static run's steady.csv, sweep.csv)              */
+} hfdea_table_mode;
+
+/* Open the table `rel` (a file name such as "history.csv") with the columns
+ * of spec: its CSV file is created (listed, header written) when the run has
+ * files, and its rows are kept when the run keeps its results.
+ *   out  out  the table, to be passed to hfdea_rundir_table_close */
+int hfdea_rundir_table_open(hfdea_rundir *rd, const char *rel,
+                            const struct hfdea_table_spec *spec, hfdea_table_mode mode,
+                            struct hfdea_out_table **out);
+
+/* Continue the table an interrupted run wrote (--resume): its file keeps its
+ * first keep_rows rows (hfdea_csv_resume) and grows from there.  Needs files;
+ * the rows kept in memory are only the new ones. */
+int hfdea_rundir_table_resume(hfdea_rundir *rd, const char *rel,
+                              const struct hfdea_table_spec *spec, long keep_rows,
+                              struct hfdea_out_table **out);
+
+/* Close table *t (NULL-safe; *t = NULL): its file closed (a WHOLE table's
+ * temporary renamed into place when rc is HFDEA_OK, removed otherwise), its
+ * rows handed to the run's store when it keeps them.
+ *   rc  in  the status of what wrote the rows
+ * Returns rc, or the close's error when rc is HFDEA_OK. */
+int hfdea_rundir_table_close(hfdea_rundir *rd, struct hfdea_out_table **t, int rc);
+
+/* The table `rel` as its CSV file would read (hfdea_table_read): from the
+ * rows kept in memory if the run keeps them, else from the file.  A table
+ * still open reads back with the rows so far only from a file.
+ *   out  out  the table (hfdea_table_free) */
+int hfdea_rundir_read_table(const hfdea_rundir *rd, const char *rel, hfdea_table *out);
 
 /* Free the object (not the files); *rd = NULL.  NULL-safe. */
 void hfdea_rundir_free(hfdea_rundir **rd);

@@ -69,6 +69,8 @@ enum { HFDEA_STEADY_COLUMNS = 18, HFDEA_STEADY_SETTLED = 17 };
 #define HFDEA_EVENT_PHYSICAL "physical_event"         /* a stall of a stable wall, an
                                                          element inverted               */
 #define HFDEA_EVENT_SOLVER "solver_failure"           /* the solver failed              */
+#define HFDEA_EVENT_CANCELLED "cancelled"             /* the caller stopped the run
+                                                         (include/hfdea/study.h: cancel) */
 
 /* Transient restart state (src/study_io/checkpoint.h). */
 #define HFDEA_FILE_CHECKPOINT "checkpoint"

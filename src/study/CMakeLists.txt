@@ -11,7 +11,7 @@ hfdea_module(study
           optimize_study.c points.c pullin.c response.c response_plots.c settle.c
           static_study.c study.c sweep_plots.c sweep_point.c sweep_study.c sweep_table.c
           transient_study.c
-  HEADERS distribute.h loss_peak.h points.h pullin.h response.h settle.h
+  HEADERS distribute.h loss_peak.h points.h pullin.h response.h settle.h study_run.h
   PRIVATE_HEADERS calibrate_data.h calibrate_impl.h frequency_impl.h instability.h inverse_run.h
                   study_impl.h sweep_impl.h
   USES study_io equilibrium inverse scenario output solver model core

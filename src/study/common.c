@@ -12,6 +12,18 @@
 #include "study/study_impl.h"
 
 const char *const hfdea_steady_columns[HFDEA_STEADY_COLUMNS] = {HFDEA_STEADY_COLUMN_NAMES};
+/* Their SI units: the suffix of each name, "1" for the strains and counts. */
+static const char *const steady_units[HFDEA_STEADY_COLUMNS] = {
+    "V", "1", "1", "1", "1", "m", "C", "F", "C/m^2", "C/m^2", "V/m", "N", "N", "N", "Pa",
+    "1", "1", "1"};
+const hfdea_table_spec hfdea_steady_spec = {hfdea_steady_columns, steady_units,
+                                            HFDEA_STEADY_COLUMNS, -1};
+
+const char *hfdea_steady_unit(const char *name) {
+  for (int c = 0; c < HFDEA_STEADY_COLUMNS; c++)
+    if (!strcmp(hfdea_steady_columns[c], name)) return steady_units[c];
+  return "";
+}
 
 void hfdea_steady_row(const hfdea_reference *ref, const hfdea_observables *o, double C,
                       int fixed_length, int newton, double settling,

@@ -72,7 +72,7 @@ typedef struct fr_run {
   fr_series series[N_METHODS][MAX_HARMONIC];
   int done[N_METHODS];          /* frequencies finished per method            */
   double *distortion;           /* time-domain THD of the axial strain        */
-  hfdea_csv *bode;
+  struct hfdea_out_table *bode;
   long bode_rows;
   int event, status;
   double event_frequency;
@@ -114,6 +114,9 @@ double hfdea_fr_unwrapped_phase(double complex z, double *prev, int has_prev);
 int hfdea_fr_features(fr_run *r, int method, fr_features *ft);
 int hfdea_fr_loss_peaks(fr_run *r, fr_summary *sm);
 int hfdea_fr_write_summary(FILE *f, void *ctx);
+/* The type of the event the run ended on, as summary.json names it. */
+const char *hfdea_fr_event_type(const fr_run *r);
+
 /* plots/bode.png, with the features of sm marked */
 int hfdea_fr_plot_bode(fr_run *r, const fr_summary *sm);
 void hfdea_fr_summary_lines(fr_run *r, const fr_summary *sm);

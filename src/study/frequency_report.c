@@ -323,8 +323,7 @@ int hfdea_fr_write_summary(FILE *f, void *ctx) {
   if (r->event) {
     hfdea_json_object(&j);
     hfdea_json_key(&j, "type");
-    hfdea_json_string(&j, r->event == HFDEA_ERR_PHYSICS ? HFDEA_EVENT_PHYSICAL
-                                                     : HFDEA_EVENT_SOLVER);
+    hfdea_json_string(&j, hfdea_fr_event_type(r));
     hfdea_json_key(&j, "frequency_Hz"); /* null: at the operating point */
     if (r->event_frequency > 0.0) hfdea_json_number(&j, r->event_frequency);
     else hfdea_json_null(&j);
@@ -433,5 +432,11 @@ void hfdea_fr_summary_lines(fr_run *r, const fr_summary *sm) {
   else
     snprintf(m->note, sizeof m->note, "resonance         none in %.6g .. %.6g Hz (%s)",
              r->nf ? r->freq[0] : 0.0, r->nf ? r->freq[r->nf - 1] : 0.0, hfdea_fr_method_names[method]);
-  if (r->event) snprintf(m->event, sizeof m->event, "%s", r->event_message);
+  if (r->event) hfdea_console_event(r->con, hfdea_fr_event_type(r), r->event_message);
+}
+
+const char *hfdea_fr_event_type(const fr_run *r) {
+  return r->event == HFDEA_ERR_PHYSICS     ? HFDEA_EVENT_PHYSICAL
+         : r->event == HFDEA_ERR_CANCELLED ? HFDEA_EVENT_CANCELLED
+                                           : HFDEA_EVENT_SOLVER;
 }

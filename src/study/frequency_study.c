@@ -36,6 +36,7 @@
 #include "core/clock.h"
 #include "core/constants.h"
 #include "hfdea/status.h"
+#include "output/out_table.h"
 #include "output/output.h"
 #include "output/schema.h"
 #include "solver/harmonic.h"
@@ -69,6 +70,10 @@ enum { MIN_CYCLES = 3 };
 #define MAX_STEP_PER_PERIOD 0.1
 static const char *const bode_columns[] = {HFDEA_BODE_COLUMN_NAMES};
 enum { N_BODE = sizeof bode_columns / sizeof bode_columns[0], BODE_METHOD_COLUMN = 1 };
+static const char *const bode_units[N_BODE] = {
+    "Hz", "", "1", "1", "deg", "1", "deg", "1", "deg", "C", "deg", "N", "deg", "A", "deg",
+    "S", "1", "1", "1"};
+static const hfdea_table_spec bode_spec = {bode_columns, bode_units, N_BODE, BODE_METHOD_COLUMN};
 
 const char *const hfdea_fr_method_names[N_METHODS] = {"small-signal", "time-domain"};
 
@@ -409,7 +414,7 @@ static int bode_row(fr_run *r, int method, int harmonic, int i, double distortio
   row[16] = distortion;
   row[17] = cycles;
   row[18] = converged;
-  HFDEA_CALL(hfdea_csv_row_text(r->bode, row, BODE_METHOD_COLUMN, hfdea_fr_method_names[method]));
+  HFDEA_CALL(hfdea_out_table_row(r->bode, row, hfdea_fr_method_names[method]));
   r->bode_rows++;
   return HFDEA_OK;
 }
@@ -424,6 +429,14 @@ static void progress(fr_run *r, int method, int i, int cycles) {
                      hfdea_console_percent(amp, sizeof amp, cabs(z)), carg(z) * DEG_PER_RAD, cyc);
   hfdea_console_progress(r->con, (double)(i + 1) / r->nf, 1, "%s: %d / %d frequencies (%.4g Hz)",
                          hfdea_fr_method_names[method], i + 1, r->nf, r->freq[i]);
+}
+
+/* The caller asked the run to stop: after frequency i of a method. */
+static int check_cancel(fr_run *r, int method, int i) {
+  const int rc = hfdea_console_check_cancel(r->con, "after %s frequency %d of %d",
+                                            hfdea_fr_method_names[method], i + 1, r->nf);
+  if (rc != HFDEA_OK && i + 1 < r->nf) r->event_frequency = r->freq[i + 1];
+  return rc;
 }
 
 /* Store the result of frequency i and write its bode.csv rows (rank 0). */
@@ -502,6 +515,7 @@ static int run_method(fr_run *r, int method) {
                                            : record_time_domain(r, i, data);
       else r->event_frequency = r->freq[i];
       free(data);
+      if (rc == HFDEA_OK) rc = check_cancel(r, method, i);
     }
     return rc;
   }
@@ -609,9 +623,8 @@ static int run(fr_run *r) {
   HFDEA_CALL(hfdea_study_can_run(s, HFDEA_STUDY_FREQUENCY_RESPONSE));
   HFDEA_CALL(allocate(r));
   if (hfdea_rundir_writes(r->rd)) { /* the only rank that writes */
-    char path[HFDEA_PATH_LEN + 32];
-    HFDEA_CALL(hfdea_rundir_claim(r->rd, HFDEA_FILE_BODE, path, sizeof path));
-    HFDEA_CALL(hfdea_csv_open(path, bode_columns, N_BODE, &r->bode));
+    HFDEA_CALL(hfdea_rundir_table_open(r->rd, HFDEA_FILE_BODE, &bode_spec, HFDEA_TABLE_STREAM,
+                                       &r->bode));
   }
   HFDEA_CALL(operating_point(r));
   r->prm = (hfdea_transient_params){
@@ -648,13 +661,13 @@ int hfdea_study_frequency(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_conso
     release(&r);
     return rc;
   }
-  if (rc == HFDEA_ERR_PHYSICS || rc == HFDEA_ERR_SOLVER) {
+  if (rc == HFDEA_ERR_PHYSICS || rc == HFDEA_ERR_SOLVER || rc == HFDEA_ERR_CANCELLED) {
     /* a physical event or solver failure: the rows so far are kept */
     r.event = rc;
     if (!r.event_message[0]) /* else the operating point's own message */
       snprintf(r.event_message, sizeof r.event_message, "%s", hfdea_error_message());
   }
-  const int crc = hfdea_csv_close(&r.bode);
+  const int crc = hfdea_rundir_table_close(rd, &r.bode, HFDEA_OK);
   if (rc == HFDEA_OK) rc = crc;
   r.status = hfdea_status_exit_code(rc);
   fr_summary sm = {.r = &r};
@@ -664,7 +677,7 @@ int hfdea_study_frequency(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_conso
       frc = hfdea_fr_features(&r, method, &sm.ft[method]);
   if (frc == HFDEA_OK && r.eq) frc = hfdea_fr_loss_peaks(&r, &sm);
   if (frc != HFDEA_OK) hfdea_error_clear(); /* features are optional: reported as null */
-  if (s->output.plots && (r.done[0] > 0 || r.done[1] > 0))
+  if (hfdea_study_plots_wanted(s, rd) && (r.done[0] > 0 || r.done[1] > 0))
     hfdea_study_plot_warn(con, hfdea_fr_plot_bode(&r, &sm));
   int src = HFDEA_OK;
   if (r.eq) src = hfdea_rundir_write(rd, HFDEA_FILE_SUMMARY, hfdea_fr_write_summary, &sm);

@@ -47,7 +47,10 @@ const char *hfdea_tr_event_type(const hfdea_tr_event *ev) {
   switch (ev->kind) {
     case HFDEA_TR_EVENT_INSTABILITY: return HFDEA_EVENT_INSTABILITY;
     case HFDEA_TR_EVENT_BREAKDOWN: return HFDEA_EVENT_BREAKDOWN;
-    default: return ev->code == HFDEA_ERR_PHYSICS ? HFDEA_EVENT_PHYSICAL : HFDEA_EVENT_SOLVER;
+    default:
+      return ev->code == HFDEA_ERR_PHYSICS     ? HFDEA_EVENT_PHYSICAL
+             : ev->code == HFDEA_ERR_CANCELLED ? HFDEA_EVENT_CANCELLED
+                                               : HFDEA_EVENT_SOLVER;
   }
 }
 
@@ -57,8 +60,9 @@ const char *hfdea_tr_event_label(const hfdea_tr_event *ev) {
     case HFDEA_TR_EVENT_INSTABILITY: return "rate-dependent pull-in at";
     case HFDEA_TR_EVENT_BREAKDOWN: return "dielectric breakdown at";
     default:
-      return ev->code == HFDEA_ERR_PHYSICS ? "integration stalled (wall collapse?) at"
-                                           : "solver failure at";
+      return ev->code == HFDEA_ERR_PHYSICS     ? "integration stalled (wall collapse?) at"
+             : ev->code == HFDEA_ERR_CANCELLED ? "cancelled at"
+                                               : "solver failure at";
   }
 }
 

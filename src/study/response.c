@@ -336,13 +336,10 @@ static void write_loop(hfdea_json *j, const hfdea_response *r) {
 
 int hfdea_response_read_tables(const hfdea_rundir *rd, hfdea_table *history,
                                hfdea_table *steady, int *has_steady) {
-  char path[HFDEA_PATH_LEN + 32];
   memset(steady, 0, sizeof *steady);
   *has_steady = 0;
-  HFDEA_CALL(hfdea_rundir_path(rd, HFDEA_FILE_HISTORY, path, sizeof path));
-  HFDEA_CALL(hfdea_table_read(path, history));
-  *has_steady = hfdea_rundir_path(rd, HFDEA_FILE_STEADY, path, sizeof path) == HFDEA_OK &&
-                hfdea_table_read(path, steady) == HFDEA_OK;
+  HFDEA_CALL(hfdea_rundir_read_table(rd, HFDEA_FILE_HISTORY, history));
+  *has_steady = hfdea_rundir_read_table(rd, HFDEA_FILE_STEADY, steady) == HFDEA_OK;
   return HFDEA_OK;
 }
 

@@ -14,13 +14,17 @@
 
 #include "core/clock.h"
 #include "hfdea/status.h"
+#include "output/out_table.h"
 #include "output/output.h"
 #include "output/schema.h"
 #include "study_io/compare.h"
 #include "study/study_impl.h"
 
 enum { MAX_LEVELS = 100000 };
-enum { EVENT_NONE, EVENT_PULL_IN, EVENT_SOLVER_FAILURE, EVENT_BREAKDOWN };
+enum { EVENT_NONE, EVENT_PULL_IN, EVENT_SOLVER_FAILURE, EVENT_BREAKDOWN, EVENT_CANCELLED };
+/* What summary.json calls each event (EVENT_NONE has none). */
+static const char *const event_types[] = {"", HFDEA_EVENT_INSTABILITY, HFDEA_EVENT_SOLVER,
+                                          HFDEA_EVENT_BREAKDOWN, HFDEA_EVENT_CANCELLED};
 enum { PEAK_POINTS = 3 }; /* levels the peak's parabola goes through */
 
 /* A converged level: what the peak and the console need. */
@@ -68,12 +72,12 @@ static const char *unit_of(const hfdea_scenario *s) {
   return s->protocol.type == HFDEA_PROTOCOL_CHARGE ? "C" : "V";
 }
 
-static int write_level(static_run *r, hfdea_csv *csv, const hfdea_control *c,
+static int write_level(static_run *r, hfdea_out_table *csv, const hfdea_control *c,
                        const hfdea_observables *o, int k) {
   double C = 0.0, row[HFDEA_STEADY_COLUMNS];
   HFDEA_CALL(hfdea_capacitance(r->eq, c, o, &C));
   hfdea_steady_row(&r->ref, o, C, r->s->load.fixed_length, r->newton_per_level[k], 0.0, row);
-  HFDEA_CALL(hfdea_csv_row(csv, row));
+  HFDEA_CALL(hfdea_out_table_row(csv, row, NULL));
   level_point *p = &r->points[k];
   *p = (level_point){.charge = o->charge, .voltage = row[0]};
   memcpy(p->strain, row + 1, sizeof p->strain);
@@ -252,9 +256,7 @@ static int write_summary(FILE *f, void *ctx) {
   if (r->event) {
     hfdea_json_object(&j);
     hfdea_json_key(&j, "type");
-    hfdea_json_string(&j, r->event == EVENT_PULL_IN     ? HFDEA_EVENT_INSTABILITY
-                          : r->event == EVENT_BREAKDOWN ? HFDEA_EVENT_BREAKDOWN
-                                                        : HFDEA_EVENT_SOLVER);
+    hfdea_json_string(&j, event_types[r->event]);
     hfdea_json_key(&j, "quantity");
     hfdea_json_string(&j, r->s->protocol.type == HFDEA_PROTOCOL_CHARGE ? "charge_C" : "voltage_V");
     hfdea_json_key(&j, "last_converged");
@@ -267,7 +269,7 @@ static int write_summary(FILE *f, void *ctx) {
   }
   hfdea_json_close_array(&j);
   hfdea_console_json_warnings(&j, r->con, r->first_warning);
-  hfdea_compare_summary(&j, r->s, hfdea_rundir_dir(r->rd));
+  hfdea_compare_summary(&j, r->s, r->rd);
   int rc = hfdea_summary_scenario(&j, r->s);
   hfdea_json_end(&j);
   return rc == HFDEA_OK && !ferror(f) ? HFDEA_OK : HFDEA_ERR_IO;
@@ -290,7 +292,7 @@ static int stop(static_run *r, int event, int code, double lo, double hi, const 
   r->event = event;
   r->bracket[0] = lo;
   r->bracket[1] = hi;
-  snprintf(r->con->summary.event, sizeof r->con->summary.event, "%s", r->event_message);
+  hfdea_console_event(r->con, event_types[event], r->event_message);
   hfdea_error_clear(); /* the solver's frames are summed up in the message */
   return HFDEA_RECORD(code, "%s", r->event_message);
 }
@@ -319,7 +321,7 @@ static int level_failed(static_run *r, int k, double last, double level, double 
 
 /* Level k converged under `c` with observables o: its row, snapshot and the
  * breakdown check. */
-static int level_done(static_run *r, hfdea_csv *csv, const hfdea_control *c,
+static int level_done(static_run *r, hfdea_out_table *csv, const hfdea_control *c,
                       hfdea_observables *o, const double *levels, int k) {
   const hfdea_scenario *s = r->s;
   hfdea_model *m = hfdea_equilibrium_model(r->eq);
@@ -341,7 +343,7 @@ static int level_done(static_run *r, hfdea_csv *csv, const hfdea_control *c,
   return HFDEA_OK;
 }
 
-static int run_levels(static_run *r, hfdea_csv *csv, const double *levels) {
+static int run_levels(static_run *r, hfdea_out_table *csv, const double *levels) {
   const hfdea_scenario *s = r->s;
   const int charge = s->protocol.type == HFDEA_PROTOCOL_CHARGE;
   hfdea_observables obs;
@@ -373,6 +375,10 @@ static int run_levels(static_run *r, hfdea_csv *csv, const double *levels) {
     hfdea_equilibrium_get_stats(r->eq, &after);
     r->newton_per_level[k] = (int)(after.newton_iterations - before.newton_iterations);
     HFDEA_CALL(level_done(r, csv, &cur, &obs, levels, k));
+    if (k + 1 < r->n_levels && hfdea_console_check_cancel(r->con, "after level %d", k + 1) != HFDEA_OK)
+      return stop(r, EVENT_CANCELLED, HFDEA_ERR_CANCELLED, last, levels[k + 1],
+                  "cancelled by the caller after level %d of %d (%.6g %s)", k + 1, r->n_levels,
+                  last, unit_of(s));
   }
   return HFDEA_OK;
 }
@@ -383,19 +389,16 @@ static int solve_levels(static_run *r) {
   HFDEA_CALL(hfdea_static_levels(r->s, &levels, &r->n_levels));
   r->newton_per_level = calloc((size_t)r->n_levels, sizeof(int));
   r->points = calloc((size_t)r->n_levels, sizeof *r->points);
-  char tmp[HFDEA_PATH_LEN + 64];
-  hfdea_csv *csv = NULL;
+  hfdea_out_table *csv = NULL;
   int rc = r->newton_per_level && r->points
-               ? hfdea_rundir_begin(r->rd, HFDEA_FILE_STEADY, tmp, sizeof tmp)
+               ? hfdea_rundir_table_open(r->rd, HFDEA_FILE_STEADY, &hfdea_steady_spec,
+                                         HFDEA_TABLE_WHOLE, &csv)
                : HFDEA_RECORD(HFDEA_ERR_MEMORY, "levels");
-  if (rc == HFDEA_OK) rc = hfdea_csv_open(tmp, hfdea_steady_columns, HFDEA_STEADY_COLUMNS, &csv);
-  const int opened = rc == HFDEA_OK;
   if (rc == HFDEA_OK) rc = run_levels(r, csv, levels);
   hfdea_console_progress_end(r->con);
   free(levels);
   /* the converged levels are the table, also after a pull-in */
-  int table_rc = hfdea_csv_close(&csv);
-  if (opened) table_rc = hfdea_rundir_commit(r->rd, HFDEA_FILE_STEADY, table_rc);
+  const int table_rc = hfdea_rundir_table_close(r->rd, &csv, HFDEA_OK);
   return rc == HFDEA_OK ? table_rc : rc;
 }
 
@@ -444,6 +447,10 @@ static hfdea_study_event plot_event(const static_run *r) {
       ev.label = "dielectric breakdown at";
       ev.voltage_V = hi;
       break;
+    case EVENT_CANCELLED:
+      ev.label = "cancelled after";
+      ev.voltage_V = lo;
+      break;
     default:
       ev.label = "solver failure after";
       ev.voltage_V = lo;
@@ -472,7 +479,7 @@ int hfdea_study_static(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console 
   }
   r.status = hfdea_status_exit_code(rc);
   summary_pull_in(&r);
-  if (s->output.plots && r.n_done > 0) {
+  if (hfdea_study_plots_wanted(s, rd) && r.n_done > 0) {
     const hfdea_study_event ev = plot_event(&r);
     hfdea_study_plot_warn(con, hfdea_study_plot_steady(s, rd, &ev));
     if (m && r.x_ref)

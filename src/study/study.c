@@ -17,6 +17,25 @@
 
 const char *hfdea_version(void) { return HFDEA_VERSION_STRING; }
 
+int hfdea_study_in(const hfdea_scenario *s, hfdea_rundir *rd, const char *where,
+                   hfdea_console *con, const hfdea_run_options *opt) {
+  hfdea_console_line(con, "hfdea %s: %s, %s study, %s model -> %s", hfdea_version(), s->name,
+                     hfdea_study_name(s->study), hfdea_model_name(s->model), where);
+  int rc = HFDEA_OK;
+  switch (s->study) {
+    case HFDEA_STUDY_STATIC: rc = hfdea_study_static(s, rd, con, opt); break;
+    case HFDEA_STUDY_TRANSIENT: rc = hfdea_study_transient(s, rd, con, opt); break;
+    case HFDEA_STUDY_SWEEP: rc = hfdea_study_sweep(s, rd, con, opt); break;
+    case HFDEA_STUDY_FREQUENCY_RESPONSE: rc = hfdea_study_frequency(s, rd, con, opt); break;
+    case HFDEA_STUDY_CALIBRATE: rc = hfdea_study_calibrate(s, rd, con, opt); break;
+    case HFDEA_STUDY_OPTIMIZE: rc = hfdea_study_optimize(s, rd, con, opt); break;
+  }
+  const int frc = hfdea_rundir_finish(rd, hfdea_status_exit_code(rc));
+  if (rc == HFDEA_OK) rc = frc;
+  hfdea_console_summary(con, s, where, rc);
+  return rc;
+}
+
 /* The study in its run directory, after every input check.  rank0: this
  * process writes and prints (the others of a distributed study compute). */
 static int run_in(const hfdea_scenario *s, const char *dir, const hfdea_run_options *opt,
@@ -41,22 +60,25 @@ static int run_in(const hfdea_scenario *s, const char *dir, const hfdea_run_opti
   }
   hfdea_console con;
   hfdea_console_init(&con, opt, rank0);
-  hfdea_console_line(&con, "hfdea %s: %s, %s study, %s model -> %s", hfdea_version(), s->name,
-                     hfdea_study_name(s->study), hfdea_model_name(s->model), dir);
-  switch (s->study) {
-    case HFDEA_STUDY_STATIC: rc = hfdea_study_static(s, rd, &con, opt); break;
-    case HFDEA_STUDY_TRANSIENT: rc = hfdea_study_transient(s, rd, &con, opt); break;
-    case HFDEA_STUDY_SWEEP: rc = hfdea_study_sweep(s, rd, &con, opt); break;
-    case HFDEA_STUDY_FREQUENCY_RESPONSE: rc = hfdea_study_frequency(s, rd, &con, opt); break;
-    case HFDEA_STUDY_CALIBRATE: rc = hfdea_study_calibrate(s, rd, &con, opt); break;
-    case HFDEA_STUDY_OPTIMIZE: rc = hfdea_study_optimize(s, rd, &con, opt); break;
-  }
-  const int frc = hfdea_rundir_finish(rd, hfdea_status_exit_code(rc));
-  if (rc == HFDEA_OK) rc = frc;
-  hfdea_console_summary(&con, s, dir, rc);
+  rc = hfdea_study_in(s, rd, dir, &con, opt);
   hfdea_rundir_free(&rd);
   if (rc != HFDEA_OK) return rc; /* the trace says what happened */
   return HFDEA_OK;
+}
+
+int hfdea_study_inputs_ok(const hfdea_scenario *s, hfdea_diagnostics *diag) {
+  hfdea_diagnostics *own = diag ? NULL : hfdea_diagnostics_create();
+  if (!diag && !own) HFDEA_ERROR(HFDEA_ERR_MEMORY, "diagnostics");
+  hfdea_diagnostics *d = diag ? diag : own;
+  const int before = hfdea_diagnostics_count(d);
+  const int rc = hfdea_study_check_inputs(s, d);
+  if (rc != HFDEA_OK) {
+    const int n = hfdea_diagnostics_count(d) - before;
+    HFDEA_RECORD(rc, "%s%s", n > 0 ? hfdea_diagnostics_message(d, before) : "bad input",
+                 n > 1 ? " (and more: see hfdea validate)" : ""); /* exit2: sink (the checks) */
+  }
+  hfdea_diagnostics_free(&own);
+  return rc;
 }
 
 int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
@@ -64,17 +86,7 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
   if (!opt) opt = &defaults;
   const char *dir = opt->output_directory ? opt->output_directory : s->output.directory;
   /* every input error before anything is written (what validate checks) */
-  hfdea_diagnostics *diag = hfdea_diagnostics_create();
-  if (!diag) HFDEA_ERROR(HFDEA_ERR_MEMORY, "diagnostics");
-  const int rc = hfdea_study_check_inputs(s, diag);
-  if (rc != HFDEA_OK) {
-    const int n = hfdea_diagnostics_count(diag);
-    HFDEA_RECORD(rc, "%s%s", hfdea_diagnostics_message(diag, 0),
-                     n > 1 ? " (and more: see hfdea validate)" : ""); /* exit2: sink (the checks) */
-    hfdea_diagnostics_free(&diag);
-    return rc;
-  }
-  hfdea_diagnostics_free(&diag);
+  HFDEA_CALL(hfdea_study_inputs_ok(s, NULL));
   if (opt->resume && s->study != HFDEA_STUDY_TRANSIENT &&
       s->study != HFDEA_STUDY_SWEEP) /* exit2: resume-study */
     HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED, "--resume continues a transient study from its "

@@ -10,12 +10,18 @@
 #include "hfdea/study.h"
 #include "equilibrium/equilibrium.h"
 #include "model/model.h"
+#include "output/out_table.h"
 #include "output/rundir.h"
 #include "output/schema.h"
+#include "study/study_run.h"
 #include "study_io/study_io.h"
 
 /* steady.csv's column names (output/schema.h: HFDEA_STEADY_COLUMN_NAMES). */
 extern const char *const hfdea_steady_columns[HFDEA_STEADY_COLUMNS];
+/* The table steady.csv: those columns with their units. */
+extern const hfdea_table_spec hfdea_steady_spec;
+/* The unit of steady column `name` ("" if it is not one). */
+const char *hfdea_steady_unit(const char *name);
 
 /* One steady.csv row.
  *   settling  in  the dwell's settling measure (study/settle.h); 0 for a static level */

@@ -33,6 +33,8 @@ static const char *const history_columns[] = {HFDEA_HISTORY_COLUMN_NAMES,
                                               HFDEA_COL_FAR_VOLTAGE};
 /* the far end's column only with resistive electrodes (history_count) */
 enum { N_HISTORY = sizeof history_columns / sizeof history_columns[0] - 1 };
+static const char *const history_units[N_HISTORY + 1] = {
+    "s", "V", "V", "1", "1", "1", "1", "m", "m/s", "C", "A", "F", "V/m", "N", "N", "Pa", "V"};
 
 /* history.csv's columns of scenario s. */
 static int history_count(const hfdea_scenario *s) {
@@ -51,7 +53,7 @@ typedef struct transient_run {
   hfdea_source *source;
   hfdea_transient *tr;
   hfdea_reference ref;
-  hfdea_csv *history, *steady;
+  hfdea_out_table *history, *steady;
   long history_rows, steady_rows;
   double history_t;          /* s, time of the last history row */
   int history_observed;      /* 1 when this process wrote a row: its strains */
@@ -124,7 +126,7 @@ static int write_history(transient_run *r) {
                                      e[3], t.o.length, t.mass_velocity, t.o.charge, t.current,
                                      capacitance_of(r, &t.o), t.o.max_field, t.o.clamp_force,
                                      t.o.hold_force, t.o.lumen_pressure, t.o.far_voltage};
-  HFDEA_CALL(hfdea_csv_row(r->history, row));
+  HFDEA_CALL(hfdea_out_table_row(r->history, row, NULL));
   r->history_rows++;
   r->history_t = t.time;
   memcpy(r->history_strain, e, sizeof r->history_strain);
@@ -157,13 +159,13 @@ static int write_steady(transient_run *r, double level) {
   hfdea_steady_row(&r->ref, &t.o, capacitance_of(r, &t.o), r->s->load.fixed_length, 0,
                    hfdea_settle_measure(&r->settle, r->q_now), row);
   row[0] = level; /* the source level of the dwell */
-  HFDEA_CALL(hfdea_csv_row(r->steady, row));
+  HFDEA_CALL(hfdea_out_table_row(r->steady, row, NULL));
   r->steady_rows++;
   return HFDEA_OK;
 }
 
 static void progress(transient_run *r, double t, double t_end) {
-  if (!r->con->bar) return;
+  if (!hfdea_console_shows_progress(r->con)) return;
   hfdea_transient_stats st;
   hfdea_transient_get_stats(r->tr, &st);
   hfdea_console_progress(r->con, t / t_end, 0, "t = %.4g / %.4g s  steps %ld", t, t_end,
@@ -206,6 +208,9 @@ static int settle_sample(transient_run *r, double t0, double t1) {
 /* Write <dir>/checkpoint: the state at the current time (just restarted)
  * and the position in the protocol and in the output files. */
 static int write_checkpoint(transient_run *r) {
+  /* a run without files restarts at the same times (the same results) and
+   * saves nothing */
+  if (!hfdea_rundir_has_files(r->rd)) return HFDEA_OK;
   char path[HFDEA_PATH_LEN + 32];
   HFDEA_CALL(hfdea_rundir_claim(r->rd, HFDEA_FILE_CHECKPOINT, path, sizeof path));
   double t;
@@ -312,6 +317,7 @@ static int integrate(transient_run *r) {
       }
       if (B->dwell_end) HFDEA_CALL(settle_sample(r, t0, B->t));
       progress(r, r->t, t_end);
+      HFDEA_CALL(hfdea_console_check_cancel(r->con, "at t = %.6g s", r->t));
     }
     if (r->t >= B->t) {
       HFDEA_CALL(at_breakpoint(r, B, dwells, r->b == nbp - 1, t_end));
@@ -335,11 +341,9 @@ static int integrate(transient_run *r) {
 /* Count the dwells of steady.csv that did not settle (all of them, also
  * those before a resume) and say so in one warning. */
 static void settle_report(transient_run *r) {
-  char path[HFDEA_PATH_LEN + 32];
   hfdea_table t;
   r->worst_settling = 0.0;
-  if (hfdea_rundir_path(r->rd, HFDEA_FILE_STEADY, path, sizeof path) != HFDEA_OK ||
-      hfdea_table_read(path, &t) != HFDEA_OK) {
+  if (hfdea_rundir_read_table(r->rd, HFDEA_FILE_STEADY, &t) != HFDEA_OK) {
     hfdea_error_clear(); /* the table was just written: nothing to add */
     return;
   }
@@ -441,7 +445,7 @@ static int write_summary(FILE *f, void *ctx) {
   if (r->event.code) hfdea_tr_event_json(&j, &r->event);
   hfdea_json_close_array(&j);
   hfdea_console_json_warnings(&j, r->con, r->first_warning);
-  hfdea_compare_summary(&j, r->s, hfdea_rundir_dir(r->rd));
+  hfdea_compare_summary(&j, r->s, r->rd);
   if (r->history_rows > 1) hfdea_response_summary(&j, r->s, r->rd, r->ref.hanging_mass);
   int rc = hfdea_summary_scenario(&j, r->s);
   hfdea_json_end(&j);
@@ -497,7 +501,6 @@ static int load_checkpoint(transient_run *r) {
 
 static int run(transient_run *r) {
   const hfdea_scenario *s = r->s;
-  char path[HFDEA_PATH_LEN + 32];
   HFDEA_CALL(hfdea_study_can_run(s, HFDEA_STUDY_TRANSIENT));
   if (s->output.checkpoint_interval > 0.0 || r->opt->resume)
     HFDEA_CALL(hfdea_checkpoint_scenario_text(s, &r->scenario_text, &r->scenario_length));
@@ -526,19 +529,18 @@ static int run(transient_run *r) {
   if (!r->x_ref) HFDEA_ERROR(HFDEA_ERR_MEMORY, "initial state");
   memcpy(r->x_ref, hfdea_equilibrium_state(r->eq), sizeof(double) * (size_t)m->n);
   HFDEA_CALL(hfdea_transient_create(m, r->x_ref, 0.0, &prm, &r->tr));
+  const hfdea_table_spec history_spec = {history_columns, history_units, history_count(s), -1};
   if (r->resumed) {
     HFDEA_CALL(resume_state(r));
-    HFDEA_CALL(hfdea_rundir_claim(r->rd, HFDEA_FILE_HISTORY, path, sizeof path));
-    HFDEA_CALL(hfdea_csv_resume(path, history_columns, history_count(s), r->history_rows,
-                                &r->history));
-    HFDEA_CALL(hfdea_rundir_claim(r->rd, HFDEA_FILE_STEADY, path, sizeof path));
-    HFDEA_CALL(hfdea_csv_resume(path, hfdea_steady_columns, HFDEA_STEADY_COLUMNS,
-                                r->steady_rows, &r->steady));
+    HFDEA_CALL(hfdea_rundir_table_resume(r->rd, HFDEA_FILE_HISTORY, &history_spec,
+                                         r->history_rows, &r->history));
+    HFDEA_CALL(hfdea_rundir_table_resume(r->rd, HFDEA_FILE_STEADY, &hfdea_steady_spec,
+                                         r->steady_rows, &r->steady));
   } else {
-    HFDEA_CALL(hfdea_rundir_claim(r->rd, HFDEA_FILE_HISTORY, path, sizeof path));
-    HFDEA_CALL(hfdea_csv_open(path, history_columns, history_count(s), &r->history));
-    HFDEA_CALL(hfdea_rundir_claim(r->rd, HFDEA_FILE_STEADY, path, sizeof path));
-    HFDEA_CALL(hfdea_csv_open(path, hfdea_steady_columns, HFDEA_STEADY_COLUMNS, &r->steady));
+    HFDEA_CALL(hfdea_rundir_table_open(r->rd, HFDEA_FILE_HISTORY, &history_spec,
+                                       HFDEA_TABLE_STREAM, &r->history));
+    HFDEA_CALL(hfdea_rundir_table_open(r->rd, HFDEA_FILE_STEADY, &hfdea_steady_spec,
+                                       HFDEA_TABLE_STREAM, &r->steady));
   }
   r->started = 1;
   HFDEA_CALL(integrate(r));
@@ -551,21 +553,22 @@ int hfdea_study_transient(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_conso
                      .first_warning = con->n_warnings};
   r.wall_start = hfdea_wall_clock();
   int rc = run(&r);
-  if ((rc == HFDEA_ERR_SOLVER || rc == HFDEA_ERR_PHYSICS) && !r.event.code)
+  if ((rc == HFDEA_ERR_SOLVER || rc == HFDEA_ERR_PHYSICS || rc == HFDEA_ERR_CANCELLED) &&
+      !r.event.code)
     /* stopped before the integration (the initial equilibrium): the
      * summary names the event all the same */
     hfdea_tr_event_record(&r.event, NULL, &r.ref, rc, r.t, hfdea_error_message());
-  if (r.event.code)
-    snprintf(con->summary.event, sizeof con->summary.event, "%s", r.event.message);
-  int crc = hfdea_csv_close(&r.history);
-  if (crc == HFDEA_OK) crc = hfdea_csv_close(&r.steady);
-  else hfdea_csv_close(&r.steady);
+  if (r.event.code) {
+    hfdea_console_event(con, hfdea_tr_event_type(&r.event), r.event.message);
+  }
+  int crc = hfdea_rundir_table_close(rd, &r.history, HFDEA_OK);
+  crc = hfdea_rundir_table_close(rd, &r.steady, crc);
   if (rc == HFDEA_OK) rc = crc;
   r.status = hfdea_status_exit_code(rc);
   /* a resume refused before it started leaves the directory as it was */
   const int report = !r.resumed || r.started;
   if (report && r.steady_rows > 0) settle_report(&r);
-  if (report && s->output.plots && r.history_rows > 1) {
+  if (report && hfdea_study_plots_wanted(s, rd) && r.history_rows > 1) {
     const hfdea_study_event ev = plot_event(&r);
     hfdea_study_plot_warn(con, hfdea_study_plot_history(s, rd, &ev));
     if (r.steady_rows > 0) hfdea_study_plot_warn(con, hfdea_study_plot_steady(s, rd, &ev));

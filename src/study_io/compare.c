@@ -8,6 +8,7 @@
 
 #include "hfdea/status.h"
 #include "output/csv_read.h"
+#include "output/rundir.h"
 #include "output/schema.h"
 
 const char *const hfdea_compare_columns[HFDEA_COMPARE_QUANTITIES] = {HFDEA_STRAIN_COLUMN_NAMES};
@@ -187,13 +188,13 @@ int hfdea_compare_score_table(const hfdea_compare *c, const hfdea_table *sim,
   return HFDEA_OK;
 }
 
-void hfdea_compare_summary(hfdea_json *j, const hfdea_scenario *s, const char *dir) {
+void hfdea_compare_summary(hfdea_json *j, const hfdea_scenario *s, const hfdea_rundir *rd) {
   if (!s->has_compare) return;
   hfdea_json_key(j, "compare");
   hfdea_json_object(j);
   hfdea_json_key(j, "file");
   hfdea_json_string(j, s->compare_file);
-  char why[WHY_LEN], path[HFDEA_PATH_LEN + 32];
+  char why[WHY_LEN];
   hfdea_compare c;
   if (hfdea_compare_load(s->compare_file, &c, why, sizeof why) != HFDEA_OK) {
     hfdea_json_key(j, "error");
@@ -209,8 +210,7 @@ void hfdea_compare_summary(hfdea_json *j, const hfdea_scenario *s, const char *d
   hfdea_json_key(j, "deviation");
   hfdea_json_string(j, "simulated - measured, the simulated curve interpolated linearly");
   hfdea_table t;
-  int rc = hfdea_output_path(path, sizeof path, dir, file);
-  if (rc == HFDEA_OK) rc = hfdea_table_read(path, &t);
+  int rc = hfdea_rundir_read_table(rd, file, &t);
   hfdea_compare_score score[HFDEA_COMPARE_QUANTITIES];
   if (rc == HFDEA_OK) {
     rc = hfdea_compare_score_table(&c, &t, score);

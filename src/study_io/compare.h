@@ -88,11 +88,14 @@ int hfdea_compare_rising(const hfdea_table *sim, int cx);
  * exactly its abscissa. */
 double hfdea_compare_at(const hfdea_table *sim, int cx, int cy, int n, double x);
 
-/* Write the member "compare" of summary.json for the run in `dir` (nothing
- * when the scenario has no compare:).  Never fails: a comparison that cannot
- * be made is written as {"error": "..."} in that object. */
+/* Write the member "compare" of summary.json for the run `rd` (its tables
+ * read back through it; nothing when the scenario has no compare:).  Never
+ * fails: a comparison that cannot be made is written as {"error": "..."} in
+ * that object. */
 struct hfdea_json;
-void hfdea_compare_summary(struct hfdea_json *j, const hfdea_scenario *s, const char *dir);
+struct hfdea_rundir;
+void hfdea_compare_summary(struct hfdea_json *j, const hfdea_scenario *s,
+                           const struct hfdea_rundir *rd);
 
 void hfdea_compare_release(hfdea_compare *c);
 

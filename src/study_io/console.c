@@ -33,6 +33,9 @@ void hfdea_console_init(hfdea_console *c, const hfdea_run_options *opt, int rank
   c->warn = !quiet;
   c->bar = !quiet && opt && opt->progress;
   c->debug = opt && opt->debug;
+  c->progress_fn = opt ? opt->progress_fn : NULL;
+  c->progress_ctx = opt ? opt->progress_ctx : NULL;
+  c->cancel = opt ? opt->cancel : NULL;
   c->start = c->bar_start = hfdea_wall_clock();
   c->summary.final_time = NAN;
 }
@@ -73,8 +76,10 @@ static void duration(char *out, size_t n, double s) {
              (int)(fmod(s, SECONDS_PER_HOUR) / SECONDS_PER_MINUTE));
 }
 
+int hfdea_console_shows_progress(const hfdea_console *c) { return c->bar || c->progress_fn; }
+
 void hfdea_console_progress(hfdea_console *c, double fraction, int now, const char *fmt, ...) {
-  if (!c->bar) return;
+  if (!hfdea_console_shows_progress(c)) return;
   const double t = hfdea_wall_clock();
   if (!now && c->last_draw > 0.0 && t - c->last_draw < CONSOLE_PERIOD) return;
   c->last_draw = t;
@@ -84,6 +89,8 @@ void hfdea_console_progress(hfdea_console *c, double fraction, int now, const ch
   va_start(ap, fmt);
   vsnprintf(what, sizeof what, fmt, ap);
   va_end(ap);
+  if (c->progress_fn && c->progress_fn(c->progress_ctx, f, what) != 0) c->cancelled = 1;
+  if (!c->bar) return;
   const double elapsed = t - c->bar_start;
   duration(wall, sizeof wall, elapsed);
   if (f >= ETA_MIN_FRACTION && elapsed >= ETA_MIN_SECONDS && f < 1.0) {
@@ -105,6 +112,22 @@ void hfdea_console_progress(hfdea_console *c, double fraction, int now, const ch
 }
 
 void hfdea_console_progress_end(hfdea_console *c) { erase_bar(c); }
+
+int hfdea_console_check_cancel(hfdea_console *c, const char *fmt, ...) {
+  if (!c->cancelled && !(c->cancel && *c->cancel)) return HFDEA_OK;
+  c->cancelled = 1;
+  char where[LINE_LEN / 2];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(where, sizeof where, fmt, ap);
+  va_end(ap);
+  HFDEA_ERROR(HFDEA_ERR_CANCELLED, "cancelled by the caller %s", where);
+}
+
+void hfdea_console_event(hfdea_console *c, const char *type, const char *message) {
+  snprintf(c->summary.event, sizeof c->summary.event, "%s", message);
+  snprintf(c->summary.event_type, sizeof c->summary.event_type, "%s", type);
+}
 
 void hfdea_console_warning(hfdea_console *c, const char *fmt, ...) {
   char text[HFDEA_CONSOLE_TEXT];

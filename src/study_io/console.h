@@ -49,6 +49,7 @@ typedef struct hfdea_run_summary {
   double pull_in_charge;     /* C  at the peak                              */
   double highest_voltage;    /* V  the last (NONE) or highest level reached  */
   char event[HFDEA_CONSOLE_TEXT]; /* what stopped the run, "" if nothing     */
+  char event_type[64];            /* its type as summary.json names it       */
   char note[HFDEA_CONSOLE_TEXT];  /* a study's own summary line, "" if none   */
 } hfdea_run_summary;
 
@@ -62,6 +63,10 @@ typedef struct hfdea_console {
   double last_draw;        /* s, wall clock of the last redraw (0: now)        */
   int bar_chars;           /* characters of the bar now on the screen         */
   int n_warnings;          /* warnings so far (all, also those not kept)      */
+  hfdea_progress_fn progress_fn; /* the caller's progress callback, or NULL  */
+  void *progress_ctx;
+  const volatile sig_atomic_t *cancel; /* the caller's cancel flag, or NULL   */
+  int cancelled;           /* the callback asked to stop                      */
   char warnings[HFDEA_CONSOLE_WARNINGS][HFDEA_CONSOLE_TEXT];
   hfdea_run_summary summary;
 } hfdea_console;
@@ -91,6 +96,26 @@ void hfdea_console_progress(hfdea_console *c, double fraction, int now, const ch
     __attribute__((format(printf, 4, 5)))
 #endif
     ;
+
+/* 1 if progress calls are shown (the bar or the caller's callback): a
+ * study skips what it would only compute for them. */
+int hfdea_console_shows_progress(const hfdea_console *c);
+
+/* Whether the caller asked the run to stop (its cancel flag or progress
+ * callback): HFDEA_OK, or HFDEA_ERR_CANCELLED with the message "cancelled by
+ * the caller <where>" recorded.
+ *   fmt  in  where the run is ("at t = 3.2 s", printf format) */
+int hfdea_console_check_cancel(hfdea_console *c, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* The event that stopped the run, for the end-of-run summary and the
+ * caller (hfdea_result's events).
+ *   type     in  as summary.json names it ("electromechanical_instability")
+ *   message  in  what happened */
+void hfdea_console_event(hfdea_console *c, const char *type, const char *message);
 
 /* Erase the bar (the end of a task). */
 void hfdea_console_progress_end(hfdea_console *c);

@@ -43,7 +43,8 @@ static int write_revolved_collection(const hfdea_fields *f, hfdea_rundir *rd) {
 
 int hfdea_fields_snapshot(hfdea_fields *f, const hfdea_scenario *s, hfdea_rundir *rd,
                           hfdea_model *m, const double *x, double stamp) {
-  if (s->output.fields == HFDEA_FIELDS_NONE || !m || s->model != HFDEA_MODEL_AXISYMMETRIC)
+  if (s->output.fields == HFDEA_FIELDS_NONE || !m || s->model != HFDEA_MODEL_AXISYMMETRIC ||
+      !hfdea_rundir_has_files(rd)) /* a run without files has no snapshots */
     return HFDEA_OK;
   char path[FIELD_PATH_LEN], rel[FIELD_NAME_LEN + 8];
   if (f->n == f->cap) {

@@ -23,6 +23,10 @@ int hfdea_study_plot_begin(hfdea_rundir *rd, const char *file, char *buf, size_t
   return HFDEA_OK;
 }
 
+int hfdea_study_plots_wanted(const hfdea_scenario *s, const hfdea_rundir *rd) {
+  return s->output.plots && hfdea_rundir_has_files(rd);
+}
+
 int hfdea_study_plot_commit(hfdea_rundir *rd, const char *file, int rc) {
   char rel[HFDEA_PATH_LEN];
   snprintf(rel, sizeof rel, "%s/%s", HFDEA_DIR_PLOTS, file);

@@ -28,6 +28,10 @@
  *   file  in  the file name inside plots/ (output/schema.h) */
 int hfdea_study_plot_begin(hfdea_rundir *rd, const char *file, char *buf, size_t n);
 int hfdea_study_plot_commit(hfdea_rundir *rd, const char *file, int rc);
+/* 1 if the run draws its plots: output.plots, and a run with files (a run
+ * without an output directory draws none -- nor could it: PLplot is not
+ * thread-safe, and such runs may share a process with others). */
+int hfdea_study_plots_wanted(const hfdea_scenario *s, const hfdea_rundir *rd);
 /* The event a run ended on, for its plots: what it was and where (SI: V for
  * the steady plots, s for the history).  label NULL: none. */
 typedef struct hfdea_study_event {

@@ -74,10 +74,13 @@ execute_process(COMMAND ${NM} -D --defined-only ${so_file} OUTPUT_VARIABLE syms 
 if(rc)
   message(FATAL_ERROR "nm -D ${so_file} failed")
 endif()
-if(NOT syms MATCHES " T hfdea_scenario_load\n" OR NOT syms MATCHES " T hfdea_study_run\n")
+if(NOT syms MATCHES " T hfdea_scenario_load\n" OR NOT syms MATCHES " T hfdea_study_run\n"
+   OR NOT syms MATCHES " T hfdea_run\n" OR NOT syms MATCHES " T hfdea_result_table_data\n"
+   OR NOT syms MATCHES " T hfdea_diagnostics_where\n")
   message(FATAL_ERROR "libhfdea.so does not export the public API:\n${syms}")
 endif()
-if(syms MATCHES " T hfdea_key_find\n" OR syms MATCHES " T hfdea_equilibrium_create\n")
+if(syms MATCHES " T hfdea_key_find\n" OR syms MATCHES " T hfdea_equilibrium_create\n"
+   OR syms MATCHES " T hfdea_out_table_create\n" OR syms MATCHES " T hfdea_rundir_open_memory\n")
   message(FATAL_ERROR "libhfdea.so exports private symbols (src/ interfaces):\n${syms}")
 endif()
 execute_process(COMMAND readelf -d ${so_file} OUTPUT_VARIABLE dyn)

@@ -1,0 +1,94 @@
+/* A run's tables (rundir.h, "tables"): the one place where a table gets its
+ * CSV file (claimed in the manifest, streamed or written whole) and/or its
+ * place in the run's kept results, and where a table is read back from
+ * either.  A kept table belongs to the run's store from the moment it is
+ * opened, so the rows so far can be read while it grows; a table that is
+ * not kept belongs to its writer until it is closed. */
+#include <stdio.h>
+
+#include "hfdea/status.h"
+#include "output/out_table.h"
+#include "output/output.h"
+#include "output/rundir.h"
+#include "output/schema.h"
+
+/* Longest path of a table's file or temporary. */
+enum { TABLE_PATH = 4096 + 64 };
+
+/* A new table for rd: kept in its store if it keeps (the store owns it). */
+static int new_table(hfdea_rundir *rd, const char *rel, const hfdea_table_spec *spec,
+                     hfdea_out_table **out) {
+  hfdea_out_store *st = hfdea_rundir_store(rd);
+  HFDEA_CALL(hfdea_out_table_create(rel, spec, st != NULL, out));
+  if (st) HFDEA_CALL(hfdea_out_store_add_table(st, *out)); /* frees it on failure */
+  return HFDEA_OK;
+}
+
+/* Undo new_table after a failure (a kept table stays, empty, in the store). */
+static void drop_table(hfdea_rundir *rd, hfdea_out_table **t) {
+  if (!hfdea_rundir_store(rd)) hfdea_out_table_free(t);
+  *t = NULL;
+}
+
+int hfdea_rundir_table_open(hfdea_rundir *rd, const char *rel, const hfdea_table_spec *spec,
+                            hfdea_table_mode mode, hfdea_out_table **out) {
+  *out = NULL;
+  hfdea_out_table *t = NULL;
+  HFDEA_CALL(new_table(rd, rel, spec, &t));
+  if (!hfdea_rundir_has_files(rd)) {
+    *out = t;
+    return HFDEA_OK;
+  }
+  char path[TABLE_PATH];
+  hfdea_csv *csv = NULL;
+  int rc = mode == HFDEA_TABLE_WHOLE ? hfdea_rundir_begin(rd, rel, path, sizeof path)
+                                     : hfdea_rundir_claim(rd, rel, path, sizeof path);
+  if (rc == HFDEA_OK) rc = hfdea_csv_open(path, spec->names, spec->n_columns, &csv);
+  if (rc != HFDEA_OK) {
+    drop_table(rd, &t);
+    return rc; /* the trace says why */
+  }
+  hfdea_out_table_set_csv(t, csv, mode == HFDEA_TABLE_WHOLE);
+  *out = t;
+  return HFDEA_OK;
+}
+
+int hfdea_rundir_table_resume(hfdea_rundir *rd, const char *rel, const hfdea_table_spec *spec,
+                              long keep_rows, hfdea_out_table **out) {
+  *out = NULL;
+  char path[TABLE_PATH];
+  hfdea_csv *csv = NULL;
+  HFDEA_CALL(hfdea_rundir_claim(rd, rel, path, sizeof path)); /* needs files */
+  HFDEA_CALL(hfdea_csv_resume(path, spec->names, spec->n_columns, keep_rows, &csv));
+  hfdea_out_table *t = NULL;
+  const int rc = new_table(rd, rel, spec, &t);
+  if (rc != HFDEA_OK) {
+    hfdea_csv_close(&csv);
+    return rc;
+  }
+  hfdea_out_table_set_csv(t, csv, 0);
+  *out = t;
+  return HFDEA_OK;
+}
+
+int hfdea_rundir_table_close(hfdea_rundir *rd, hfdea_out_table **t, int rc) {
+  if (!t || !*t) return rc;
+  const int whole = hfdea_out_table_whole(*t);
+  char rel[TABLE_PATH];
+  snprintf(rel, sizeof rel, "%s", hfdea_out_table_rel(*t));
+  int crc = hfdea_out_table_close_csv(*t);
+  if (whole) crc = hfdea_rundir_commit(rd, rel, rc == HFDEA_OK ? crc : rc);
+  drop_table(rd, t);
+  return rc == HFDEA_OK ? crc : rc;
+}
+
+int hfdea_rundir_read_table(const hfdea_rundir *rd, const char *rel, hfdea_table *out) {
+  const hfdea_out_table *t = hfdea_out_store_table(hfdea_rundir_store(rd), rel);
+  if (t) return hfdea_out_table_copy(t, out);
+  if (!hfdea_rundir_has_files(rd))
+    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "%s: the run has no such table", rel);
+  char path[TABLE_PATH];
+  HFDEA_CALL(hfdea_rundir_path(rd, rel, path, sizeof path));
+  HFDEA_CALL(hfdea_table_read(path, out));
+  return HFDEA_OK;
+}

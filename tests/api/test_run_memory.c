@@ -1,0 +1,241 @@
+/* The in-memory results of hfdea_run (include/hfdea/run.h) against the
+ * files of the same run written by hfdea_study_run (the CLI's code path):
+ *   - static, transient, sweep and frequency-response runs: every table
+ *     equal to its CSV file, double for double and with its units, the
+ *     summary equal but for its wall-clock seconds, the sweep's points kept
+ *     with their own tables;
+ *   - with an output directory the kept summary is the file's bytes and the
+ *     tables equal the files; without one nothing at all is written;
+ *   - the resolved scenario loads back; bad input returns no result and its
+ *     diagnostics, written nowhere.
+ * Stopping runs (pull-in, cancel) and threads: test_run_stop.c. */
+#include <dirent.h>
+#include <unistd.h>
+
+#include "api/api_common.h"
+#include "workdir.h"
+
+static const char *scenarios_; /* tests/api/scenarios */
+
+/* Entries of directory `dir` besides . and .. (-1 if it cannot be read). */
+static int entries(const char *dir) {
+  DIR *d = opendir(dir);
+  if (!d) return -1;
+  int n = 0;
+  for (struct dirent *e; (e = readdir(d));) n += strcmp(e->d_name, ".") && strcmp(e->d_name, "..");
+  closedir(d);
+  return n;
+}
+
+/* The summaries a and b agree line by line, but for the wall-clock lines
+ * (their keys end in "seconds"). */
+static void check_same_summary(const char *a, const char *b, const char *what) {
+  CHECKF(a && b, "%s: a summary is missing", what);
+  if (!a || !b) return;
+  int lines = 0, differ = 0;
+  while (*a && *b) {
+    const char *ea = strchr(a, '\n'), *eb = strchr(b, '\n');
+    const size_t na = ea ? (size_t)(ea - a) : strlen(a), nb = eb ? (size_t)(eb - b) : strlen(b);
+    const int same = na == nb && !memcmp(a, b, na);
+    const int timing = strstr(a, "seconds\"") && strstr(a, "seconds\"") < a + na;
+    if (!same && !timing) {
+      differ++;
+      fprintf(stderr, "%s: summary line %d differs:\n  %.*s\n  %.*s\n", what, lines + 1,
+              (int)na, a, (int)nb, b);
+    }
+    lines++;
+    a += na + (ea != NULL);
+    b += nb + (eb != NULL);
+  }
+  CHECKF(differ == 0 && !*a && !*b, "%s: %d of %d summary lines differ", what, differ, lines);
+}
+
+/* Run `name` both ways and compare.  tables: the table names the run makes;
+ * first_unit: the unit of a sweep table's first column (else NULL). */
+static void compare_run(const char *name, const char *const *tables, int n_tables,
+                        const char *first_unit) {
+  char file[256], cli[256], kept[256];
+  snprintf(file, sizeof file, "%s.yaml", name);
+  snprintf(cli, sizeof cli, "cli-%s", name);
+  snprintf(kept, sizeof kept, "kept-%s", name);
+  hfdea_scenario *s = api_load(scenarios_, file, NULL, 0);
+  CHECK(s != NULL);
+  if (!s) return;
+  const hfdea_run_options files = {.output_directory = cli, .quiet = 1};
+  const int rc_cli = hfdea_study_run(s, &files);
+  CHECKF(rc_cli == HFDEA_OK, "%s: hfdea_study_run: %s", name, hfdea_error_message());
+  /* without an output directory, from an empty folder: nothing is written */
+  CHECK(hfdea_output_mkdir("empty") == HFDEA_OK && chdir("empty") == 0);
+  hfdea_result *r = NULL;
+  const hfdea_run_options memory = {.quiet = 1};
+  const int rc = hfdea_run(s, &memory, &r, NULL);
+  CHECK(chdir("..") == 0);
+  CHECKF(rc == rc_cli && r, "%s: hfdea_run returned %d (%s)", name, rc, hfdea_error_message());
+  CHECKF(entries("empty") == 0, "%s: a run without a directory wrote %d entries", name,
+         entries("empty"));
+  if (!r) {
+    hfdea_scenario_free(&s);
+    return;
+  }
+  CHECK(hfdea_result_status(r) == rc && !strcmp(hfdea_result_message(r), ""));
+  CHECK(hfdea_result_event_count(r) == 0);
+  CHECKF(hfdea_result_table_count(r) == n_tables, "%s: %d tables", name,
+         hfdea_result_table_count(r));
+  for (int i = 0; i < n_tables; i++)
+    CHECKF(api_compare_table(r, tables[i], cli, first_unit) > 0, "%s: %s is empty", name,
+           tables[i]);
+  char *file_summary = api_read_file(cli, "summary.json");
+  if (file_summary || hfdea_result_summary_json(r))
+    check_same_summary(hfdea_result_summary_json(r), file_summary, name);
+  free(file_summary);
+  /* the resolved scenario reads back */
+  const char *yaml = hfdea_result_scenario_yaml(r);
+  hfdea_scenario *back = NULL;
+  CHECK(yaml && hfdea_scenario_load_string(yaml, strlen(yaml), "back.yaml", NULL, 0, &back,
+                                           NULL) == HFDEA_OK);
+  CHECK(back && !strcmp(back->name, s->name) && back->study == s->study);
+  hfdea_scenario_free(&back);
+  hfdea_result_free(&r);
+  CHECK(r == NULL);
+  /* with a directory: the same files, and the kept summary is the file's text */
+  const hfdea_run_options both = {.output_directory = kept, .quiet = 1};
+  CHECK(hfdea_run(s, &both, &r, NULL) == rc_cli && r);
+  for (int i = 0; r && i < n_tables; i++) api_compare_table(r, tables[i], kept, first_unit);
+  char *kept_summary = api_read_file(kept, "summary.json");
+  CHECKF(r && (kept_summary == NULL) == (hfdea_result_summary_json(r) == NULL) &&
+             (!kept_summary || !strcmp(kept_summary, hfdea_result_summary_json(r))),
+         "%s: the kept summary is not the file's text", name);
+  free(kept_summary);
+  char *manifest = api_read_file(kept, ".hfdea-manifest");
+  CHECKF(manifest && strstr(manifest, "finished ") && strstr(manifest, " exit 0"),
+         "%s: the kept run's manifest does not record its end", name);
+  free(manifest);
+  hfdea_result_free(&r);
+  hfdea_scenario_free(&s);
+}
+
+/* A sweep keeps each point's own results: its steady table and summary. */
+static void sweep_points(void) {
+  hfdea_scenario *s = api_load(scenarios_, "sweep.yaml", NULL, 0);
+  hfdea_result *r = NULL;
+  const hfdea_run_options memory = {.quiet = 1};
+  CHECK(s && hfdea_run(s, &memory, &r, NULL) == HFDEA_OK && r);
+  if (!r) {
+    hfdea_scenario_free(&s);
+    return;
+  }
+  const hfdea_result_table *sweep = hfdea_result_table_find(r, "sweep.csv");
+  CHECK(sweep && hfdea_result_table_find(r, "sweep") == sweep);
+  CHECK(hfdea_result_summary_json(r) == NULL); /* a sweep writes no summary of its own */
+  CHECKF(hfdea_result_run_count(r) == s->sweep.n_values, "%d points kept",
+         hfdea_result_run_count(r));
+  long rows = 0;
+  for (int i = 0; i < hfdea_result_run_count(r); i++) {
+    const hfdea_result *p = hfdea_result_run(r, i);
+    char want[32];
+    snprintf(want, sizeof want, "sweep-%03d", i + 1);
+    CHECKF(!strcmp(hfdea_result_run_name(r, i), want), "point %d is %s", i,
+           hfdea_result_run_name(r, i));
+    const hfdea_result_table *st = hfdea_result_table_find(p, "steady");
+    CHECK(st && hfdea_result_summary_json(p) && strstr(hfdea_result_summary_json(p), "\"static\""));
+    if (!st) continue;
+    rows += hfdea_result_table_rows(st);
+    /* the sweep's rows are the points' rows, the swept value first */
+    const int nc = hfdea_result_table_columns(st), ns = hfdea_result_table_columns(sweep);
+    CHECK(ns == nc + 1);
+    for (long k = 0; k < hfdea_result_table_rows(st) && ns == nc + 1; k++) {
+      const long row = i * hfdea_result_table_rows(st) + k;
+      const double *a = hfdea_result_table_data(sweep) + row * ns;
+      CHECK(api_same_double(a[0], s->sweep.values[i]));
+      CHECK(memcmp(a + 1, hfdea_result_table_data(st) + k * nc, sizeof(double) * nc) == 0);
+    }
+  }
+  CHECK(rows == hfdea_result_table_rows(sweep));
+  hfdea_result_free(&r);
+  hfdea_scenario_free(&s);
+}
+
+/* Bad input: no result, the errors in diag, nothing written. */
+static void bad_input(void) {
+  /* a measured file with a bad cell: found by the input checks, not the loader */
+  char cwd[1024], bad[1100];
+  FILE *f = fopen("bad.csv", "w");
+  CHECK(f && getcwd(cwd, sizeof cwd));
+  if (!f) return;
+  fputs("voltage_V,axial_strain\n0,abc\n", f);
+  fclose(f);
+  snprintf(bad, sizeof bad, "%s/bad.csv", cwd);
+  const hfdea_override compare[] = {{"compare.file", bad}};
+  hfdea_scenario *s = api_load(scenarios_, "static.yaml", compare, 1);
+  CHECK(s != NULL);
+  if (!s) return;
+  hfdea_diagnostics *d = hfdea_diagnostics_create();
+  hfdea_result *r = (hfdea_result *)1;
+  const hfdea_run_options opt = {.output_directory = "bad-input", .quiet = 1};
+  const int rc = hfdea_run(s, &opt, &r, d);
+  CHECKF(rc == HFDEA_ERR_INPUT && r == NULL, "rc %d", rc);
+  CHECK(hfdea_diagnostics_count(d) >= 1 && strstr(hfdea_error_message(), "not a number"));
+  CHECK(entries("bad-input") == -1);
+  char file[512], key[128];
+  int line = -1, column = -1;
+  CHECK(hfdea_diagnostics_where(d, 0, file, sizeof file, &line, &column, key, sizeof key) ==
+        HFDEA_OK);
+  CHECKF(!strcmp(file, bad) && !strcmp(key, "column 'axial_strain'") && line == 2 && column == 3,
+         "where: '%s' %d:%d '%s' of '%s'", file, line, column, key,
+         hfdea_diagnostics_message(d, 0));
+  hfdea_error_clear();
+  hfdea_diagnostics_free(&d);
+  const hfdea_run_options resume = {.resume = 1, .quiet = 1};
+  CHECK(hfdea_run(s, &resume, &r, NULL) == HFDEA_ERR_UNSUPPORTED && r == NULL);
+  hfdea_error_clear();
+  hfdea_scenario_free(&s);
+}
+
+/* hfdea_diagnostics_where on the loader's own messages. */
+static void diagnostics_where(void) {
+  static const char text[] = "hfdea: 1\nname: where\ngeometry:\n  inner_radius: 142 um\n"
+                             "  outer_radus: 235 um\n";
+  const hfdea_override set[] = {{"material.relative_permitivity", "3"}};
+  hfdea_diagnostics *d = hfdea_diagnostics_create();
+  hfdea_scenario *s = NULL;
+  CHECK(hfdea_scenario_load_string(text, sizeof text - 1, "dir/where.yaml", set, 1, &s, d) ==
+        HFDEA_ERR_INPUT);
+  int found_key = 0, found_set = 0;
+  for (int i = 0; i < hfdea_diagnostics_count(d); i++) {
+    char file[512], key[128];
+    int line, column;
+    CHECK(hfdea_diagnostics_where(d, i, file, sizeof file, &line, &column, key, sizeof key) ==
+          HFDEA_OK);
+    if (!strcmp(key, "geometry.outer_radus"))
+      found_key = !strcmp(file, "dir/where.yaml") && line == 5 && column == 3;
+    if (!strcmp(key, "material.relative_permitivity")) found_set = file[0] == '\0' && line == 0;
+  }
+  for (int i = 0; !(found_key && found_set) && i < hfdea_diagnostics_count(d); i++)
+    fprintf(stderr, "  %s\n", hfdea_diagnostics_message(d, i));
+  CHECK(found_key && found_set);
+  char file[8], key[8];
+  int line, column;
+  CHECK(hfdea_diagnostics_where(d, hfdea_diagnostics_count(d), file, sizeof file, &line, &column,
+                                key, sizeof key) == HFDEA_ERR_INPUT);
+  hfdea_error_clear();
+  hfdea_diagnostics_free(&d);
+}
+
+int main(int argc, char **argv) {
+  test_enter_workdir(&argc, argv);
+  if (argc < 2) {
+    fprintf(stderr, "usage: test_run_memory WORK_DIR SCENARIOS_DIR\n");
+    return TEST_USAGE_EXIT;
+  }
+  scenarios_ = argv[1];
+  static const char *const steady[] = {"steady"}, *const transient[] = {"history", "steady"},
+                           *const sweep[] = {"sweep"}, *const bode[] = {"bode"};
+  compare_run("static", steady, 1, NULL);
+  compare_run("transient", transient, 2, NULL);
+  compare_run("sweep", sweep, 1, "m");
+  compare_run("frequency", bode, 1, NULL);
+  sweep_points();
+  bad_input();
+  diagnostics_where();
+  CHECK_DONE();
+}
