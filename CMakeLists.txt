@@ -158,6 +158,13 @@ install(FILES ${PROJECT_BINARY_DIR}/hfdea.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}
 # ---- tests and benchmarks ------------------------------------------------------
 if(HFDEA_BUILD_TESTS)
   enable_testing()
+endif()
+# The Python package over the shared library (python/CMakeLists.txt); before
+# tests/, whose install test imports the installed package.
+if(HFDEA_BUILD_SHARED)
+  add_subdirectory(python)
+endif()
+if(HFDEA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(HFDEA_BUILD_BENCH)

@@ -9,5 +9,6 @@ add_test(NAME install_consumer
           -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
           -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/fiber1-staircase.yaml
           -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+          -DPYTHON=${HFDEA_PYTHON} -DPYTHON_DIR=${HFDEA_PYTHON_INSTALL_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(install_consumer PROPERTIES LABELS install)

@@ -87,3 +87,18 @@ execute_process(COMMAND readelf -d ${so_file} OUTPUT_VARIABLE dyn)
 if(NOT dyn MATCHES "SONAME.*libhfdea\\.so\\.[0-9]+\\]")
   message(FATAL_ERROR "libhfdea.so has no versioned SONAME:\n${dyn}")
 endif()
+# the Python package, installed where Debian's python3 finds it under the
+# prefix, loads the installed library (hfdea/_installed.py) and runs
+if(PYTHON AND PYTHON_DIR)
+  set(ENV{PYTHONPATH} ${prefix}/${PYTHON_DIR})
+  set(ENV{PYTHONDONTWRITEBYTECODE} 1)
+  execute_process(COMMAND ${PYTHON} -c
+    "import hfdea, hfdea._lib as L; s = hfdea.Scenario.load('${SCENARIO}'); print(hfdea.__version__, L.lib._name, s.resolved.count('inner_radius'))"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err WORKING_DIRECTORY ${WORK_DIR})
+  unset(ENV{PYTHONPATH})
+  if(rc OR NOT out MATCHES "^[0-9.]+ ${prefix}/")
+    message(FATAL_ERROR "the installed Python package does not load the installed library: "
+                        "${out}${err}")
+  endif()
+  message(STATUS "python: ${out}")
+endif()
