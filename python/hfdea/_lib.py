@@ -90,6 +90,8 @@ scenario_load = _declare("hfdea_scenario_load", c_int, c_char_p, P(Override), c_
 scenario_load_string = _declare("hfdea_scenario_load_string", c_int, c_char_p, c_size_t,
                                 c_char_p, P(Override), c_int, P(c_void_p), c_void_p)
 scenario_free = _declare("hfdea_scenario_free", None, P(c_void_p))
+scenario_unused = _declare("hfdea_scenario_unused", c_int, c_char_p, P(Override), c_int,
+                           c_void_p, c_void_p)
 scenario_yaml = _declare("hfdea_scenario_yaml", c_int, c_void_p, P(c_void_p))
 text_free = _declare("hfdea_text_free", None, c_void_p)
 # errors and the version

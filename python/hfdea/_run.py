@@ -163,6 +163,10 @@ def sweep(scenario, grid, hold=None, study="static", set=None, jobs=1, progress=
             contiguous groups, each its own sweep; the table is the same as
             with jobs=1, row for row)
 
+    A point that stops (pull-in) ends the sweep there, as in the CLI:
+    SimulationStopped is raised, its .result.sweep holding the rows of the
+    points before it (with any jobs).
+
     This is the scenario's `study: sweep` (the CLI's engine): a grid of
     several keys waits for the sweep spaces of another issue."""
     if len(grid) != 1:
@@ -184,6 +188,23 @@ def sweep(scenario, grid, hold=None, study="static", set=None, jobs=1, progress=
 
     if jobs == 1:
         return one(values).sweep
+
+    def guarded(vals):
+        try:
+            return one(vals), None
+        except SimulationStopped as e:
+            return e.result, e
     with ThreadPoolExecutor(max_workers=jobs) as pool:
-        results = list(pool.map(one, groups))
-    return _concatenate([r.sweep for r in results])
+        outcomes = list(pool.map(guarded, groups))
+    # as the serial sweep: every point up to the first that stopped
+    done, points = [], []
+    for result, stopped in outcomes:
+        if result.sweep is not None:
+            done.append(result.sweep)
+        points += result.points
+        if stopped is not None:
+            if done:
+                stopped.result.tables["sweep"] = _concatenate(done)
+            stopped.result.points = points
+            raise stopped
+    return _concatenate(done)

@@ -114,16 +114,43 @@ class Scenario:
         """The overrides so far, as (key, YAML text or None for unset) pairs."""
         return list(self._overrides)
 
-    def _load(self):
-        """The loaded C scenario (a c_void_p the caller frees with
-        _lib.scenario_free), or ScenarioError."""
+    def _c_overrides(self):
+        """The overrides as a ctypes array, and the bytes it points to."""
         n = len(self._overrides)
         ov = (_lib.Override * max(n, 1))()
-        keep = []  # the bytes the structs point to
+        keep = []
         for i, (k, v) in enumerate(self._overrides):
             kb, vb = k.encode(), (v.encode() if v is not None else None)
             keep += [kb, vb]
             ov[i].key, ov[i].value = kb, vb
+        return ov, n, keep
+
+    def drop_unused(self):
+        """Unset every key the scenario's model and study do not use (what
+        `hfdea run --drop-unused` does, e.g. after set("study", "static") on
+        a transient scenario).  Returns the keys it unset."""
+        if self._path is None:
+            raise NotImplementedError("hfdea: drop_unused needs a scenario file "
+                                      "(Scenario.load)")
+        ov, n, _keep = self._c_overrides()
+        unused, diag = _lib.diagnostics_create(), _lib.diagnostics_create()
+        try:
+            rc = _lib.scenario_unused(self._path.encode(), ov, n, unused, diag)
+            if rc != _lib.OK:
+                raise_input_error(diag, rc)
+            keys = [_lib.text(_lib.diagnostics_message(unused, i)).split(" ", 1)[0]
+                    for i in range(_lib.diagnostics_count(unused))]
+        finally:
+            for d in (unused, diag):
+                _lib.diagnostics_free(_lib.ctypes.byref(_lib.c_void_p(d)))
+        for k in keys:
+            self.unset(k)
+        return keys
+
+    def _load(self):
+        """The loaded C scenario (a c_void_p the caller frees with
+        _lib.scenario_free), or ScenarioError."""
+        ov, n, _keep = self._c_overrides()
         diag = _lib.diagnostics_create()
         if not diag:
             raise MemoryError("hfdea: diagnostics")
