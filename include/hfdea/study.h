@@ -77,7 +77,8 @@ int hfdea_study_check_inputs(const hfdea_scenario *s, hfdea_diagnostics *diag);
  * input leaves the directory as it was.
  * Returns HFDEA_OK; HFDEA_ERR_PHYSICS or HFDEA_ERR_SOLVER when the simulation
  * stopped early (the outputs so far are kept and valid, summary.json names the
- * event); HFDEA_ERR_IO when the outputs cannot be written; HFDEA_ERR_UNSUPPORTED
+ * event); HFDEA_ERR_CANCELLED likewise when opt->cancel or opt->progress_fn
+ * stopped it; HFDEA_ERR_IO when the outputs cannot be written; HFDEA_ERR_UNSUPPORTED
  * for a valid combination this version cannot run; other negative codes on
  * internal errors.  Bad input (hfdea_study_check_inputs) is HFDEA_ERR_INPUT
  * before anything is written.  The error trace (hfdea_error_print) says what

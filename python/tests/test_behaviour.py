@@ -1,7 +1,10 @@
 """How hfdea.run behaves beyond the numbers: bad input, a run that stops, a
 run interrupted with Ctrl-C, runs on two threads, memory over many runs."""
 import _thread
+import json
 import os
+import signal
+import subprocess
 import threading
 import time
 
@@ -83,6 +86,31 @@ def test_ctrl_c_stops_a_long_run_cleanly(tmp_path):
     for name in ("history", "steady"):
         cols, names = read_csv(out / f"{name}.csv")
         assert all(same_doubles(r.tables[name][c], cols[c]) for c in names)
+
+
+def test_cli_ctrl_c_ends_the_run_as_an_event(tmp_path):
+    """`hfdea run` stops at the first SIGINT and writes its summary (exit 3)."""
+    exe = os.environ.get("HFDEA_CLI")
+    if not exe:
+        pytest.skip("HFDEA_CLI is not set (ctest sets it)")
+    out = tmp_path / "cli"
+    p = subprocess.Popen([exe, "run", scenario("long-transient"), "-o", str(out), "--quiet"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    history = out / "history.csv"
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline and not (history.exists() and history.stat().st_size > 4096):
+        time.sleep(0.01)
+    p.send_signal(signal.SIGINT)
+    sent = time.monotonic()
+    _, err = p.communicate(timeout=30)
+    assert time.monotonic() - sent < STOP_WITHIN
+    assert p.returncode == 3 and "cancelled by the caller at t = " in err
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["events"][0]["type"] == "cancelled" and summary["exit_status"] == 3
+    assert (out / ".hfdea-manifest").read_text().rstrip().endswith(" exit 3") or \
+        " exit 3\n" in (out / ".hfdea-manifest").read_text()
+    cols, _ = read_csv(history)
+    assert summary["rows"]["history"] == len(cols["time_s"])
 
 
 def test_two_threads_give_the_serial_tables():

@@ -2,6 +2,7 @@
  * scenarios (with --set and --unset overrides) and the key reference. */
 #define _POSIX_C_SOURCE 200809L
 
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +14,27 @@
 #include "hfdea/status.h"
 #include "hfdea/study.h"
 #include "scenario/scenario.h"
+
+/* Set by the first Ctrl-C of `hfdea run`: the run's cancel flag
+ * (hfdea_run_options.cancel).  A signal handler can only reach a flag like
+ * this one, which is why it is the CLI's one piece of static state. */
+static volatile sig_atomic_t interrupted_ = 0;
+
+static void on_interrupt(int sig) {
+  (void)sig;
+  interrupted_ = 1; /* SA_RESETHAND: a second Ctrl-C kills as before */
+}
+
+/* The first SIGINT stops the run at its next check, which then ends as after
+ * an event: the outputs so far, summary.json and the manifest written, exit 3. */
+static void catch_interrupt(int on) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sigemptyset(&sa.sa_mask);
+  sa.sa_handler = on ? on_interrupt : SIG_DFL;
+  sa.sa_flags = on ? SA_RESETHAND : 0;
+  sigaction(SIGINT, &sa, NULL);
+}
 
 /* Parsed arguments shared by run and validate. */
 typedef struct cli_args {
@@ -403,7 +425,10 @@ int cli_run(int argc, char **argv, const cli_context *ctx) {
       opt.force = a.force;
       opt.debug = ctx->debug;
       opt.jobs = a.jobs;
+      opt.cancel = &interrupted_;
+      catch_interrupt(1);
       int st = hfdea_study_run(s, &opt);
+      catch_interrupt(0);
       if (st != HFDEA_OK) {
         hfdea_error_report(stderr, ctx->debug);
         rc = hfdea_status_exit_code(st);

@@ -5,7 +5,8 @@
  *   - a progress callback that asks to stop ends a long transient at the
  *     next output time after the request (its history ends there), with a
  *     "cancelled" event; a cancel flag set before the run stops it at the
- *     first check; a cancelled static run keeps the levels done; with an
+ *     first check; a cancelled static run keeps the levels done, a cancelled
+ *     sweep the rows of its points so far; with an
  *     output directory the cancelled run's files are complete and equal to
  *     what it kept, and its manifest records exit 3;
  *   - two runs on two threads give the tables of the same runs made one
@@ -131,6 +132,26 @@ static void cancel_static(void) {
   hfdea_scenario_free(&s);
 }
 
+/* A sweep stops with its point: the rows so far, the point's event. */
+static void cancel_sweep(void) {
+  hfdea_scenario *s = api_load(scenarios_, "sweep.yaml", NULL, 0);
+  stopper p = {0.0, NAN, 0};
+  const hfdea_run_options opt = {.quiet = 1, .progress_fn = stop_at, .progress_ctx = &p};
+  hfdea_result *r = NULL;
+  CHECK(s && hfdea_run(s, &opt, &r, NULL) == HFDEA_ERR_CANCELLED && r);
+  if (r) {
+    const hfdea_result_table *t = hfdea_result_table_find(r, "sweep");
+    /* the first point's first level, then the stop */
+    CHECKF(t && hfdea_result_table_rows(t) == 1, "%ld sweep rows",
+           t ? hfdea_result_table_rows(t) : -1);
+    CHECK(hfdea_result_run_count(r) == 1);
+    CHECK(hfdea_result_event_count(r) == 1 && !strcmp(hfdea_result_event_type(r, 0), "cancelled"));
+  }
+  hfdea_error_clear();
+  hfdea_result_free(&r);
+  hfdea_scenario_free(&s);
+}
+
 /* ---- threads --------------------------------------------------------------- */
 
 typedef struct job {
@@ -190,6 +211,7 @@ int main(int argc, char **argv) {
   cancel_transient(NULL);
   cancel_transient("cancelled");
   cancel_static();
+  cancel_sweep();
   threads();
   CHECK_DONE();
 }
