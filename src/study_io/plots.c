@@ -143,8 +143,7 @@ int hfdea_study_plot_steady(const hfdea_scenario *s, hfdea_rundir *rd,
                             const hfdea_study_event *ev) {
   char path[HFDEA_PATH_LEN + 64], title[256];
   hfdea_table t;
-  HFDEA_CALL(hfdea_rundir_path(rd, HFDEA_FILE_STEADY, path, sizeof path));
-  HFDEA_CALL(hfdea_table_read(path, &t));
+  HFDEA_CALL(hfdea_rundir_read_table(rd, HFDEA_FILE_STEADY, &t));
   if (t.n_rows == 0) {
     hfdea_table_free(&t);
     return HFDEA_OK;
@@ -182,8 +181,7 @@ int hfdea_study_plot_history(const hfdea_scenario *s, hfdea_rundir *rd,
                              const hfdea_study_event *ev) {
   char path[HFDEA_PATH_LEN + 64], title[256];
   hfdea_table t;
-  HFDEA_CALL(hfdea_rundir_path(rd, HFDEA_FILE_HISTORY, path, sizeof path));
-  HFDEA_CALL(hfdea_table_read(path, &t));
+  HFDEA_CALL(hfdea_rundir_read_table(rd, HFDEA_FILE_HISTORY, &t));
   if (t.n_rows < 2) {
     hfdea_table_free(&t);
     return HFDEA_OK;
@@ -367,8 +365,7 @@ static int plot_levels(const hfdea_table *t, const sweep_grid *g, const double *
 int hfdea_study_plot_sweep(const hfdea_scenario *s, hfdea_rundir *rd) {
   char path[HFDEA_PATH_LEN + 64], title[256], x_label[HFDEA_KEY_LEN + 16];
   hfdea_table t;
-  HFDEA_CALL(hfdea_rundir_path(rd, HFDEA_FILE_SWEEP, path, sizeof path));
-  HFDEA_CALL(hfdea_table_read(path, &t));
+  HFDEA_CALL(hfdea_rundir_read_table(rd, HFDEA_FILE_SWEEP, &t));
   const int c_par = hfdea_table_column(&t, s->sweep.parameter);
   const int c_v = hfdea_table_column(&t, HFDEA_COL_VOLTAGE);
   const int c_len = hfdea_table_column(&t, "length_m");
@@ -377,7 +374,7 @@ int hfdea_study_plot_sweep(const hfdea_scenario *s, hfdea_rundir *rd) {
   for (int q = 0; q < 4; q++) cq[q] = hfdea_table_column(&t, hfdea_compare_columns[q]);
   if (c_par < 0 || c_v < 0 || c_len < 0 || c_ax < 0 || cq[1] < 0 || cq[2] < 0 || cq[3] < 0) {
     hfdea_table_free(&t);
-    HFDEA_ERROR(HFDEA_ERR_IO, "%s lacks the swept value or the steady columns", path);
+    HFDEA_ERROR(HFDEA_ERR_IO, "%s lacks the swept value or the steady columns", HFDEA_FILE_SWEEP);
   }
   sweep_grid g;
   int rc = sweep_grid_build(&t, c_par, c_v, &g);
