@@ -26,7 +26,7 @@ endfunction()
 # One folder per source folder it tests (core .. cli), then the folders that
 # test across floors (physics: analytic, energy, transient, frequency; the
 # command's behaviour: robustness; the installed package; MPI; valgrind).
-set(HFDEA_TEST_DIRS core inverse mesh material fem model solver output vtk scenario study check fit cli
+set(HFDEA_TEST_DIRS core inverse mesh material fem model solver output vtk scenario study check fit cli api
     analytic energy transient frequency robustness install mpi valgrind)
 foreach(dir ${HFDEA_TEST_DIRS})
   add_subdirectory(${dir})

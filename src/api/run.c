@@ -18,8 +18,8 @@
 #include "hfdea/run.h"
 #include "hfdea/status.h"
 #include "output/rundir.h"
-#include "study/console.h"
-#include "study/study_impl.h"
+#include "study/study_run.h"
+#include "study_io/console.h"
 
 /* How the console names a run without files. */
 static const char NO_DIRECTORY[] = "(no output directory: results in memory)";

@@ -79,6 +79,11 @@ int hfdea_design_quantity_count(void);
 const hfdea_design_quantity_info *hfdea_design_quantity_get(int i);
 int hfdea_design_quantity_find(const char *name);
 
+/* The SI unit of the sweepable key `key` in scenario s ("m" for
+ * geometry.inner_radius; "1" for a dimensionless one or a path that is not
+ * such a key; static storage): the unit of a sweep table's swept column. */
+const char *hfdea_key_unit(const hfdea_scenario *s, const char *key);
+
 /* Write the resolved scenario as a JSON object, the next value of `j` (after
  * a key or inside an array), in the writer's style (summary.json).
  * HFDEA_ERR_IO if the stream failed. */

@@ -146,3 +146,8 @@ int hfdea_scenario_set_number(hfdea_scenario *s, const char *key, double value,
   const char *keys[1] = {key};
   return hfdea_scenario_set_numbers(s, 1, keys, &value, hold, diag);
 }
+
+const char *hfdea_key_unit(const hfdea_scenario *s, const char *key) {
+  const hfdea_dimension d = hfdea_sweep_key_dimension(s, key);
+  return d == HFDEA_DIM_NONE || d == HFDEA_DIM_FRACTION ? "1" : hfdea_dimension_si_unit(d);
+}
