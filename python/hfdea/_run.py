@@ -98,7 +98,7 @@ def _wait(call):
     return interrupted
 
 
-def run(scenario, set=None, output_dir=None, force=False, progress=None):
+def run(scenario, set=None, output_dir=None, force=False, progress="auto"):
     """Run a scenario's study and return its Result.
 
     scenario    a Scenario, or the path of a YAML scenario file
@@ -107,9 +107,9 @@ def run(scenario, set=None, output_dir=None, force=False, progress=None):
                 also write there what `hfdea run -o DIR` writes (tables,
                 summary.json, plots, VTK, the manifest)
     force       write into a non-empty directory no hfdea run wrote
-    progress    None/False: no display; True: a bar (notebook or stderr);
-                "auto": a bar in a notebook or on a terminal; a callable:
-                called as progress(fraction, what)
+    progress    "auto" (default): a bar in a notebook, or on stderr when it is
+                a terminal; True: a bar always; None/False: none; a callable:
+                called as progress(fraction, what) (a true return stops the run)
 
     Raises ScenarioError for bad input (nothing is written),
     SimulationStopped when the run stopped on an event (its .result holds
@@ -150,7 +150,7 @@ def _concatenate(tables):
     return Table(first.name, first.columns, [first.units[c] for c in first.columns], data)
 
 
-def sweep(scenario, grid, hold=None, study="static", set=None, jobs=1, progress=None):
+def sweep(scenario, grid, hold=None, study="static", set=None, jobs=1, progress="auto"):
     """Sweep one numeric key and return the sweep table (a Table: the swept
     value, then the steady columns of every level of every point).
 
