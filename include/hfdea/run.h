@@ -17,9 +17,9 @@
  * include/hfdea/status.h, and a run keeps no state outside its handles).
  * Plots are the exception: PLplot is not thread-safe, so runs that draw
  * (an output directory and output.plots: true) must not overlap; runs
- * without an output directory draw none.  The first call initializes MPI
- * only when the process was started by an MPI launcher; hfdea_run itself
- * always runs in one process.
+ * without an output directory draw none.  hfdea_run runs in one process:
+ * the library never initializes MPI, and a process that has (an MPI
+ * program) is refused with HFDEA_ERR_UNSUPPORTED -- it has hfdea_study_run.
  *
  * Errors: every function returns HFDEA_OK (0) or a negative hfdea_status;
  * the message is hfdea_error_message() on the calling thread, and for bad

@@ -18,6 +18,7 @@
 #include "hfdea/run.h"
 #include "hfdea/status.h"
 #include "output/rundir.h"
+#include "study/distribute.h"
 #include "study/study_run.h"
 #include "study_io/console.h"
 
@@ -59,10 +60,16 @@ int hfdea_run(const hfdea_scenario *s, const hfdea_run_options *opt, hfdea_resul
   static const hfdea_run_options defaults = {0};
   *out = NULL;
   if (!opt) opt = &defaults;
-  if (opt->resume) /* exit2: api-resume */
+  if (opt->resume) /* tests/api/test_run_memory.c */
     HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED, "hfdea_run: resume is not supported (found resume = 1; "
                 "expected 0: continue an interrupted run with hfdea_study_run or `hfdea run "
                 "--resume DIR`)");
+  /* the results are this process's: points shared over MPI ranks would be
+   * gathered on rank 0 only, and every rank would have to take part */
+  if (hfdea_distribute_size() > 1)
+    HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED, "hfdea_run runs in one process (found %d MPI ranks; "
+                "expected MPI not initialized: under mpirun use hfdea_study_run)",
+                hfdea_distribute_size());
   HFDEA_CALL(hfdea_study_inputs_ok(s, diag));
   hfdea_rundir *rd = NULL;
   HFDEA_CALL(open_rundir(s, opt, &rd));
