@@ -4,9 +4,9 @@
  *
  * hfdea_run runs the scenario's study like `hfdea run` -- the same code,
  * the same numbers -- and returns a result handle holding what the run
- * produced: its tables (history, steady, bode, sweep: named columns of
- * doubles with their units, every number the one the CSV file holds, to
- * the last digit), its summary (summary.json's text), the event it stopped
+ * produced: its tables (history, steady, bode, points, sweep, residuals,
+ * path: named columns of doubles with their units, every number the one
+ * the CSV file holds, to the last digit), its summary (summary.json's text), the event it stopped
  * on, the resolved scenario and, for a sweep, each point's own results.
  * Files are written only when an output directory is given; without one
  * the run writes nothing at all: no tables, no summary, no VTK snapshots,
@@ -53,6 +53,17 @@ typedef struct hfdea_out_table hfdea_result_table;
  *              keeps the same results in memory.  quiet 1 (as Python sets it)
  *              prints nothing; progress_fn and cancel as in hfdea_run_options.
  *              resume is refused (HFDEA_ERR_UNSUPPORTED): use hfdea_study_run.
+ *              jobs (sweep, calibrate, optimize): 0 or 1 runs the points one
+ *              after the other in this process (the default here, unlike the
+ *              CLI's one process per processor), and each point's own results
+ *              are kept (hfdea_result_run); N > 1 runs them in N forked worker
+ *              processes (study/points.h) -- the same tables to the last
+ *              digit, also without an output directory (a worker sends each
+ *              point's outcome back as bytes, no temporary files), but the
+ *              points' own results stay in the workers: hfdea_result_run_count
+ *              is then 0.  A cancel flag set from another thread stops a
+ *              pool within 0.1 s: no point starts again and the busy workers
+ *              are killed (their points are reported as cancelled).
  *   out   out  the result (hfdea_result_free), also when the run stopped: on
  *              HFDEA_OK, HFDEA_ERR_PHYSICS / HFDEA_ERR_SOLVER (an event:
  *              hfdea_result_event_*), HFDEA_ERR_CANCELLED, and any error after
@@ -75,7 +86,8 @@ const char *hfdea_result_message(const hfdea_result *r);
 /* The tables, in the order the run made them. */
 int hfdea_result_table_count(const hfdea_result *r);
 const hfdea_result_table *hfdea_result_table_at(const hfdea_result *r, int i);
-/* The table named `name` ("history", "steady", "bode", "sweep", or the file
+/* The table named `name` ("history", "steady", "bode", "points", "sweep",
+ * "residuals", "path", "point", or the file
  * name "history.csv"), or NULL if the run made none. */
 const hfdea_result_table *hfdea_result_table_find(const hfdea_result *r, const char *name);
 
@@ -111,8 +123,10 @@ const char *hfdea_result_event_message(const hfdea_result *r, int i);
  * scenario file that loads back to the same scenario; owned by r). */
 const char *hfdea_result_scenario_yaml(const hfdea_result *r);
 
-/* The runs inside this one: a sweep's points, each with its own tables and
- * summary, named by folder ("sweep-001"); owned by r. */
+/* The runs inside this one: a sweep's points, a calibration's or an
+ * optimization's evaluation folders ("data-1", "optimum": the last run in
+ * each), each with its own tables and summary, named by folder
+ * ("sweep-001"); owned by r.  Only runs made in this process (jobs 1). */
 int hfdea_result_run_count(const hfdea_result *r);
 const char *hfdea_result_run_name(const hfdea_result *r, int i);
 const hfdea_result *hfdea_result_run(const hfdea_result *r, int i);

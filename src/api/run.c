@@ -55,11 +55,15 @@ static int make_result(const hfdea_scenario *s, hfdea_rundir *rd, const hfdea_co
   return crc;
 }
 
-int hfdea_run(const hfdea_scenario *s, const hfdea_run_options *opt, hfdea_result **out,
+int hfdea_run(const hfdea_scenario *s, const hfdea_run_options *given, hfdea_result **out,
               hfdea_diagnostics *diag) {
-  static const hfdea_run_options defaults = {0};
   *out = NULL;
-  if (!opt) opt = &defaults;
+  hfdea_run_options run_opt = {0};
+  if (given) run_opt = *given;
+  /* serial unless asked (run.h): the points' own results are kept, and no
+   * process is forked from a caller that may be running threads */
+  if (run_opt.jobs <= 0) run_opt.jobs = 1;
+  const hfdea_run_options *opt = &run_opt;
   if (opt->resume) /* tests/api/test_run_memory.c */
     HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED, "hfdea_run: resume is not supported (found resume = 1; "
                 "expected 0: continue an interrupted run with hfdea_study_run or `hfdea run "

@@ -59,6 +59,10 @@ void hfdea_out_table_set_csv(hfdea_out_table *t, hfdea_csv *csv, int whole) {
 
 int hfdea_out_table_whole(const hfdea_out_table *t) { return t->whole; }
 
+void hfdea_out_table_blank_nan(hfdea_out_table *t) {
+  if (t->csv) hfdea_csv_blank_nan(t->csv);
+}
+
 /* Room for one more kept row. */
 static int grow(hfdea_out_table *t) {
   if (t->n_rows < t->cap_rows) return HFDEA_OK;
@@ -238,6 +242,13 @@ int hfdea_out_store_add_text(hfdea_out_store *st, const char *rel, const char *t
 }
 
 int hfdea_out_store_add_child(hfdea_out_store *st, const char *rel, hfdea_out_store **child) {
+  for (int i = 0; i < st->n_children; i++)
+    if (!strcmp(st->children[i].rel, rel)) { /* a folder run again (an evaluation's) */
+      hfdea_out_store_free(&st->children[i].store);
+      st->children[i].store = *child;
+      *child = NULL;
+      return HFDEA_OK;
+    }
   char *name = strdup(rel);
   if (!name ||
       room((void **)&st->children, st->n_children, &st->cap_children, sizeof *st->children)) {
@@ -248,6 +259,13 @@ int hfdea_out_store_add_child(hfdea_out_store *st, const char *rel, hfdea_out_st
   st->children[st->n_children++] = (kept_child){name, *child};
   *child = NULL;
   return HFDEA_OK;
+}
+
+int hfdea_out_store_take_children(hfdea_out_store *dst, hfdea_out_store *src) {
+  int rc = HFDEA_OK;
+  for (int i = 0; src && i < src->n_children && rc == HFDEA_OK; i++)
+    rc = hfdea_out_store_add_child(dst, src->children[i].rel, &src->children[i].store);
+  return rc;
 }
 
 const hfdea_out_table *hfdea_out_store_table(const hfdea_out_store *st, const char *rel) {

@@ -59,6 +59,10 @@ void hfdea_out_table_set_csv(hfdea_out_table *t, hfdea_csv *csv, int whole);
 /* 1 if the table's file is written whole (set_csv). */
 int hfdea_out_table_whole(const hfdea_out_table *t);
 
+/* Its file writes a NaN as an empty cell (points.csv: "no value") instead
+ * of `nan`; both read back as NaN, which is what the kept rows hold. */
+void hfdea_out_table_blank_nan(hfdea_out_table *t);
+
 /* Append one row: written to the CSV file (if any) and kept (if keeping).
  *   values  in  n_columns numbers (the text column's entry is ignored)
  *   text    in  the text column's cell (NULL if the table has none) */
@@ -106,8 +110,13 @@ int hfdea_out_store_add_table(hfdea_out_store *st, hfdea_out_table *t);
  * same name). */
 int hfdea_out_store_add_text(hfdea_out_store *st, const char *rel, const char *text, size_t n);
 
-/* Keep the store of sub-run `rel` (ownership passes; *child = NULL). */
+/* Keep the store of sub-run `rel` (ownership passes; *child = NULL; one of
+ * the same name kept before is replaced: a folder run again). */
 int hfdea_out_store_add_child(hfdea_out_store *st, const char *rel, hfdea_out_store **child);
+
+/* Move every sub-run's store of src (NULL-safe) into dst (a sweep's points
+ * run under another view of its directory).  HFDEA_ERR_MEMORY. */
+int hfdea_out_store_take_children(hfdea_out_store *dst, hfdea_out_store *src);
 
 /* The kept table named `rel` ("history.csv"), or NULL. */
 const hfdea_out_table *hfdea_out_store_table(const hfdea_out_store *st, const char *rel);

@@ -211,6 +211,10 @@ int hfdea_rundir_table_resume(hfdea_rundir *rd, const char *rel,
  * Returns rc, or the close's error when rc is HFDEA_OK. */
 int hfdea_rundir_table_close(hfdea_rundir *rd, struct hfdea_out_table **t, int rc);
 
+/* 1 if the run has the table `rel`: kept in memory, or its file written
+ * (a run that stopped at once may have none). */
+int hfdea_rundir_has_table(const hfdea_rundir *rd, const char *rel);
+
 /* The table `rel` as its CSV file would read (hfdea_table_read): from the
  * rows kept in memory if the run keeps them, else from the file.  A table
  * still open reads back with the rows so far only from a file.

@@ -82,6 +82,18 @@ int hfdea_rundir_table_close(hfdea_rundir *rd, hfdea_out_table **t, int rc) {
   return rc == HFDEA_OK ? crc : rc;
 }
 
+int hfdea_rundir_has_table(const hfdea_rundir *rd, const char *rel) {
+  if (hfdea_out_store_table(hfdea_rundir_store(rd), rel)) return 1;
+  char path[TABLE_PATH];
+  if (!hfdea_rundir_has_files(rd) || hfdea_rundir_path(rd, rel, path, sizeof path) != HFDEA_OK) {
+    hfdea_error_clear();
+    return 0;
+  }
+  FILE *f = fopen(path, "rb");
+  if (f) fclose(f);
+  return f != NULL;
+}
+
 int hfdea_rundir_read_table(const hfdea_rundir *rd, const char *rel, hfdea_table *out) {
   const hfdea_out_table *t = hfdea_out_store_table(hfdea_rundir_store(rd), rel);
   if (t) return hfdea_out_table_copy(t, out);

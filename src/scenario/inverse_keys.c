@@ -65,6 +65,12 @@ int hfdea_design_quantity_count(void) { return N_QUANTITIES; }
 const hfdea_design_quantity_info *hfdea_design_quantity_get(int i) {
   return i >= 0 && i < N_QUANTITIES ? &quantities_[i] : NULL;
 }
+const char *hfdea_design_quantity_unit(const char *name) {
+  const int i = hfdea_design_quantity_find(name);
+  const hfdea_dimension d = i >= 0 ? quantities_[i].dim : HFDEA_DIM_NONE;
+  return d == HFDEA_DIM_NONE || d == HFDEA_DIM_FRACTION ? "1" : hfdea_dimension_si_unit(d);
+}
+
 int hfdea_design_quantity_find(const char *name) {
   for (int i = 0; i < N_QUANTITIES; i++)
     if (!strcmp(quantities_[i].name, name)) return i;

@@ -78,6 +78,9 @@ typedef struct hfdea_design_quantity_info {
 int hfdea_design_quantity_count(void);
 const hfdea_design_quantity_info *hfdea_design_quantity_get(int i);
 int hfdea_design_quantity_find(const char *name);
+/* The SI unit of design quantity `name` ("V"; "1" for a strain or a name
+ * that is not one). */
+const char *hfdea_design_quantity_unit(const char *name);
 
 /* The SI unit of the sweepable key `key` in scenario s ("m" for
  * geometry.inner_radius; "1" for a dimensionless one or a path that is not
@@ -127,5 +130,8 @@ int hfdea_sweep_columns(const hfdea_scenario *s, hfdea_sweep_column *cols, int m
 
 /* Name of a design quantity as in points.csv ("energy_density_J_m3"). */
 const char *hfdea_sweep_quantity_name(hfdea_sweep_quantity q);
+
+/* The SI unit of a result column ("V", "J/m^3"; "1" for a strain). */
+const char *hfdea_sweep_column_unit(const hfdea_sweep_column *c);
 
 #endif

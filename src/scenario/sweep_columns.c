@@ -15,8 +15,24 @@ static const char *const quantity_names[HFDEA_SWEEP_Q_COUNT] = {
     "axial_strain",  "inner_radial_strain", "outer_radial_strain", "blocked_force_N",
     "capacitance_F", "max_field_V_m",       "energy_density_J_m3"};
 
+/* Their SI units (the suffixes of the names; "1": a strain). */
+static const char *const quantity_units[HFDEA_SWEEP_Q_COUNT] = {"1", "1", "1", "N",
+                                                                "F", "V/m", "J/m^3"};
+
 const char *hfdea_sweep_quantity_name(hfdea_sweep_quantity q) {
   return q >= 0 && q < HFDEA_SWEEP_Q_COUNT ? quantity_names[q] : "?";
+}
+
+const char *hfdea_sweep_column_unit(const hfdea_sweep_column *c) {
+  switch (c->kind) {
+    case HFDEA_SWEEP_COL_PULLIN_VOLTAGE:
+    case HFDEA_SWEEP_COL_TOP_VOLTAGE: return "V";
+    case HFDEA_SWEEP_COL_PULLIN_STRAIN: return "1";
+    case HFDEA_SWEEP_COL_LEVEL:
+      return c->quantity >= 0 && c->quantity < HFDEA_SWEEP_Q_COUNT ? quantity_units[c->quantity]
+                                                                   : "1";
+  }
+  return "1";
 }
 
 static int add(hfdea_sweep_column *cols, int n, int max, hfdea_sweep_column c) {

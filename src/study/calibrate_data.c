@@ -51,6 +51,16 @@ static const hfdea_data_spec spec_ = {"voltage_kV,axial_strain_pct,sigma_axial_s
 const char *hfdea_calibrate_quantity_name(int q) {
   return q >= 0 && q < N_MEASURED ? quantities_[q].name : "?";
 }
+const char *hfdea_calibrate_quantity_unit(int q) {
+  if (q < 0 || q >= CAL_COLUMNS) return "1";
+  const hfdea_dimension d = quantities_[q].dim;
+  return d == HFDEA_DIM_NONE ? "1" : hfdea_dimension_si_unit(d);
+}
+
+const char *hfdea_calibrate_abscissa_unit(int history) {
+  return hfdea_calibrate_quantity_unit(history ? CAL_TIME : CAL_VOLTAGE);
+}
+
 const char *hfdea_calibrate_simulated_column(int q, int history) {
   return q >= 0 && q < N_MEASURED ? columns_[q][history != 0] : NULL;
 }

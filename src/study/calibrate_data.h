@@ -55,6 +55,10 @@ void hfdea_calibrate_set_release(hfdea_calibrate_set *d);
 /* The name of measured quantity q and the column of the simulated table it
  * is compared with (NULL: that table has none). */
 const char *hfdea_calibrate_quantity_name(int q);
+/* Its SI unit ("1": a strain), and that of a file's abscissa (a history's
+ * time "s", else the voltage "V"). */
+const char *hfdea_calibrate_quantity_unit(int q);
+const char *hfdea_calibrate_abscissa_unit(int history);
 const char *hfdea_calibrate_simulated_column(int q, int history);
 
 /* The residuals of d against a run's table (steady.csv or history.csv).

@@ -228,13 +228,38 @@ static int write_summary(FILE *f, void *ctx) {
 
 /* ---- residuals.csv --------------------------------------------------------------- */
 
+/* The unit residuals.csv gives a column whose rows hold different
+ * quantities (files of strains and of forces). */
+#define MIXED_UNIT "mixed"
+
+/* The unit every measured row shares (abscissa: of the files' abscissae),
+ * or MIXED_UNIT. */
+static const char *common_unit(const hfdea_calibration *c, int abscissa) {
+  const char *unit = NULL;
+  for (int i = 0; i < c->n_sets; i++) {
+    const hfdea_calibrate_set *d = &c->sets[i];
+    for (int q = 0; q < (abscissa ? 1 : d->n_columns); q++) {
+      const char *u = abscissa ? hfdea_calibrate_abscissa_unit(d->history)
+                               : hfdea_calibrate_quantity_unit(d->quantity[q]);
+      if (unit && strcmp(unit, u)) return MIXED_UNIT;
+      unit = u;
+    }
+  }
+  return unit ? unit : "1";
+}
+
 static int write_residuals(hfdea_calibration *c) {
   static const char *const cols[] = {"data", "quantity", "abscissa", "measured", "simulated",
                                      "deviation", "sigma", "residual"};
-  char tmp[HFDEA_PATH_LEN + 64];
-  hfdea_csv *csv = NULL;
-  HFDEA_CALL(hfdea_rundir_begin(c->rd, HFDEA_FILE_RESIDUALS, tmp, sizeof tmp));
-  int rc = hfdea_csv_open(tmp, cols, 8, &csv), k = 0;
+  const char *y = common_unit(c, 0);
+  /* a residual is divided by its sigma when the files give one */
+  const char *const units[] = {"1", "", common_unit(c, 1), y, y, y, y,
+                               c->measured_sigma ? "1" : y};
+  const hfdea_table_spec spec = {cols, units, 8, 1};
+  hfdea_out_table *csv = NULL;
+  HFDEA_CALL(hfdea_rundir_table_open(c->rd, HFDEA_FILE_RESIDUALS, &spec, HFDEA_TABLE_WHOLE,
+                                     &csv));
+  int rc = HFDEA_OK, k = 0;
   for (int i = 0; i < c->n_sets && rc == HFDEA_OK; i++) {
     const hfdea_calibrate_set *d = &c->sets[i];
     for (int q = 0; q < d->n_columns && rc == HFDEA_OK; q++)
@@ -243,12 +268,11 @@ static int write_residuals(hfdea_calibration *c) {
         const double sim = c->simulated[k], sg = d->sigma[q] ? d->sigma[q][r] : NAN;
         const double row[8] = {i + 1, 0, d->x[r], d->y[q][r], sim, sim - d->y[q][r], sg,
                                c->fit.r[k]};
-        rc = hfdea_csv_row_text(csv, row, 1, hfdea_calibrate_quantity_name(d->quantity[q]));
+        rc = hfdea_out_table_row(csv, row, hfdea_calibrate_quantity_name(d->quantity[q]));
         k++;
       }
   }
-  const int crc = hfdea_csv_close(&csv);
-  return hfdea_rundir_commit(c->rd, HFDEA_FILE_RESIDUALS, rc == HFDEA_OK ? crc : rc);
+  return hfdea_rundir_table_close(c->rd, &csv, rc);
 }
 
 /* ---- the plots ------------------------------------------------------------------- */
@@ -388,7 +412,8 @@ int hfdea_calibration_report(hfdea_calibration *c) {
   if (c->fit_status == HFDEA_OK) {
     rc = write_residuals(c);
     if (rc == HFDEA_OK) rc = save_calibrated(c);
-    for (int i = 0, offset = 0; rc == HFDEA_OK && c->s->output.plots && i < c->n_sets; i++) {
+    for (int i = 0, offset = 0; rc == HFDEA_OK && hfdea_study_plots_wanted(c->s, c->rd) &&
+                              i < c->n_sets; i++) {
       hfdea_study_plot_warn(c->con, plot_set(c, i, offset));
       offset += c->sets[i].n_residuals;
     }

@@ -142,10 +142,7 @@ static int prepare(hfdea_calibration *c) {
       data_folder(i, slot, folder, sizeof folder);
       HFDEA_CALL(hfdea_rundir_add_run(c->rd, folder));
     }
-  const hfdea_rundir_info info = {hfdea_version(), c->s->name, hfdea_study_name(c->s->study)};
-  return hfdea_rundir_open(hfdea_rundir_dir(c->rd), c->opt->force ? HFDEA_RUNDIR_FORCE
-                                                                  : HFDEA_RUNDIR_NEW,
-                           &info, 0, &c->view);
+  return hfdea_study_open_view(c->rd, c->s, c->opt, &c->view);
 }
 
 /* The fit, its statistics, and the final runs at the fitted values. */
@@ -241,7 +238,8 @@ int hfdea_study_calibrate(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_conso
   }
   for (int i = 0; i < c->n_sets; i++) hfdea_calibrate_set_release(&c->sets[i]);
   hfdea_lm_result_free(&c->fit);
-  hfdea_rundir_free(&c->view);
+  const int vrc = hfdea_study_close_view(rd, &c->view);
+  if (rc == HFDEA_OK) rc = vrc;
   free(c->run), free(c->simulated), free(c);
   return rc;
 }

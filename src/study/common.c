@@ -77,3 +77,24 @@ int hfdea_summary_scenario(hfdea_json *j, const hfdea_scenario *s) {
   HFDEA_CALL(hfdea_scenario_json(s, j));
   return HFDEA_OK;
 }
+
+int hfdea_study_open_view(hfdea_rundir *rd, const hfdea_scenario *s,
+                          const hfdea_run_options *opt, hfdea_rundir **view) {
+  *view = NULL;
+  const hfdea_rundir_info info = {hfdea_version(), s->name, hfdea_study_name(s->study)};
+  if (hfdea_rundir_writes(rd) && !hfdea_rundir_has_files(rd))
+    return hfdea_rundir_open_memory(&info, view); /* nothing on disk to share */
+  const hfdea_rundir_mode mode = opt->force ? HFDEA_RUNDIR_FORCE : HFDEA_RUNDIR_NEW;
+  HFDEA_CALL(hfdea_rundir_open(hfdea_rundir_dir(rd), mode, &info, 0, view));
+  const int rc = hfdea_rundir_store(rd) ? hfdea_rundir_keep(*view) : HFDEA_OK;
+  if (rc != HFDEA_OK) hfdea_rundir_free(view);
+  return rc;
+}
+
+int hfdea_study_close_view(hfdea_rundir *rd, hfdea_rundir **view) {
+  int rc = HFDEA_OK;
+  if (*view && hfdea_rundir_store(rd))
+    rc = hfdea_out_store_take_children(hfdea_rundir_store(rd), hfdea_rundir_store(*view));
+  hfdea_rundir_free(view);
+  return rc;
+}

@@ -103,7 +103,10 @@ int hfdea_inverse_run(hfdea_rundir *rd, const char *folder, const hfdea_scenario
     s->output.fields = HFDEA_FIELDS_NONE;
     s->output.fields_end = 0;
   }
-  hfdea_run_options o = {NULL, 1, 0, 0, opt ? opt->force : 0, opt ? opt->debug : 0, 1};
+  /* quiet, serial; the caller's cancel flag stops an evaluation too */
+  const hfdea_run_options o = {.quiet = 1, .force = opt ? opt->force : 0,
+                               .debug = opt ? opt->debug : 0, .jobs = 1,
+                               .cancel = opt ? opt->cancel : NULL};
   hfdea_console con;
   hfdea_console_init(&con, &o, 1);
   const hfdea_rundir_info info = {hfdea_version(), s->name, hfdea_study_name(s->study)};
@@ -116,14 +119,10 @@ int hfdea_inverse_run(hfdea_rundir *rd, const char *folder, const hfdea_scenario
   if (rc != HFDEA_OK) snprintf(out->message, sizeof out->message, "%s", hfdea_error_message());
   if (is_event(rc)) hfdea_error_clear();
   int frc = child ? hfdea_rundir_finish(child, hfdea_status_exit_code(rc)) : HFDEA_OK;
-  char path[HFDEA_PATH_LEN + 64];
-  if (frc == HFDEA_OK && child && (rc == HFDEA_OK || is_event(rc))) {
-    frc = hfdea_rundir_path(child, history ? HFDEA_FILE_HISTORY : HFDEA_FILE_STEADY, path,
-                            sizeof path);
-    FILE *f = frc == HFDEA_OK ? fopen(path, "rb") : NULL;
-    if (f) fclose(f);
-    if (f) frc = hfdea_table_read(path, &out->table); /* a run stopped at once has none */
-  }
+  const char *table = history ? HFDEA_FILE_HISTORY : HFDEA_FILE_STEADY;
+  if (frc == HFDEA_OK && child && (rc == HFDEA_OK || is_event(rc)) &&
+      hfdea_rundir_has_table(child, table)) /* a run stopped at once has none */
+    frc = hfdea_rundir_read_table(child, table, &out->table);
   out->summary = con.summary;
   hfdea_rundir_free(&child);
   free(s);
@@ -173,7 +172,7 @@ int hfdea_inverse_batch_run(hfdea_inverse_batch *b, int np, const double *x, dou
   b->x = x;
   hfdea_point_result *res = calloc((size_t)np, sizeof *res);
   if (!res) HFDEA_ERROR(HFDEA_ERR_MEMORY, "a batch of %d evaluations", np);
-  const hfdea_points_plan plan = {np, batch_point, b, np > 1 ? b->jobs : 1, NULL};
+  const hfdea_points_plan plan = {np, batch_point, b, np > 1 ? b->jobs : 1, NULL, NULL};
   int rc = hfdea_points_run(&plan, res);
   const size_t values = sizeof(double) * (size_t)(1 + b->m);
   for (int i = 0; i < np && rc == HFDEA_OK; i++) {

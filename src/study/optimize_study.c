@@ -269,10 +269,16 @@ static int write_path(optimization *o) {
   cols[1] = inv->objective.quantity;
   cols[2] = "violation";
   for (int p = 0; p < inv->n_parameters; p++) cols[3 + p] = inv->parameter[p].key;
-  char tmp[HFDEA_PATH_LEN + 64];
-  hfdea_csv *csv = NULL;
-  HFDEA_CALL(hfdea_rundir_begin(o->rd, HFDEA_FILE_OPTIMIZE_PATH, tmp, sizeof tmp));
-  int rc = hfdea_csv_open(tmp, cols, 3 + inv->n_parameters, &csv);
+  const char *units[PATH_COLUMNS_MAX];
+  units[0] = "1";
+  units[1] = hfdea_design_quantity_unit(inv->objective.quantity);
+  units[2] = "1"; /* the constraints' violation, each relative to its limit */
+  for (int p = 0; p < inv->n_parameters; p++) units[3 + p] = hfdea_key_unit(o->s, cols[3 + p]);
+  const hfdea_table_spec spec = {cols, units, 3 + inv->n_parameters, -1};
+  hfdea_out_table *csv = NULL;
+  HFDEA_CALL(hfdea_rundir_table_open(o->rd, HFDEA_FILE_OPTIMIZE_PATH, &spec, HFDEA_TABLE_WHOLE,
+                                     &csv));
+  int rc = HFDEA_OK;
   for (int k = 0; k < o->res.n_path && rc == HFDEA_OK; k++) {
     const double *out = o->res.path_out + (size_t)k * o->m;
     double row[PATH_COLUMNS_MAX] = {o->res.path_evaluations[k],
@@ -280,10 +286,9 @@ static int write_path(optimization *o) {
                                     hfdea_pattern_violation(o->m, out)};
     memcpy(row + 3, o->res.path_x + (size_t)k * inv->n_parameters,
            sizeof(double) * inv->n_parameters);
-    rc = hfdea_csv_row(csv, row);
+    rc = hfdea_out_table_row(csv, row, NULL);
   }
-  const int crc = hfdea_csv_close(&csv);
-  return hfdea_rundir_commit(o->rd, HFDEA_FILE_OPTIMIZE_PATH, rc == HFDEA_OK ? crc : rc);
+  return hfdea_rundir_table_close(o->rd, &csv, rc);
 }
 
 /* plots/objective.png: the objective of each accepted point against the
@@ -340,7 +345,8 @@ static int report(optimization *o) {
       rc = hfdea_error_push(HFDEA_ERR_INTERNAL, __FILE__, __LINE__, __func__, "%s", why);
     }
   }
-  if (rc == HFDEA_OK && o->s->output.plots) hfdea_study_plot_warn(o->con, plot_objective(o));
+  if (rc == HFDEA_OK && hfdea_study_plots_wanted(o->s, o->rd))
+    hfdea_study_plot_warn(o->con, plot_objective(o));
   if (rc == HFDEA_OK) rc = hfdea_rundir_write(o->rd, HFDEA_FILE_SUMMARY, write_summary, o);
   return rc;
 }
@@ -365,10 +371,7 @@ static int prepare(optimization *o) {
     hfdea_inverse_slot_folder(HFDEA_OPTIMUM_DIR, slot, folder, sizeof folder);
     HFDEA_CALL(hfdea_rundir_add_run(o->rd, folder));
   }
-  const hfdea_rundir_info info = {hfdea_version(), o->s->name, hfdea_study_name(o->s->study)};
-  HFDEA_CALL(hfdea_rundir_open(hfdea_rundir_dir(o->rd), o->opt->force ? HFDEA_RUNDIR_FORCE
-                                                                      : HFDEA_RUNDIR_NEW,
-                               &info, 0, &o->view));
+  HFDEA_CALL(hfdea_study_open_view(o->rd, o->s, o->opt, &o->view));
   for (int j = 0; j < inv->n_parameters; j++) {
     const hfdea_inverse_parameter *p = &inv->parameter[j];
     o->bounds[j] = (hfdea_bound){p->min, p->max, p->log};
@@ -427,7 +430,8 @@ int hfdea_study_optimize(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_consol
   if (rc == HFDEA_OK) rc = report(o);
   hfdea_pattern_result_free(&o->res);
   hfdea_scenario_free(&o->base);
-  hfdea_rundir_free(&o->view);
+  const int vrc = hfdea_study_close_view(rd, &o->view);
+  if (rc == HFDEA_OK) rc = vrc;
   free(o->run), free(o);
   return rc;
 }

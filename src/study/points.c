@@ -72,6 +72,17 @@ static int recv_all(int fd, void *buf, size_t n) {
   return 0;
 }
 
+/* Point i did not finish: the caller asked to stop. */
+static void cancelled(hfdea_point_result *r, int i) {
+  free(r->data);
+  memset(r, 0, sizeof *r);
+  r->ran = 1;
+  r->status = HFDEA_ERR_CANCELLED;
+  snprintf(r->message, sizeof r->message, "point %d: not finished: the run was cancelled", i + 1);
+}
+
+static int stop_asked(const hfdea_points_plan *p) { return p->stop && p->stop(p->ctx); }
+
 /* ---- one point in this process ------------------------------------------- */
 
 /* Run point i here into r; the error trace is left empty for the next. */
@@ -191,13 +202,16 @@ static int worker_receive(worker *wk, int n, hfdea_point_result *results, int *r
   return 0;
 }
 
-/* Worker w is gone: its point fails with what happened to it. */
-static void worker_lost(worker *wk, int w, hfdea_point_result *results) {
+/* Worker w is gone: its point fails with what happened to it (cancelled:
+ * stop_pool killed it). */
+static void worker_lost(worker *wk, int w, hfdea_point_result *results, int stopping) {
   char how[128];
   close(wk->fd);
   wk->fd = -1;
   worker_reap(wk, how, sizeof how);
-  if (wk->point >= 0) {
+  if (wk->point >= 0 && stopping) {
+    cancelled(&results[wk->point], wk->point);
+  } else if (wk->point >= 0) {
     hfdea_point_result *r = &results[wk->point];
     free(r->data);
     memset(r, 0, sizeof *r);
@@ -221,6 +235,16 @@ static void fail_unsent(int from, int n, hfdea_point_result *results) {
   }
 }
 
+/* Stop: no point is sent again (the unsent ones are cancelled) and the busy
+ * workers are killed (worker_lost cancels their points). */
+static void stop_pool(worker *ws, int n_workers, int *next, int n,
+                      hfdea_point_result *results) {
+  for (int i = *next; i < n; i++) cancelled(&results[i], i);
+  *next = n;
+  for (int w = 0; w < n_workers; w++)
+    if (ws[w].fd >= 0 && ws[w].point >= 0 && ws[w].pid > 0) kill(ws[w].pid, SIGKILL);
+}
+
 /* The caller's side of the pool: feed, gather, until every worker is done. */
 static int pool_serve(const hfdea_points_plan *p, worker *ws, int n_workers,
                       hfdea_point_result *results) {
@@ -231,9 +255,13 @@ static int pool_serve(const hfdea_points_plan *p, worker *ws, int n_workers,
     free(who);
     HFDEA_ERROR(HFDEA_ERR_MEMORY, "pool of %d workers", n_workers);
   }
-  int next = 0, rc = HFDEA_OK;
+  int next = 0, rc = HFDEA_OK, stopping = 0;
   for (int w = 0; w < n_workers; w++) worker_feed(&ws[w], &next, p->n);
   for (;;) {
+    if (!stopping && stop_asked(p)) {
+      stopping = 1;
+      stop_pool(ws, n_workers, &next, p->n, results);
+    }
     int m = 0;
     for (int w = 0; w < n_workers; w++)
       if (ws[w].fd >= 0) {
@@ -241,7 +269,7 @@ static int pool_serve(const hfdea_points_plan *p, worker *ws, int n_workers,
         who[m++] = w;
       }
     if (m == 0) break;
-    if (poll(pf, (nfds_t)m, -1) < 0) {
+    if (poll(pf, (nfds_t)m, p->stop ? HFDEA_POINTS_STOP_POLL_MS : -1) < 0) {
       if (errno == EINTR) continue;
       rc = HFDEA_RECORD(HFDEA_ERR_IO, "waiting for the workers: %s", strerror(errno));
       break;
@@ -250,7 +278,7 @@ static int pool_serve(const hfdea_points_plan *p, worker *ws, int n_workers,
       if (!(pf[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
       worker *wk = &ws[who[k]];
       if (wk->point < 0 || worker_receive(wk, p->n, results, &rc) != 0) {
-        worker_lost(wk, who[k], results); /* also a worker that left when told to */
+        worker_lost(wk, who[k], results, stopping); /* also one that left when told to */
         continue;
       }
       if (p->done) p->done(p->ctx, wk->point, &results[wk->point]);
@@ -300,6 +328,10 @@ int hfdea_points_run(const hfdea_points_plan *p, hfdea_point_result *results) {
   const int workers = p->jobs < p->n ? p->jobs : p->n;
   if (workers > 1) return run_pool(p, workers, results);
   for (int i = 0; i < p->n; i++) {
+    if (stop_asked(p)) {
+      cancelled(&results[i], i);
+      continue;
+    }
     run_here(p, i, &results[i]);
     if (p->done) p->done(p->ctx, i, &results[i]);
   }

@@ -20,6 +20,15 @@
  * saying so; its other points go to the workers left, and when none is left
  * the points not run are failed.
  *
+ * Stopping: a plan may carry a stop check (the caller's cancel flag, its
+ * progress callback's answer), asked before each point is started and, in
+ * the pool, at least every HFDEA_POINTS_STOP_POLL_MS while points run.
+ * Once it says stop, no point is started again and the pool's busy workers
+ * are killed (a point may run for minutes; the caller asked to stop now):
+ * the points not finished fail with HFDEA_ERR_CANCELLED.  A killed point
+ * leaves its folder unfinished, which --resume runs again.  Under MPI the
+ * check is not asked (every rank must run its share).
+ *
  * Modes, by precedence: an MPI job of more than one rank (each rank one
  * process: `jobs` is not used), else `jobs` > 1 workers, else this process
  * alone.  Under MPI the results are on rank 0 only. */
@@ -37,6 +46,11 @@
  *   r      in  its result (data owned by the results array) */
 typedef void (*hfdea_point_done_fn)(void *ctx, int index, const hfdea_point_result *r);
 
+/* Asked whether to stop (nonzero: stop); ctx is the plan's. */
+typedef int (*hfdea_points_stop_fn)(void *ctx);
+
+enum { HFDEA_POINTS_STOP_POLL_MS = 100 }; /* ms between stop checks in the pool */
+
 typedef struct hfdea_points_plan {
   int n;                    /* points 0 .. n - 1                                */
   hfdea_point_fn run;       /* runs one point (study/distribute.h)              */
@@ -44,6 +58,7 @@ typedef struct hfdea_points_plan {
                                the caller's memory as it was at the fork        */
   int jobs;                 /* worker processes on this machine (<= 1: none)    */
   hfdea_point_done_fn done; /* NULL, or called per arrived result              */
+  hfdea_points_stop_fn stop; /* NULL, or asked whether to stop (above)          */
 } hfdea_points_plan;
 
 /* Run every point of the plan and gather the results.

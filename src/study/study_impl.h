@@ -67,6 +67,21 @@ int hfdea_sweep_point_scenario(const hfdea_scenario *s, int i, hfdea_scenario *r
  * `con` (and fills its summary), and takes the run's options `opt`. */
 
 /* Static study: every protocol level, steady.csv and summary.json. */
+/* The view of rd that the sub-runs of a sweep, a calibration or an
+ * optimization open their folders from (the study lists the folders in rd's
+ * manifest itself, so the view does not write it): rd's directory as a
+ * non-writer, keeping the sub-runs' results when rd keeps its own; for a run
+ * without files a run of its own in memory.  Worker processes (--jobs) keep
+ * their sub-runs' results in their own memory: only the packed outcomes come
+ * back (study/points.h).
+ *   view  out  the view (hfdea_study_close_view) */
+int hfdea_study_open_view(hfdea_rundir *rd, const hfdea_scenario *s,
+                          const hfdea_run_options *opt, hfdea_rundir **view);
+
+/* Hand the sub-runs' kept results of *view to rd (when rd keeps) and free
+ * the view (NULL-safe; *view = NULL).  HFDEA_ERR_MEMORY. */
+int hfdea_study_close_view(hfdea_rundir *rd, hfdea_rundir **view);
+
 int hfdea_study_static(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *con,
                        const hfdea_run_options *opt);
 

@@ -6,7 +6,9 @@
  * HFDEA_POINT_VALUES doubles of point.csv, the steady column names (each
  * '\0'-terminated), then the steady rows as doubles -- all read back from
  * the files, so a point run now, run by a worker or another rank, or kept
- * from an interrupted run gives the same bytes. */
+ * from an interrupted run gives the same bytes.  A point run now is read
+ * back through its run directory, so a sweep without an output directory
+ * (a point's folder kept in memory only) packs the same bytes too. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -15,6 +17,7 @@
 
 #include "core/clock.h"
 #include "hfdea/status.h"
+#include "output/out_table.h"
 #include "output/output.h"
 #include "output/schema.h"
 #include "study/pullin.h"
@@ -112,21 +115,80 @@ static int locate(const hfdea_sweep_ctx *c, const hfdea_scenario *run, const hfd
   return HFDEA_OK;
 }
 
+/* point.csv's units (hfdea_point_columns order). */
+static const char *const point_units[HFDEA_POINT_VALUES] = {"1", "1", "V", "V", "C",
+                                                            "1", "1", "1", "s"};
+
 /* point.csv in the point's folder. */
 static int write_point_file(hfdea_rundir *child, const double v[HFDEA_POINT_VALUES]) {
-  char tmp[HFDEA_PATH_LEN + 64];
-  hfdea_csv *csv = NULL;
-  HFDEA_CALL(hfdea_rundir_begin(child, HFDEA_FILE_POINT, tmp, sizeof tmp));
-  int rc = hfdea_csv_open(tmp, hfdea_point_columns, HFDEA_POINT_VALUES, &csv);
-  if (rc == HFDEA_OK) rc = hfdea_csv_row(csv, v);
-  const int crc = hfdea_csv_close(&csv);
-  return hfdea_rundir_commit(child, HFDEA_FILE_POINT, rc == HFDEA_OK ? crc : rc);
+  const hfdea_table_spec spec = {hfdea_point_columns, point_units, HFDEA_POINT_VALUES, -1};
+  hfdea_out_table *csv = NULL;
+  HFDEA_CALL(hfdea_rundir_table_open(child, HFDEA_FILE_POINT, &spec, HFDEA_TABLE_WHOLE, &csv));
+  return hfdea_rundir_table_close(child, &csv, hfdea_out_table_row(csv, v, NULL));
 }
 
-/* The inner study of point i in its folder `name`, then point.csv.  Returns
- * the study's status (its error recorded), or the error that kept the folder
- * from being written. */
-static int run_fresh(hfdea_sweep_ctx *c, int i, const char *name) {
+/* point.csv's one row (t, read from `where`) into v.  HFDEA_ERR_IO if it is
+ * not one row of the columns. */
+static int point_values(const hfdea_table *t, const char *where, double v[HFDEA_POINT_VALUES]) {
+  int ok = t->n_rows == 1 && t->n_columns == HFDEA_POINT_VALUES;
+  for (int k = 0; ok && k < HFDEA_POINT_VALUES; k++)
+    ok = !strcmp(t->names[k], hfdea_point_columns[k]);
+  if (ok) memcpy(v, t->data, sizeof(double) * HFDEA_POINT_VALUES);
+  if (!ok) HFDEA_ERROR(HFDEA_ERR_IO, "%s: not a point's record (expected the header %s,... and "
+                       "one row)", where, hfdea_point_columns[0]);
+  return HFDEA_OK;
+}
+
+/* Pack an outcome: point.csv's values v and the steady rows t (no columns:
+ * no levels). */
+static int pack(int kept, const double v[HFDEA_POINT_VALUES], const hfdea_table *t,
+                void **data, size_t *size) {
+  if (t->n_columns > HFDEA_SWEEP_MAX_STEADY)
+    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "%s has %d columns", HFDEA_FILE_STEADY, t->n_columns);
+  size_t names_bytes = 0;
+  for (int k = 0; k < t->n_columns; k++) names_bytes += strlen(t->names[k]) + 1;
+  const size_t cells = (size_t)t->n_rows * (size_t)t->n_columns;
+  const size_t head = sizeof(int32_t) * PACK_INTS + sizeof(double) * HFDEA_POINT_VALUES;
+  const size_t bytes = head + names_bytes + sizeof(double) * cells;
+  unsigned char *p = malloc(bytes);
+  if (!p) HFDEA_ERROR(HFDEA_ERR_MEMORY, "%zu bytes of a point's outcome", bytes);
+  const int32_t h[PACK_INTS] = {kept, t->n_rows, t->n_columns, (int32_t)names_bytes};
+  memcpy(p, h, sizeof h);
+  memcpy(p + sizeof h, v, sizeof(double) * HFDEA_POINT_VALUES);
+  size_t off = head;
+  for (int k = 0; k < t->n_columns; k++) {
+    const size_t l = strlen(t->names[k]) + 1;
+    memcpy(p + off, t->names[k], l);
+    off += l;
+  }
+  if (cells) memcpy(p + off, t->data, sizeof(double) * cells);
+  *data = p;
+  *size = bytes;
+  return HFDEA_OK;
+}
+
+/* Pack the outcome of a finished folder, read back through its run
+ * directory (the rows it kept, else its files): point.csv and steady.csv
+ * (none: no levels). */
+static int collect_run(const hfdea_rundir *child, void **data, size_t *size) {
+  hfdea_table pt = {0}, t = {0};
+  double v[HFDEA_POINT_VALUES];
+  HFDEA_CALL(hfdea_rundir_read_table(child, HFDEA_FILE_POINT, &pt));
+  int rc = point_values(&pt, HFDEA_FILE_POINT, v);
+  hfdea_table_free(&pt);
+  if (rc == HFDEA_OK && hfdea_rundir_has_table(child, HFDEA_FILE_STEADY))
+    rc = hfdea_rundir_read_table(child, HFDEA_FILE_STEADY, &t);
+  if (rc == HFDEA_OK) rc = pack(0, v, &t, data, size);
+  hfdea_table_free(&t);
+  return rc;
+}
+
+/* The inner study of point i in its folder `name`, then point.csv, and the
+ * outcome packed from the finished folder (data, size; none when the folder
+ * could not be written or the run was cancelled: a cancelled point has no
+ * record, so --resume runs it again).  Returns the study's status (its error
+ * recorded), or the error that kept the folder from being written. */
+static int run_fresh(hfdea_sweep_ctx *c, int i, const char *name, void **data, size_t *size) {
   const double t0 = hfdea_wall_clock();
   HFDEA_CALL(hfdea_sweep_point_scenario(c->s, i, c->run, c->diag));
   /* the point's plots and summary name their point */
@@ -168,17 +230,19 @@ static int run_fresh(hfdea_sweep_ctx *c, int i, const char *name) {
     memcpy(message, both, sizeof message);
   }
   v[HFDEA_PV_SECONDS] = hfdea_wall_clock() - t0;
-  if (wrc == HFDEA_OK) wrc = write_point_file(child, v);
+  const int recorded = rc != HFDEA_ERR_CANCELLED;
+  if (wrc == HFDEA_OK && recorded) wrc = write_point_file(child, v);
   const int frc = hfdea_rundir_finish(child, hfdea_status_exit_code(rc != HFDEA_OK ? rc : wrc));
-  hfdea_rundir_free(&child);
   if (wrc == HFDEA_OK) wrc = frc;
+  if (wrc == HFDEA_OK && recorded) wrc = collect_run(child, data, size);
+  hfdea_rundir_free(&child);
   if (wrc != HFDEA_OK) return wrc; /* the folder is incomplete: no outcome */
   if (rc != HFDEA_OK) return HFDEA_RECORD(rc, "%s", message);
   return HFDEA_OK;
 }
 
-/* point.csv of folder `name`: its one row into v.  HFDEA_ERR_IO if it is
- * missing or not one row of the columns. */
+/* point.csv of folder `name` (kept from an interrupted run): its one row
+ * into v.  HFDEA_ERR_IO if it is missing or not one row of the columns. */
 static int read_point_file(const hfdea_sweep_ctx *c, const char *name,
                            double v[HFDEA_POINT_VALUES]) {
   char rel[NAME_LEN + 16], path[HFDEA_PATH_LEN + 64];
@@ -186,18 +250,14 @@ static int read_point_file(const hfdea_sweep_ctx *c, const char *name,
   HFDEA_CALL(hfdea_rundir_path(c->view, rel, path, sizeof path));
   hfdea_table t = {0};
   HFDEA_CALL(hfdea_table_read(path, &t));
-  int ok = t.n_rows == 1 && t.n_columns == HFDEA_POINT_VALUES;
-  for (int k = 0; ok && k < HFDEA_POINT_VALUES; k++) ok = !strcmp(t.names[k], hfdea_point_columns[k]);
-  if (ok) memcpy(v, t.data, sizeof(double) * HFDEA_POINT_VALUES);
+  const int rc = point_values(&t, path, v);
   hfdea_table_free(&t);
-  if (!ok) HFDEA_ERROR(HFDEA_ERR_IO, "%s: not a point's record (expected the header %s,... and "
-                       "one row)", path, hfdea_point_columns[0]);
-  return HFDEA_OK;
+  return rc;
 }
 
-/* Pack folder `name`'s outcome: point.csv and steady.csv (none: no rows). */
-static int collect(const hfdea_sweep_ctx *c, const char *name, int kept, void **data,
-                   size_t *size) {
+/* Pack the outcome of folder `name` kept from an interrupted run, from its
+ * files: point.csv and steady.csv (none: no rows). */
+static int collect_kept(const hfdea_sweep_ctx *c, const char *name, void **data, size_t *size) {
   double v[HFDEA_POINT_VALUES];
   HFDEA_CALL(read_point_file(c, name, v));
   char rel[NAME_LEN + 16], path[HFDEA_PATH_LEN + 64];
@@ -205,34 +265,9 @@ static int collect(const hfdea_sweep_ctx *c, const char *name, int kept, void **
   HFDEA_CALL(hfdea_rundir_path(c->view, rel, path, sizeof path));
   hfdea_table t = {0};
   if (hfdea_table_read(path, &t) != HFDEA_OK) hfdea_error_clear(); /* no levels written */
-  if (t.n_columns > HFDEA_SWEEP_MAX_STEADY) {
-    hfdea_table_free(&t);
-    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "%s has %d columns", path, t.n_columns);
-  }
-  size_t names_bytes = 0;
-  for (int k = 0; k < t.n_columns; k++) names_bytes += strlen(t.names[k]) + 1;
-  const size_t cells = (size_t)t.n_rows * (size_t)t.n_columns;
-  const size_t head = sizeof(int32_t) * PACK_INTS + sizeof(double) * HFDEA_POINT_VALUES;
-  const size_t bytes = head + names_bytes + sizeof(double) * cells;
-  unsigned char *p = malloc(bytes);
-  if (!p) {
-    hfdea_table_free(&t);
-    HFDEA_ERROR(HFDEA_ERR_MEMORY, "%zu bytes of a point's outcome", bytes);
-  }
-  const int32_t h[PACK_INTS] = {kept, t.n_rows, t.n_columns, (int32_t)names_bytes};
-  memcpy(p, h, sizeof h);
-  memcpy(p + sizeof h, v, sizeof(double) * HFDEA_POINT_VALUES);
-  size_t off = head;
-  for (int k = 0; k < t.n_columns; k++) {
-    const size_t l = strlen(t.names[k]) + 1;
-    memcpy(p + off, t.names[k], l);
-    off += l;
-  }
-  if (cells) memcpy(p + off, t.data, sizeof(double) * cells);
+  const int rc = pack(1, v, &t, data, size);
   hfdea_table_free(&t);
-  *data = p;
-  *size = bytes;
-  return HFDEA_OK;
+  return rc;
 }
 
 int hfdea_sweep_run_point(void *vctx, int i, void **data, size_t *size) {
@@ -244,20 +279,12 @@ int hfdea_sweep_run_point(void *vctx, int i, void **data, size_t *size) {
   int exit_status = 0;
   if (c->resume && hfdea_rundir_run_finished(c->view, name, &exit_status)) {
     double v[HFDEA_POINT_VALUES];
-    if (read_point_file(c, name, v) == HFDEA_OK) return collect(c, name, 1, data, size);
+    if (read_point_file(c, name, v) == HFDEA_OK) return collect_kept(c, name, data, size);
     hfdea_error_clear(); /* finished without its record: run it again */
   }
-  const int rc = run_fresh(c, i, name);
-  char message[MESSAGE_LEN] = "";
-  if (rc != HFDEA_OK) snprintf(message, sizeof message, "%s", hfdea_error_message());
-  hfdea_error_clear();
-  /* the outcome from the folder's files; a folder that could not be
-   * written has none (the point fails without levels) */
-  const int crc = collect(c, name, 0, data, size);
-  if (crc != HFDEA_OK && rc == HFDEA_OK) return crc;
-  if (crc != HFDEA_OK) hfdea_error_clear();
-  if (rc != HFDEA_OK) return HFDEA_RECORD(rc, "%s", message);
-  return HFDEA_OK;
+  /* the outcome from the finished folder; one that could not be written
+   * has none (the point fails without levels) */
+  return run_fresh(c, i, name, data, size);
 }
 
 int hfdea_sweep_unpack(const void *data, size_t size, hfdea_sweep_outcome *o) {

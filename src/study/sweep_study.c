@@ -74,6 +74,13 @@ static void point_done(void *ctx, int i, const hfdea_point_result *r) {
   hfdea_console_progress(sw->con, (double)sw->done / sw->n, 1, "point %d/%d", sw->done, sw->n);
 }
 
+/* The points engine's stop check: the caller's cancel flag or progress
+ * callback (points.h: no point starts after it, busy workers are killed). */
+static int sweep_stop(void *ctx) {
+  const sweep_run *sw = ctx;
+  return hfdea_console_cancelled(sw->con);
+}
+
 /* ---- summary.json ---------------------------------------------------------- */
 
 static void write_definition(hfdea_json *j, const hfdea_scenario *s) {
@@ -227,13 +234,17 @@ static int finish(sweep_run *sw, hfdea_rundir *rd, const hfdea_point_result *res
   int rc = hfdea_sweep_values_build(s, sw->out, sw->n, &t);
   if (rc == HFDEA_OK) rc = hfdea_sweep_write_points(s, rd, sw->out, &t);
   if (rc == HFDEA_OK) rc = hfdea_sweep_write_levels(s, rd, sw->out, sw->n);
-  if (rc == HFDEA_OK && s->output.plots && with_rows > 1) {
+  if (rc == HFDEA_OK && hfdea_study_plots_wanted(s, rd) && with_rows > 1) {
     /* the one-key form's figures from sweep.csv (Fig. 8), the maps of any form */
     if (s->sweep.parameter[0]) hfdea_study_plot_warn(sw->con, hfdea_study_plot_sweep(s, rd));
     hfdea_study_plot_warn(sw->con, hfdea_sweep_plot_maps(s, rd, sw->out, &t));
   }
   hfdea_sweep_values_free(&t);
-  if (rc == HFDEA_OK && with_rows == 0) /* not one level anywhere */
+  if (rc == HFDEA_OK && hfdea_console_cancelled(sw->con)) { /* the points so far */
+    rc = HFDEA_RECORD(HFDEA_ERR_CANCELLED, "cancelled by the caller after %d of %d points",
+                      sw->done, sw->n);
+    hfdea_console_event(sw->con, HFDEA_EVENT_CANCELLED, hfdea_error_message());
+  } else if (rc == HFDEA_OK && with_rows == 0) /* not one level anywhere */
     rc = HFDEA_RECORD(HFDEA_ERR_SOLVER, "no point of the sweep reached a level (point %d: %s)",
                           first_failed + 1, sw->out[first_failed].message[0]
                                                 ? sw->out[first_failed].message : "no levels");
@@ -249,6 +260,22 @@ static int finish(sweep_run *sw, hfdea_rundir *rd, const hfdea_point_result *res
   return rc == HFDEA_OK ? src : rc;
 }
 
+/* The points' context: the run's options for a point's own study, which
+ * prints nothing and reports no progress (the sweep does, per point). */
+static void point_context(hfdea_sweep_ctx *c, const hfdea_scenario *s,
+                          const hfdea_run_options *opt) {
+  c->s = s;
+  c->resume = opt->resume;
+  c->point_opt = *opt;
+  c->point_opt.quiet = 1; /* the sweep prints one line per point */
+  c->point_opt.progress = 0;
+  c->point_opt.progress_fn = NULL;
+  c->point_opt.progress_ctx = NULL;
+  c->point_opt.output_directory = NULL;
+  c->run = malloc(sizeof *c->run);
+  c->diag = hfdea_diagnostics_create();
+}
+
 int hfdea_study_sweep(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *con,
                       const hfdea_run_options *opt) {
   const int n = hfdea_sweep_point_count(s);
@@ -256,21 +283,11 @@ int hfdea_study_sweep(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *
                   .ranks = hfdea_distribute_size()};
   sw.jobs = sw.ranks > 1 ? 1 : opt->jobs > 0 ? opt->jobs : hfdea_points_default_jobs();
   hfdea_sweep_ctx *c = &sw.point;
-  c->s = s;
-  c->resume = opt->resume;
-  c->point_opt = *opt;
-  c->point_opt.quiet = 1; /* the sweep prints one line per point */
-  c->point_opt.progress = 0;
-  c->point_opt.output_directory = NULL;
-  c->run = malloc(sizeof *c->run);
-  c->diag = hfdea_diagnostics_create();
+  point_context(c, s, opt);
   hfdea_point_result *res = calloc((size_t)n, sizeof *res);
   sw.out = calloc((size_t)n, sizeof *sw.out);
-  const hfdea_rundir_info info = {hfdea_version(), s->name, hfdea_study_name(s->study)};
-  const hfdea_rundir_mode mode = opt->force ? HFDEA_RUNDIR_FORCE : HFDEA_RUNDIR_NEW;
-  int rc = c->run && c->diag && res && sw.out
-               ? hfdea_rundir_open(hfdea_rundir_dir(rd), mode, &info, 0, &c->view)
-               : HFDEA_RECORD(HFDEA_ERR_MEMORY, "sweep");
+  int rc = c->run && c->diag && res && sw.out ? hfdea_study_open_view(rd, s, opt, &c->view)
+                                              : HFDEA_RECORD(HFDEA_ERR_MEMORY, "sweep");
   if (rc == HFDEA_OK) rc = list_folders(rd, n);
   /* no rank runs a point before rank 0 has listed the folders */
   const int shared = hfdea_distribute_share_status(rc);
@@ -282,10 +299,14 @@ int hfdea_study_sweep(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *
                        hfdea_study_name(s->sweep.inner_study), sw.ranks > 1 ? sw.ranks : sw.jobs,
                        sw.ranks > 1 ? "MPI ranks" : sw.jobs == 1 ? "process" : "processes");
     hfdea_console_task(con);
-    const hfdea_points_plan plan = {n, hfdea_sweep_run_point, &sw, sw.jobs, point_done};
+    const hfdea_points_plan plan = {n, hfdea_sweep_run_point, &sw, sw.jobs, point_done,
+                                    sweep_stop};
     rc = hfdea_points_run(&plan, res);
     hfdea_console_progress_end(con);
   }
+  /* the points' own results (run here; a worker's stay in the worker) */
+  const int vrc = hfdea_study_close_view(rd, &c->view);
+  if (rc == HFDEA_OK) rc = vrc;
   if (rc == HFDEA_OK && hfdea_rundir_writes(rd)) rc = finish(&sw, rd, res);
   hfdea_point_results_free(res, n);
   free(res);

@@ -17,6 +17,7 @@
 
 #include "core/constants.h"
 #include "hfdea/status.h"
+#include "output/out_table.h"
 #include "output/output.h"
 #include "output/schema.h"
 #include "study/sweep_impl.h"
@@ -143,30 +144,42 @@ static const char **points_header(const hfdea_scenario *s, const hfdea_sweep_val
   return names;
 }
 
+/* Their units: point and status none, a key its SI unit, a result column
+ * from its name's suffix (hfdea_sweep_column_unit). */
+static const char **points_units(const hfdea_scenario *s, const hfdea_sweep_values *t, int n) {
+  const char **units = malloc(sizeof *units * (size_t)n);
+  if (!units) return NULL;
+  const int nk = hfdea_sweep_key_count(s);
+  units[0] = "1";
+  for (int k = 0; k < nk; k++) units[1 + k] = hfdea_key_unit(s, hfdea_sweep_key(s, k));
+  units[1 + nk] = "";
+  for (int c = 0; c < t->n_cols; c++) units[2 + nk + c] = hfdea_sweep_column_unit(&t->cols[c]);
+  return units;
+}
+
 int hfdea_sweep_write_points(const hfdea_scenario *s, hfdea_rundir *rd,
                              const hfdea_sweep_outcome *o, const hfdea_sweep_values *t) {
   int width = 0;
   const char **names = points_header(s, t, &width);
-  double *row = names ? malloc(sizeof(double) * (size_t)width) : NULL;
-  int rc = row ? HFDEA_OK
-               : HFDEA_RECORD(HFDEA_ERR_MEMORY, "points.csv");
-  char tmp[HFDEA_PATH_LEN + 64];
-  hfdea_csv *csv = NULL;
-  if (rc == HFDEA_OK) rc = hfdea_rundir_begin(rd, HFDEA_FILE_POINTS, tmp, sizeof tmp);
-  const int begun = rc == HFDEA_OK;
-  if (rc == HFDEA_OK) rc = hfdea_csv_open(tmp, names, width, &csv);
-  if (rc == HFDEA_OK) hfdea_csv_blank_nan(csv);
+  const char **units = names ? points_units(s, t, width) : NULL;
+  double *row = units ? malloc(sizeof(double) * (size_t)width) : NULL;
+  int rc = row ? HFDEA_OK : HFDEA_RECORD(HFDEA_ERR_MEMORY, "points.csv");
   const int nk = hfdea_sweep_key_count(s);
+  const hfdea_table_spec spec = {names, units, width, 1 + nk};
+  hfdea_out_table *csv = NULL;
+  if (rc == HFDEA_OK)
+    rc = hfdea_rundir_table_open(rd, HFDEA_FILE_POINTS, &spec, HFDEA_TABLE_WHOLE, &csv);
+  if (rc == HFDEA_OK) hfdea_out_table_blank_nan(csv);
   for (int i = 0; i < t->n_points && rc == HFDEA_OK; i++) {
     row[0] = i + 1;
     for (int k = 0; k < nk; k++) row[1 + k] = hfdea_sweep_value(s, i, k);
     row[1 + nk] = 0.0; /* the status text */
     memcpy(row + 2 + nk, t->v + (size_t)i * t->n_cols, sizeof(double) * (size_t)t->n_cols);
-    rc = hfdea_csv_row_text(csv, row, 1 + nk, hfdea_point_status_name(o[i].status));
+    rc = hfdea_out_table_row(csv, row, hfdea_point_status_name(o[i].status));
   }
-  const int crc = hfdea_csv_close(&csv);
-  if (begun) rc = hfdea_rundir_commit(rd, HFDEA_FILE_POINTS, rc == HFDEA_OK ? crc : rc);
+  rc = hfdea_rundir_table_close(rd, &csv, rc);
   free(row);
+  free(units);
   free(names);
   return rc;
 }
@@ -179,13 +192,20 @@ int hfdea_sweep_write_levels(const hfdea_scenario *s, hfdea_rundir *rd,
   if (first < 0) return HFDEA_OK; /* no level anywhere: no table */
   const int nk = hfdea_sweep_key_count(s), nc = o[first].n_columns;
   const char *names[HFDEA_MAX_SWEEP_KEYS + HFDEA_SWEEP_MAX_STEADY];
+  const char *units[HFDEA_MAX_SWEEP_KEYS + HFDEA_SWEEP_MAX_STEADY];
   double row[HFDEA_MAX_SWEEP_KEYS + HFDEA_SWEEP_MAX_STEADY];
-  for (int k = 0; k < nk; k++) names[k] = hfdea_sweep_key(s, k);
-  for (int c = 0; c < nc; c++) names[nk + c] = o[first].names[c];
-  char tmp[HFDEA_PATH_LEN + 64];
-  hfdea_csv *csv = NULL;
-  HFDEA_CALL(hfdea_rundir_begin(rd, HFDEA_FILE_SWEEP, tmp, sizeof tmp));
-  int rc = hfdea_csv_open(tmp, names, nk + nc, &csv);
+  for (int k = 0; k < nk; k++) {
+    names[k] = hfdea_sweep_key(s, k);
+    units[k] = hfdea_key_unit(s, names[k]);
+  }
+  for (int c = 0; c < nc; c++) {
+    names[nk + c] = o[first].names[c];
+    units[nk + c] = hfdea_steady_unit(names[nk + c]);
+  }
+  const hfdea_table_spec spec = {names, units, nk + nc, -1};
+  hfdea_out_table *csv = NULL;
+  HFDEA_CALL(hfdea_rundir_table_open(rd, HFDEA_FILE_SWEEP, &spec, HFDEA_TABLE_WHOLE, &csv));
+  int rc = HFDEA_OK;
   for (int i = 0; i < n && rc == HFDEA_OK; i++) {
     if (o[i].n_rows == 0) continue;
     if (o[i].n_columns != nc) { /* every point's steady.csv has the one layout */
@@ -196,9 +216,8 @@ int hfdea_sweep_write_levels(const hfdea_scenario *s, hfdea_rundir *rd,
     for (int k = 0; k < nk; k++) row[k] = hfdea_sweep_value(s, i, k);
     for (int r = 0; r < o[i].n_rows && rc == HFDEA_OK; r++) {
       for (int c = 0; c < nc; c++) row[nk + c] = hfdea_sweep_cell(&o[i], r, c);
-      rc = hfdea_csv_row(csv, row);
+      rc = hfdea_out_table_row(csv, row, NULL);
     }
   }
-  const int crc = hfdea_csv_close(&csv);
-  return hfdea_rundir_commit(rd, HFDEA_FILE_SWEEP, rc == HFDEA_OK ? crc : rc);
+  return hfdea_rundir_table_close(rd, &csv, rc);
 }

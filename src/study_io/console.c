@@ -113,8 +113,12 @@ void hfdea_console_progress(hfdea_console *c, double fraction, int now, const ch
 
 void hfdea_console_progress_end(hfdea_console *c) { erase_bar(c); }
 
+int hfdea_console_cancelled(const hfdea_console *c) {
+  return c->cancelled || (c->cancel && *c->cancel);
+}
+
 int hfdea_console_check_cancel(hfdea_console *c, const char *fmt, ...) {
-  if (!c->cancelled && !(c->cancel && *c->cancel)) return HFDEA_OK;
+  if (!hfdea_console_cancelled(c)) return HFDEA_OK;
   c->cancelled = 1;
   char where[LINE_LEN / 2];
   va_list ap;

@@ -101,6 +101,10 @@ void hfdea_console_progress(hfdea_console *c, double fraction, int now, const ch
  * study skips what it would only compute for them. */
 int hfdea_console_shows_progress(const hfdea_console *c);
 
+/* 1 if the caller asked the run to stop (its cancel flag is set or its
+ * progress callback said stop), else 0. */
+int hfdea_console_cancelled(const hfdea_console *c);
+
 /* Whether the caller asked the run to stop (its cancel flag or progress
  * callback): HFDEA_OK, or HFDEA_ERR_CANCELLED with the message "cancelled by
  * the caller <where>" recorded.

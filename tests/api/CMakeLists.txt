@@ -12,7 +12,7 @@ target_link_libraries(api_run_stop PRIVATE Threads::Threads)
 find_program(VALGRIND_EXECUTABLE valgrind)
 if(VALGRIND_EXECUTABLE AND NOT HFDEA_SANITIZE)
   add_test(NAME valgrind_api_run_memory
-    COMMAND ${VALGRIND_EXECUTABLE} --error-exitcode=99 --leak-check=full
+    COMMAND ${VALGRIND_EXECUTABLE} --error-exitcode=99 --leak-check=full --child-silent-after-fork=yes
             --errors-for-leak-kinds=definite,indirect,possible
             --show-leak-kinds=definite,indirect,possible --quiet
             --suppressions=${PROJECT_SOURCE_DIR}/tests/output/valgrind.supp

@@ -40,13 +40,20 @@ static inline int api_same_double(double a, double b) {
 
 /* The unit a column's name ends with: the CSV contract names every column
  * with its unit (time_s, mass_velocity_m_s, inner_charge_density_C_m2),
- * and a name without one is a dimensionless number. */
-static inline const char *api_unit_of_name(const char *name) {
+ * and a name without one is a dimensionless number.  points.csv names
+ * where along a point's levels a value was taken after its unit
+ * (capacitance_F_top, max_field_V_m_at_2000V): that part is not the unit. */
+static inline const char *api_unit_of_name(const char *full) {
   static const char *const suffix[][2] = {
-      {"_C_m2", "C/m^2"}, {"_m_s", "m/s"}, {"_V_m", "V/m"}, {"_Hz", "Hz"}, {"_deg", "deg"},
-      {"_Pa", "Pa"},      {"_s", "s"},     {"_V", "V"},     {"_m", "m"},   {"_C", "C"},
-      {"_A", "A"},        {"_F", "F"},     {"_N", "N"},     {"_S", "S"}};
-  const size_t n = strlen(name);
+      {"_C_m2", "C/m^2"}, {"_m_s", "m/s"}, {"_V_m", "V/m"}, {"_J_m3", "J/m^3"}, {"_Hz", "Hz"},
+      {"_deg", "deg"},    {"_Pa", "Pa"},   {"_s", "s"},     {"_V", "V"},         {"_m", "m"},
+      {"_C", "C"},        {"_A", "A"},     {"_F", "F"},     {"_N", "N"},         {"_S", "S"}};
+  char name[256];
+  snprintf(name, sizeof name, "%s", full);
+  char *at = strstr(name, "_at_");
+  if (at) *at = '\0';
+  size_t n = strlen(name);
+  if (n > 4 && !strcmp(name + n - 4, "_top")) name[n -= 4] = '\0';
   for (size_t i = 0; i < sizeof suffix / sizeof suffix[0]; i++) {
     const size_t k = strlen(suffix[i][0]);
     if (n > k && !strcmp(name + n - k, suffix[i][0])) return suffix[i][1];
@@ -56,10 +63,11 @@ static inline const char *api_unit_of_name(const char *name) {
 
 /* Compare table `name` of r with the file dir/<name>.csv the same run wrote:
  * the header, the row count, every double bit for bit, and each unit with
- * its name's.  `first_unit` overrides the first column's expected unit (a
- * sweep's key) when not NULL.  Returns the number of rows compared. */
+ * its name's.  `key_unit` is the expected unit of a column named by a
+ * scenario key (a sweep's "geometry.inner_radius": a name with a dot) when
+ * not NULL.  Returns the number of rows compared. */
 static inline long api_compare_table(const hfdea_result *r, const char *name, const char *dir,
-                                     const char *first_unit) {
+                                     const char *key_unit) {
   char path[2048];
   snprintf(path, sizeof path, "%s/%s.csv", dir, name);
   hfdea_table f;
@@ -81,7 +89,8 @@ static inline long api_compare_table(const hfdea_result *r, const char *name, co
   for (int c = 0; c < nc && c < f.n_columns; c++) {
     CHECKF(!strcmp(hfdea_result_table_column(t, c), f.names[c]), "%s column %d: %s / %s", name,
            c, hfdea_result_table_column(t, c), f.names[c]);
-    const char *want = c == 0 && first_unit ? first_unit : api_unit_of_name(f.names[c]);
+    const char *want = strchr(f.names[c], '.') && key_unit ? key_unit
+                                                           : api_unit_of_name(f.names[c]);
     const char *unit = hfdea_result_table_unit(t, c);
     if (hfdea_result_table_text(t, c, 0)) want = ""; /* a text column */
     CHECKF(!strcmp(unit, want), "%s column %s: unit '%s', its name says '%s'", name, f.names[c],

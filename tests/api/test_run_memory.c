@@ -28,7 +28,7 @@ static int entries(const char *dir) {
 }
 
 /* The summaries a and b agree line by line, but for the wall-clock lines
- * (their keys end in "seconds"). */
+ * (their keys name "seconds": wall_seconds, point_seconds_max). */
 static void check_same_summary(const char *a, const char *b, const char *what) {
   CHECKF(a && b, "%s: a summary is missing", what);
   if (!a || !b) return;
@@ -37,7 +37,8 @@ static void check_same_summary(const char *a, const char *b, const char *what) {
     const char *ea = strchr(a, '\n'), *eb = strchr(b, '\n');
     const size_t na = ea ? (size_t)(ea - a) : strlen(a), nb = eb ? (size_t)(eb - b) : strlen(b);
     const int same = na == nb && !memcmp(a, b, na);
-    const int timing = strstr(a, "seconds\"") && strstr(a, "seconds\"") < a + na;
+    const char *sec = strstr(a, "seconds"), *colon = strchr(a, ':');
+    const int timing = sec && colon && sec < colon && colon < a + na;
     if (!same && !timing) {
       differ++;
       fprintf(stderr, "%s: summary line %d differs:\n  %.*s\n  %.*s\n", what, lines + 1,
@@ -61,7 +62,8 @@ static void compare_run(const char *name, const char *const *tables, int n_table
   hfdea_scenario *s = api_load(scenarios_, file, NULL, 0);
   CHECK(s != NULL);
   if (!s) return;
-  const hfdea_run_options files = {.output_directory = cli, .quiet = 1};
+  /* one process each (the summary of a sweep names its jobs) */
+  const hfdea_run_options files = {.output_directory = cli, .quiet = 1, .jobs = 1};
   const int rc_cli = hfdea_study_run(s, &files);
   CHECKF(rc_cli == HFDEA_OK, "%s: hfdea_study_run: %s", name, hfdea_error_message());
   /* without an output directory, from an empty folder: nothing is written */
@@ -114,7 +116,9 @@ static void compare_run(const char *name, const char *const *tables, int n_table
   hfdea_scenario_free(&s);
 }
 
-/* A sweep keeps each point's own results: its steady table and summary. */
+/* A sweep keeps each point's own results: its steady table, its record
+ * (point.csv) and summary; run in two worker processes the sweep's tables
+ * are the same numbers and the points' own results are not kept. */
 static void sweep_points(void) {
   hfdea_scenario *s = api_load(scenarios_, "sweep.yaml", NULL, 0);
   hfdea_result *r = NULL;
@@ -126,9 +130,9 @@ static void sweep_points(void) {
   }
   const hfdea_result_table *sweep = hfdea_result_table_find(r, "sweep.csv");
   CHECK(sweep && hfdea_result_table_find(r, "sweep") == sweep);
-  CHECK(hfdea_result_summary_json(r) == NULL); /* a sweep writes no summary of its own */
-  CHECKF(hfdea_result_run_count(r) == s->sweep.n_values, "%d points kept",
-         hfdea_result_run_count(r));
+  CHECK(hfdea_result_summary_json(r) && strstr(hfdea_result_summary_json(r), "\"statuses\""));
+  const int n_points = hfdea_sweep_point_count(s);
+  CHECKF(hfdea_result_run_count(r) == n_points, "%d points kept", hfdea_result_run_count(r));
   long rows = 0;
   for (int i = 0; i < hfdea_result_run_count(r); i++) {
     const hfdea_result *p = hfdea_result_run(r, i);
@@ -138,6 +142,8 @@ static void sweep_points(void) {
            hfdea_result_run_name(r, i));
     const hfdea_result_table *st = hfdea_result_table_find(p, "steady");
     CHECK(st && hfdea_result_summary_json(p) && strstr(hfdea_result_summary_json(p), "\"static\""));
+    const hfdea_result_table *rec = hfdea_result_table_find(p, "point");
+    CHECK(rec && hfdea_result_table_rows(rec) == 1 && hfdea_result_table_data(rec)[0] == 0.0);
     if (!st) continue;
     rows += hfdea_result_table_rows(st);
     /* the sweep's rows are the points' rows, the swept value first */
@@ -146,11 +152,30 @@ static void sweep_points(void) {
     for (long k = 0; k < hfdea_result_table_rows(st) && ns == nc + 1; k++) {
       const long row = i * hfdea_result_table_rows(st) + k;
       const double *a = hfdea_result_table_data(sweep) + row * ns;
-      CHECK(api_same_double(a[0], s->sweep.values[i]));
+      CHECK(api_same_double(a[0], hfdea_sweep_value(s, i, 0)));
       CHECK(memcmp(a + 1, hfdea_result_table_data(st) + k * nc, sizeof(double) * nc) == 0);
     }
   }
   CHECK(rows == hfdea_result_table_rows(sweep));
+  /* two worker processes: the same tables, number for number */
+  hfdea_result *pool = NULL;
+  const hfdea_run_options jobs = {.quiet = 1, .jobs = 2};
+  CHECK(hfdea_run(s, &jobs, &pool, NULL) == HFDEA_OK && pool);
+  static const char *const names[] = {"points", "sweep"};
+  for (int k = 0; pool && k < 2; k++) {
+    const hfdea_result_table *a = hfdea_result_table_find(r, names[k]);
+    const hfdea_result_table *b = hfdea_result_table_find(pool, names[k]);
+    const long cells = a && b ? hfdea_result_table_rows(a) * hfdea_result_table_columns(a) : 0;
+    CHECKF(a && b && hfdea_result_table_rows(a) == hfdea_result_table_rows(b) &&
+               hfdea_result_table_columns(a) == hfdea_result_table_columns(b) && cells > 0,
+           "%s: serial and jobs 2 differ in shape", names[k]);
+    for (long c = 0; c < cells && b && hfdea_result_table_rows(a) == hfdea_result_table_rows(b);
+         c++)
+      CHECKF(api_same_double(hfdea_result_table_data(a)[c], hfdea_result_table_data(b)[c]),
+             "%s: cell %ld differs with jobs 2", names[k], c);
+  }
+  CHECK(pool && hfdea_result_run_count(pool) == 0);
+  hfdea_result_free(&pool);
   hfdea_result_free(&r);
   hfdea_scenario_free(&s);
 }
@@ -229,10 +254,10 @@ int main(int argc, char **argv) {
   }
   scenarios_ = argv[1];
   static const char *const steady[] = {"steady"}, *const transient[] = {"history", "steady"},
-                           *const sweep[] = {"sweep"}, *const bode[] = {"bode"};
+                           *const sweep[] = {"points", "sweep"}, *const bode[] = {"bode"};
   compare_run("static", steady, 1, NULL);
   compare_run("transient", transient, 2, NULL);
-  compare_run("sweep", sweep, 1, "m");
+  compare_run("sweep", sweep, 2, "m");
   compare_run("frequency", bode, 1, NULL);
   sweep_points();
   bad_input();

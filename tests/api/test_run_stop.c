@@ -6,13 +6,15 @@
  *     next output time after the request (its history ends there), with a
  *     "cancelled" event; a cancel flag set before the run stops it at the
  *     first check; a cancelled static run keeps the levels done, a cancelled
- *     sweep the rows of its points so far; with an
+ *     sweep the rows of its points so far (the points not run cancelled), a
+ *     sweep in worker processes stops with its busy workers killed; with an
  *     output directory the cancelled run's files are complete and equal to
  *     what it kept, and its manifest records exit 3;
  *   - two runs on two threads give the tables of the same runs made one
  *     after the other, bit for bit. */
 #include <pthread.h>
 #include <signal.h>
+#include <time.h>
 
 #include "api/api_common.h"
 #include "workdir.h"
@@ -132,7 +134,8 @@ static void cancel_static(void) {
   hfdea_scenario_free(&s);
 }
 
-/* A sweep stops with its point: the rows so far, the point's event. */
+/* A sweep stops after the point during which it was asked to: the rows of
+ * that point, the points not run cancelled in points.csv. */
 static void cancel_sweep(void) {
   hfdea_scenario *s = api_load(scenarios_, "sweep.yaml", NULL, 0);
   stopper p = {0.0, NAN, 0};
@@ -140,12 +143,58 @@ static void cancel_sweep(void) {
   hfdea_result *r = NULL;
   CHECK(s && hfdea_run(s, &opt, &r, NULL) == HFDEA_ERR_CANCELLED && r);
   if (r) {
+    /* the first point's 3 levels (0, 1, 2 kV), then the stop */
     const hfdea_result_table *t = hfdea_result_table_find(r, "sweep");
-    /* the first point's first level, then the stop */
-    CHECKF(t && hfdea_result_table_rows(t) == 1, "%ld sweep rows",
+    CHECKF(t && hfdea_result_table_rows(t) == 3, "%ld sweep rows",
            t ? hfdea_result_table_rows(t) : -1);
+    const hfdea_result_table *pts = hfdea_result_table_find(r, "points");
+    const int cs = pts ? hfdea_result_table_column_index(pts, "status") : -1;
+    CHECK(pts && hfdea_result_table_rows(pts) == 3 && cs >= 0);
+    if (pts && cs >= 0 && hfdea_result_table_rows(pts) == 3)
+      CHECK(!strcmp(hfdea_result_table_text(pts, cs, 0), "ok") &&
+            !strcmp(hfdea_result_table_text(pts, cs, 1), "failed") &&
+            !strcmp(hfdea_result_table_text(pts, cs, 2), "failed"));
     CHECK(hfdea_result_run_count(r) == 1);
     CHECK(hfdea_result_event_count(r) == 1 && !strcmp(hfdea_result_event_type(r, 0), "cancelled"));
+    const char *sum = hfdea_result_summary_json(r);
+    CHECK(sum && strstr(sum, "\"exit_status\": 3") && strstr(sum, "not finished: the run was "
+                                                                   "cancelled"));
+  }
+  hfdea_error_clear();
+  hfdea_result_free(&r);
+  hfdea_scenario_free(&s);
+}
+
+/* Set the flag after a moment (while the workers run). */
+static void *set_flag_later(void *flag) {
+  const struct timespec moment = {0, 300000000}; /* 0.3 s */
+  nanosleep(&moment, NULL);
+  *(volatile sig_atomic_t *)flag = 1;
+  return NULL;
+}
+
+/* A sweep in two worker processes whose points take minutes: the flag set
+ * from another thread stops it (the busy workers killed), both points
+ * cancelled, no levels. */
+static void cancel_pool(void) {
+  hfdea_scenario *s = api_load(scenarios_, "long-sweep.yaml", NULL, 0);
+  volatile sig_atomic_t flag = 0;
+  const hfdea_run_options opt = {.quiet = 1, .jobs = 2, .cancel = &flag};
+  pthread_t th;
+  CHECK(pthread_create(&th, NULL, set_flag_later, (void *)&flag) == 0);
+  hfdea_result *r = NULL;
+  const int rc = s ? hfdea_run(s, &opt, &r, NULL) : HFDEA_ERR_INPUT;
+  CHECK(pthread_join(th, NULL) == 0);
+  CHECKF(rc == HFDEA_ERR_CANCELLED && r, "rc %d: %s", rc, hfdea_error_message());
+  if (r) {
+    const hfdea_result_table *pts = hfdea_result_table_find(r, "points");
+    const int cs = pts ? hfdea_result_table_column_index(pts, "status") : -1;
+    CHECK(pts && hfdea_result_table_rows(pts) == 2 && cs >= 0);
+    for (long i = 0; pts && cs >= 0 && i < hfdea_result_table_rows(pts); i++)
+      CHECK(!strcmp(hfdea_result_table_text(pts, cs, i), "failed"));
+    CHECK(hfdea_result_table_find(r, "sweep") == NULL); /* not one level */
+    const char *sum = hfdea_result_summary_json(r);
+    CHECK(sum && strstr(sum, "\"exit_status\": 3") && strstr(sum, "point 2: not finished"));
   }
   hfdea_error_clear();
   hfdea_result_free(&r);
@@ -212,6 +261,7 @@ int main(int argc, char **argv) {
   cancel_transient("cancelled");
   cancel_static();
   cancel_sweep();
+  cancel_pool();
   threads();
   CHECK_DONE();
 }
