@@ -65,9 +65,11 @@ static inline const char *api_unit_of_name(const char *full) {
  * the header, the row count, every double bit for bit, and each unit with
  * its name's.  `key_unit` is the expected unit of a column named by a
  * scenario key (a sweep's "geometry.inner_radius": a name with a dot) when
- * not NULL.  Returns the number of rows compared. */
+ * not NULL; `units`, when not NULL, every column's expected unit (a table
+ * whose names do not carry them: residuals.csv).  Returns the number of
+ * rows compared. */
 static inline long api_compare_table(const hfdea_result *r, const char *name, const char *dir,
-                                     const char *key_unit) {
+                                     const char *key_unit, const char *const *units) {
   char path[2048];
   snprintf(path, sizeof path, "%s/%s.csv", dir, name);
   hfdea_table f;
@@ -89,8 +91,9 @@ static inline long api_compare_table(const hfdea_result *r, const char *name, co
   for (int c = 0; c < nc && c < f.n_columns; c++) {
     CHECKF(!strcmp(hfdea_result_table_column(t, c), f.names[c]), "%s column %d: %s / %s", name,
            c, hfdea_result_table_column(t, c), f.names[c]);
-    const char *want = strchr(f.names[c], '.') && key_unit ? key_unit
-                                                           : api_unit_of_name(f.names[c]);
+    const char *want = units                                ? units[c]
+                       : strchr(f.names[c], '.') && key_unit ? key_unit
+                                                             : api_unit_of_name(f.names[c]);
     const char *unit = hfdea_result_table_unit(t, c);
     if (hfdea_result_table_text(t, c, 0)) want = ""; /* a text column */
     CHECKF(!strcmp(unit, want), "%s column %s: unit '%s', its name says '%s'", name, f.names[c],

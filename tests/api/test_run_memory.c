@@ -1,9 +1,10 @@
 /* The in-memory results of hfdea_run (include/hfdea/run.h) against the
  * files of the same run written by hfdea_study_run (the CLI's code path):
- *   - static, transient, sweep and frequency-response runs: every table
- *     equal to its CSV file, double for double and with its units, the
- *     summary equal but for its wall-clock seconds, the sweep's points kept
- *     with their own tables;
+ *   - static, transient, sweep, frequency-response, calibrate and optimize
+ *     runs: every table equal to its CSV file, double for double and with
+ *     its units, the summary equal but for its wall-clock seconds, the
+ *     sweep's points kept with their own tables (serial), the same tables
+ *     from two worker processes;
  *   - with an output directory the kept summary is the file's bytes and the
  *     tables equal the files; without one nothing at all is written;
  *   - the resolved scenario loads back; bad input returns no result and its
@@ -52,9 +53,10 @@ static void check_same_summary(const char *a, const char *b, const char *what) {
 }
 
 /* Run `name` both ways and compare.  tables: the table names the run makes;
- * first_unit: the unit of a sweep table's first column (else NULL). */
+ * key_unit: the unit of a sweep table's key columns (else NULL); units: the
+ * columns' units of a table whose names do not say them (else NULL). */
 static void compare_run(const char *name, const char *const *tables, int n_tables,
-                        const char *first_unit) {
+                        const char *key_unit, const char *const *units) {
   char file[256], cli[256], kept[256];
   snprintf(file, sizeof file, "%s.yaml", name);
   snprintf(cli, sizeof cli, "cli-%s", name);
@@ -84,7 +86,7 @@ static void compare_run(const char *name, const char *const *tables, int n_table
   CHECKF(hfdea_result_table_count(r) == n_tables, "%s: %d tables", name,
          hfdea_result_table_count(r));
   for (int i = 0; i < n_tables; i++)
-    CHECKF(api_compare_table(r, tables[i], cli, first_unit) > 0, "%s: %s is empty", name,
+    CHECKF(api_compare_table(r, tables[i], cli, key_unit, units) > 0, "%s: %s is empty", name,
            tables[i]);
   char *file_summary = api_read_file(cli, "summary.json");
   if (file_summary || hfdea_result_summary_json(r))
@@ -102,7 +104,8 @@ static void compare_run(const char *name, const char *const *tables, int n_table
   /* with a directory: the same files, and the kept summary is the file's text */
   const hfdea_run_options both = {.output_directory = kept, .quiet = 1};
   CHECK(hfdea_run(s, &both, &r, NULL) == rc_cli && r);
-  for (int i = 0; r && i < n_tables; i++) api_compare_table(r, tables[i], kept, first_unit);
+  for (int i = 0; r && i < n_tables; i++)
+    api_compare_table(r, tables[i], kept, key_unit, units);
   char *kept_summary = api_read_file(kept, "summary.json");
   CHECKF(r && (kept_summary == NULL) == (hfdea_result_summary_json(r) == NULL) &&
              (!kept_summary || !strcmp(kept_summary, hfdea_result_summary_json(r))),
@@ -255,10 +258,18 @@ int main(int argc, char **argv) {
   scenarios_ = argv[1];
   static const char *const steady[] = {"steady"}, *const transient[] = {"history", "steady"},
                            *const sweep[] = {"points", "sweep"}, *const bode[] = {"bode"};
-  compare_run("static", steady, 1, NULL);
-  compare_run("transient", transient, 2, NULL);
-  compare_run("sweep", sweep, 2, "m");
-  compare_run("frequency", bode, 1, NULL);
+  /* residuals.csv: data, quantity (text), abscissa (V), the strains, the
+   * residual (a strain: no sigma given); path.csv: evaluations, the
+   * objective (a strain), the violation, the inner radius */
+  static const char *const residuals[] = {"residuals"}, *const path[] = {"path"};
+  static const char *const residual_units[] = {"1", "", "V", "1", "1", "1", "1", "1"};
+  static const char *const path_units[] = {"1", "1", "1", "m"};
+  compare_run("static", steady, 1, NULL, NULL);
+  compare_run("transient", transient, 2, NULL, NULL);
+  compare_run("sweep", sweep, 2, "m", NULL);
+  compare_run("frequency", bode, 1, NULL, NULL);
+  compare_run("calibrate", residuals, 1, NULL, residual_units);
+  compare_run("optimize", path, 1, NULL, path_units);
   sweep_points();
   bad_input();
   diagnostics_where();

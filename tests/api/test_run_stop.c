@@ -98,7 +98,7 @@ static void cancel_transient(const char *dir) {
     const char *sum = hfdea_result_summary_json(r);
     CHECK(sum && strstr(sum, "\"type\": \"cancelled\"") && strstr(sum, "\"exit_status\": 3"));
     if (dir) { /* what was written is whole and is what was kept */
-      api_compare_table(r, "history", dir, NULL);
+      api_compare_table(r, "history", dir, NULL, NULL);
       char *manifest = api_read_file(dir, ".hfdea-manifest");
       CHECK(manifest && strstr(manifest, " exit 3\n"));
       free(manifest);
