@@ -4,9 +4,12 @@
 A small calibration on top of hfdea.run: the secant method on
 f(eps) = strain(2 kV; eps) - measured, each evaluation a static run in
 memory, until |f| < 1e-9 (the strain is nearly proportional to eps: a few
-steps).  It is an example of driving the library from Python; a calibration
-study built into hfdea (`study: calibrate`, several parameters, uncertainty)
-is a separate issue.  Usage:
+steps).  It is an example of driving the library from Python; hfdea's own
+calibration study (`study: calibrate`, scenarios/fiber1-calibrate.yaml:
+bounded Levenberg-Marquardt, several parameters and data files, confidence
+intervals) does this properly, and on the exact long tube (--quick) both
+find 7.01923 (hfdea.run("scenarios/fiber1-calibrate.yaml", set={"model":
+"analytic", ...}).summary["calibration"]).  Usage:
     PYTHONPATH=build/python /usr/bin/python3 examples/calibrate_permittivity.py
 """
 import csv

@@ -1,57 +1,53 @@
-"""A design map: the axial strain of fiber I at 2 kV over the inner radius
-and the wall thickness (the exact long tube, milliseconds a point).
+"""A design map (the paper's Fig. 8 as a map): the axial strain at 2 kV and
+the pull-in voltage of fiber I's wall (93 um) over the inner radius and the
+prestretch, on the exact long tube (milliseconds a point).
 
-For every wall thickness, hfdea.sweep sweeps the inner radius at that
-thickness (on two threads); a point beyond the pull-in has no equilibrium at
-2 kV and is left blank (the sweep stops there: hfdea.SimulationStopped
-carries the points before it).  Usage:
+scenarios/fiber-design-map.yaml is that sweep; hfdea.sweep runs it on a
+finer grid through the library's points engine, in two worker processes
+(jobs=2: the same table as one process, to the last digit), and returns its
+points table: one row per point, with its status (ok, or pullin when the
+point's pull-in comes before 8 kV) and its design quantities.  A point that
+pulls in below 2 kV has no strain at 2 kV: its cell is blank.  Usage:
     PYTHONPATH=build/python /usr/bin/python3 examples/design_map.py
 """
 import numpy as np
 
-from common import PERCENT, UM, arguments, plt, save, scenario
+from common import KV, PERCENT, UM, arguments, plt, save, scenario
 
 import hfdea
 
-RADII_UM = np.geomspace(50, 500, 12)
-WALLS_UM = np.linspace(40, 150, 12)
-VOLTAGE = "2 kV"
-
-
-def strain_row(base, wall_um):
-    """Axial strain at the top level for every inner radius at one wall."""
-    s = base.copy().set("geometry.wall_thickness", f"{wall_um:.6g} um")
-    grid = {"geometry.inner_radius": [f"{r:.6g} um" for r in RADII_UM]}
-    try:
-        t = hfdea.sweep(s, grid, hold="geometry.wall_thickness", jobs=2)
-    except hfdea.SimulationStopped as e:  # pull-in at some radius
-        t = e.result.sweep
-    row = np.full(len(RADII_UM), np.nan)
-    if t is not None:
-        top = t["voltage_V"] == t["voltage_V"].max()
-        n = int(top.sum())
-        row[:n] = t["axial_strain"][top]
-    return row
+RADII_UM = np.geomspace(25, 600, 14)
+PRESTRETCHES = np.linspace(1.05, 1.4, 8)
+STRAIN = "axial_strain_at_2000V"   # points.csv: the quantity at sweep.report_at
+PULLIN = "pullin_voltage_V"
+PULLIN_LEVELS_KV = [4.8, 5.0, 5.2, 5.4]  # the contours of the pull-in voltage drawn
 
 
 def main():
     a = arguments(__doc__)
-    # the radius and the wall are given, the outer radius follows
-    base = scenario("fiber1-measured", quick=True).unset("compare").unset("geometry.outer_radius")
-    base.set("protocol.step", VOLTAGE).set("protocol.max", VOLTAGE)
-    strain = np.array([strain_row(base, w) for w in WALLS_UM]) * PERCENT
+    grid = {"geometry.inner_radius": [f"{r:.6g} um" for r in RADII_UM],
+            "load.prestretch": [float(p) for p in PRESTRETCHES]}
+    t = hfdea.sweep(scenario("fiber-design-map", a.quick), grid=grid, jobs=2)
+    # the grid's first key varies slowest: rows are radii, columns prestretches
+    shape = (len(RADII_UM), len(PRESTRETCHES))
+    strain = t[STRAIN].reshape(shape).T * PERCENT
+    pullin = t[PULLIN].reshape(shape).T * KV
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    cs = ax.contourf(RADII_UM, WALLS_UM, strain, levels=16, cmap="viridis")
-    fig.colorbar(cs, label=f"axial strain at {VOLTAGE} (%)")
-    ax.plot(142, 93, "w*", ms=12, label="fiber I")
+    cs = ax.contourf(RADII_UM, PRESTRETCHES, strain, levels=16, cmap="viridis")
+    fig.colorbar(cs, label="axial strain at 2 kV (%)")
+    lines = ax.contour(RADII_UM, PRESTRETCHES, pullin, levels=PULLIN_LEVELS_KV, colors="w")
+    ax.clabel(lines, fmt="pull-in %g kV", fontsize=7)
+    ax.plot(142, 1.2, "r*", ms=12, label="fiber I, 20 % prestretch")
     ax.set_xscale("log")
     ax.set_xlabel("inner radius (um)")
-    ax.set_ylabel("wall thickness (um)")
-    ax.legend(loc="upper right")
+    ax.set_ylabel("prestretch")
+    ax.legend(loc="lower right", fontsize=8)
     save(fig, a.out, "design_map.png")
-    k = np.unravel_index(np.nanargmax(strain), strain.shape)
-    print(f"largest axial strain {strain[k]:.3f} % at inner radius {RADII_UM[k[1]]:.0f} um, "
-          f"wall {WALLS_UM[k[0]]:.0f} um; {int(np.isnan(strain).sum())} points beyond pull-in")
+    k = np.nanargmax(t[STRAIN])
+    statuses = {s: int((t["status"] == s).sum()) for s in ("ok", "pullin", "breakdown", "failed")}
+    print(f"largest axial strain at 2 kV {t[STRAIN][k] * PERCENT:.3f} % at inner radius "
+          f"{t['geometry.inner_radius'][k] * UM:.0f} um, prestretch "
+          f"{t['load.prestretch'][k]:.3g}; points: {statuses}")
 
 
 if __name__ == "__main__":

@@ -66,7 +66,7 @@ PROGRESS_FN = ctypes.CFUNCTYPE(c_int, c_void_p, c_double, c_char_p)
 class RunOptions(ctypes.Structure):
     """hfdea_run_options (include/hfdea/study.h), field for field."""
     _fields_ = [("output_directory", c_char_p), ("quiet", c_int), ("progress", c_int),
-                ("resume", c_int), ("force", c_int), ("debug", c_int),
+                ("resume", c_int), ("force", c_int), ("debug", c_int), ("jobs", c_int),
                 ("progress_fn", PROGRESS_FN), ("progress_ctx", c_void_p),
                 ("cancel", P(c_int))]
 

@@ -15,11 +15,12 @@ from . import _lib
 
 
 class Table(Mapping):
-    """One table (history, steady, bode, sweep): a read-only mapping from
+    """One table (history, steady, bode, points, ...): a read-only mapping from
     column name to a numpy array (float64, or str for a text column).
 
     `columns` are the names in file order, `units` maps each to its SI unit
-    ("s", "V", "m/s", "C/m^2"; "1" dimensionless, "" text), `rows` is the
+    ("s", "V", "m/s", "C/m^2"; "1" dimensionless, "" text, "mixed" for a
+    column of residuals.csv holding several quantities), `rows` is the
     row count, `name` the table's name ("steady")."""
 
     def __init__(self, name, columns, units, data):
@@ -80,14 +81,16 @@ def _table(t):
 class Result:
     """What a run produced.
 
-    tables   dict of Table by name; history, steady, bode, sweep are those
-             tables (None when the run made none)
-    summary  summary.json as a dict (None for a sweep, which has none)
+    tables   dict of Table by name; history, steady, bode, points, sweep,
+             residuals, path are those tables (None when the run made none)
+    summary  summary.json as a dict
     events   the event the run stopped on, as a list of {"type", "message"}
              dicts (empty when it ran to the end)
     scenario the resolved scenario it ran, as YAML text
-    points   a sweep's points, each a Result with its own steady table and
-             summary (empty otherwise)
+    runs     the runs inside this one, each a Result with its own tables and
+             summary: a sweep's points ("sweep-001", ...; run_names), a
+             calibration's or optimization's last run in each folder; empty
+             otherwise, and for points run in worker processes (jobs > 1)
     status   0, or the negative status it ended with; message says why
     """
 
@@ -104,15 +107,21 @@ class Result:
                         "message": _lib.text(_lib.result_event_message(handle, i))}
                        for i in range(_lib.result_event_count(handle))]
         self.scenario = _lib.text(_lib.result_scenario_yaml(handle)) if top else None
-        self.points = [Result(_lib.result_run(handle, i), top=False)
-                       for i in range(_lib.result_run_count(handle))]
-        self.point_names = [_lib.text(_lib.result_run_name(handle, i))
-                            for i in range(_lib.result_run_count(handle))]
+        self.runs = [Result(_lib.result_run(handle, i), top=False)
+                     for i in range(_lib.result_run_count(handle))]
+        self.run_names = [_lib.text(_lib.result_run_name(handle, i))
+                          for i in range(_lib.result_run_count(handle))]
 
     history = property(lambda self: self.tables.get("history"), doc="history.csv's table")
     steady = property(lambda self: self.tables.get("steady"), doc="steady.csv's table")
     bode = property(lambda self: self.tables.get("bode"), doc="bode.csv's table")
+    points = property(lambda self: self.tables.get("points"),
+                      doc="points.csv's table: a sweep's row per point")
     sweep = property(lambda self: self.tables.get("sweep"), doc="sweep.csv's table")
+    residuals = property(lambda self: self.tables.get("residuals"),
+                         doc="residuals.csv's table (a calibration)")
+    path = property(lambda self: self.tables.get("path"),
+                    doc="path.csv's table (an optimization)")
 
     def to_pandas(self, table):
         """Table `table` ("history", "steady", ...) as a pandas DataFrame."""

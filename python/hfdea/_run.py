@@ -8,17 +8,21 @@ the run's cancel flag; the library stops at its next check (between output
 times, levels, frequencies, sweep points), keeps what it computed, and the
 KeyboardInterrupt is raised again with the partial result on its `result`
 attribute.  The worker owns nothing Python-side but the flag and the
-callback, so runs on several threads of the caller are independent."""
+callback, so runs on several threads of the caller are independent.
+
+jobs > 1 runs a sweep's (calibration's, optimization's) points in forked
+worker processes, the library's points engine (src/study/points.h), not in
+Python threads: a point is a whole study, and the workers hand back each
+point's outcome as bytes, so the tables are those of a serial run to the
+last digit; the workers run only the library's C code and never call back
+into Python (the progress display is fed by the process that gathers)."""
 import ctypes
 import os
 import threading
-from concurrent.futures import ThreadPoolExecutor
-
-import numpy as np
 
 from . import _lib, _progress
 from ._errors import HfdeaError, SimulationStopped
-from ._result import Result, Table
+from ._result import Result
 from ._scenario import Scenario, raise_input_error
 
 # How often the waiting thread wakes to let Python deliver Ctrl-C (s).
@@ -38,7 +42,7 @@ def _as_scenario(scenario, overrides):
 class _Call:
     """One hfdea_run call on a worker thread."""
 
-    def __init__(self, scenario_ptr, output_dir, force, progress):
+    def __init__(self, scenario_ptr, output_dir, force, progress, jobs):
         self.cancel = ctypes.c_int(0)
         self.display = progress
         self.error = None
@@ -55,7 +59,7 @@ class _Call:
         self.callback = _lib.PROGRESS_FN(on_progress)  # kept alive for the call
         self.opt = _lib.RunOptions(
             output_directory=os.fspath(output_dir).encode() if output_dir is not None else None,
-            quiet=1, force=1 if force else 0,
+            quiet=1, force=1 if force else 0, jobs=max(1, int(jobs)),
             progress_fn=self.callback if progress else _lib.PROGRESS_FN(),
             cancel=ctypes.pointer(self.cancel))
         self.scenario = scenario_ptr
@@ -98,7 +102,7 @@ def _wait(call):
     return interrupted
 
 
-def run(scenario, set=None, output_dir=None, force=False, progress="auto"):
+def run(scenario, set=None, output_dir=None, force=False, progress="auto", jobs=1):
     """Run a scenario's study and return its Result.
 
     scenario    a Scenario, or the path of a YAML scenario file
@@ -110,6 +114,10 @@ def run(scenario, set=None, output_dir=None, force=False, progress="auto"):
     progress    "auto" (default): a bar in a notebook, or on stderr when it is
                 a terminal; True: a bar always; None/False: none; a callable:
                 called as progress(fraction, what) (a true return stops the run)
+    jobs        a sweep's, calibration's or optimization's points in this
+                many worker processes (forked, as `hfdea run --jobs N`): the
+                same tables to the last digit; 1 (default): one after the
+                other here, and result.runs holds each point's own results
 
     Raises ScenarioError for bad input (nothing is written),
     SimulationStopped when the run stopped on an event (its .result holds
@@ -118,7 +126,7 @@ def run(scenario, set=None, output_dir=None, force=False, progress="auto"):
     s = _as_scenario(scenario, set)
     ptr = s._load()
     display = _progress.make(progress)
-    call = _Call(ptr, output_dir, force, display)
+    call = _Call(ptr, output_dir, force, display, jobs)
     try:
         interrupted = _wait(call)
         if display and hasattr(display, "close"):
@@ -144,67 +152,53 @@ def run(scenario, set=None, output_dir=None, force=False, progress="auto"):
     raise HfdeaError(call.message, call.rc)
 
 
-def _concatenate(tables):
-    first = tables[0]
-    data = {c: np.concatenate([t[c] for t in tables]) for c in first.columns}
-    return Table(first.name, first.columns, [first.units[c] for c in first.columns], data)
+# The forms of a sweep's space (the scenario's sweep: block); one is set.
+_SWEEP_FORMS = ("parameter", "values", "grid", "points", "sample")
 
 
-def sweep(scenario, grid, hold=None, study="static", set=None, jobs=1, progress="auto"):
-    """Sweep one numeric key and return the sweep table (a Table: the swept
-    value, then the steady columns of every level of every point).
+def sweep(scenario, grid=None, points=None, sample=None, hold=None, study=None,
+          report_at=None, set=None, jobs=1, output_dir=None, force=False, progress="auto"):
+    """Run a design sweep (the scenario's `study: sweep`, the CLI's points
+    engine) over one of three spaces and return its points table: one row
+    per point, its swept values, status (ok, pullin, breakdown, failed) and
+    design quantities (pull-in voltage, strains, capacitance, field, energy
+    density at the top level and at each report_at voltage).
 
-    grid    {key: values}: one key (a dotted path) and its values (strings
-            with units or SI numbers)
-    hold    a key kept fixed while the radius is swept (e.g.
-            "geometry.wall_thickness"), or None
-    study   the study of each point: "static" or "transient"
-    jobs    run the points on this many threads (the values split into
-            contiguous groups, each its own sweep; the table is the same as
-            with jobs=1, row for row)
+    grid       {key: values}: every combination (the first key slowest),
+               e.g. {"geometry.inner_radius": ["50 um", "100 um"],
+                     "load.prestretch": [1.1, 1.2]}
+    points     [{key: value, ...}, ...]: an explicit list of points
+    sample     {"n": 20, "seed": 0, key: {"min": ..., "max": ..., "log": bool}}:
+               a Latin hypercube
+    hold       another radius or the wall kept fixed while one is swept
+               ("geometry.wall_thickness")
+    study      each point's study: "static" (default) or "transient"
+    report_at  voltages at which every point's quantities are reported
+    set        {key: value} overrides on top of the scenario
+    jobs       worker processes (1: one after the other here); the same
+               table to the last digit either way
+    output_dir, force, progress: as for run()
 
-    A point that stops (pull-in) ends the sweep there, as in the CLI:
-    SimulationStopped is raised, its .result.sweep holding the rows of the
-    points before it (with any jobs).
-
-    This is the scenario's `study: sweep` (the CLI's engine): a grid of
-    several keys waits for the sweep spaces of another issue."""
-    if len(grid) != 1:
-        raise NotImplementedError("hfdea.sweep: one key at a time (found "
-                                  f"{len(grid)}: {', '.join(grid)}); grids of several keys "
-                                  "come with the multi-parameter sweeps")
-    (key, values), = grid.items()
-    values = list(values)
-    jobs = max(1, min(int(jobs), len(values)))
-    bounds = np.linspace(0, len(values), jobs + 1).round().astype(int)
-    groups = [values[a:b] for a, b in zip(bounds[:-1], bounds[1:])]
-
-    def one(vals):
-        s = _as_scenario(scenario, set).set("study", "sweep")
-        s.set("sweep.parameter", key).set("sweep.values", vals).set("sweep.inner_study", study)
-        if hold:
-            s.set("sweep.hold", hold)
-        return run(s, progress=progress if jobs == 1 else None)
-
-    if jobs == 1:
-        return one(values).sweep
-
-    def guarded(vals):
-        try:
-            return one(vals), None
-        except SimulationStopped as e:
-            return e.result, e
-    with ThreadPoolExecutor(max_workers=jobs) as pool:
-        outcomes = list(pool.map(guarded, groups))
-    # as the serial sweep: every point up to the first that stopped
-    done, points = [], []
-    for result, stopped in outcomes:
-        if result.sweep is not None:
-            done.append(result.sweep)
-        points += result.points
-        if stopped is not None:
-            if done:
-                stopped.result.tables["sweep"] = _concatenate(done)
-            stopped.result.points = points
-            raise stopped
-    return _concatenate(done)
+    The whole Result (the levels table `sweep`, summary.json, each point's
+    own results with jobs=1) is on the returned table's `result`.  A sweep
+    in which no point reached a level raises SimulationStopped."""
+    forms = {k: v for k, v in (("grid", grid), ("points", points), ("sample", sample))
+             if v is not None}
+    if len(forms) != 1:
+        raise TypeError("hfdea.sweep: give exactly one of grid=, points=, sample= (found "
+                        f"{', '.join(forms) or 'none'})")
+    s = _as_scenario(scenario, set).set("study", "sweep")
+    for form in _SWEEP_FORMS:  # the file's own space gives way to this one
+        s.unset(f"sweep.{form}")
+    (form, space), = forms.items()
+    s.set(f"sweep.{form}", space)
+    if hold is not None:
+        s.set("sweep.hold", hold)
+    if study is not None:
+        s.set("sweep.inner_study", study)
+    if report_at is not None:
+        s.set("sweep.report_at", list(report_at))
+    result = run(s, output_dir=output_dir, force=force, progress=progress, jobs=jobs)
+    table = result.points
+    table.result = result
+    return table

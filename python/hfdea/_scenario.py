@@ -23,10 +23,12 @@ def _yaml_scalar(value):
         return repr(value)
     if isinstance(value, (list, tuple)):
         return "[" + ", ".join(_yaml_scalar(v) for v in value) + "]"
+    if isinstance(value, dict):  # a flow mapping: a sweep's grid, a point
+        return "{" + ", ".join(f"{k}: {_yaml_scalar(v)}" for k, v in value.items()) + "}"
     if isinstance(value, str):
         return value
     raise TypeError(f"hfdea: cannot set a scenario key to {value!r} (expected a string such "
-                    f"as '150 um', a number, a bool or a list)")
+                    f"as '150 um', a number, a bool, a list or a dict)")
 
 
 def _diagnostics(diag):
@@ -93,7 +95,8 @@ class Scenario:
 
     def set(self, key, value):
         """Override `key` (a dotted path, "geometry.inner_radius") with `value`:
-        a string with a unit ("150 um"), a number in SI, a bool, a list.
+        a string with a unit ("150 um"), a number in SI, a bool, a list, a
+        dict (a mapping, e.g. a sweep's grid).
         Returns the scenario, so calls chain."""
         self._overrides.append((key, _yaml_scalar(value)))
         return self

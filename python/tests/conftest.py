@@ -34,7 +34,8 @@ def cli():
 
 def read_csv(path):
     """A CSV file of hfdea as ({column: list of cells}, column order); the
-    numbers parsed with float(), which reads %.17g back to the same double."""
+    numbers parsed with float(), which reads %.17g back to the same double,
+    an empty cell (points.csv: no value) as NaN, as the library reads it."""
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     names = rows[0]
@@ -42,6 +43,9 @@ def read_csv(path):
     for row in rows[1:]:
         for n, cell in zip(names, row):
             cell = cell.strip()  # the 4 KiB padding after a row's last number
+            if cell == "":
+                cols[n].append(float("nan"))
+                continue
             try:
                 cols[n].append(float(cell))
             except ValueError:
