@@ -62,6 +62,25 @@ def test_pull_in_keeps_the_levels_reached():
     assert r.summary["events"][0]["type"] == stopped.event["type"]
 
 
+def test_rate_dependent_pull_in_is_the_event():
+    """A transient that collapses raises SimulationStopped carrying the
+    electromechanical_instability event (its voltage, the stability test)
+    and the history up to it."""
+    with pytest.raises(hfdea.SimulationStopped) as e:
+        hfdea.run(scenario("dynamic-pullin"))
+    stopped = e.value
+    assert stopped.event["type"] == "electromechanical_instability"
+    assert "rate-dependent pull-in at t = " in stopped.event["message"]
+    r = stopped.result
+    assert r.events == [stopped.event] and r.status == stopped.code == -5
+    ev = r.summary["events"][0]
+    assert ev["kind"] == "rate-dependent pull-in" and ev["stability_test"]["determinant_flipped"]
+    # past the instantaneous fold (596 V), the history up to the collapse
+    assert ev["voltage_V"] > 596 and r.history.rows > 1
+    assert r.history["time_s"][-1] <= ev["time_s"]
+    assert r.history["voltage_source_V"][-1] <= ev["voltage_V"]
+
+
 def test_ctrl_c_stops_a_long_run_cleanly(tmp_path):
     out = tmp_path / "run"
     timer = threading.Timer(INTERRUPT_AFTER, _thread.interrupt_main)
