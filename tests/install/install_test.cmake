@@ -74,13 +74,31 @@ execute_process(COMMAND ${NM} -D --defined-only ${so_file} OUTPUT_VARIABLE syms 
 if(rc)
   message(FATAL_ERROR "nm -D ${so_file} failed")
 endif()
-if(NOT syms MATCHES " T hfdea_scenario_load\n" OR NOT syms MATCHES " T hfdea_study_run\n")
+if(NOT syms MATCHES " T hfdea_scenario_load\n" OR NOT syms MATCHES " T hfdea_study_run\n"
+   OR NOT syms MATCHES " T hfdea_run\n" OR NOT syms MATCHES " T hfdea_result_table_data\n"
+   OR NOT syms MATCHES " T hfdea_diagnostics_where\n")
   message(FATAL_ERROR "libhfdea.so does not export the public API:\n${syms}")
 endif()
-if(syms MATCHES " T hfdea_key_find\n" OR syms MATCHES " T hfdea_equilibrium_create\n")
+if(syms MATCHES " T hfdea_key_find\n" OR syms MATCHES " T hfdea_equilibrium_create\n"
+   OR syms MATCHES " T hfdea_out_table_create\n" OR syms MATCHES " T hfdea_rundir_open_memory\n")
   message(FATAL_ERROR "libhfdea.so exports private symbols (src/ interfaces):\n${syms}")
 endif()
 execute_process(COMMAND readelf -d ${so_file} OUTPUT_VARIABLE dyn)
 if(NOT dyn MATCHES "SONAME.*libhfdea\\.so\\.[0-9]+\\]")
   message(FATAL_ERROR "libhfdea.so has no versioned SONAME:\n${dyn}")
+endif()
+# the Python package, installed where Debian's python3 finds it under the
+# prefix, loads the installed library (hfdea/_installed.py) and runs
+if(PYTHON AND PYTHON_DIR)
+  set(ENV{PYTHONPATH} ${prefix}/${PYTHON_DIR})
+  set(ENV{PYTHONDONTWRITEBYTECODE} 1)
+  execute_process(COMMAND ${PYTHON} -c
+    "import hfdea, hfdea._lib as L; s = hfdea.Scenario.load('${SCENARIO}'); print(hfdea.__version__, L.lib._name, s.resolved.count('inner_radius'))"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err WORKING_DIRECTORY ${WORK_DIR})
+  unset(ENV{PYTHONPATH})
+  if(rc OR NOT out MATCHES "^[0-9.]+ ${prefix}/")
+    message(FATAL_ERROR "the installed Python package does not load the installed library: "
+                        "${out}${err}")
+  endif()
+  message(STATUS "python: ${out}")
 endif()
