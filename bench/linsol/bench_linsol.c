@@ -1,7 +1,8 @@
 /* bench_linsol: the sparse direct solvers SuiteSparse offers on hfdea's
  * static Jacobian (the held fiber of bench/peer/fiber1-held.yaml at the
  * long tube's start, clamped or sliding ends), mesh by mesh: KLU with its
- * AMD ordering as the solvers run it, KLU with a METIS nested-dissection
+ * AMD ordering as the solvers run it, KLU with a banded order along the
+ * fiber (reverse Cuthill-McKee), KLU with a METIS nested-dissection
  * ordering (CHOLMOD's), and UMFPACK (multifrontal, BLAS-3 on dense fronts)
  * with its default and METIS orderings.  Prints, per solver: the fill
  * nnz(L+U), the analysis, the first factorization, a refactorization with the
@@ -10,7 +11,7 @@
  * the relative residual of the solve.  What it measures decides which solver
  * the static and transient solvers use (bench/README.md, issue 16).
  *
- * Usage: bench_linsol [--mesh RxA]... [--clamped] [--repeat K]
+ * Usage: bench_linsol [--mesh RxA]... [--clamped] [--repeat K] [--no-klu-metis]
  * Not a ctest test. */
 #include <math.h>
 #include <stdio.h>
@@ -72,6 +73,80 @@ static int metis_order(const csc *A, int *perm) {
   cholmod_free_sparse(&M, &c);
   cholmod_finish(&c);
   return ok ? 0 : -1;
+}
+
+/* A vertex of more neighbours than this many times sqrt(n) is dense (AMD's
+ * own default threshold is 10): the tied unknowns w and V_e couple to a whole
+ * end cap or to the whole bore, and a breadth-first sweep through them would
+ * jump along the fiber instead of following it. */
+#define RCM_DENSE_FACTOR 10.0
+
+static int degree(const csc *A, int v) { return A->p[v + 1] - A->p[v]; }
+
+/* Breadth-first levels from `start` over the pattern of A (structurally
+ * symmetric here, so A's columns are the graph), the dense vertices
+ * (seen[v] = 2 on entry) left out: order[0 .. count) in visiting order,
+ * each level's new vertices by increasing degree (Cuthill-McKee).  Returns
+ * the last vertex visited, the farthest from start. */
+static int bfs_order(const csc *A, int start, const unsigned char *dense, int *order,
+                     unsigned char *seen, int *count) {
+  const int n = A->n;
+  memcpy(seen, dense, (size_t)n);
+  int head = 0, tail = 0, last = start, k = 0;
+  for (int root = start; root < n;) {
+    if (!seen[root]) {
+      seen[root] = 1;
+      order[tail++] = root;
+    }
+    while (head < tail) {
+      const int v = order[head++], from = tail;
+      last = v;
+      for (int q = A->p[v]; q < A->p[v + 1]; q++)
+        if (!seen[A->i[q]]) {
+          seen[A->i[q]] = 1;
+          order[tail++] = A->i[q];
+        }
+      for (int a = from + 1; a < tail; a++) /* insertion sort: a level is short */
+        for (int b = a; b > from && degree(A, order[b]) < degree(A, order[b - 1]); b--) {
+          const int t = order[b];
+          order[b] = order[b - 1];
+          order[b - 1] = t;
+        }
+    }
+    while (k < n && seen[k]) k++; /* a disconnected part: sweep it too */
+    root = k;
+  }
+  *count = tail;
+  return last;
+}
+
+/* Reverse Cuthill-McKee from a pseudo-peripheral vertex (two sweeps), the
+ * dense vertices last: on the thin, long fiber the levels are
+ * cross-sections, so this is the banded order along z that the issue asks
+ * to weigh against AMD (perm: n). */
+static int rcm_order(const csc *A, int *perm) {
+  const int n = A->n;
+  int *order = malloc(sizeof(int) * (size_t)n), count = 0;
+  unsigned char *seen = malloc((size_t)n), *dense = calloc((size_t)n, 1);
+  if (!order || !seen || !dense) {
+    free(order);
+    free(seen);
+    free(dense);
+    return -1;
+  }
+  const double dense_degree = RCM_DENSE_FACTOR * sqrt((double)n);
+  for (int v = 0; v < n; v++) dense[v] = degree(A, v) > dense_degree ? 2 : 0;
+  int start = 0;
+  while (start < n - 1 && dense[start]) start++;
+  const int far = bfs_order(A, start, dense, order, seen, &count);
+  bfs_order(A, far, dense, order, seen, &count);
+  for (int k = 0; k < count; k++) perm[k] = order[count - 1 - k];
+  for (int v = 0; v < n; v++)
+    if (dense[v]) perm[count++] = v;
+  free(order);
+  free(seen);
+  free(dense);
+  return 0;
 }
 
 static void run_klu(const csc *A, const double *b, const int *perm, int repeat, timing *t) {
@@ -165,7 +240,7 @@ static void print_row(const char *mesh, int n, long nnz, const char *name, const
 }
 
 int main(int argc, char **argv) {
-  int meshes[MAX_MESHES][2], n_meshes = 0, repeat = 2, clamped = 0;
+  int meshes[MAX_MESHES][2], n_meshes = 0, repeat = 2, clamped = 0, klu_metis = 1;
   for (int i = 1; i < argc; i++) {
     if (!strcmp(argv[i], "--mesh") && i + 1 < argc && n_meshes < MAX_MESHES &&
         sscanf(argv[i + 1], "%dx%d", &meshes[n_meshes][0], &meshes[n_meshes][1]) == 2) {
@@ -175,8 +250,11 @@ int main(int argc, char **argv) {
       repeat = atoi(argv[++i]) > 0 ? atoi(argv[i]) : 1;
     } else if (!strcmp(argv[i], "--clamped")) {
       clamped = 1;
+    } else if (!strcmp(argv[i], "--no-klu-metis")) {
+      klu_metis = 0; /* its fill is ~2.7x AMD's: gigabytes at 3e5 unknowns */
     } else {
-      fprintf(stderr, "usage: bench_linsol [--mesh RxA]... [--clamped] [--repeat K]\n");
+      fprintf(stderr, "usage: bench_linsol [--mesh RxA]... [--clamped] [--repeat K] "
+                      "[--no-klu-metis]\n");
       return 2;
     }
   }
@@ -218,7 +296,14 @@ int main(int argc, char **argv) {
     run_klu(&A, b, NULL, repeat, &t);
     print_row(mesh, A.n, nnz, "KLU AMD", &t);
     double t0 = hfdea_wall_clock();
-    if (metis_order(&A, perm) == 0) {
+    if (rcm_order(&A, perm) == 0) {
+      const double t_rcm = hfdea_wall_clock() - t0;
+      run_klu(&A, b, perm, repeat, &t);
+      t.analyze += t_rcm;
+      print_row(mesh, A.n, nnz, "KLU RCM (band)", &t);
+    }
+    t0 = hfdea_wall_clock();
+    if (klu_metis && metis_order(&A, perm) == 0) {
       const double t_metis = hfdea_wall_clock() - t0;
       run_klu(&A, b, perm, repeat, &t);
       t.analyze += t_metis;
