@@ -53,9 +53,12 @@ static const hfdea_design_quantity_info quantities_[] = {
     {"max_field_V_m", HFDEA_DIM_FIELD, "max_field_V_m", "largest true field in the wall"},
     {"capacitance_F", HFDEA_DIM_CAPACITANCE, "capacitance_F", "capacitance q/V"},
     {"charge_C", HFDEA_DIM_CHARGE, "charge_C", "charge of the inner electrode"},
-    {"energy_density_J_m3", HFDEA_DIM_PRESSURE, NULL,
+    {"work_density_J_m3", HFDEA_DIM_PRESSURE, NULL,
      "work done on the weight per volume of the wall, m g (l - l0) / (pi (B^2 - A^2) L0) "
      "(a pressure unit: 1 kPa = 1 kJ/m^3)"},
+    {"electrostatic_energy_density_J_m3", HFDEA_DIM_PRESSURE, NULL,
+     "electrostatic energy Q V / 2 per volume of the wall, as points.csv's column of that "
+     "name (a pressure unit)"},
     {"pullin_voltage_V", HFDEA_DIM_VOLTAGE, NULL,
      "the voltage where the static continuation ends (pull-in), the middle of its bracket; "
      "protocol.max when it is not reached (static inner study)"}};

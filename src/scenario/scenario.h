@@ -128,7 +128,7 @@ enum { HFDEA_SWEEP_MAX_COLUMNS = 5 + (HFDEA_MAX_REPORT_AT + 1) * HFDEA_SWEEP_Q_C
  * keys and `status`), in order.  Returns how many (<= max) were written. */
 int hfdea_sweep_columns(const hfdea_scenario *s, hfdea_sweep_column *cols, int max);
 
-/* Name of a design quantity as in points.csv ("energy_density_J_m3"). */
+/* Name of a design quantity as in points.csv ("electrostatic_energy_density_J_m3"). */
 const char *hfdea_sweep_quantity_name(hfdea_sweep_quantity q);
 
 /* The SI unit of a result column ("V", "J/m^3"; "1" for a strain). */

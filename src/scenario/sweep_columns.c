@@ -13,7 +13,7 @@
 
 static const char *const quantity_names[HFDEA_SWEEP_Q_COUNT] = {
     "axial_strain",  "inner_radial_strain", "outer_radial_strain", "blocked_force_N",
-    "capacitance_F", "max_field_V_m",       "energy_density_J_m3"};
+    "capacitance_F", "max_field_V_m",       "electrostatic_energy_density_J_m3"};
 
 /* Their SI units (the suffixes of the names; "1": a strain). */
 static const char *const quantity_units[HFDEA_SWEEP_Q_COUNT] = {"1", "1", "1", "N",

@@ -78,13 +78,18 @@ static double quantity(const optimization *o, const hfdea_design_quantity *q,
     const int cy = hfdea_table_column(t, qi->column);
     return cy >= 0 ? hfdea_compare_at(t, cx, cy, n, at) : NAN;
   }
-  /* energy_density_J_m3: the work on the weight per volume of the wall */
-  const int cl = hfdea_table_column(t, "length_m");
-  const double l = cl >= 0 ? hfdea_compare_at(t, cx, cl, n, at) : NAN;
-  const hfdea_run_summary *m = &out->summary;
   const hfdea_geometry *g = &o->run->geometry;
   const double volume = HFDEA_PI * (g->outer_radius * g->outer_radius -
                                     g->inner_radius * g->inner_radius) * g->length;
+  if (!strcmp(q->quantity, "electrostatic_energy_density_J_m3")) {
+    /* Q V / 2 per volume of the wall, as points.csv's column */
+    const int cq = hfdea_table_column(t, "charge_C");
+    return cq >= 0 ? 0.5 * hfdea_compare_at(t, cx, cq, n, at) * at / volume : NAN;
+  }
+  /* work_density_J_m3: the work on the weight per volume of the wall */
+  const int cl = hfdea_table_column(t, "length_m");
+  const double l = cl >= 0 ? hfdea_compare_at(t, cx, cl, n, at) : NAN;
+  const hfdea_run_summary *m = &out->summary;
   return m->hanging_mass * s->load.gravity * (l - m->prestretch * g->length) / volume;
 }
 

@@ -7,8 +7,8 @@
  * What the quantities are, per point: the top level is the steady row of
  * the highest voltage the point reached (the first such row); a report_at
  * level is the first row at that voltage (the way up of an up-and-down
- * staircase); empty when the point did not reach it.  energy_density_J_m3 is
- * the electrostatic energy Q V / 2 per unit volume of the wall (the
+ * staircase); empty when the point did not reach it.
+ * electrostatic_energy_density_J_m3 is the electrostatic energy Q V / 2 per unit volume of the wall (the
  * undeformed wall pi (ro^2 - ri^2) L: the volume the material keeps). */
 #include <math.h>
 #include <stdio.h>

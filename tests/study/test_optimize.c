@@ -10,7 +10,9 @@
  *      active and writes path.csv, optimized.yaml (which runs) and the plot;
  *      with --jobs 2 (each poll in two worker processes) path.csv is the
  *      same to the byte;
- *   3. bad input (an unknown quantity, a pull-in at a level) is exit 2 at
+ *   3. work_density_J_m3 and electrostatic_energy_density_J_m3 are the
+ *      work on the weight and Q V / 2 per wall volume (from steady.csv);
+ *   4. bad input (an unknown quantity, a pull-in at a level) is exit 2 at
  *      validate with file:line:col.
  *
  * usage: test_optimize WORKDIR HFDEA_EXECUTABLE */
@@ -24,12 +26,16 @@
 #include "cli_run.h"
 #include "core/constants.h"
 #include "hfdea/status.h"
+#include "output/output.h"
 #include "workdir.h"
 
 enum { OPT_TEXT = 4096, BISECTIONS = 200 };
 #define OUTER 235e-6       /* m   */
 #define FIELD_LIMIT 60e6   /* V/m */
 #define BOX (220e-6 - 50e-6)
+/* The energy densities against steady.csv's numbers (written %.17g; the
+ * l - l0 difference loses ~1e-14 of l) */
+#define ENERGY_RTOL 1e-9
 
 static const char *hfdea_;
 
@@ -68,6 +74,45 @@ static void test_bound(void) {
   char *json = spawn_slurp("out-bound/summary.json");
   CHECK(json && strstr(json, "\"at_bound\": \"max\""));
   free(json);
+}
+
+/* The two energy densities are what their names say: one evaluation of the
+ * scenario's own fiber, its value against the run's steady.csv read here --
+ * the work on the weight m g (l - l0) / V_wall and the electrostatic energy
+ * Q V / 2 / V_wall (points.csv's column of that name) -- and not each other
+ * (they differ ~7x for fiber I at 2 kV). */
+static void test_energy_quantities(void) {
+  const char *const names[] = {"work_density_J_m3", "electrostatic_energy_density_J_m3"};
+  double value[2];
+  for (int k = 0; k < 2; k++) {
+    char text[OPT_TEXT], file[64], dir[64], steady[96];
+    snprintf(text, sizeof text, "%s  objective: {quantity: %s, at: 2 kV, goal: maximize}\n"
+             "  parameters: [{key: geometry.inner_radius, min: 141 um, max: 142 um}]\n"
+             "  max_evaluations: 1\n", HEAD, names[k]);
+    snprintf(file, sizeof file, "energy-%d.yaml", k);
+    snprintf(dir, sizeof dir, "out-energy-%d", k);
+    cli_write_file(file, text);
+    spawn_result r;
+    CHECK(cli_run(hfdea_, "run", file, dir, &r) == 0);
+    spawn_free(&r);
+    value[k] = cli_summary_number(dir, "optimization.objective.value");
+    snprintf(steady, sizeof steady, "%s/optimum/steady.csv", dir);
+    hfdea_table t;
+    CHECK(hfdea_table_read(steady, &t) == HFDEA_OK);
+    const int cv = hfdea_table_column(&t, "voltage_V"), cl = hfdea_table_column(&t, "length_m"),
+              cq = hfdea_table_column(&t, "charge_C");
+    CHECK(cv >= 0 && cl >= 0 && cq >= 0 && t.n_rows >= 2);
+    if (cv < 0 || cl < 0 || cq < 0 || t.n_rows < 2) continue;
+    const double *first = t.data, *last = &t.data[(size_t)(t.n_rows - 1) * t.n_columns];
+    CHECK(first[cv] == 0.0 && last[cv] == 2000.0);
+    const double volume = HFDEA_PI * (OUTER * OUTER - 142e-6 * 142e-6) * 20e-3;
+    const double expected = k == 0 ? 0.6e-3 * 9.81 * (last[cl] - first[cl]) / volume
+                                   : 0.5 * last[cq] * last[cv] / volume;
+    printf("%s at 2 kV: %.17g J/m^3 (from steady.csv %.17g)\n", names[k], value[k], expected);
+    CHECK_CLOSE(value[k], expected, ENERGY_RTOL * expected);
+    hfdea_table_free(&t);
+  }
+  CHECK(value[1] > 2.0 * value[0]);
 }
 
 static void test_active_constraint(void) {
@@ -134,6 +179,7 @@ int main(int argc, char **argv) {
   if (argc < 2) return TEST_USAGE_EXIT;
   hfdea_ = argv[1];
   test_bound();
+  test_energy_quantities();
   test_active_constraint();
   test_bad_input();
   CHECK_DONE();
