@@ -52,6 +52,18 @@ static void check_same_summary(const char *a, const char *b, const char *what) {
   CHECKF(differ == 0 && !*a && !*b, "%s: %d of %d summary lines differ", what, differ, lines);
 }
 
+/* The sub-runs a result keeps: a sweep's every point, a calibration's
+ * evaluation folder (its last run, the fitted one). */
+static void check_sub_runs(const hfdea_result *r, const hfdea_scenario *s, const char *name) {
+  if (r && s->study == HFDEA_STUDY_SWEEP)
+    CHECKF(hfdea_result_run_count(r) == hfdea_sweep_point_count(s), "%s: %d of %d points kept",
+           name, hfdea_result_run_count(r), hfdea_sweep_point_count(s));
+  if (r && s->study == HFDEA_STUDY_CALIBRATE)
+    CHECKF(hfdea_result_run_count(r) == 1 && !strcmp(hfdea_result_run_name(r, 0), "data-1") &&
+               hfdea_result_table_find(hfdea_result_run(r, 0), "steady"),
+           "%s: the evaluation's folder is not kept", name);
+}
+
 /* Run `name` both ways and compare.  tables: the table names the run makes;
  * key_unit: the unit of a sweep table's key columns (else NULL); units: the
  * columns' units of a table whose names do not say them (else NULL). */
@@ -82,6 +94,7 @@ static void compare_run(const char *name, const char *const *tables, int n_table
     return;
   }
   CHECK(hfdea_result_status(r) == rc && !strcmp(hfdea_result_message(r), ""));
+  check_sub_runs(r, s, name);
   CHECK(hfdea_result_event_count(r) == 0);
   CHECKF(hfdea_result_table_count(r) == n_tables, "%s: %d tables", name,
          hfdea_result_table_count(r));
@@ -106,6 +119,7 @@ static void compare_run(const char *name, const char *const *tables, int n_table
   CHECK(hfdea_run(s, &both, &r, NULL) == rc_cli && r);
   for (int i = 0; r && i < n_tables; i++)
     api_compare_table(r, tables[i], kept, key_unit, units);
+  check_sub_runs(r, s, name); /* kept with files too (a view of the directory) */
   char *kept_summary = api_read_file(kept, "summary.json");
   CHECKF(r && (kept_summary == NULL) == (hfdea_result_summary_json(r) == NULL) &&
              (!kept_summary || !strcmp(kept_summary, hfdea_result_summary_json(r))),
