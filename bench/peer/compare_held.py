@@ -10,8 +10,14 @@ discretization error is equal when that difference is at the solvers'
 tolerance; disc. is the relative change of those quantities from the mesh to
 the next finer one (hfdea's), the discretization error's size.
 
+With several runs per code, case and mesh (run_held.sh with REPEAT=N), the
+times are medians, with the fastest and slowest run in brackets, and the
+ratio is the median of the per-pair ratios (run k of hfdea against run k of
+FEniCSx, which ran right after it).
+
 Usage: /usr/bin/python3 compare_held.py RUNS.txt
 """
+import statistics
 import sys
 
 KEYS = ("inner", "outer", "blocked")
@@ -30,30 +36,45 @@ def rel(a, b, k):
     return abs(float(a[k]) - float(b[k])) / abs(float(b[k]))
 
 
+def spread(v):
+    return "%.3f (%.3f-%.3f)" % (statistics.median(v), min(v), max(v))
+
+
 def main(path):
     rows = read(path)
-    cases = []
+    cases, meshes = [], {}
     for r in rows:
         if r["case"] not in cases:
             cases.append(r["case"])
-    print("%-8s %-7s %7s %9s %9s %7s %11s %12s %10s %9s" % (
-        "case", "mesh", "dofs", "hfdea s", "FEniCSx s", "ratio", "Newton h/F", "peak MiB h/F",
-        "|h - F|", "disc."))
+        meshes.setdefault(r["case"], [])
+        if r["mesh"] not in meshes[r["case"]]:
+            meshes[r["case"]].append(r["mesh"])
+    print("%-8s %-7s %7s %24s %24s %7s %11s %12s %10s %9s" % (
+        "case", "mesh", "dofs", "hfdea s (whole process)", "FEniCSx s (solve)", "ratio",
+        "Newton h/F", "peak MiB h/F", "|h - F|", "disc."))
     for c in cases:
-        h = [r for r in rows if r["case"] == c and r["code"] == "hfdea"]
-        f = {r["mesh"]: r for r in rows if r["case"] == c and r["code"] == "fenicsx"}
-        for i, r in enumerate(h):
-            x = f.get(r["mesh"])
-            nxt = h[i + 1] if i + 1 < len(h) else None
-            disc = max(rel(r, nxt, k) for k in KEYS) if nxt else float("nan")
-            if x is None:
-                print("%-8s %-7s %7s %9.3f %9s" % (c, r["mesh"], r["dofs"], float(r["wall_s"]), "-"))
+        ms = meshes[c]
+        for i, m in enumerate(ms):
+            h = [r for r in rows if r["case"] == c and r["mesh"] == m and r["code"] == "hfdea"]
+            f = [r for r in rows if r["case"] == c and r["mesh"] == m and r["code"] == "fenicsx"]
+            nxt = [r for r in rows if r["case"] == c and i + 1 < len(ms) and r["mesh"] == ms[i + 1]
+                   and r["code"] == "hfdea"]
+            disc = max(rel(h[0], nxt[0], k) for k in KEYS) if nxt else float("nan")
+            ht = [float(r["wall_s"]) for r in h]
+            if not f:
+                print("%-8s %-7s %7s %24s %24s" % (c, m, h[0]["dofs"], spread(ht), "-"))
                 continue
-            diff = max(rel(r, x, k) for k in KEYS)
-            print("%-8s %-7s %7s %9.3f %9.3f %6.1fx %5s/%-5s %5.0f/%-6.0f %10.1e %9.1e" % (
-                c, r["mesh"], r["dofs"], float(r["wall_s"]), float(x["solve_s"]),
-                float(x["solve_s"]) / float(r["wall_s"]), r["newton"], x["newton"],
-                float(r["peak_kb"]) / 1024, float(x["peak_kb"]) / 1024, diff, disc))
+            ft = [float(r["solve_s"]) for r in f]
+            ratio = statistics.median([b / a for a, b in zip(ht, ft)])
+            diff = max(rel(h[0], f[0], k) for k in KEYS)
+            print("%-8s %-7s %7s %24s %24s %6.1fx %5s/%-5s %5.0f/%-6.0f %10.1e %9.1e" % (
+                c, m, h[0]["dofs"], spread(ht), spread(ft), ratio, h[0]["newton"], f[0]["newton"],
+                max(float(r["peak_kb"]) for r in h) / 1024,
+                max(float(r["peak_kb"]) for r in f) / 1024, diff, disc))
+    loads = [float(r["load"]) for r in rows if "load" in r]
+    if loads:
+        print("load average (1 min) after each FEniCSx run: %.1f to %.1f" % (min(loads),
+                                                                           max(loads)))
 
 
 if __name__ == "__main__":

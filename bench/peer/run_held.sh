@@ -8,17 +8,20 @@
 # the table.  Run from the top of the repository, as root (it installs
 # dolfinx when missing).  Not part of CI or ctest.
 #
-#   sh bench/peer/run_held.sh [BUILD_DIR]           (default build-bench)
+#   sh bench/peer/run_held.sh [BUILD_DIR]           (default build-bench; BUILD_TYPE=Release)
 #   MESHES="4x86 8x172" CASES="sliding" sh bench/peer/run_held.sh
+#   REPEAT=3 sh bench/peer/run_held.sh   (A B A B ...: each code REPEAT times per
+#                                         mesh, in turn; the table gives medians)
 set -e
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 build=${1:-build-bench}
 meshes=${MESHES:-"4x86 8x172 16x344 32x688"}
 cases=${CASES:-"sliding clamped partial"}
+repeat=${REPEAT:-1}
 if ! /usr/bin/python3 -c "import dolfinx" >/dev/null 2>&1; then
   apt-get update && apt-get install -y --no-install-recommends python3-dolfinx-real
 fi
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" >/dev/null
 cmake --build "$build" -j2 --target hfdea_cli >/dev/null
 out="$build/peer-held"
 mkdir -p "$out"
@@ -32,6 +35,7 @@ for c in $cases; do
              fset="--ends clamped --coverage 0.2 0.8" ;;
   esac
   for m in $meshes; do
+   for rep in $(seq "$repeat"); do
     nr=${m%x*}
     nz=${m#*x}
     # hfdea: the whole process, its outputs in a fresh directory
@@ -51,7 +55,8 @@ print("code=hfdea case=%s mesh=%s dofs=%s newton=%s wall_s=%s peak_kb=%s inner=%
 PY
     line=$( { /usr/bin/time -f "peak_kb=%M" /usr/bin/python3 bench/peer/fenicsx_fiber.py "$nr" "$nz" \
               --held 1.1248 --eps-r 4.7 --kappa 1e4 $fset 2>&1; } | grep -E '^code=|^peak_kb=' | tr '\n' ' ')
-    echo "$line case=$c" >> "$out/runs.txt"
+    echo "$line case=$c load=$(cut -d' ' -f1 /proc/loadavg)" >> "$out/runs.txt"
+   done
   done
 done
 echo "machine: $(getconf _NPROCESSORS_ONLN) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
