@@ -182,7 +182,7 @@ def newton(label):
     xa = sol.x.array
     fnorm = residual_reduced()
     it = 0
-    while fnorm > FNORM_TOL:
+    while not fnorm <= FNORM_TOL:  # a NaN residual is not converged either
         if it == MAX_NEWTON:
             raise RuntimeError("%s: Newton did not converge (residual %.3g)" % (label, fnorm))
         t0 = time.perf_counter()
@@ -199,6 +199,11 @@ def newton(label):
         ksp.setOperators(Kred)
         ksp.solve(r_red, d_red)
         stats["lu"] += time.perf_counter() - t0
+        # a failed factorization (e.g. MUMPS out of workspace) must not pass
+        # for a step: KSP preonly reports it only here
+        if ksp.getConvergedReason() < 0 or not np.all(np.isfinite(d_red.getArray())):
+            raise RuntimeError("%s: the LU solve failed (KSP reason %d)"
+                               % (label, ksp.getConvergedReason()))
         d = d_red.getArray()
         x_old = xa.copy()
         # backtracking on the max-norm (only the loaded reference needs it)
