@@ -107,6 +107,31 @@ static void progress(void *ctx, int iteration, double value, const double *x, in
                      iteration ? "step " : "start", iteration, value, v, evaluations);
 }
 
+/* Columns of different units without their sigma_ columns are compared in
+ * SI (a charge in C against a strain): the largest-valued quantity decides
+ * the fit and the intervals assume one noise level for all.  Say so, naming
+ * two of them. */
+static void warn_mixed_units(hfdea_calibration *c) {
+  const char *first = NULL, *first_unit = NULL;
+  for (int i = 0; i < c->n_sets; i++)
+    for (int k = 0; k < c->sets[i].n_columns; k++) {
+      if (c->sets[i].sigma[k]) continue;
+      const char *unit = hfdea_calibrate_quantity_unit(c->sets[i].quantity[k]);
+      if (!first) {
+        first = c->sets[i].header[k];
+        first_unit = unit;
+      } else if (strcmp(unit, first_unit) != 0) {
+        hfdea_console_warning(c->con, "calibrate: %s [%s] and %s [%s] have no sigma_ columns, "
+                              "so their residuals are compared in SI units: the fit follows "
+                              "the larger-valued quantity and its intervals assume one noise "
+                              "level for both. Give each column its sigma_<column> (its "
+                              "measurement uncertainty, in the column's unit)", first,
+                              first_unit, c->sets[i].header[k], unit);
+        return;
+      }
+    }
+}
+
 /* Every file read, the bounds and the start. */
 static int prepare(hfdea_calibration *c) {
   const hfdea_inverse *inv = &c->s->inverse;
@@ -117,6 +142,7 @@ static int prepare(hfdea_calibration *c) {
     c->m += c->sets[i].n_residuals;
     c->measured_sigma &= c->sets[i].measured_sigma;
   }
+  warn_mixed_units(c);
   hfdea_scenario *probe = malloc(sizeof *probe);
   if (!probe) HFDEA_ERROR(HFDEA_ERR_MEMORY, "calibration");
   *probe = *c->s;

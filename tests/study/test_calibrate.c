@@ -115,6 +115,11 @@ static void test_exact(void) {
   CHECK_REL(eps, EPS_TRUE, CAL_RECOVERY, 0);
   CHECK_REL(c10, C10_TRUE, CAL_RECOVERY, 0);
   CHECK(cli_summary_number("out-exact", "calibration.identifiability.identifiable") == 1);
+  /* strains and lengths without sigma_ columns: compared in SI, and said so */
+  char *exact_json = spawn_slurp("out-exact/summary.json");
+  CHECK(exact_json && strstr(exact_json, "axial_strain [1] and length_mm [m] have no sigma_ "
+                                         "columns"));
+  free(exact_json);
   struct stat st;
   CHECK(stat("out-exact/residuals.csv", &st) == 0 && stat("out-exact/calibrated.yaml", &st) == 0);
   CHECK(stat("out-exact/plots/calibration-1.png", &st) == 0);
@@ -163,6 +168,7 @@ static void test_noise(void) {
     spawn_result r;
     const int code = cli_run(hfdea_, "run", name, dir, &r);
     CHECK(code == 0);
+    CHECK(!strstr(r.err, "no sigma_ columns")); /* one quantity: nothing to mix */
     spawn_free(&r);
     const double x = cli_summary_number(dir, "calibration.parameters.0.value");
     const double lo = cli_summary_number(dir, "calibration.parameters.0.ci95.0");
