@@ -36,6 +36,7 @@
 #include "core/clock.h"
 #include "core/constants.h"
 #include "hfdea/status.h"
+#include "material/material.h"
 #include "output/out_table.h"
 #include "output/output.h"
 #include "output/schema.h"
@@ -288,6 +289,23 @@ static double constant_voltage(void *ctx, double t) {
   return *(const double *)ctx;
 }
 
+/* s: an upper bound of the slowest decay time of the wall's own relaxation
+ * (0 for none): a Maxwell branch of time tau creeps, under the weight's
+ * force, with the retardation time tau (1 + sum G / mu0) at most; a Debye
+ * term relaxes at its tau under voltage control. */
+static double slowest_retardation(const hfdea_scenario *s) {
+  const hfdea_material *m = &s->material;
+  double g = 0.0, tau = 0.0;
+  for (int k = 0; k < m->n_branches; k++) {
+    g += m->branch[k].shear_modulus;
+    tau = fmax(tau, m->branch[k].relaxation_time);
+  }
+  const double mu0 = hfdea_material_mu0(&m->hyperelastic);
+  tau *= mu0 > 0.0 ? 1.0 + g / mu0 : 1.0;
+  for (int k = 0; k < m->n_debye; k++) tau = fmax(tau, m->debye[k].relaxation_time);
+  return tau;
+}
+
 static int time_outputs(hfdea_transient *tr, const hfdea_reference *ref, double out[N_OUT]) {
   hfdea_transient_observables o;
   HFDEA_CALL(hfdea_transient_observe(tr, &o));
@@ -338,6 +356,11 @@ static int time_domain_at(fr_run *r, double f, td_result *res) {
     return crc;
   }
   const double tol = r->s->frequency_response.tolerance;
+  /* the slowest relaxation's contraction per cycle: the early cycles show
+   * only the fast transients (the mass's ringing), so their measured ratio
+   * would extrapolate the slow creep away */
+  const double tau_slow = slowest_retardation(r->s);
+  const double rho_slow = tau_slow > 0.0 ? exp(-T / tau_slow) : 0.0;
   double complex prev[2] = {0}, cur[2];
   double change_prev = -1.0;
   int rc = HFDEA_OK;
@@ -365,7 +388,7 @@ static int time_domain_at(fr_run *r, double f, td_result *res) {
     const double size = sqrt(pow(cabs(cur[0]), 2) + pow(cabs(cur[1]), 2));
     const double change = sqrt(pow(cabs(cur[0] - prev[0]), 2) + pow(cabs(cur[1] - prev[1]), 2));
     if (c > 0 && change_prev > 0.0 && c + 1 >= MIN_CYCLES) {
-      const double rho = fmin(change / change_prev, MAX_CONTRACTION);
+      const double rho = fmax(fmin(change / change_prev, MAX_CONTRACTION), rho_slow);
       const double remaining = change * rho / (1.0 - rho);
       if (remaining <= tol * size) *converged = 1;
     }

@@ -9,7 +9,10 @@
  * 1/R_s at high frequency.  Then
  * the axisymmetric FEM model on a coarse mesh, below, near and above the
  * resonance (harmonic 1 within 1 % and 1°; harmonic 2 within 5 % and 5°,
- * the time-domain run's accuracy at rtol 1e-7). */
+ * the time-domain run's accuracy at rtol 1e-7).  With the paper's slow
+ * Maxwell branches (1 s, 10 s) at 2 Hz a time-domain row that says it
+ * converged is within 3 tolerances of the small-signal one (it stopped
+ * after 3 cycles at 4.6 tolerances when the periodicity test ignored them). */
 #include "check.h"
 #include "frequency/fr_common.h"
 #include "workdir.h"
@@ -39,6 +42,10 @@ static void compare(const fr_table *t, int harmonic, double *amp, double *phase)
     }
   }
 }
+
+/* A converged time-domain row against the small-signal one, in units of the
+ * periodicity tolerance (measured 0.99 of it with the slow branches: the worst output). */
+#define SLOW_AGREE_TOLERANCES 3.0
 
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
@@ -129,5 +136,30 @@ int main(int argc, char **argv) {
   /* harmonic 2 at 3 f_r is 6e-4 of harmonic 1 and 2e-6 of the static
    * strain, about what IDA resolves at rtol 1e-7: a looser bound */
   CHECK(a2 < 0.05 && p2 < 5.0);
+
+  /* the paper's slow branches (1 s, 10 s) at 2 Hz: the first cycles show
+   * only the mass's fast ringing, so a periodicity test that extrapolates
+   * from them stopped after 3 cycles, "converged" 4.6e-4 from the answer at
+   * a tolerance of 1e-4.  A time-domain row that says converged must be
+   * within a few tolerances of the small-signal one. */
+  char slow[4096];
+  snprintf(slow, sizeof slow, "%s/agree-slow", dir);
+  const hfdea_override branches[] = {
+      {"material.viscoelastic", "[{shear_modulus: 24.5 kPa, relaxation_time: 1 s}, "
+                                "{shear_modulus: 8.2 kPa, relaxation_time: 10 s}]"},
+      {"solver.rtol", "1e-6"},
+      {"frequency_response.amplitude", "5 V"},
+      {"frequency_response.tolerance", "1e-4"},
+      {"frequency_response.cycles", "20"},
+      {"frequency_response.frequencies.points", "1"},
+      {"frequency_response.frequencies.from", "2 Hz"},
+      {"frequency_response.frequencies.to", "20 Hz"}};
+  CHECK(fr_run(FR_BASE, branches, 8, slow, NULL) == HFDEA_OK);
+  CHECK(fr_read_bode(slow, &t) == 0);
+  compare(&t, 1, &a1, &p1);
+  const fr_row *td = fr_find(&t, 1, 1, 0);
+  printf("slow branches at 2 Hz: %d cycles, converged %d, harmonic 1 %.2e in amplitude\n",
+         td ? td->cycles : -1, td ? td->converged : -1, a1);
+  CHECK(td && (!td->converged || a1 <= SLOW_AGREE_TOLERANCES * 1e-4));
   CHECK_DONE();
 }
