@@ -550,7 +550,7 @@ static const key_info keys_[] = {
      .rule_text = "1..100000 values; each must give a valid scenario"},
     {SPECIAL("sweep.grid", KEY_GRID), .flags = CUSTOM, .when = WHEN_SWEEP,
      .use = {KEY_M_ALL, KEY_S_SWEEP},
-     .example = "{geometry.inner_radius: [100 um, 200 um], load.prestretch: [1.1, 1.2]}",
+     .example = "{geometry.outer_radius: [200 um, 300 um], load.prestretch: [1.1, 1.2]}",
      .context = "study=sweep", .doc = "the cartesian product of each key's values (the first "
                                       "key varies slowest, the last fastest)",
      .default_text = "(one of parameter + values, grid, points, sample)",
@@ -558,8 +558,8 @@ static const key_info keys_[] = {
                   "a valid scenario"},
     {SPECIAL("sweep.points", KEY_POINTS), .flags = CUSTOM, .when = WHEN_SWEEP,
      .use = {KEY_M_ALL, KEY_S_SWEEP},
-     .example = "[{geometry.inner_radius: 100 um, load.prestretch: 1.1}, "
-                "{geometry.inner_radius: 200 um, load.prestretch: 1.3}]",
+     .example = "[{geometry.outer_radius: 200 um, load.prestretch: 1.1}, "
+                "{geometry.outer_radius: 300 um, load.prestretch: 1.3}]",
      .context = "study=sweep", .doc = "an explicit list of points, each a map key -> value",
      .default_text = "(one of parameter + values, grid, points, sample)",
      .rule_text = "1..100000 maps of the same 1..8 keys"},
@@ -576,7 +576,8 @@ static const key_info keys_[] = {
      .use = {KEY_M_ALL, KEY_S_SWEEP}, .example = "geometry.wall_thickness",
      .context = SWEEP_CTX,
      .doc = "sweeping one radius or the wall, keep this other one fixed (by default the "
-            "outer radius stays, or for the wall the inner radius)",
+            "outer radius stays, or for the wall the inner radius; required when the file "
+            "gives the other one instead, which the default would change)",
      .default_text = "\"\"",
      .rule_text = "another of inner_radius, outer_radius, wall_thickness, not swept itself"},
     {ENUM("sweep.inner_study", sweep.inner_study, hfdea_study_names_), .def = HFDEA_STUDY_STATIC,

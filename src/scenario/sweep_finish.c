@@ -154,6 +154,27 @@ static int check_pairs(loader *L) {
                                     "the mass)");
     ok = 0;
   }
+  if (radii == 1 && !h[0]) {
+    /* without a hold the outer radius stays (the inner one for the others):
+     * if the file gave the third radius instead, it would silently change */
+    const char *swept_key = sp->key[last];
+    const char *kept = strcmp(swept_key, "geometry.inner_radius") ? "geometry.inner_radius"
+                                                                  : "geometry.outer_radius";
+    const char *third = NULL;
+    static const char *const radii_keys[] = {"geometry.inner_radius", "geometry.outer_radius",
+                                             "geometry.wall_thickness"};
+    for (int r = 0; r < 3; r++)
+      if (strcmp(radii_keys[r], swept_key) && strcmp(radii_keys[r], kept)) third = radii_keys[r];
+    if (third && given(L, third) && !given(L, kept)) {
+      char what[4 * HFDEA_KEY_LEN + 256];
+      snprintf(what, sizeof what, "%s is swept while the file gives %s, which each point "
+               "would change: without sweep.hold the sweep keeps %s (found no hold; expected "
+               "sweep.hold: %s to keep the file's value, or sweep.hold: %s)", swept_key, third,
+               kept, third, kept);
+      key_error(L, last, what);
+      ok = 0;
+    }
+  }
   if (!h[0] || L->bad[kh] || !hfdea_scenario_key_is_numeric(h)) return ok;
   const char *first = sp->key[0];
   if (swept(sp, h) >= 0) {
