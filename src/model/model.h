@@ -53,7 +53,7 @@ typedef struct hfdea_observables {
 
 typedef struct hfdea_model hfdea_model;
 
-/* The dynamic extension of a model, for the transient DAE (solver/transient.c).
+/* The dynamic extension of a model, for the transient DAE (solver/dae.h).
  * "Extended" indices number the static unknowns 0..n-1 and then the internal
  * (viscoelastic) variables n..n+n_internal-1.  All arrays are owned by the model. */
 typedef struct hfdea_dynamics {

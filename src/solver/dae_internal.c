@@ -1,5 +1,5 @@
 /* The Maxwell branches' internal variables eliminated from the condensed
- * Newton systems (transient_dae.c), exactly, block by block.
+ * Newton systems (dae_matrix.c), exactly, block by block.
  *
  * The internal variables A evolve by local laws Ȧ + gA(x, A) = 0: the
  * variables of one branch at one Gauss point couple among themselves and to
@@ -22,7 +22,7 @@
 #include <string.h>
 
 #include "hfdea/status.h"
-#include "solver/transient_impl.h"
+#include "solver/dae_impl.h"
 
 /* A block of more variables than this is not a local law (the model's
  * branches couple only a point's few components): refused, not factored. */
@@ -40,8 +40,8 @@ static hfdea_index find_root(hfdea_index *parent, hfdea_index a) {
 
 /* Blocks of the internal variables: union-find over the internal-internal
  * pairs, blocks numbered by their smallest variable, variables ascending. */
-static int find_blocks(hfdea_transient *tr, hfdea_internal_elim *e) {
-  const hfdea_index n = tr->n, na = tr->na;
+static int find_blocks(hfdea_dae *dae, hfdea_internal_elim *e) {
+  const hfdea_index n = dae->n, na = dae->na;
   hfdea_index *parent = malloc(sizeof(hfdea_index) * (size_t)na);
   e->block_of = malloc(sizeof(hfdea_index) * (size_t)na);
   e->local_of = malloc(sizeof(hfdea_index) * (size_t)na);
@@ -51,8 +51,8 @@ static int find_blocks(hfdea_transient *tr, hfdea_internal_elim *e) {
     HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal-variable blocks");
   }
   for (hfdea_index a = 0; a < na; a++) parent[a] = a;
-  for (hfdea_index k = 0; k < tr->dyn.n_internal_pairs; k++) {
-    const hfdea_index r = tr->dyn.internal_row[k], c = tr->dyn.internal_col[k];
+  for (hfdea_index k = 0; k < dae->dyn.n_internal_pairs; k++) {
+    const hfdea_index r = dae->dyn.internal_row[k], c = dae->dyn.internal_col[k];
     if (r < n || c < n) continue; /* also skips -1 */
     const hfdea_index ra = find_root(parent, r - n), rc = find_root(parent, c - n);
     if (ra != rc) parent[ra > rc ? ra : rc] = ra > rc ? rc : ra;
@@ -92,8 +92,8 @@ static hfdea_index list_index(hfdea_index *list, hfdea_index start, hfdea_index 
 
 /* Classify every pair and give it its place in its block's dense arrays:
  * K_xA rows and G_Ax columns are each block's distinct static indices. */
-static int place_pairs(hfdea_transient *tr, hfdea_internal_elim *e) {
-  const hfdea_index n = tr->n, np = tr->dyn.n_internal_pairs, nb = e->n_blocks;
+static int place_pairs(hfdea_dae *dae, hfdea_internal_elim *e) {
+  const hfdea_index n = dae->n, np = dae->dyn.n_internal_pairs, nb = e->n_blocks;
   e->pair_kind = calloc((size_t)np + 1, 1);
   e->pair_block = malloc(sizeof(hfdea_index) * (size_t)(np + 1));
   e->pair_i = malloc(sizeof(hfdea_index) * (size_t)(np + 1));
@@ -105,7 +105,7 @@ static int place_pairs(hfdea_transient *tr, hfdea_internal_elim *e) {
     HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal-variable pairs");
   /* counts of K_xA and G_Ax pairs per block bound the distinct lists */
   for (hfdea_index k = 0; k < np; k++) {
-    const hfdea_index r = tr->dyn.internal_row[k], c = tr->dyn.internal_col[k];
+    const hfdea_index r = dae->dyn.internal_row[k], c = dae->dyn.internal_col[k];
     if (r < 0 || c < 0) continue;
     if (r < n && c >= n) e->row_start[e->block_of[c - n] + 1]++;
     else if (r >= n && c < n) e->col_start[e->block_of[r - n] + 1]++;
@@ -126,7 +126,7 @@ static int place_pairs(hfdea_transient *tr, hfdea_internal_elim *e) {
   memcpy(row_end, e->row_start, sizeof(hfdea_index) * (size_t)nb);
   memcpy(col_end, e->col_start, sizeof(hfdea_index) * (size_t)nb);
   for (hfdea_index k = 0; k < np; k++) {
-    const hfdea_index r = tr->dyn.internal_row[k], c = tr->dyn.internal_col[k];
+    const hfdea_index r = dae->dyn.internal_row[k], c = dae->dyn.internal_col[k];
     if (r < 0 || c < 0 || (r < n && c < n)) continue;
     const hfdea_index b = e->block_of[(c >= n ? c : r) - n];
     e->pair_block[k] = b;
@@ -184,19 +184,19 @@ static int dense_layout(hfdea_internal_elim *e) {
   return HFDEA_OK;
 }
 
-int hfdea_tr_internal_setup(hfdea_transient *tr) {
-  hfdea_internal_elim *e = &tr->elim;
+int hfdea_dae_internal_setup(hfdea_dae *dae) {
+  hfdea_internal_elim *e = &dae->elim;
   memset(e, 0, sizeof *e);
-  if (tr->na == 0) return HFDEA_OK;
-  int rc = find_blocks(tr, e);
-  if (rc == HFDEA_OK) rc = place_pairs(tr, e);
+  if (dae->na == 0) return HFDEA_OK;
+  int rc = find_blocks(dae, e);
+  if (rc == HFDEA_OK) rc = place_pairs(dae, e);
   if (rc == HFDEA_OK) rc = dense_layout(e);
-  if (rc != HFDEA_OK) hfdea_tr_internal_release(tr);
+  if (rc != HFDEA_OK) hfdea_dae_internal_release(dae);
   return rc;
 }
 
-int hfdea_tr_internal_pattern(const hfdea_transient *tr, hfdea_pair_list *pl) {
-  const hfdea_internal_elim *e = &tr->elim;
+int hfdea_dae_internal_pattern(const hfdea_dae *dae, hfdea_pair_list *pl) {
+  const hfdea_internal_elim *e = &dae->elim;
   for (hfdea_index b = 0; b < e->n_blocks; b++)
     for (hfdea_index i = e->row_start[b]; i < e->row_end[b]; i++)
       for (hfdea_index j = e->col_start[b]; j < e->col_end[b]; j++)
@@ -204,8 +204,8 @@ int hfdea_tr_internal_pattern(const hfdea_transient *tr, hfdea_pair_list *pl) {
   return HFDEA_OK;
 }
 
-void hfdea_tr_internal_slots(hfdea_transient *tr, const hfdea_csc_pattern *P) {
-  hfdea_internal_elim *e = &tr->elim;
+void hfdea_dae_internal_slots(hfdea_dae *dae, const hfdea_csc_pattern *P) {
+  hfdea_internal_elim *e = &dae->elim;
   for (hfdea_index b = 0; b < e->n_blocks; b++) {
     hfdea_index *slot = e->schur_slot + e->s_off[b];
     for (hfdea_index i = e->row_start[b]; i < e->row_end[b]; i++)
@@ -257,16 +257,16 @@ static void lu_solve(int m, const double *a, const int *piv, int nrhs, double *x
 }
 
 /* The dense blocks from the pair values and cj. */
-static void gather_blocks(hfdea_transient *tr, double cj) {
-  hfdea_internal_elim *e = &tr->elim;
+static void gather_blocks(hfdea_dae *dae, double cj) {
+  hfdea_internal_elim *e = &dae->elim;
   const hfdea_index nb = e->n_blocks;
   memset(e->kxa, 0, sizeof(double) * e->kxa_off[nb]);
   memset(e->gax, 0, sizeof(double) * e->gax_off[nb]);
   memset(e->d, 0, sizeof(double) * e->d_off[nb]);
-  for (hfdea_index k = 0; k < tr->dyn.n_internal_pairs; k++) {
+  for (hfdea_index k = 0; k < dae->dyn.n_internal_pairs; k++) {
     if (e->pair_kind[k] == PAIR_OTHER) continue;
     const hfdea_index b = e->pair_block[k], i = e->pair_i[k], j = e->pair_j[k];
-    const double v = tr->internal_val[k];
+    const double v = dae->internal_val[k];
     const hfdea_index m = e->var_start[b + 1] - e->var_start[b];
     switch (e->pair_kind[k]) {
       case PAIR_KXA: e->kxa[e->kxa_off[b] + (size_t)(i * m + j)] += v; break;
@@ -285,10 +285,10 @@ static void gather_blocks(hfdea_transient *tr, double cj) {
   }
 }
 
-int hfdea_tr_internal_eliminate(hfdea_transient *tr, double cj, double *val) {
-  hfdea_internal_elim *e = &tr->elim;
+int hfdea_dae_internal_eliminate(hfdea_dae *dae, double cj, double *val) {
+  hfdea_internal_elim *e = &dae->elim;
   if (e->n_blocks == 0) return 0;
-  gather_blocks(tr, cj);
+  gather_blocks(dae, cj);
   for (hfdea_index b = 0; b < e->n_blocks; b++) {
     const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
     const int r = (int)(e->row_end[b] - e->row_start[b]);
@@ -312,8 +312,8 @@ int hfdea_tr_internal_eliminate(hfdea_transient *tr, double cj, double *val) {
   return 0;
 }
 
-void hfdea_tr_internal_rhs(const hfdea_transient *tr, const double *bA, double *cx) {
-  const hfdea_internal_elim *e = &tr->elim;
+void hfdea_dae_internal_rhs(const hfdea_dae *dae, const double *bA, double *cx) {
+  const hfdea_internal_elim *e = &dae->elim;
   for (hfdea_index b = 0; b < e->n_blocks; b++) {
     const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
     const int r = (int)(e->row_end[b] - e->row_start[b]);
@@ -329,9 +329,9 @@ void hfdea_tr_internal_rhs(const hfdea_transient *tr, const double *bA, double *
   }
 }
 
-void hfdea_tr_internal_recover(const hfdea_transient *tr, const double *bA, const double *dx,
+void hfdea_dae_internal_recover(const hfdea_dae *dae, const double *bA, const double *dx,
                                double *dA) {
-  const hfdea_internal_elim *e = &tr->elim;
+  const hfdea_internal_elim *e = &dae->elim;
   for (hfdea_index b = 0; b < e->n_blocks; b++) {
     const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
     const int c = (int)(e->col_end[b] - e->col_start[b]);
@@ -348,8 +348,8 @@ void hfdea_tr_internal_recover(const hfdea_transient *tr, const double *bA, cons
   }
 }
 
-void hfdea_tr_internal_release(hfdea_transient *tr) {
-  hfdea_internal_elim *e = &tr->elim;
+void hfdea_dae_internal_release(hfdea_dae *dae) {
+  hfdea_internal_elim *e = &dae->elim;
   free(e->block_of);
   free(e->local_of);
   free(e->var_start);

@@ -1,5 +1,5 @@
-/* Is the wall still stable?  The test a transient applies where its
- * integration stalls, so that the collapse of the wall past its
+/* Is the wall still stable?  The test of a DAE state that the transient
+ * applies where its integration stalls (transient.c), so that the collapse of the wall past its
  * electromechanical instability is reported as the rate-dependent pull-in
  * and not as a failure of the integrator.
  *
@@ -32,7 +32,7 @@
 #include <string.h>
 
 #include "hfdea/status.h"
-#include "solver/transient_impl.h"
+#include "solver/dae_impl.h"
 
 /* Inverse iterations for σ_min: the estimate rises monotonically toward
  * 1/‖K⁻¹‖ and at a fold the singular value is isolated, so a few dozen
@@ -63,30 +63,30 @@ static double norm2(const double *v, int n) {
   return sqrt(s);
 }
 
-/* The tangent K_V at the static state x and the branches' A into tr->s_val
+/* The tangent K_V at the static state x and the branches' A into dae->s_val
  * (the static pattern s_colptr/s_rowval).  Returns HFDEA_OK, or > 0 for an
  * inverted element. */
-static int assemble_tangent(hfdea_transient *tr, const double *x, const double *A) {
-  hfdea_model *m = tr->model;
-  hfdea_control c = tr->prm.control;
+static int assemble_tangent(hfdea_dae *dae, const double *x, const double *A) {
+  hfdea_model *m = dae->model;
+  hfdea_control c = dae->prm.control;
   c.charge_control = 0;
   c.voltage = x[m->ve_index] * m->voltage_scale;
   int rc = m->ops->set_control(m, &c);
-  if (rc == HFDEA_OK) rc = m->ops->jacobian(m, x, tr->s_colptr, tr->s_rowval, tr->s_val);
-  if (rc == HFDEA_OK && tr->na) {
-    rc = m->ops->internal_eval(m, x, A, tr->r_static, tr->gA, tr->internal_val);
+  if (rc == HFDEA_OK) rc = m->ops->jacobian(m, x, dae->s_colptr, dae->s_rowval, dae->s_val);
+  if (rc == HFDEA_OK && dae->na) {
+    rc = m->ops->internal_eval(m, x, A, dae->r_static, dae->gA, dae->internal_val);
     /* the branches' x-x entries (the rest couples A) into the static slots;
      * a replaced row (V_e, or w under length control) takes none */
-    for (hfdea_index k = 0; rc == HFDEA_OK && k < tr->dyn.n_internal_pairs; k++) {
-      const hfdea_index i = tr->dyn.internal_row[k], j = tr->dyn.internal_col[k];
-      if (i < 0 || j < 0 || i >= tr->n || j >= tr->n) continue;
+    for (hfdea_index k = 0; rc == HFDEA_OK && k < dae->dyn.n_internal_pairs; k++) {
+      const hfdea_index i = dae->dyn.internal_row[k], j = dae->dyn.internal_col[k];
+      if (i < 0 || j < 0 || i >= dae->n || j >= dae->n) continue;
       if (i == m->ve_index || (i == m->w_index && c.length_control)) continue;
       /* a resistive electrode's node row is the equilibrium's constraint
        * (equipotential): the internal terms there are left out */
-      if (tr->dyn.static_constraint && tr->dyn.static_constraint[i]) continue;
-      for (hfdea_index s = tr->s_colptr[j]; s < tr->s_colptr[j + 1]; s++)
-        if (tr->s_rowval[s] == i) {
-          tr->s_val[s] += tr->internal_val[k];
+      if (dae->dyn.static_constraint && dae->dyn.static_constraint[i]) continue;
+      for (hfdea_index s = dae->s_colptr[j]; s < dae->s_colptr[j + 1]; s++)
+        if (dae->s_rowval[s] == i) {
+          dae->s_val[s] += dae->internal_val[k];
           break;
         }
     }
@@ -156,8 +156,8 @@ static int measure(const hfdea_index *cp64, const hfdea_index *ri64, double *val
   return HFDEA_OK;
 }
 
-int hfdea_tr_stability(hfdea_transient *tr, const double *y, int *sign, double *sigma) {
-  const int rc = assemble_tangent(tr, y, y + tr->n + tr->nv);
+int hfdea_dae_stability(hfdea_dae *dae, const double *y, int *sign, double *sigma) {
+  const int rc = assemble_tangent(dae, y, y + dae->n + dae->nv);
   if (rc > 0) {
     hfdea_error_clear();
     *sign = 0;
@@ -165,34 +165,5 @@ int hfdea_tr_stability(hfdea_transient *tr, const double *y, int *sign, double *
     return HFDEA_OK;
   }
   HFDEA_CALL(rc);
-  return measure(tr->s_colptr, tr->s_rowval, tr->s_val, tr->n, sign, sigma);
-}
-
-int hfdea_tr_stability_reference(hfdea_transient *tr) {
-  const double *y = N_VGetArrayPointer(tr->y);
-  HFDEA_CALL(hfdea_tr_stability(tr, y, &tr->stab_sign0, &tr->stab_sigma0));
-  const hfdea_control c = hfdea_tr_control_at(tr, tr->t, y);
-  HFDEA_CALL(tr->model->ops->set_control(tr->model, &c));
-  return HFDEA_OK;
-}
-
-int hfdea_tr_unstable(hfdea_transient *tr) {
-  const double *y = N_VGetArrayPointer(tr->y);
-  hfdea_transient_instability *in = &tr->instability;
-  int sign;
-  double sigma;
-  memset(in, 0, sizeof *in);
-  in->time = tr->t;
-  in->source_voltage = hfdea_tr_source_at(tr, tr->t);
-  const int rc = hfdea_tr_stability(tr, y, &sign, &sigma);
-  const hfdea_control c = hfdea_tr_control_at(tr, tr->t, y);
-  tr->model->ops->set_control(tr->model, &c);
-  if (rc != HFDEA_OK) {
-    hfdea_error_clear();
-    return 0;
-  }
-  in->sigma_ratio = tr->stab_sigma0 > 0.0 ? sigma / tr->stab_sigma0 : NAN;
-  in->det_flipped = sign != 0 && tr->stab_sign0 != 0 && sign != tr->stab_sign0;
-  const int singular = sign == 0 && sigma == 0.0;
-  return in->det_flipped || singular || in->sigma_ratio < HFDEA_TR_FOLD_SIGMA_RATIO;
+  return measure(dae->s_colptr, dae->s_rowval, dae->s_val, dae->n, sign, sigma);
 }

@@ -1,9 +1,10 @@
-/* The transient integrator: IDA through a protocol, segment by segment,
- * with restarts at the jumps of the source and at checkpoints, and the
- * observables of the state it reaches.  The DAE itself (residual, iteration
- * matrices, the condensed linear solver) is in transient_dae.c, its
- * linearization in transient_linearize.c; transient.h says what the state
- * and the rows are. */
+/* The transient integrator: IDA on the model's DAE (solver/dae.h) through
+ * a protocol, segment by segment, with restarts at the jumps of the source
+ * and at checkpoints, the observables of the state it reaches, and the
+ * stability test where it stalls.  The DAE (residual, iteration matrices,
+ * observation of a state) knows no integrator; what IDA needs on top of it
+ * is here: tolerances and the differential/algebraic split, the residual
+ * and root callbacks, and the condensed linear solver (transient_linsol.c). */
 #include "solver/transient.h"
 #include "solver/transient_impl.h"
 
@@ -15,8 +16,6 @@
 #include <sundials/sundials_context.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
-#include "core/constants.h"
-#include "fem/csc_pattern.h"
 #include "core/clock.h"
 #include "hfdea/status.h"
 #include "solver/klu_linsol.h"
@@ -42,12 +41,6 @@
  * still converges them on this scale: a millisecond scale made the error
  * test, and a much looser one Newton, chase the microsecond modes' noise. */
 #define WALL_VELOCITY_TIME_SCALE 1e-6
-/* Relative step of the forward difference that gives the current (1): the
- * largest unknown moves by this fraction.  √ε balances the difference's
- * truncation (~ the step, relative) against round-off in the charge (~ ε
- * over the step): both ~1e-8 of the current, far below the integration's
- * error in it (~1e-4). */
-#define CURRENT_FD_STEP 1e-8
 enum { IDA_MAX_STEPS = 1000000 };
 /* IDA is called for at most this many steps at a time, so that a stalled
  * integration is seen long before IDA_MAX_STEPS: continuing a call that ran
@@ -66,88 +59,51 @@ enum { IDA_STEP_CHUNK = 10000 };
 static int breakdown_root(double t, N_Vector yy, N_Vector ypv, double *g, void *user) {
   (void)t; (void)ypv;
   hfdea_transient *tr = user;
+  hfdea_model *m = tr->dae->model;
   hfdea_observables o;
-  if (tr->model->ops->observe(tr->model, N_VGetArrayPointer(yy), &o) != HFDEA_OK) {
+  if (m->ops->observe(m, N_VGetArrayPointer(yy), &o) != HFDEA_OK) {
     hfdea_error_clear();
     return 1;
   }
-  g[0] = o.max_field - tr->prm.breakdown_field;
+  g[0] = o.max_field - tr->dae->prm.breakdown_field;
   return 0;
+}
+
+/* IDA's residual function: the DAE's. */
+static int ida_residual(double t, N_Vector yy, N_Vector ypv, N_Vector rr, void *user) {
+  hfdea_transient *tr = user;
+  return hfdea_dae_residual(tr->dae, t, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv),
+                            N_VGetArrayPointer(rr));
 }
 
 static void ida_silent(int code, const char *module, const char *function, char *msg, void *u) {
   (void)code; (void)module; (void)function; (void)msg; (void)u;
 }
 
-static int setup_layout(hfdea_transient *tr) {
-  hfdea_model *m = tr->model;
-  const hfdea_index n = m->n;
-  tr->n = n;
-  tr->vel_of = malloc(sizeof(hfdea_index) * (size_t)n);
-  tr->disp_of = malloc(sizeof(hfdea_index) * (size_t)n);
-  if (!tr->vel_of || !tr->disp_of) HFDEA_ERROR(HFDEA_ERR_MEMORY, "transient layout");
-  tr->nv = 0;
-  tr->w_vel = -1;
-  /* a displacement without mass (a massless wall, density 0) stays
-   * quasi-static: no velocity, its momentum row is algebraic */
-  unsigned char *has_mass = calloc((size_t)n, 1);
-  if (!has_mass) HFDEA_ERROR(HFDEA_ERR_MEMORY, "transient layout");
-  for (hfdea_index k = 0; k < tr->dyn.n_mass; k++)
-    if (tr->dyn.mass_row[k] == tr->dyn.mass_col[k] && tr->dyn.mass_val[k] > 0.0)
-      has_mass[tr->dyn.mass_row[k]] = 1;
-  for (hfdea_index i = 0; i < n; i++) {
-    const int moving = tr->dyn.is_displacement[i] && has_mass[i] &&
-                       !(i == m->w_index && tr->prm.control.length_control);
-    tr->vel_of[i] = moving ? tr->nv : -1;
-    if (moving) tr->disp_of[tr->nv++] = i;
-  }
-  free(has_mass);
-  if (tr->vel_of[m->w_index] >= 0) tr->w_vel = tr->vel_of[m->w_index];
-  tr->na = tr->dyn.n_internal;
-  tr->nq = tr->prm.series_resistance > 0.0 ? 1 : 0;
-  tr->N = n + tr->nv + tr->na + tr->nq;
-  tr->Nz = n + tr->nq; /* the velocities and the internal variables eliminated */
-  tr->q_index = tr->nq ? n + tr->nv + tr->na : -1;
-  /* charge of one unit of q̂ is 2π ε V_ref H = 2π μ0 H³ / V_ref */
-  const double H = m->length_scale;
-  tr->charge_scale = HFDEA_TWO_PI * m->stress_scale * H * H * H / m->voltage_scale;
-  tr->R_hat = tr->prm.series_resistance * tr->charge_scale / m->voltage_scale;
-  return HFDEA_OK;
-}
-
-/* Initial y, y' from the static state: velocities 0, branches relaxed,
- * charge from the static state.  y' = 0 is consistent for a static state. */
+/* Initial y, y' from the static state (hfdea_dae_initial_state), the
+ * tolerances and the differential/algebraic split. */
 static int initial_state(hfdea_transient *tr, const double *x0) {
-  hfdea_model *m = tr->model;
-  double *y = N_VGetArrayPointer(tr->y), *yp = N_VGetArrayPointer(tr->yp);
-  memset(y, 0, sizeof(double) * (size_t)tr->N);
-  memset(yp, 0, sizeof(double) * (size_t)tr->N);
-  memcpy(y, x0, sizeof(double) * (size_t)tr->n);
-  if (tr->na) HFDEA_CALL(m->ops->internal_relaxed(m, x0, y + tr->n + tr->nv));
-  if (tr->nq) {
-    hfdea_observables o;
-    HFDEA_CALL(m->ops->observe(m, x0, &o));
-    y[tr->q_index] = o.charge / tr->charge_scale;
-  }
-  /* tolerances and the differential/algebraic split */
+  const hfdea_dae *dae = tr->dae;
+  HFDEA_CALL(hfdea_dae_initial_state(tr->dae, x0, N_VGetArrayPointer(tr->y),
+                                     N_VGetArrayPointer(tr->yp)));
   double *atol = N_VGetArrayPointer(tr->atol), *id = N_VGetArrayPointer(tr->id);
-  for (hfdea_index i = 0; i < tr->N; i++) {
-    atol[i] = tr->prm.atol;
+  for (hfdea_index i = 0; i < dae->N; i++) {
+    atol[i] = dae->prm.atol;
     id[i] = 0.0;
   }
-  for (hfdea_index k = 0; k < tr->nv; k++) {
-    id[tr->disp_of[k]] = 1.0;
-    id[tr->n + k] = 1.0;
-    atol[tr->n + k] = tr->prm.atol / (k == tr->w_vel ? VELOCITY_TIME_SCALE
-                                                     : WALL_VELOCITY_TIME_SCALE);
+  for (hfdea_index k = 0; k < dae->nv; k++) {
+    id[dae->disp_of[k]] = 1.0;
+    id[dae->n + k] = 1.0;
+    atol[dae->n + k] = dae->prm.atol / (k == dae->w_vel ? VELOCITY_TIME_SCALE
+                                                        : WALL_VELOCITY_TIME_SCALE);
   }
-  for (hfdea_index k = 0; k < tr->na; k++) id[tr->n + tr->nv + k] = 1.0;
-  if (tr->nq) id[tr->q_index] = 1.0;
+  for (hfdea_index k = 0; k < dae->na; k++) id[dae->n + dae->nv + k] = 1.0;
+  if (dae->nq) id[dae->q_index] = 1.0;
   /* the error test's mask: the wall velocities out (WALL_VELOCITY_TIME_SCALE) */
   double *ie = N_VGetArrayPointer(tr->id_err);
-  memcpy(ie, id, sizeof(double) * (size_t)tr->N);
-  for (hfdea_index k = 0; k < tr->nv; k++)
-    if (k != tr->w_vel) ie[tr->n + k] = 0.0;
+  memcpy(ie, id, sizeof(double) * (size_t)dae->N);
+  for (hfdea_index k = 0; k < dae->nv; k++)
+    if (k != dae->w_vel) ie[dae->n + k] = 0.0;
   return HFDEA_OK;
 }
 
@@ -156,14 +112,14 @@ static int initial_state(hfdea_transient *tr, const double *x0) {
  * here, so a restarted integration is the same computation whether the
  * state came from memory or from a checkpoint file. */
 static int integrator_setup(hfdea_transient *tr) {
-  const hfdea_transient_params *prm = &tr->prm;
-  /* the condensed solver (transient_dae.c) on hfdea's KLU: AMD on A + Aᵀ (far
+  const hfdea_transient_params *prm = &tr->dae->prm;
+  /* the condensed solver (transient_linsol.c) on hfdea's KLU: AMD on A + Aᵀ (far
    * less fill than SUNDIALS' default COLAMD on this structurally symmetric
    * matrix), one analysis for the whole run, kept across the IDAReInit of
    * every jump. */
   HFDEA_CALL(hfdea_tr_condensed_solver(tr, &tr->LS));
   HFDEA_SUN_NEW(tr->ida, IDACreate(tr->ctx));
-  IDA_CALL(IDAInit(tr->ida, hfdea_tr_residual, tr->t, tr->y, tr->yp));
+  IDA_CALL(IDAInit(tr->ida, ida_residual, tr->t, tr->y, tr->yp));
   IDA_CALL(IDASVtolerances(tr->ida, prm->rtol, tr->atol));
   IDA_CALL(IDASetUserData(tr->ida, tr));
   /* IDA reads id for its error test (IDASetSuppressAlg) and for IDACalcIC;
@@ -192,21 +148,55 @@ static void accumulate_counters(hfdea_transient *tr) {
   if (IDAGetNumErrTestFails(tr->ida, &v) == IDA_SUCCESS) tr->base_netf += v;
 }
 
-/* The SUNDIALS context, the condensed pattern and the state vectors. */
-static int solver_vectors(hfdea_transient *tr, const double *x0) {
+/* The SUNDIALS context, the condensed matrix and the state vectors. */
+static int solver_vectors(hfdea_transient *tr) {
+  const hfdea_dae *dae = tr->dae;
   HFDEA_SUN_CALL(SUNContext_Create(NULL, &tr->ctx), 0, -1); /* -1: its allocation failed */
-  HFDEA_CALL(hfdea_tr_internal_setup(tr));
-  HFDEA_CALL(hfdea_tr_condensed_pattern(tr, x0));
-  HFDEA_SUN_NEW(tr->y, N_VNew_Serial(tr->N, tr->ctx));
+  HFDEA_SUN_NEW(tr->J, SUNSparseMatrix(dae->Nz, dae->Nz, dae->cond.pattern.nnz, CSC_MAT, tr->ctx));
+  HFDEA_SUN_NEW(tr->y, N_VNew_Serial(dae->N, tr->ctx));
   /* IDA clones its vectors from y: with the fused operations its linear
    * combinations (the predictor, IDAGetSolution's interpolation at every
    * history row) are one pass over the state instead of one per term */
   HFDEA_SUN_CALL(N_VEnableFusedOps_Serial(tr->y, SUNTRUE), 0, -1);
-  HFDEA_SUN_NEW(tr->yp, N_VNew_Serial(tr->N, tr->ctx));
-  HFDEA_SUN_NEW(tr->atol, N_VNew_Serial(tr->N, tr->ctx));
-  HFDEA_SUN_NEW(tr->id, N_VNew_Serial(tr->N, tr->ctx));
-  HFDEA_SUN_NEW(tr->id_err, N_VNew_Serial(tr->N, tr->ctx));
+  HFDEA_SUN_NEW(tr->yp, N_VNew_Serial(dae->N, tr->ctx));
+  HFDEA_SUN_NEW(tr->atol, N_VNew_Serial(dae->N, tr->ctx));
+  HFDEA_SUN_NEW(tr->id, N_VNew_Serial(dae->N, tr->ctx));
+  HFDEA_SUN_NEW(tr->id_err, N_VNew_Serial(dae->N, tr->ctx));
   return HFDEA_OK;
+}
+
+/* The stability test at the start state (tr->y at creation): stab_sign0,
+ * stab_sigma0; the model's control restored after. */
+static int stability_reference(hfdea_transient *tr) {
+  const double *y = N_VGetArrayPointer(tr->y);
+  HFDEA_CALL(hfdea_dae_stability(tr->dae, y, &tr->stab_sign0, &tr->stab_sigma0));
+  const hfdea_control c = hfdea_dae_control_at(tr->dae, tr->t, y);
+  HFDEA_CALL(tr->dae->model->ops->set_control(tr->dae->model, &c));
+  return HFDEA_OK;
+}
+
+/* The test at the current state (tr->t, tr->y): fills tr->instability and
+ * returns 1 when the wall has lost stability (K_V singular against its start,
+ * or det K_V flipped), 0 otherwise (also when the test cannot run). */
+static int unstable(hfdea_transient *tr) {
+  const double *y = N_VGetArrayPointer(tr->y);
+  hfdea_transient_instability *in = &tr->instability;
+  int sign;
+  double sigma;
+  memset(in, 0, sizeof *in);
+  in->time = tr->t;
+  in->source_voltage = hfdea_dae_source(tr->dae, tr->t);
+  const int rc = hfdea_dae_stability(tr->dae, y, &sign, &sigma);
+  const hfdea_control c = hfdea_dae_control_at(tr->dae, tr->t, y);
+  tr->dae->model->ops->set_control(tr->dae->model, &c);
+  if (rc != HFDEA_OK) {
+    hfdea_error_clear();
+    return 0;
+  }
+  in->sigma_ratio = tr->stab_sigma0 > 0.0 ? sigma / tr->stab_sigma0 : NAN;
+  in->det_flipped = sign != 0 && tr->stab_sign0 != 0 && sign != tr->stab_sign0;
+  const int singular = sign == 0 && sigma == 0.0;
+  return in->det_flipped || singular || in->sigma_ratio < HFDEA_TR_FOLD_SIGMA_RATIO;
 }
 
 int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
@@ -214,30 +204,12 @@ int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
   *out = NULL;
   hfdea_transient *tr = calloc(1, sizeof *tr);
   if (!tr) HFDEA_ERROR(HFDEA_ERR_MEMORY, "transient solver");
-  tr->model = m;
-  tr->prm = *prm;
-  tr->t_segment_end = INFINITY;
   tr->t = t0;
-  int rc = m->ops->set_control(m, &prm->control);
-  if (rc == HFDEA_OK) rc = m->ops->dynamics(m, &tr->dyn);
-  if (rc == HFDEA_OK) rc = setup_layout(tr);
-  if (rc == HFDEA_OK) {
-    tr->s_nnz = m->nnz;
-    tr->s_colptr = malloc(sizeof(hfdea_index) * (size_t)(m->n + 1));
-    tr->s_rowval = malloc(sizeof(hfdea_index) * (size_t)m->nnz);
-    tr->s_val = malloc(sizeof(double) * (size_t)m->nnz);
-    tr->internal_val = malloc(sizeof(double) * (size_t)(tr->dyn.n_internal_pairs + 1));
-    tr->r_static = malloc(sizeof(double) * (size_t)m->n);
-    tr->gA = malloc(sizeof(double) * (size_t)(tr->na + 1));
-    tr->x_work = malloc(sizeof(double) * (size_t)tr->N);
-    if (!tr->s_colptr || !tr->s_rowval || !tr->s_val || !tr->internal_val || !tr->r_static ||
-        !tr->gA || !tr->x_work)
-      rc = HFDEA_RECORD(HFDEA_ERR_MEMORY, "work arrays");
-  }
-  if (rc == HFDEA_OK) rc = solver_vectors(tr, x0);
+  int rc = hfdea_dae_create(m, x0, prm, &tr->dae);
+  if (rc == HFDEA_OK) rc = solver_vectors(tr);
   if (rc == HFDEA_OK) rc = initial_state(tr, x0);
   if (rc == HFDEA_OK) rc = integrator_setup(tr);
-  if (rc == HFDEA_OK) rc = hfdea_tr_stability_reference(tr);
+  if (rc == HFDEA_OK) rc = stability_reference(tr);
   if (rc != HFDEA_OK) {
     hfdea_transient_free(&tr);
     return HFDEA_RECORD(rc, "setting up IDA/KLU at t = %g s", t0);
@@ -250,7 +222,7 @@ int hfdea_transient_set_stop(hfdea_transient *tr, double t_stop) {
   if (IDASetStopTime(tr->ida, t_stop) != IDA_SUCCESS)
     HFDEA_ERROR(HFDEA_ERR_INTERNAL, "stop time %g s is behind the integrator (%g s)", t_stop,
                 tr->t);
-  tr->t_segment_end = t_stop;
+  hfdea_dae_set_segment_end(tr->dae, t_stop);
   return HFDEA_OK;
 }
 
@@ -298,7 +270,7 @@ static const char *ida_flag_hint(int flag) {
  * stability, else the stall or failure itself ("stalled: ..." when
  * `stalled`, "stopped: ..." otherwise). */
 static int stop_error(hfdea_transient *tr, int code, int flag, int stalled, const char *cause) {
-  if (hfdea_tr_unstable(tr)) {
+  if (unstable(tr)) {
     const hfdea_transient_instability *in = &tr->instability;
     char why[96];
     if (in->det_flipped && !(in->sigma_ratio < HFDEA_TR_FOLD_SIGMA_RATIO))
@@ -312,13 +284,13 @@ static int stop_error(hfdea_transient *tr, int code, int flag, int stalled, cons
                 "rate-dependent pull-in at t = %.9g s, %.6g V: the wall's instantaneous tangent "
                 "stiffness %s and the wall collapses (IDA: %s). %s; lower protocol.max to stay "
                 "below", in->time, in->source_voltage, why, cause,
-                tr->dyn.resistive_electrodes
+                tr->dae->dyn.resistive_electrodes
                     ? "With resistive electrodes the fed end takes the source's voltage "
                       "first and the far end lags (history.csv: voltage_far_end_V)"
-                : tr->dyn.maxwell_branches
+                : tr->dae->dyn.maxwell_branches
                     ? "A viscoelastic wall pulls in between the relaxed material's static "
                       "pull-in and the instantaneous modulus's, by the rate"
-                : tr->dyn.charged_internal
+                : tr->dae->dyn.charged_internal
                     ? "With dielectric relaxation the wall pulls in between its static pull-in "
                       "at the relaxed permittivity and that at the instantaneous one, by the rate"
                     : "An elastic wall pulls in at its static pull-in (a static study), or "
@@ -355,7 +327,7 @@ int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached
     HFDEA_ERROR(HFDEA_ERR_PHYSICS,
                 "dielectric breakdown at t = %.9g s: the true field reached the breakdown field "
                 "%.4g V/m. To see past it, raise or remove material.breakdown_field", tret,
-                tr->prm.breakdown_field);
+                tr->dae->prm.breakdown_field);
   }
   char cause[160];
   if (stalled) {
@@ -394,7 +366,7 @@ hfdea_transient_event hfdea_transient_last_event(const hfdea_transient *tr,
 
 int hfdea_transient_reinit_jump(hfdea_transient *tr) {
   accumulate_counters(tr);
-  tr->t_segment_end = INFINITY; /* the jump is taken: the new level from now */
+  hfdea_dae_set_segment_end(tr->dae, INFINITY); /* the jump is taken: the new level from now */
   if (IDAReInit(tr->ida, tr->t, tr->y, tr->yp) != IDA_SUCCESS)
     HFDEA_ERROR(HFDEA_ERR_INTERNAL, "IDAReInit failed at t = %g s", tr->t);
   /* look ahead a short time for the consistent algebraic state after the jump */
@@ -413,72 +385,9 @@ int hfdea_transient_reinit_jump(hfdea_transient *tr) {
   return HFDEA_OK;
 }
 
-/* The electrode charge of state x (C), by the model's charge-only
- * evaluation where it has one. */
-static int charge_of(hfdea_transient *tr, const double *y, double *q) {
-  hfdea_model *m = tr->model;
-  if (m->ops->charge) {
-    HFDEA_CALL(m->ops->charge(m, y, q));
-  } else {
-    hfdea_observables o;
-    HFDEA_CALL(m->ops->observe(m, y, &o));
-    *q = o.charge;
-  }
-  double qi;
-  HFDEA_CALL(hfdea_tr_internal_charge(tr, y, &qi));
-  *q += qi;
-  return HFDEA_OK;
-}
-
-int hfdea_tr_internal_charge(hfdea_transient *tr, const double *y, double *q) {
-  hfdea_model *m = tr->model;
-  *q = 0.0;
-  if (!tr->dyn.charged_internal || !m->ops->internal_charge) return HFDEA_OK;
-  return m->ops->internal_charge(m, y, y + tr->n + tr->nv, q);
-}
-
 int hfdea_transient_observe(hfdea_transient *tr, hfdea_transient_observables *out) {
-  hfdea_model *m = tr->model;
-  const double *y = N_VGetArrayPointer(tr->y), *yp = N_VGetArrayPointer(tr->yp);
-  memset(out, 0, sizeof *out);
-  const hfdea_control c = hfdea_tr_control_at(tr, tr->t, y);
-  HFDEA_CALL(m->ops->set_control(m, &c));
-  HFDEA_CALL(m->ops->observe(m, y, &out->o));
-  double qi;
-  HFDEA_CALL(hfdea_tr_internal_charge(tr, y, &qi));
-  out->o.charge += qi; /* the Debye terms' polarization */
-  out->time = tr->t;
-  out->source_voltage = hfdea_tr_source_at(tr, tr->t);
-  out->mass_velocity = -yp[m->w_index] * m->length_scale;
-  if (tr->nq) {
-    /* the source current feeds the electrode charge and the leakage */
-    out->current = (yp[tr->q_index] + tr->prm.leakage_rate * y[tr->q_index]) * tr->charge_scale;
-    return HFDEA_OK;
-  }
-  /* dq/dt = ∇q · ẋ by a forward directional difference from the state's own
-   * charge: one more charge per history row instead of two */
-  /* (and along Ṗ when the internal variables carry charge: Debye terms) */
-  const hfdea_index a0 = tr->n + tr->nv, a1 = tr->dyn.charged_internal ? a0 + tr->na : a0;
-  double norm = 0.0, xnorm = 0.0;
-  for (hfdea_index i = 0; i < tr->n; i++) {
-    norm = fmax(norm, fabs(yp[i]));
-    xnorm = fmax(xnorm, fabs(y[i]));
-  }
-  for (hfdea_index i = a0; i < a1; i++) {
-    norm = fmax(norm, fabs(yp[i]));
-    xnorm = fmax(xnorm, fabs(y[i]));
-  }
-  double dqdt = 0.0;
-  if (norm > 0.0) {
-    const double h = CURRENT_FD_STEP * fmax(1.0, xnorm) / norm;
-    double qp;
-    for (hfdea_index i = 0; i < tr->n; i++) tr->x_work[i] = y[i] + h * yp[i];
-    for (hfdea_index i = a0; i < a1; i++) tr->x_work[i] = y[i] + h * yp[i];
-    HFDEA_CALL(charge_of(tr, tr->x_work, &qp));
-    dqdt = (qp - out->o.charge) / h;
-  }
-  out->current = dqdt + tr->prm.leakage_rate * out->o.charge;
-  return HFDEA_OK;
+  return hfdea_dae_observe(tr->dae, tr->t, N_VGetArrayPointer(tr->y), N_VGetArrayPointer(tr->yp),
+                           out);
 }
 
 const double *hfdea_transient_static_state(const hfdea_transient *tr) {
@@ -503,11 +412,11 @@ void hfdea_transient_get_stats(const hfdea_transient *tr, hfdea_transient_stats 
   st->nonlinear_iterations += tr->base_nni;
   st->nonlinear_failures += tr->base_ncf;
   st->error_test_failures += tr->base_netf;
-  st->residual_seconds = tr->residual_seconds;
-  st->jacobian_seconds = tr->jacobian_seconds;
+  st->residual_seconds = tr->dae->residual_seconds;
+  st->jacobian_seconds = tr->dae->jacobian_seconds;
   st->wall_seconds = tr->wall_seconds;
-  st->n_state = (long)tr->N;
-  st->nnz = (long)tr->cond.pattern.nnz;
+  st->n_state = (long)tr->dae->N;
+  st->nnz = (long)tr->dae->cond.pattern.nnz;
   hfdea_klu_linsol_stats(tr->klu, &st->klu);
 }
 
@@ -530,11 +439,12 @@ int hfdea_transient_get_state(const hfdea_transient *tr, double *t, const double
 
 int hfdea_transient_set_state(hfdea_transient *tr, double t, const double *y, const double *yp,
                               const hfdea_transient_stats *counters) {
-  for (hfdea_index i = 0; i < tr->N; i++)
+  const hfdea_index N = tr->dae->N;
+  for (hfdea_index i = 0; i < N; i++)
     if (!isfinite(y[i]) || !isfinite(yp[i]))
       HFDEA_ERROR(HFDEA_ERR_INPUT, "state value %ld is not finite", (long)i);
-  memcpy(N_VGetArrayPointer(tr->y), y, sizeof(double) * (size_t)tr->N);
-  memcpy(N_VGetArrayPointer(tr->yp), yp, sizeof(double) * (size_t)tr->N);
+  memcpy(N_VGetArrayPointer(tr->y), y, sizeof(double) * (size_t)N);
+  memcpy(N_VGetArrayPointer(tr->yp), yp, sizeof(double) * (size_t)N);
   tr->t = t;
   HFDEA_CALL(hfdea_transient_restart(tr));
   /* the counters of the run so far replace those of the integrator that
@@ -554,50 +464,19 @@ void hfdea_transient_free(hfdea_transient **ptr) {
   if (tr->ida) IDAFree(&tr->ida);
   if (tr->LS) SUNLinSolFree(tr->LS);
   if (tr->J) SUNMatDestroy(tr->J);
-  if (tr->y) N_VDestroy(tr->y);
-  if (tr->yp) N_VDestroy(tr->yp);
-  if (tr->atol) N_VDestroy(tr->atol);
-  if (tr->id) N_VDestroy(tr->id);
-  if (tr->id_err) N_VDestroy(tr->id_err);
-  if (tr->lin_J) SUNMatDestroy(tr->lin_J);
-  if (tr->lin_y) N_VDestroy(tr->lin_y);
-  if (tr->lin_yp) N_VDestroy(tr->lin_yp);
-  if (tr->lin_r) N_VDestroy(tr->lin_r);
+  N_Vector vectors[] = {tr->y, tr->yp, tr->atol, tr->id, tr->id_err};
+  for (size_t k = 0; k < sizeof vectors / sizeof vectors[0]; k++)
+    if (vectors[k]) N_VDestroy(vectors[k]);
   if (tr->ctx) SUNContext_Free(&tr->ctx);
-  hfdea_tr_slot_map_release(&tr->full);
-  hfdea_tr_slot_map_release(&tr->cond);
-  hfdea_tr_internal_release(tr);
-  free(tr->moving_mass_row);
-  free(tr->moving_mass_col);
-  free(tr->moving_mass_val);
-  free(tr->vel_of);
-  free(tr->disp_of);
-  free(tr->s_colptr);
-  free(tr->s_rowval);
-  free(tr->s_val);
-  free(tr->internal_val);
-  free(tr->r_static);
-  free(tr->gA);
-  free(tr->x_work);
+  hfdea_dae_free(&tr->dae);
   free(tr);
   *ptr = NULL;
 }
 
-hfdea_index hfdea_transient_size(const hfdea_transient *tr) { return tr->N; }
+hfdea_index hfdea_transient_size(const hfdea_transient *tr) { return tr->dae->N; }
 
+hfdea_dae *hfdea_transient_dae(hfdea_transient *tr) { return tr->dae; }
 
 int hfdea_transient_energy(hfdea_transient *tr, double *kinetic, double *potential) {
-  hfdea_model *m = tr->model;
-  const double *y = N_VGetArrayPointer(tr->y), *v = y + tr->n;
-  const double H = m->length_scale;
-  double ke = 0.0;
-  for (hfdea_index k = 0; k < tr->dyn.n_mass; k++) {
-    const hfdea_index ki = tr->vel_of[tr->dyn.mass_row[k]], kj = tr->vel_of[tr->dyn.mass_col[k]];
-    if (ki >= 0 && kj >= 0) ke += 0.5 * tr->dyn.mass_val[k] * v[ki] * v[kj];
-  }
-  *kinetic = HFDEA_TWO_PI * m->stress_scale * H * H * H * ke;
-  const hfdea_control c = hfdea_tr_control_at(tr, tr->t, y);
-  HFDEA_CALL(m->ops->set_control(m, &c));
-  HFDEA_CALL(m->ops->energy(m, y, potential));
-  return HFDEA_OK;
+  return hfdea_dae_energy(tr->dae, tr->t, N_VGetArrayPointer(tr->y), kinetic, potential);
 }

@@ -1,32 +1,13 @@
-/* Transient DAE of a model, integrated by SUNDIALS IDA with KLU.
- *
- * State y = [x | v | A | q]: the static unknowns x (displacements, pressure,
- * potential, w, V_e, P), the velocities v of the displacement unknowns, the
- * viscoelastic internal variables A, and (with a series resistance) the
- * electrode charge q.  Rows:
- *   displacement i:  ẋ_i - v_i = 0
- *   momentum i:      Σ_j M_ij v̇_j + r_i(x) + f_visc,i(x, A) (+ c v_w) = 0
- *   p, φ, V_e, P:    r_i(x) = 0                            (algebraic)
- *   A:               Ȧ + (A - C̄⁻¹(x))/τ = 0
- *   q:               R_s q̇ - (V_s - V_e) + R_s (σ/ε) q = 0  (R_s > 0)
- * r is the model's static residual, so the static (KINSOL) state is exactly
- * the long-time limit of every dwell. */
+/* The transient integrator: SUNDIALS IDA with KLU on the model's DAE
+ * (solver/dae.h: the state, its rows, the parameters and the observables).
+ * An hfdea_transient owns an hfdea_dae and an IDA integrator on it; the
+ * DAE alone (no integrator) serves whoever only evaluates or linearizes it. */
 #ifndef HFDEA_TRANSIENT_H
 #define HFDEA_TRANSIENT_H
 
 #include "model/model.h"
+#include "solver/dae.h"
 #include "solver/klu_linsol.h"
-
-typedef struct hfdea_transient_params {
-  hfdea_control control;          /* mass or length mode (voltage/charge set here)  */
-  double rtol, atol;              /* IDA tolerances (atol per unit natural scale)   */
-  double max_step;                /* s, 0 = none                                     */
-  double series_resistance;       /* ohm                                             */
-  double leakage_rate;            /* σ/ε, 1/s                                        */
-  double breakdown_field;         /* V/m, 0 = no breakdown event                     */
-  double (*source)(void *ctx, double t); /* V_s(t), V                              */
-  void *source_ctx;
-} hfdea_transient_params;
 
 typedef struct hfdea_transient_stats {
   long steps, residual_evals, jacobian_evals, nonlinear_iterations;
@@ -38,15 +19,6 @@ typedef struct hfdea_transient_stats {
   hfdea_klu_stats klu;     /* analyses, factorizations, solves and their times */
 } hfdea_transient_stats;
 
-/* Quantities of the state at the current time, SI. */
-typedef struct hfdea_transient_observables {
-  hfdea_observables o;     /* static observables of x                       */
-  double time;             /* s                                              */
-  double source_voltage;   /* V                                              */
-  double mass_velocity;    /* m/s, rate of elongation (> 0: the mass descends) */
-  double current;          /* A, into the inner electrode incl. leakage      */
-} hfdea_transient_observables;
-
 typedef struct hfdea_transient hfdea_transient;
 
 /* What the last hfdea_transient_advance ended on. */
@@ -57,7 +29,7 @@ typedef enum hfdea_transient_event {
   HFDEA_TR_EVENT_STALL         /* the steps shrank without end, the wall still stable  */
 } hfdea_transient_event;
 
-/* The stability test where an integration stalled (transient_stability.c). */
+/* The stability test where an integration stalled (dae_stability.c). */
 typedef struct hfdea_transient_instability {
   double time;            /* s, the last state the integration reached          */
   double source_voltage;  /* V, the source then                                  */
@@ -136,36 +108,18 @@ void hfdea_transient_free(hfdea_transient **tr);
 /* Size of the DAE state y. */
 hfdea_index hfdea_transient_size(const hfdea_transient *tr);
 
-/* Verification: max |J - J_fd| / max |J| of the DAE iteration matrix
- * ∂F/∂y + cj ∂F/∂ẏ at (t, y, ẏ) against central differences. */
-int hfdea_transient_check_jacobian(hfdea_transient *tr, double t, double cj, const double *y,
-                                   const double *yp, double *rel_err);
-
 /* Verification: the condensed solver (the velocities eliminated, as IDA's
  * Newton iteration solves) against the full iteration matrix G at
  * (t, y, ẏ, cj): x from the condensed solve of G x = b for a fixed
  * pseudo-random b of order 1, and *rel_res = max |G x - b| / max |b|.
- * It refactors the integrator's matrix: call it before advancing. */
+ * It refactors the integrator's matrix: call it before advancing
+ * (transient_linsol.c). */
 int hfdea_transient_check_condensed(hfdea_transient *tr, double t, double cj, const double *y,
                                     const double *yp, double *rel_res);
 
-/* ---- linearization (small-signal frequency response) --------------------- */
-
-/* The DAE linearized at (y, ẏ) under the source voltage V: the values of
- * J0 = ∂F/∂y and J1 = ∂F/∂ẏ on the iteration matrix's pattern, and
- * dF_dV = ∂F/∂V_s (per volt, by a central difference: F is affine in V_s).
- *   colptr, rowval out  the CSC pattern (hfdea_transient_size + 1 and nnz
- *                       entries; borrowed, valid until hfdea_transient_free)
- *   nnz            out  number of entries
- *   J0, J1         out  nnz values each (caller's arrays; NULL: only the pattern)
- *   dF_dV          out  hfdea_transient_size values (may be NULL) */
-int hfdea_transient_linearize(hfdea_transient *tr, double V, const double *y, const double *yp,
-                              const hfdea_index **colptr, const hfdea_index **rowval,
-                              hfdea_index *nnz, double *J0, double *J1, double *dF_dV);
-
-/* Observables of an arbitrary state y at source voltage V (for directional
- * derivatives of the outputs).  out: SI observables of y's static part. */
-int hfdea_transient_observe_state(hfdea_transient *tr, double V, const double *y,
-                                  hfdea_observables *out);
+/* The DAE the integrator works on (borrowed: valid until
+ * hfdea_transient_free): its residual, matrices and observation of a state
+ * at states of the caller's own. */
+hfdea_dae *hfdea_transient_dae(hfdea_transient *tr);
 
 #endif

@@ -11,6 +11,7 @@
 
 #include "core/constants.h"
 #include "output/output.h"
+#include "solver/dae.h"
 #include "solver/harmonic.h"
 #include "solver/transient.h"
 #include "study/loss_peak.h"
@@ -54,7 +55,7 @@ typedef struct fr_run {
   double *x0;                   /* static state at dc (m->n)                  */
   hfdea_transient_params prm;   /* shared by both methods                     */
   /* small-signal */
-  hfdea_transient *lin;         /* a transient used only for its residual     */
+  hfdea_dae *dae;               /* the DAE, linearized at the operating point */
   hfdea_index N;
   double *y0, *yp0, *dFdV, *Fw, *yw, *ypw;
   double *work;                 /* WORK_VECTORS x N                           */

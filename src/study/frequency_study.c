@@ -9,9 +9,10 @@
  *                  first order   (J0 + iω J1) Y1 = -a ∂F/∂V
  *                  second order  (J0 + 2iω J1) Y2 = (i/4) D²F[Z, Z],
  *                                Z = (Y1, iω Y1, a)
- *                J0 = ∂F/∂y and J1 = ∂F/∂ẏ come from the transient's exact
- *                Jacobian; every frequency is a complex KLU factorization
- *                that reuses one symbolic analysis.  The second-order forcing
+ *                J0 = ∂F/∂y and J1 = ∂F/∂ẏ come from the DAE's exact
+ *                Jacobian (solver/dae.h: the DAE alone, no integrator);
+ *                every frequency is a complex KLU factorization that
+ *                reuses one symbolic analysis.  The second-order forcing
  *                (the quadratic part of F along Z, by second differences of
  *                the residual) is the V² forcing that makes a fiber with no
  *                bias respond at 2f only.  Outputs o(y) (strains, charge)
@@ -81,7 +82,7 @@ const char *const hfdea_fr_method_names[N_METHODS] = {"small-signal", "time-doma
 
 static int state_outputs(fr_run *r, const double *y, double out[N_STATE_OUT]) {
   hfdea_observables o;
-  HFDEA_CALL(hfdea_transient_observe_state(r->lin, r->dc, y, &o));
+  HFDEA_CALL(hfdea_dae_observe_state(r->dae, r->dc, y, &o));
   double e[4];
   hfdea_strains(&r->ref.obs, &o, e);
   out[OUT_AXIAL] = e[0];
@@ -156,10 +157,7 @@ static int residual_bilinear(fr_run *r, const double *uy, const double *uyp, int
     r->yw[i] = r->y0[i] + h * uy[i];
     r->ypw[i] = r->yp0[i] + h * uyp[i];
   }
-  const hfdea_index *cp, *rv;
-  hfdea_index nnz;
-  HFDEA_CALL(hfdea_transient_linearize(r->lin, r->dc, r->yw, r->ypw, &cp, &rv, &nnz, r->J0w,
-                                       r->J1w, NULL));
+  HFDEA_CALL(hfdea_dae_linearize(r->dae, r->dc, r->yw, r->ypw, r->J0w, r->J1w, NULL));
   for (int k = 0; k < n_w; k++) {
     jacobian_times(r, r->J0w, r->J1w, wy[k], wyp[k], out[k]);
     jacobian_times(r, r->J0, r->J1, wy[k], wyp[k], r->Fw);
@@ -178,9 +176,8 @@ static double complex complex_square(double qr, double qi, double qs) {
 
 static int small_signal_setup(fr_run *r) {
   const double t0 = hfdea_wall_clock();
-  hfdea_transient_params prm = r->prm;
-  HFDEA_CALL(hfdea_transient_create(r->m, r->x0, 0.0, &prm, &r->lin));
-  r->N = hfdea_transient_size(r->lin);
+  HFDEA_CALL(hfdea_dae_create(r->m, r->x0, &r->prm, &r->dae));
+  r->N = hfdea_dae_size(r->dae);
   const size_t N = (size_t)r->N;
   double **reals[] = {&r->y0, &r->yp0, &r->dFdV, &r->Fw, &r->yw, &r->ypw};
   for (size_t k = 0; k < sizeof reals / sizeof reals[0]; k++)
@@ -191,18 +188,15 @@ static int small_signal_setup(fr_run *r) {
   r->Y1 = calloc(N, sizeof(double complex));
   if (!r->rhs || !r->Y1) HFDEA_ERROR(HFDEA_ERR_MEMORY, "small-signal");
   /* the transient's own initial state: velocities 0, branches relaxed */
-  memcpy(r->y0, hfdea_transient_static_state(r->lin), sizeof(double) * N);
+  HFDEA_CALL(hfdea_dae_initial_state(r->dae, r->x0, r->y0, r->yp0));
   const hfdea_index *colptr, *rowval;
   hfdea_index nnz;
-  HFDEA_CALL(hfdea_transient_linearize(r->lin, r->dc, r->y0, r->yp0, &colptr, &rowval, &nnz,
-                                       NULL, NULL, NULL));
+  HFDEA_CALL(hfdea_dae_pattern(r->dae, &colptr, &rowval, &nnz));
   double *J0 = malloc(sizeof(double) * (size_t)nnz), *J1 = malloc(sizeof(double) * (size_t)nnz);
   int rc = J0 && J1 ? HFDEA_OK
                     : HFDEA_RECORD(HFDEA_ERR_MEMORY,
                                        "linearization (%ld entries)", (long)nnz);
-  if (rc == HFDEA_OK)
-    rc = hfdea_transient_linearize(r->lin, r->dc, r->y0, r->yp0, &colptr, &rowval, &nnz, J0, J1,
-                                   r->dFdV);
+  if (rc == HFDEA_OK) rc = hfdea_dae_linearize(r->dae, r->dc, r->y0, r->yp0, J0, J1, r->dFdV);
   if (rc == HFDEA_OK) rc = hfdea_harmonic_create(r->N, colptr, rowval, J0, J1, &r->hs);
   r->colptr = colptr;
   r->rowval = rowval;
@@ -282,7 +276,7 @@ int hfdea_fr_small_signal_gain(fr_run *r, double f, double *gain) {
 
 /* ---- time-domain -------------------------------------------------------- */
 
-/* V_s at the operating point, for the linearization's transient object. */
+/* V_s at the operating point, for the linearized DAE. */
 static double constant_voltage(void *ctx, double t) {
   (void)t;
   return *(const double *)ctx;
@@ -599,7 +593,7 @@ static int allocate(fr_run *r) {
 
 static void release(fr_run *r) {
   hfdea_harmonic_free(&r->hs);
-  hfdea_transient_free(&r->lin);
+  hfdea_dae_free(&r->dae);
   double *reals[] = {r->y0, r->yp0, r->dFdV, r->Fw, r->yw, r->ypw, r->work, r->x0,
                      r->freq, r->distortion};
   for (size_t k = 0; k < sizeof reals / sizeof reals[0]; k++) free(reals[k]);

@@ -89,7 +89,7 @@ void hfdea_tr_event_json(hfdea_json *j, const hfdea_tr_event *ev) {
   hfdea_json_key(j, "strains_at_s"); /* time_s, or the last state that could be observed */
   hfdea_json_number(j, ev->has_strain ? ev->strain_time_s : NAN);
   if (ev->kind == HFDEA_TR_EVENT_INSTABILITY || ev->kind == HFDEA_TR_EVENT_STALL) {
-    /* the stability test (solver/transient_stability.c) */
+    /* the stability test (solver/dae_stability.c) */
     hfdea_json_key(j, "stability_test");
     hfdea_json_object(j);
     hfdea_json_key(j, "sigma_min_ratio");

@@ -71,7 +71,8 @@ int main(int argc, char **argv) {
           dae_perturbed_state(tr, m, 777u + (unsigned)(model * 16 + visco * 4 + rc_circuit * 2 +
                                                       sealed), y, yp);
           double err = 1.0;
-          CHECK(hfdea_transient_check_jacobian(tr, 0.001, 350.0, y, yp, &err) == HFDEA_OK);
+          CHECK(hfdea_dae_check_jacobian(hfdea_transient_dae(tr), 0.001, 350.0, y, yp, &err) ==
+                HFDEA_OK);
           printf("%-12s visco %d  RC %d  sealed %d: N = %lld, relative error %.2e\n", m->ops->name,
                  visco, rc_circuit, sealed, (long long)N, err);
           CHECK(err < 1e-6);

@@ -88,7 +88,8 @@ static void one_case(int resist, hfdea_feed_end feed, int partial, int visco, in
   dae_perturbed_state(tr, m, 4242u + (unsigned)(resist * 64 + (int)feed * 16 + partial * 8 +
                                                 visco * 2 + rc_circuit), y, yp);
   double err = 1.0;
-  CHECK(hfdea_transient_check_jacobian(tr, 0.001, 350.0, y, yp, &err) == HFDEA_OK);
+  CHECK(hfdea_dae_check_jacobian(hfdea_transient_dae(tr), 0.001, 350.0, y, yp, &err) ==
+        HFDEA_OK);
   printf("%s resist %d feed %d partial %d visco %d RC %d: N = %lld, relative error %.2e\n",
          fast ? "fast" : "slow", resist, (int)feed, partial, visco, rc_circuit, (long long)N, err);
   CHECK(err < JAC_RTOL);
