@@ -12,7 +12,7 @@
 #include "core/constants.h"
 #include "output/output.h"
 #include "solver/dae.h"
-#include "solver/harmonic.h"
+#include "solver/small_signal.h"
 #include "solver/transient.h"
 #include "study/loss_peak.h"
 #include "study/study_impl.h"
@@ -56,15 +56,7 @@ typedef struct fr_run {
   hfdea_transient_params prm;   /* shared by both methods                     */
   /* small-signal */
   hfdea_dae *dae;               /* the DAE, linearized at the operating point */
-  hfdea_index N;
-  double *y0, *yp0, *dFdV, *Fw, *yw, *ypw;
-  double *work;                 /* WORK_VECTORS x N                           */
-  const hfdea_index *colptr, *rowval; /* the DAE Jacobian's pattern (borrowed) */
-  double *J0, *J1;              /* ∂F/∂y, ∂F/∂ẏ at the operating point         */
-  double *J0w, *J1w;            /* the same at a perturbed state               */
-  double complex *rhs, *Y1;
-  hfdea_harmonic *hs;
-  double out0[N_STATE_OUT];
+  hfdea_small_signal *ss;       /* its phasor solves (solver/small_signal.h)  */
   double ss_wall;
   /* time-domain */
   long td_steps, td_res, td_jac, td_cycles, td_unconverged;

@@ -135,7 +135,7 @@ int hfdea_fr_loss_peaks(fr_run *r, fr_summary *sm) {
   int plotted = 0;
   for (int method = 0; method < N_METHODS; method++) {
     const int n = r->done[method], ss = method == METHOD_SMALL_SIGNAL;
-    if (n == 0 || (ss && !r->hs)) continue;
+    if (n == 0 || (ss && !r->ss)) continue;
     const double complex *z = r->series[method][0].out[OUT_AXIAL];
     const fr_features *ft = &sm->ft[method];
     HFDEA_CALL(hfdea_loss_peak_find(n, r->freq, z, forcing, ft->has_peak ? ft->f_peak : 0.0,
@@ -253,9 +253,9 @@ int hfdea_fr_write_summary(FILE *f, void *ctx) {
       hfdea_json_object(&j);
       hfdea_json_key(&j, "linear_solver");
       hfdea_json_string(&j, "KLU complex (klu_zl), one symbolic analysis");
-      if (r->hs) {
+      if (r->ss) {
         hfdea_harmonic_stats st;
-        hfdea_harmonic_get_stats(r->hs, &st);
+        hfdea_small_signal_stats(r->ss, &st);
         hfdea_json_key(&j, "state_size");
         hfdea_json_integer(&j, st.n);
         hfdea_json_key(&j, "jacobian_nonzeros");

@@ -3,21 +3,13 @@
  * The operating point is the loaded static equilibrium at dc (KINSOL).  Two
  * methods, which check each other:
  *
- *  small-signal  The DAE F(y, ẏ; V_s) = 0 is expanded about the operating
- *                point y0 (ẏ0 = 0).  With phasors in the sine convention,
- *                z(t) = Im(Z e^{iωt}) = |Z| sin(ωt + arg Z):
- *                  first order   (J0 + iω J1) Y1 = -a ∂F/∂V
- *                  second order  (J0 + 2iω J1) Y2 = (i/4) D²F[Z, Z],
- *                                Z = (Y1, iω Y1, a)
- *                J0 = ∂F/∂y and J1 = ∂F/∂ẏ come from the DAE's exact
- *                Jacobian (solver/dae.h: the DAE alone, no integrator);
- *                every frequency is a complex KLU factorization that
- *                reuses one symbolic analysis.  The second-order forcing
- *                (the quadratic part of F along Z, by second differences of
- *                the residual) is the V² forcing that makes a fiber with no
- *                bias respond at 2f only.  Outputs o(y) (strains, charge)
- *                follow the same expansion: O1 = Do·Y1,
- *                O2 = Do·Y2 - (i/4) D²o[Y1, Y1].
+ *  small-signal  The DAE (solver/dae.h, no integrator) linearized about the
+ *                operating point y0 (ẏ0 = 0): harmonic 1 from
+ *                (J0 + iω J1) Y1 = -a ∂F/∂V and the second-order response
+ *                at 2f, the outputs' phasors by the same expansion
+ *                (solver/small_signal.c does the solves, this study the
+ *                outputs o(y) -- strains against the reference, charge,
+ *                holding force -- and the source current (iω + σ/ε) Q).
  *  time-domain   The transient solver from the operating point, cycle by
  *                cycle, until the cycle-to-cycle change of the response is
  *                below frequency_response.tolerance (or `cycles` cycles); the
@@ -40,24 +32,12 @@
 #include "output/out_table.h"
 #include "output/output.h"
 #include "output/schema.h"
-#include "solver/harmonic.h"
+#include "solver/small_signal.h"
 #include "solver/transient.h"
 #include "study/distribute.h"
 #include "scenario/source.h"
 #include "study/frequency_impl.h"
 
-/* Relative state step of the first-difference output derivatives (1). */
-#define OUTPUT_FD_STEP 1e-6
-/* Relative state step of the Jacobian's forward differences (1): truncation
- * ~ step, round-off ~ 1e-16 |J| / step, and |J| carries the bulk modulus
- * (~1e3 μ0) — measured on fiber I, 2 x 4 mesh: 1e-5 agrees with the
- * time-domain harmonic 2 to 1e-3, 1e-6 is off by 6 %, 1e-7 by 100 %. */
-#define JACOBIAN_FD_STEP 1e-5
-/* State step of the outputs' second differences, in the model's scaled
- * units: truncation ~ step², round-off ~ 1e-16 / step² (1). */
-#define SECOND_FD_STEP 1e-3
-/* Real work vectors of the small-signal solve (directions and quadratics). */
-enum { WORK_VECTORS = 9 };
 /* Fourier samples per cycle (the rectangle rule is exact for harmonics below
  * half of this on a periodic signal). */
 enum { SAMPLES_PER_CYCLE = 64 };
@@ -78,9 +58,10 @@ static const hfdea_table_spec bode_spec = {bode_columns, bode_units, N_BODE, BOD
 
 const char *const hfdea_fr_method_names[N_METHODS] = {"small-signal", "time-domain"};
 
-/* ---- outputs of a state ------------------------------------------------- */
-
-static int state_outputs(fr_run *r, const double *y, double out[N_STATE_OUT]) {
+/* The small-signal outputs of a DAE state y (solver/small_signal.h's o(y)):
+ * ctx is the run. */
+static int state_outputs(void *ctx, const double *y, double *out) {
+  fr_run *r = ctx;
   hfdea_observables o;
   HFDEA_CALL(hfdea_dae_observe_state(r->dae, r->dc, y, &o));
   double e[4];
@@ -93,175 +74,26 @@ static int state_outputs(fr_run *r, const double *y, double out[N_STATE_OUT]) {
   return HFDEA_OK;
 }
 
-static double max_abs(const double *v, hfdea_index n) {
-  double m = 0.0;
-  for (hfdea_index i = 0; i < n; i++) m = fmax(m, fabs(v[i]));
-  return m;
-}
-
-/* A central difference of the outputs along a real direction u: the first
- * (Do·u) or the second (D²o[u, u]) derivative.  The step is relative to the
- * state for the first, absolute in scaled units for the second. */
-static int output_difference(fr_run *r, const double *u, int second, double d[N_STATE_OUT]) {
-  const double un = max_abs(u, r->N);
-  if (un == 0.0) {
-    for (int k = 0; k < N_STATE_OUT; k++) d[k] = 0.0;
-    return HFDEA_OK;
-  }
-  const double h = second ? SECOND_FD_STEP / un
-                          : OUTPUT_FD_STEP * fmax(1.0, max_abs(r->y0, r->N)) / un;
-  double op[N_STATE_OUT], om[N_STATE_OUT];
-  for (hfdea_index i = 0; i < r->N; i++) r->yw[i] = r->y0[i] + h * u[i];
-  HFDEA_CALL(state_outputs(r, r->yw, op));
-  for (hfdea_index i = 0; i < r->N; i++) r->yw[i] = r->y0[i] - h * u[i];
-  HFDEA_CALL(state_outputs(r, r->yw, om));
-  for (int k = 0; k < N_STATE_OUT; k++)
-    d[k] = second ? (op[k] - 2.0 * r->out0[k] + om[k]) / (h * h) : (op[k] - om[k]) / (2.0 * h);
-  return HFDEA_OK;
-}
-
-static int output_derivative(fr_run *r, const double *u, double d[N_STATE_OUT]) {
-  return output_difference(r, u, 0, d);
-}
-
-static int output_quadratic(fr_run *r, const double *u, double q[N_STATE_OUT]) {
-  return output_difference(r, u, 1, q);
-}
-
-/* y ← J(y0 + h u) w = J0 w_y + J1 w_yp on the linearization pattern. */
-static void jacobian_times(const fr_run *r, const double *J0, const double *J1, const double *wy,
-                           const double *wyp, double *out) {
-  memset(out, 0, sizeof(double) * (size_t)r->N);
-  for (hfdea_index j = 0; j < r->N; j++)
-    for (hfdea_index k = r->colptr[j]; k < r->colptr[j + 1]; k++)
-      out[r->rowval[k]] += J0[k] * wy[j] + J1[k] * wyp[j];
-}
-
-/* D²F[u, w_k] for n_w directions w_k, by a forward difference of the exact
- * DAE Jacobian along u = (u_y, u_yp) from the operating point: round-off
- * ~ ε/h and truncation ~ h, against the ε/h² round-off
- * of a second difference of the residual, which the residual's large
- * cancelling terms (weight against tension) make unusable.  V_s enters F
- * affinely with a constant coefficient, so it has no second derivatives. */
-static int residual_bilinear(fr_run *r, const double *uy, const double *uyp, int n_w,
-                             const double *const *wy, const double *const *wyp, double **out) {
-  /* the step is set by the state part: J is affine in ẏ (rate terms), so
-   * the ẏ part of the step only has to ride along */
-  const double un = max_abs(uy, r->N);
-  if (un == 0.0) {
-    for (int k = 0; k < n_w; k++) memset(out[k], 0, sizeof(double) * (size_t)r->N);
-    return HFDEA_OK;
-  }
-  const double h = JACOBIAN_FD_STEP * fmax(1.0, max_abs(r->y0, r->N)) / un;
-  for (hfdea_index i = 0; i < r->N; i++) {
-    r->yw[i] = r->y0[i] + h * uy[i];
-    r->ypw[i] = r->yp0[i] + h * uyp[i];
-  }
-  HFDEA_CALL(hfdea_dae_linearize(r->dae, r->dc, r->yw, r->ypw, r->J0w, r->J1w, NULL));
-  for (int k = 0; k < n_w; k++) {
-    jacobian_times(r, r->J0w, r->J1w, wy[k], wyp[k], out[k]);
-    jacobian_times(r, r->J0, r->J1, wy[k], wyp[k], r->Fw);
-    for (hfdea_index i = 0; i < r->N; i++) out[k][i] = (out[k][i] - r->Fw[i]) / h;
-  }
-  return HFDEA_OK;
-}
-
-/* Q[Z, Z] of a real symmetric bilinear form Q for complex Z, from Q(Re Z),
- * Q(Im Z) and Q(Re Z + Im Z) on the diagonal. */
-static double complex complex_square(double qr, double qi, double qs) {
-  return (qr - qi) + I * (qs - qr - qi);
-}
-
 /* ---- small-signal ------------------------------------------------------- */
 
+/* The DAE linearized at the operating point (solver/small_signal.c). */
 static int small_signal_setup(fr_run *r) {
   const double t0 = hfdea_wall_clock();
   HFDEA_CALL(hfdea_dae_create(r->m, r->x0, &r->prm, &r->dae));
-  r->N = hfdea_dae_size(r->dae);
-  const size_t N = (size_t)r->N;
-  double **reals[] = {&r->y0, &r->yp0, &r->dFdV, &r->Fw, &r->yw, &r->ypw};
-  for (size_t k = 0; k < sizeof reals / sizeof reals[0]; k++)
-    if (!(*reals[k] = calloc(N, sizeof(double)))) HFDEA_ERROR(HFDEA_ERR_MEMORY, "small-signal");
-  if (!(r->work = malloc(sizeof(double) * WORK_VECTORS * N)))
-    HFDEA_ERROR(HFDEA_ERR_MEMORY, "small-signal work (%d x %ld)", WORK_VECTORS, (long)N);
-  r->rhs = calloc(N, sizeof(double complex));
-  r->Y1 = calloc(N, sizeof(double complex));
-  if (!r->rhs || !r->Y1) HFDEA_ERROR(HFDEA_ERR_MEMORY, "small-signal");
-  /* the transient's own initial state: velocities 0, branches relaxed */
-  HFDEA_CALL(hfdea_dae_initial_state(r->dae, r->x0, r->y0, r->yp0));
-  const hfdea_index *colptr, *rowval;
-  hfdea_index nnz;
-  HFDEA_CALL(hfdea_dae_pattern(r->dae, &colptr, &rowval, &nnz));
-  double *J0 = malloc(sizeof(double) * (size_t)nnz), *J1 = malloc(sizeof(double) * (size_t)nnz);
-  int rc = J0 && J1 ? HFDEA_OK
-                    : HFDEA_RECORD(HFDEA_ERR_MEMORY,
-                                       "linearization (%ld entries)", (long)nnz);
-  if (rc == HFDEA_OK) rc = hfdea_dae_linearize(r->dae, r->dc, r->y0, r->yp0, J0, J1, r->dFdV);
-  if (rc == HFDEA_OK) rc = hfdea_harmonic_create(r->N, colptr, rowval, J0, J1, &r->hs);
-  r->colptr = colptr;
-  r->rowval = rowval;
-  r->J0 = J0;
-  r->J1 = J1;
-  HFDEA_CALL(rc);
-  r->J0w = malloc(sizeof(double) * (size_t)nnz);
-  r->J1w = malloc(sizeof(double) * (size_t)nnz);
-  if (!r->J0w || !r->J1w) HFDEA_ERROR(HFDEA_ERR_MEMORY, "linearization (%ld entries)", (long)nnz);
-  HFDEA_CALL(state_outputs(r, r->y0, r->out0));
+  HFDEA_CALL(hfdea_small_signal_create(r->dae, r->x0, r->dc, r->a, N_STATE_OUT, state_outputs,
+                                       r, &r->ss));
   r->ss_wall += hfdea_wall_clock() - t0;
   return HFDEA_OK;
 }
 
-/* Harmonic 1 (and 2 when o2 != NULL) at ω (rad/s): output phasors. */
+/* Harmonic 1 (and 2 when o2 != NULL) at ω (rad/s): output phasors, the
+ * source current from the charge's. */
 int hfdea_fr_small_signal_at(fr_run *r, double omega, double complex o1[N_OUT],
-                           double complex o2[N_OUT]) {
+                             double complex o2[N_OUT]) {
   const double t0 = hfdea_wall_clock();
-  const hfdea_index N = r->N;
-  double *ur = r->work, *ui = ur + N, *us = ui + N, *pr = us + N, *pi_ = pr + N,
-         *qr = pi_ + N, *qi = qr + N, *qs = qi + N, *v = qs + N;
-  HFDEA_CALL(hfdea_harmonic_factor(r->hs, omega));
-  for (hfdea_index i = 0; i < N; i++) r->Y1[i] = -r->a * r->dFdV[i];
-  HFDEA_CALL(hfdea_harmonic_solve(r->hs, r->Y1));
-  for (hfdea_index i = 0; i < N; i++) {
-    ur[i] = creal(r->Y1[i]);
-    ui[i] = cimag(r->Y1[i]);
-    us[i] = ur[i] + ui[i];
-  }
-  /* O1 = Do·Y1, the real and imaginary parts separately */
-  double dr[N_STATE_OUT], di[N_STATE_OUT];
-  HFDEA_CALL(output_derivative(r, ur, dr));
-  HFDEA_CALL(output_derivative(r, ui, di));
-  for (int k = 0; k < N_STATE_OUT; k++) o1[k] = dr[k] + I * di[k];
+  HFDEA_CALL(hfdea_small_signal_at(r->ss, omega, o1, o2));
   o1[OUT_CURRENT] = (I * omega + r->leak) * o1[OUT_CHARGE];
-  if (o2) {
-    /* forcing (i/4) D²F[Z, Z], Z = (Y1, iω Y1): real part
-     * Zr = (Re Y1, -ω Im Y1), imaginary part Zi = (Im Y1, ω Re Y1) */
-    for (hfdea_index i = 0; i < N; i++) {
-      pr[i] = -omega * ui[i];
-      pi_[i] = omega * ur[i];
-    }
-    /* B[Zr, Zr], B[Zr, Zi] along Zr, and B[Zi, Zi] along Zi */
-    const double *wy[2] = {ur, ui}, *wyp[2] = {pr, pi_};
-    double *along_r[2] = {qr, qs}, *along_i[1] = {qi};
-    HFDEA_CALL(residual_bilinear(r, ur, pr, 2, wy, wyp, along_r));
-    HFDEA_CALL(residual_bilinear(r, ui, pi_, 1, wy + 1, wyp + 1, along_i));
-    for (hfdea_index i = 0; i < N; i++)
-      r->rhs[i] = 0.25 * I * ((qr[i] - qi[i]) + 2.0 * I * qs[i]);
-    HFDEA_CALL(hfdea_harmonic_factor(r->hs, 2.0 * omega));
-    HFDEA_CALL(hfdea_harmonic_solve(r->hs, r->rhs));
-    /* O2 = Do·Y2 - (i/4) D²o[Y1, Y1] */
-    double d2r[N_STATE_OUT], d2i[N_STATE_OUT], q1r[N_STATE_OUT], q1i[N_STATE_OUT],
-        q1s[N_STATE_OUT];
-    for (hfdea_index i = 0; i < N; i++) v[i] = creal(r->rhs[i]);
-    HFDEA_CALL(output_derivative(r, v, d2r));
-    for (hfdea_index i = 0; i < N; i++) v[i] = cimag(r->rhs[i]);
-    HFDEA_CALL(output_derivative(r, v, d2i));
-    HFDEA_CALL(output_quadratic(r, ur, q1r));
-    HFDEA_CALL(output_quadratic(r, ui, q1i));
-    HFDEA_CALL(output_quadratic(r, us, q1s));
-    for (int k = 0; k < N_STATE_OUT; k++)
-      o2[k] = d2r[k] + I * d2i[k] - 0.25 * I * complex_square(q1r[k], q1i[k], q1s[k]);
-    o2[OUT_CURRENT] = (2.0 * I * omega + r->leak) * o2[OUT_CHARGE];
-  }
+  if (o2) o2[OUT_CURRENT] = (2.0 * I * omega + r->leak) * o2[OUT_CHARGE];
   r->ss_wall += hfdea_wall_clock() - t0;
   return HFDEA_OK;
 }
@@ -592,17 +424,11 @@ static int allocate(fr_run *r) {
 }
 
 static void release(fr_run *r) {
-  hfdea_harmonic_free(&r->hs);
+  hfdea_small_signal_free(&r->ss);
   hfdea_dae_free(&r->dae);
-  double *reals[] = {r->y0, r->yp0, r->dFdV, r->Fw, r->yw, r->ypw, r->work, r->x0,
-                     r->freq, r->distortion};
-  for (size_t k = 0; k < sizeof reals / sizeof reals[0]; k++) free(reals[k]);
-  free(r->J0);
-  free(r->J1);
-  free(r->J0w);
-  free(r->J1w);
-  free(r->rhs);
-  free(r->Y1);
+  free(r->x0);
+  free(r->freq);
+  free(r->distortion);
   for (int method = 0; method < N_METHODS; method++)
     for (int k = 0; k < MAX_HARMONIC; k++) {
       free(r->series[method][k].phase_prev);
@@ -667,7 +493,7 @@ int hfdea_study_frequency(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_conso
   fr_summary sm = {.r = &r};
   int frc = HFDEA_OK;
   for (int method = 0; method < N_METHODS && r.eq && frc == HFDEA_OK; method++)
-    if (r.done[method] > 0 && (method == METHOD_TIME_DOMAIN || r.hs))
+    if (r.done[method] > 0 && (method == METHOD_TIME_DOMAIN || r.ss))
       frc = hfdea_fr_features(&r, method, &sm.ft[method]);
   if (frc == HFDEA_OK && r.eq) frc = hfdea_fr_loss_peaks(&r, &sm);
   if (frc != HFDEA_OK) hfdea_error_clear(); /* features are optional: reported as null */
