@@ -11,7 +11,8 @@
  * internal variables' entries of J0 and the second-order forcing from the
  * Jacobian's differences are all in the comparison.  A sign or factor error
  * in J0, ∂F/∂V, the outputs' differences or the 2f forcing shows as an O(1)
- * mismatch. */
+ * mismatch.  Measured: harmonic 1 within 6.4e-8, harmonic 2 within 2.7e-5
+ * (the second difference's own truncation). */
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -136,8 +137,8 @@ int main(int argc, char **argv) {
       if (rc != HFDEA_OK) hfdea_error_print(stderr);
       CHECK(rc == HFDEA_OK);
       printf("  relative error: harmonic 1 %.2e, harmonic 2 %.2e\n", e1, e2);
-      CHECK(e1 < 1e-5);
-      CHECK(e2 < 2e-3);
+      CHECK(e1 < 1e-6); /* measured 3.7e-8 to 6.4e-8 */
+      CHECK(e2 < 2e-4); /* measured 1.6e-5 to 2.7e-5: o'' by its difference, (δ/V0)² / 12 */
     }
   CHECK_DONE();
 }
