@@ -19,8 +19,8 @@
 #include <stdlib.h>
 
 #include "check.h"
+#include "dae_state.h"
 #include "equilibrium/equilibrium.h"
-#include "fixtures.h"
 #include "hfdea/status.h"
 #include "model/model_impl.h"
 #include "solver/dae.h"
@@ -114,22 +114,7 @@ int main(int argc, char **argv) {
   for (int model = 0; model < 2; model++)
     for (int visco = 0; visco < 3; visco++) { /* 1: Maxwell branches, 2: Debye terms */
       hfdea_scenario s;
-      fixture_fiber1(&s);
-      s.model = model ? HFDEA_MODEL_LONG_FIBER : HFDEA_MODEL_AXISYMMETRIC;
-      s.geometry.length = 0.5e-3;
-      s.mesh.radial_elements = 2;
-      s.mesh.axial_elements = 2;
-      s.load.mass_damping = 0.01;
-      if (visco == 1) {
-        s.material.n_branches = 2;
-        s.material.branch[0] = (hfdea_maxwell_branch){20e3, 0.5};
-        s.material.branch[1] = (hfdea_maxwell_branch){50e3, 0.01};
-      }
-      if (visco == 2) {
-        s.material.n_debye = 2;
-        s.material.debye[0] = (hfdea_debye_term){1.2, 1e-3};
-        s.material.debye[1] = (hfdea_debye_term){0.4, 0.2};
-      }
+      dae_small_fiber1(&s, model, visco);
       printf("%s, %s:\n", model ? "long-fiber" : "axisymmetric",
              visco == 0 ? "elastic" : visco == 1 ? "2 Maxwell branches" : "2 Debye terms");
       double e1 = 1.0, e2 = 1.0;
