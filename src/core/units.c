@@ -145,6 +145,57 @@ void hfdea_dimension_units(hfdea_dimension d, char *buf, size_t size) {
   }
 }
 
+/* Units that output names carry but the table has no dimension for: a value
+ * of such a quantity is a bare number in this SI unit. */
+typedef struct column_unit {
+  const char *suffix, *unit;
+} column_unit;
+static const column_unit dimensionless_columns_[] = {
+    {"J", "J"},     {"J_m3", "J/m^3"}, {"C_m2", "C/m^2"},          {"m_s", "m/s"},
+    {"S", "S"},     {"deg", "deg"},    {"strain_V", "strain x V"},
+};
+enum { COLUMN_SUFFIX_LEN = 32 };
+
+/* The SI unit `si` as a name suffix: '/' and ' ' become '_', '^' is dropped. */
+static void column_suffix(const char *si, char *buf, size_t size) {
+  size_t k = 0;
+  for (const char *p = si; *p && k + 1 < size; p++)
+    if (*p != '^') buf[k++] = (*p == '/' || *p == ' ') ? '_' : *p;
+  buf[k] = '\0';
+}
+
+/* 1 when `name` ends with "_" + suffix. */
+static int has_suffix(const char *name, const char *suffix) {
+  const size_t n = strlen(name), m = strlen(suffix);
+  return n > m && name[n - m - 1] == '_' && !strcmp(name + n - m, suffix);
+}
+
+hfdea_dimension hfdea_column_dimension(const char *name, const char **unit) {
+  const char *dot = strrchr(name, '.');
+  const char *last = dot ? dot + 1 : name;
+  hfdea_dimension best = HFDEA_DIM_FRACTION;
+  size_t best_len = 0;
+  *unit = "";
+  for (int d = 0; d < N_DIMS; d++) {
+    char suffix[COLUMN_SUFFIX_LEN];
+    column_suffix(dims_[d].si, suffix, sizeof suffix);
+    if (suffix[0] && strlen(suffix) > best_len && has_suffix(last, suffix)) {
+      best = (hfdea_dimension)d;
+      best_len = strlen(suffix);
+      *unit = dims_[d].si;
+    }
+  }
+  for (size_t i = 0; i < sizeof dimensionless_columns_ / sizeof dimensionless_columns_[0]; i++) {
+    const column_unit *c = &dimensionless_columns_[i];
+    if (strlen(c->suffix) > best_len && has_suffix(last, c->suffix)) {
+      best = HFDEA_DIM_NONE;
+      best_len = strlen(c->suffix);
+      *unit = c->unit;
+    }
+  }
+  return best;
+}
+
 /* Split `text` into a decimal number and a unit.
  *   mant, mant_size  out  the mantissa digits (with sign and point)
  *   exp              out  the written exponent (0 if none)

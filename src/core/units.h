@@ -32,6 +32,20 @@ int hfdea_unit_entry(int i, const char **name, hfdea_dimension *dim, double *si)
 int hfdea_parse_quantity_for(const char *text, hfdea_dimension expected, const char *example,
                              double *value, char *why, size_t why_size);
 
+/* The dimension of an output column or summary key from its unit suffix
+ * (src/output/schema.h: "each name carries its unit"): blocked_force_N is a
+ * force, max_field_V_m a field (a '/' is written '_', "^3" as "3"); the
+ * longest suffix wins, so mass_velocity_m_s is not a time.  A name without a
+ * unit suffix (axial_strain, prestretch) is dimensionless: HFDEA_DIM_FRACTION
+ * (a bare number or a percentage).
+ *   name  in   the column or key name (no "steady." prefix needed: the last
+ *              '.'-component is read)
+ *   unit  out  the SI unit the name carries ("N", "J/m^3"), or "" without one
+ * Returns the dimension; HFDEA_DIM_NONE for a unit the table has no
+ * dimension for (J, J/m^3, C/m^2, m/s, S, deg): then only a bare number in
+ * `*unit` can be given. */
+hfdea_dimension hfdea_column_dimension(const char *name, const char **unit);
+
 /* Two typical values of dimension d ("250 V or 2 kV"; static storage). */
 const char *hfdea_dimension_examples(hfdea_dimension d);
 

@@ -491,6 +491,50 @@ static int expect_trend(const expect_item *x, hfdea_expect *e) {
   return rc;
 }
 
+/* The dimension of quantity e->quantity (hfdea_column_dimension), or -1 when
+ * it is not known: the quantity was refused, or a summary key carries no
+ * unit suffix (events.0.last_converged is a voltage or a charge, calibration
+ * values take their key's unit).  Table columns always carry their unit
+ * (src/output/schema.h), so a steady column without one is dimensionless. */
+static int expect_dimension(const hfdea_expect *e, const char **unit) {
+  *unit = "";
+  if (!e->quantity[0]) return -1;
+  const hfdea_dimension d = hfdea_column_dimension(e->quantity, unit);
+  return !(*unit)[0] && !strncmp(e->quantity, "summary.", 8) ? -1 : (int)d;
+}
+
+/* A value or abs_tol of quantity e->quantity (node n, path q): in the
+ * dimension its name's unit suffix gives, so a voltage written for a force
+ * is refused, not read as its SI number. */
+static int expect_number(const expect_item *x, const ynode *n, const char *q,
+                         const hfdea_expect *e, double *v) {
+  char why[WHY_LEN], example[64];
+  const char *unit;
+  const int dim = expect_dimension(e, &unit);
+  if (dim < 0) {
+    hfdea_dimension found;
+    if (!hfdea_parse_quantity_any(n->text, v, &found, why, sizeof why)) return HFDEA_OK;
+    hfdea_ld_error(x->L, x->o, n, q, "%s", why);
+    return HFDEA_ERR_INPUT;
+  }
+  const hfdea_dimension want = (hfdea_dimension)dim;
+  snprintf(example, sizeof example, "1.5 (%s, SI)", unit);
+  if (hfdea_parse_quantity_for(n->text, want, want == HFDEA_DIM_NONE ? example : NULL, v, why,
+                               sizeof why)) {
+    /* "wrong unit (found ...)" -> "wrong unit for steady.blocked_force_N, a force (found ...)" */
+    const char *paren = strstr(why, " (");
+    const int head = paren ? (int)(paren - why) : (int)strlen(why);
+    const char *what = want == HFDEA_DIM_NONE ? "in " : want == HFDEA_DIM_FRACTION ? "" : "a ";
+    hfdea_ld_error(x->L, x->o, n, q, "%.*s for %s, %s%s%s", head, why, e->quantity, what,
+                   want == HFDEA_DIM_NONE        ? unit
+                   : want == HFDEA_DIM_FRACTION ? "dimensionless"
+                                                : hfdea_dimension_name(want),
+                   paren ? paren : "");
+    return HFDEA_ERR_INPUT;
+  }
+  return HFDEA_OK;
+}
+
 /* value: the expected number (unless a trend is given). */
 static int expect_value(const expect_item *x, hfdea_expect *e) {
   char q[FULL_KEY + 16];
@@ -507,13 +551,8 @@ static int expect_value(const expect_item *x, hfdea_expect *e) {
                    "must be a single value (found %s; expected a number)",
                    hfdea_ld_node_kind(x->val[E_VALUE]));
     rc = HFDEA_ERR_INPUT;
-  } else {
-    char why[WHY_LEN];
-    hfdea_dimension d;
-    if (hfdea_parse_quantity_any(x->val[E_VALUE]->text, &e->value, &d, why, sizeof why)) {
-      hfdea_ld_error(x->L, x->o, x->val[E_VALUE], q, "%s", why);
-      rc = HFDEA_ERR_INPUT;
-    }
+  } else if (expect_number(x, x->val[E_VALUE], q, e, &e->value)) {
+    rc = HFDEA_ERR_INPUT;
   }
   return rc;
 }
@@ -562,7 +601,30 @@ static int expect_at(const expect_item *x, hfdea_expect *e) {
   return rc;
 }
 
-/* rel_tol, abs_tol: fractions >= 0 (-1 when not given). */
+/* abs_tol: 1 % of a dimensional quantity (a force) is refused with its own
+ * message: it is a relative tolerance (rel_tol), not 0.01 N.  Returns
+ * HFDEA_ERR_INPUT (reported) for such a percentage, else HFDEA_OK. */
+static int abs_tol_percent(const expect_item *x, const char *q, const hfdea_expect *e) {
+  const char *unit, *text = x->val[E_ABS]->text;
+  double v;
+  hfdea_dimension found;
+  char why[WHY_LEN];
+  const int dim = expect_dimension(e, &unit);
+  const hfdea_dimension d = dim < 0 ? HFDEA_DIM_FRACTION : (hfdea_dimension)dim;
+  if (d == HFDEA_DIM_FRACTION || hfdea_parse_quantity_any(text, &v, &found, why, sizeof why) ||
+      found != HFDEA_DIM_FRACTION)
+    return HFDEA_OK;
+  hfdea_ld_error(x->L, x->o, x->val[E_ABS], q,
+                 "a percentage is not an absolute tolerance (found '%s' for %s, which is in "
+                 "%s; expected a tolerance in its unit%s%s%s, or rel_tol: %s for a relative "
+                 "one)", text, e->quantity, unit, d == HFDEA_DIM_NONE ? "" : " such as ",
+                 d == HFDEA_DIM_NONE ? "" : hfdea_dimension_examples(d),
+                 d == HFDEA_DIM_NONE ? " (a bare number)" : "", text);
+  return HFDEA_ERR_INPUT;
+}
+
+/* rel_tol: a fraction; abs_tol: in the quantity's own unit (a percentage
+ * only for a dimensionless one); both >= 0 (-1 when not given). */
 static int expect_tolerances(const expect_item *x, hfdea_expect *e) {
   char q[FULL_KEY + 16];
   int rc = HFDEA_OK;
@@ -572,7 +634,13 @@ static int expect_tolerances(const expect_item *x, hfdea_expect *e) {
     if (!x->val[j]) continue;
     snprintf(q, sizeof q, "%s.%s", x->p, expect_names_[j]);
     double t;
-    if (hfdea_ld_item_number(x->L, x->o, x->val[j], q, HFDEA_DIM_FRACTION, &t)) {
+    if (j == E_ABS && x->val[j]->type == YN_SCALAR && abs_tol_percent(x, q, e)) {
+      rc = HFDEA_ERR_INPUT;
+      continue;
+    }
+    if (j == E_ABS && x->val[j]->type == YN_SCALAR
+            ? expect_number(x, x->val[j], q, e, &t)
+            : hfdea_ld_item_number(x->L, x->o, x->val[j], q, HFDEA_DIM_FRACTION, &t)) {
       rc = HFDEA_ERR_INPUT;
       continue;
     }

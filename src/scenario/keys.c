@@ -679,7 +679,12 @@ static const key_info keys_[] = {
 
     {SPECIAL("expect", KEY_EXPECT), .use = ALL,
      .example = "[{quantity: steady.axial_strain, at: 2 kV, value: 0.015, rel_tol: 0.02}]",
-     .doc = "values and trends `hfdea check` compares (README)", .default_text = "[]",
+     .doc = "values and trends `hfdea check` compares (README): each item is quantity "
+            "(steady./history./sweep.<column> or summary.<key>), at (a voltage, or a time "
+            "for history), then value with rel_tol (a fraction) and/or abs_tol (in the "
+            "quantity's unit, from its name: blocked_force_N in N; no % unless "
+            "dimensionless), or trend: increasing/decreasing",
+     .default_text = "[]",
      .rule_text = "at most 64 items"},
 };
 enum { N_KEYS = (int)(sizeof keys_ / sizeof keys_[0]) };

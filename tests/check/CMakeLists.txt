@@ -31,3 +31,8 @@ endif()
 hfdea_add_test(check_trend SOURCES test_trend.c LABELS check
   ARGS ${HFDEA_CHECK_COMMAND} ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(check_trend ${HFDEA_CHECK_TARGET})
+
+# Units of expect values and absolute tolerances (the quantity's own dimension).
+hfdea_add_test(check_units SOURCES test_units.c LABELS check
+  ARGS ${HFDEA_CHECK_COMMAND} ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(check_units ${HFDEA_CHECK_TARGET})

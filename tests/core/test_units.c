@@ -2,7 +2,8 @@
  * correctly rounded decimal, i.e. what the C literal gives, also for min and
  * h, which are not powers of ten); wrong dimensions are errors naming the
  * expected dimension with examples and its units; a unit in the wrong case
- * gets "did you mean"; % is a fraction, accepted only where a fraction is
+ * gets "did you mean"; an output column's unit suffix gives its
+ * dimension; % is a fraction, accepted only where a fraction is
  * expected; NaN, infinities, overflow, empty strings and trailing junk are
  * rejected; a written -0 is +0. */
 #include <math.h>
@@ -150,6 +151,34 @@ int main(int argc, char **argv) {
               d == HFDEA_DIM_VOLTAGE && v == 2000.0, "any: 2 kV");
     CHECKF(hfdea_parse_quantity_any("5", &v, &d, why, sizeof why) == HFDEA_OK &&
               d == HFDEA_DIM_NONE, "any: 5");
+  }
+  /* an output name's unit suffix gives its dimension; the longest suffix wins */
+  {
+    typedef struct { const char *name; hfdea_dimension dim; const char *unit; } column_case;
+    static const column_case cols[] = {
+        {"steady.blocked_force_N", HFDEA_DIM_FORCE, "N"},
+        {"max_field_V_m", HFDEA_DIM_FIELD, "V/m"},
+        {"history.time_s", HFDEA_DIM_TIME, "s"},
+        {"summary.reference.length_m", HFDEA_DIM_LENGTH, "m"},
+        {"hanging_mass_kg", HFDEA_DIM_MASS, "kg"},
+        {"lumen_pressure_Pa", HFDEA_DIM_PRESSURE, "Pa"},
+        {"capacitance_F", HFDEA_DIM_CAPACITANCE, "F"},
+        {"charge_C", HFDEA_DIM_CHARGE, "C"},
+        {"resonance_frequency_Hz", HFDEA_DIM_FREQUENCY, "Hz"},
+        {"mass_velocity_m_s", HFDEA_DIM_NONE, "m/s"},  /* not a time */
+        {"inner_charge_density_C_m2", HFDEA_DIM_NONE, "C/m^2"},
+        {"energy_density_J_m3", HFDEA_DIM_NONE, "J/m^3"},
+        {"loop_area_strain_V", HFDEA_DIM_NONE, "strain x V"}, /* not a voltage */
+        {"steady.axial_strain", HFDEA_DIM_FRACTION, ""},
+        {"summary.prestretch", HFDEA_DIM_FRACTION, ""},
+        {"N", HFDEA_DIM_FRACTION, ""}, /* a suffix needs its '_' */
+    };
+    for (size_t i = 0; i < sizeof cols / sizeof cols[0]; i++) {
+      const char *unit = NULL;
+      const hfdea_dimension d = hfdea_column_dimension(cols[i].name, &unit);
+      CHECKF(d == cols[i].dim && unit && !strcmp(unit, cols[i].unit), "%s: %s '%s'",
+             cols[i].name, hfdea_dimension_name(d), unit ? unit : "(null)");
+    }
   }
   /* the key's own example in the message of a plain number */
   {
