@@ -11,7 +11,8 @@
  * at their refined values), then all are refined together.  Noise-free data
  * of well-separated terms come back to round-off (tests/fit).
  * The reader goes through the shared CSV reader (output/csv_read.h):
- * frequency_<unit>, permittivity_real, permittivity_imag (the loss ε'' >= 0);
+ * frequency_<unit>, permittivity_real, permittivity_imag (the loss ε'' >= 0:
+ * a negative column, the other sign convention, is refused, check_loss);
  * other columns are refused. */
 #include <math.h>
 #include <stdlib.h>
@@ -51,6 +52,41 @@ void hfdea_dielectric_free(hfdea_dielectric_data *d) {
   memset(d, 0, sizeof *d);
 }
 
+/* The loss of a lossy dielectric is not negative (ε* = ε' − iε'', every
+ * Debye term gives ε'' = Δε ωτ/(1 + ω²τ²) >= 0).  A spectrum written in the
+ * other convention (ε' + iε'') has ε'' < 0 throughout and would be fitted to
+ * nonsense (review F7: R² 0.49, scenario lines printed).  Refused: a column
+ * whose sum is negative (the convention: robust to noise about zero loss),
+ * or one point below −DRS_LOSS_NOISE of the largest |ε''| (a sign slip of
+ * that row: measured losses scatter far less than a tenth of their peak).
+ * Noise of either sign about a near-zero loss passes.  Returns HFDEA_OK or
+ * the input error, recorded at the most negative point. */
+#define DRS_LOSS_NOISE 0.1 /* of max |ε''|: a negative point beyond this is refused */
+static int check_loss(const hfdea_data_table *t, int col_f, int col_imag) {
+  double sum = 0.0, peak = 0.0, low = 0.0;
+  int worst = -1;
+  for (int r = 0; r < t->n_rows; r++) {
+    const double v = hfdea_data_value(t, r, col_imag);
+    sum += v;
+    peak = fmax(peak, fabs(v));
+    if (v < low) {
+      low = v;
+      worst = r;
+    }
+  }
+  if (worst < 0 || (sum >= 0.0 && low >= -DRS_LOSS_NOISE * peak)) return HFDEA_OK;
+  /* exit2: drs-negative-loss */
+  return hfdea_data_error(t, worst, col_imag,
+                          "negative loss (found %g at %g Hz; %s; expected the loss eps'' >= 0: "
+                          "the convention is eps* = eps' - i eps'', eps'' >= 0 for a lossy "
+                          "dielectric; %s)", low, hfdea_data_value(t, worst, col_f),
+                          sum < 0.0 ? "the column sums to a negative loss"
+                                    : "more than a tenth of the largest |eps''| below zero",
+                          sum < 0.0 ? "a spectrum written as eps' + i eps'' has eps'' < 0: "
+                                      "negate the column"
+                                    : "check the sign of this row");
+}
+
 int hfdea_dielectric_read(const char *path, hfdea_dielectric_data *d) {
   memset(d, 0, sizeof *d);
   hfdea_data_table t;
@@ -84,6 +120,7 @@ int hfdea_dielectric_read(const char *path, hfdea_dielectric_data *d) {
     d->eps_imag[r] = hfdea_data_value(&t, r, col[DRS_IMAG]);
     d->line[r] = t.line[r];
   }
+  if (rc == HFDEA_OK) rc = check_loss(&t, col[DRS_FREQUENCY], col[DRS_IMAG]);
   if (rc == HFDEA_OK) {
     strcpy(d->source, path);
     d->n = t.n_rows;

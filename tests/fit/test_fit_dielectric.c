@@ -10,7 +10,9 @@
  *  - The command on a file in kHz (the shared reader's units): exit 0, ε∞ and
  *    the scenario lines printed; the lines, pasted into a scenario, load;
  *    a missing column, a frequency <= 0, an unknown column and a bad --terms
- *    exit 2 with file:line:col or the option named.
+ *    exit 2 with file:line:col or the option named; a negative loss column
+ *    (the other sign convention) and one row's sign slip exit 2 naming the
+ *    line and column, noise about zero loss is fitted.
  * argv[1]: the hfdea command. */
 #include <math.h>
 #include <stdio.h>
@@ -132,6 +134,51 @@ static int command(const char *hfdea, const char *file, const char *opt, spawn_r
   return spawn_run(av, "spawn", r);
 }
 
+/* Write s to path as frequency_<unit> (1 unit = `per_hz` Hz), the loss
+ * multiplied by `sign`, and the loss of row `flip` (-1: none) set to `set`. */
+static void write_spectrum(const char *path, const char *unit, double per_hz, const spectrum *s,
+                           double sign, int flip, double set) {
+  FILE *f = fopen(path, "w");
+  CHECK(f != NULL);
+  if (!f) return;
+  fprintf(f, "frequency_%s,permittivity_real,permittivity_imag\n", unit);
+  for (int i = 0; i < N_FREQ; i++)
+    fprintf(f, "%.17g,%.17g,%.17g\n", s->f[i] / per_hz, s->re[i], i == flip ? set : sign * s->im[i]);
+  fclose(f);
+}
+
+/* The loss sign (review F7): the other convention (eps' + i eps'', the loss
+ * column negative) and one row's sign slip are refused with the line, the
+ * column and the fix; a small negative loss where the loss is ~0 (noise
+ * about zero, 1e-4 against a peak of 0.6) is fitted. */
+static void loss_sign(const char *hfdea, const spectrum *s) {
+  spawn_result r;
+  char where[64];
+  int peak = 0; /* the fast term's loss peak, the most negative point once negated */
+  for (int i = 1; i < N_FREQ; i++)
+    if (s->im[i] > s->im[peak]) peak = i;
+  write_spectrum("drs-negative.csv", "Hz", 1.0, s, -1.0, -1, 0.0);
+  CHECK(command(hfdea, "drs-negative.csv", "--terms=2", &r) == 2);
+  printf("negated: %s", r.err);
+  snprintf(where, sizeof where, "drs-negative.csv:%d:", peak + 2); /* the header is line 1 */
+  CHECK(strstr(r.err, where) && strstr(r.err, ": column 'permittivity_imag': negative loss"));
+  CHECK(strstr(r.err, "the column sums to a negative loss") != NULL);
+  CHECK(strstr(r.err, "eps* = eps' - i eps'', eps'' >= 0 for a lossy dielectric") != NULL);
+  CHECK(strstr(r.err, "negate the column") != NULL);
+  CHECK(r.out[0] == '\0'); /* no fit, no scenario lines */
+  spawn_free(&r);
+  write_spectrum("drs-slip.csv", "Hz", 1.0, s, 1.0, peak, -s->im[peak]);
+  CHECK(command(hfdea, "drs-slip.csv", "--terms=2", &r) == 2);
+  printf("one row negated: %s", r.err);
+  snprintf(where, sizeof where, "drs-slip.csv:%d:", peak + 2);
+  CHECK(strstr(r.err, where) && strstr(r.err, "more than a tenth of the largest |eps''|"));
+  spawn_free(&r);
+  write_spectrum("drs-noise.csv", "Hz", 1.0, s, 1.0, N_FREQ - 1, -1e-4);
+  CHECK(command(hfdea, "drs-noise.csv", "--terms=2", &r) == 0);
+  CHECK(strstr(r.out, "eps_inf  2.8") != NULL);
+  spawn_free(&r);
+}
+
 static void cli(const char *hfdea) {
   const double de[2] = {1.2, 0.5}, tau[2] = {1e-3, 2.0};
   spectrum s;
@@ -200,6 +247,7 @@ static void cli(const char *hfdea) {
   CHECK(command(hfdea, "drs-khz.csv", "--tems=2", &r) == 2);
   CHECK(strstr(r.err, "did you mean '--terms'") != NULL);
   spawn_free(&r);
+  loss_sign(hfdea, &s);
 }
 
 int main(int argc, char **argv) {

@@ -230,6 +230,12 @@ static const input_case cases_[] = {
     {"drs-all-zero", FIT_DIELECTRIC, NULL, NULL,
      "frequency_Hz,permittivity_real,permittivity_imag\n1,0,0\n2,0,0\n", 0, {NULL},
      ": every permittivity is 0"},
+    {"drs-negative-loss", FIT_DIELECTRIC, NULL, NULL,
+     "frequency_Hz,permittivity_real,permittivity_imag\n1,3,-0.1\n2,2.9,-0.2\n3,2.8,0.01\n",
+     0, {NULL}, ":3:7: column 'permittivity_imag': negative loss (found -0.2 at 2 Hz; the "
+     "column sums to a negative loss; expected the loss eps'' >= 0: the convention is eps* = "
+     "eps' - i eps'', eps'' >= 0 for a lossy dielectric; a spectrum written as eps' + i eps'' "
+     "has eps'' < 0: negate the column)"},
     /* the library */
     {"csv-sigma-alone", LIBRARY, NULL, NULL, "voltage_V,sigma_axial_strain_pct\n1,2\n", 0,
      {NULL}, ":1:11: column 'sigma_axial_strain_pct': an uncertainty without its values"},
