@@ -47,7 +47,7 @@ frequency_response:
   method: small-signal
   dc: 1 kV                    # not in the paper: mid-range bias
   amplitude: 50 V             # not in the paper: small (the response is linear in it)
-  frequencies: {from: 0.005 Hz, to: 20 Hz, points: 60, spacing: log}
+  frequencies: {from: 5 mHz, to: 20 Hz, points: 60, spacing: log}
 output:
   directory: out/fiber1-loss
   fields: none

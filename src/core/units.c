@@ -10,8 +10,9 @@
  * of the dimension a key expects from it, and `hfdea keys` prints it into
  * docs/scenario-reference.md.  Units are case-sensitive (mV and MV differ); a
  * unit that matches only when case is ignored ("kv", "Mpa") is refused with a
- * "did you mean" naming the right spelling.  Micro is written u, µ (U+00B5)
- * or μ (U+03BC); ohm also Ω (U+03A9) or Ω (U+2126).  Current and capacitance
+ * "did you mean" naming the right spelling, unless the case changes the
+ * prefix (mPa is not hinted as MPa: milli and mega are 10^9 apart).  Micro
+ * is written u, µ (U+00B5) or μ (U+03BC); ohm also Ω (U+03A9) or Ω (U+2126).  Current and capacitance
  * are for data-file columns (output/csv_read.c reads its units here): no key
  * has them.  In core: the scenario, output and fit floors all read units. */
 #include <ctype.h>
@@ -61,8 +62,10 @@ static const unit_def units_[] = {
     {"kg", HFDEA_DIM_MASS, 0, 1},         {"g", HFDEA_DIM_MASS, -3, 1},
     {"mg", HFDEA_DIM_MASS, -6, 1},
     {"s", HFDEA_DIM_TIME, 0, 1},          {"ms", HFDEA_DIM_TIME, -3, 1},
-    MICRO("s", HFDEA_DIM_TIME),           {"min", HFDEA_DIM_TIME, 0, SECONDS_PER_MINUTE},
+    MICRO("s", HFDEA_DIM_TIME),           {"ns", HFDEA_DIM_TIME, -9, 1},
+    {"min", HFDEA_DIM_TIME, 0, SECONDS_PER_MINUTE},
     {"h", HFDEA_DIM_TIME, 0, SECONDS_PER_HOUR},
+    {"mHz", HFDEA_DIM_FREQUENCY, -3, 1},  /* dielectric spectra, loss-peak sweeps */
     {"Hz", HFDEA_DIM_FREQUENCY, 0, 1},    {"kHz", HFDEA_DIM_FREQUENCY, 3, 1},
     {"MHz", HFDEA_DIM_FREQUENCY, 6, 1},   {"GHz", HFDEA_DIM_FREQUENCY, 9, 1},
     {"V", HFDEA_DIM_VOLTAGE, 0, 1},       {"mV", HFDEA_DIM_VOLTAGE, -3, 1},
@@ -353,6 +356,12 @@ static int same_ignoring_case(const char *u, size_t ulen, const char *name) {
   return 1;
 }
 
+/* 1 when u and name differ in the case of a leading m/M: milli and mega, a
+ * factor 10^9 apart (mPa is not MPa), so not a slip of case to hint at. */
+static int other_prefix(const char *u, const char *name) {
+  return u[0] != name[0] && (u[0] == 'm' || u[0] == 'M');
+}
+
 /* "; did you mean 'kV'?" (or "'mV' or 'MV'") for a unit written in the wrong
  * case, preferring units of dimension `want` (HFDEA_DIM_NONE: any); "" if
  * none matches. */
@@ -365,6 +374,7 @@ static void case_hint(const char *u, size_t ulen, hfdea_dimension want, char *bu
     for (int i = 0; i < N_UNITS; i++) {
       if (pass == 0 && want != HFDEA_DIM_NONE && units_[i].dim != want) continue;
       if (!same_ignoring_case(u, ulen, units_[i].name)) continue;
+      if (other_prefix(u, units_[i].name)) continue;
       int w = snprintf(buf + used, size - used, "%s'%s'", count ? " or " : "; did you mean ",
                        units_[i].name);
       if (w < 0 || (size_t)w >= size - used) break;

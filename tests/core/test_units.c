@@ -2,8 +2,8 @@
  * correctly rounded decimal, i.e. what the C literal gives, also for min and
  * h, which are not powers of ten); wrong dimensions are errors naming the
  * expected dimension with examples and its units; a unit in the wrong case
- * gets "did you mean"; an output column's unit suffix gives its
- * dimension; % is a fraction, accepted only where a fraction is
+ * gets "did you mean" (not across milli/mega); an output column's unit
+ * suffix gives its dimension; % is a fraction, accepted only where a fraction is
  * expected; NaN, infinities, overflow, empty strings and trailing junk are
  * rejected; a written -0 is +0. */
 #include <math.h>
@@ -30,6 +30,8 @@ static const unit_case ok_[] = {
     {"5 s", HFDEA_DIM_TIME, 5.0},          {"1 ms", HFDEA_DIM_TIME, 1e-3},
     {"3 us", HFDEA_DIM_TIME, 3e-6},        {"3 \xc2\xb5s", HFDEA_DIM_TIME, 3e-6},
     {"0.5 Hz", HFDEA_DIM_FREQUENCY, 0.5},  {"2 kHz", HFDEA_DIM_FREQUENCY, 2e3},
+    {"1 mHz", HFDEA_DIM_FREQUENCY, 1e-3},  {"1 MHz", HFDEA_DIM_FREQUENCY, 1e6},
+    {"5 mHz", HFDEA_DIM_FREQUENCY, 5e-3},  {"20 ns", HFDEA_DIM_TIME, 20e-9},
     {"250 V", HFDEA_DIM_VOLTAGE, 250.0},   {"2 kV", HFDEA_DIM_VOLTAGE, 2e3},
     {"2.5 kV", HFDEA_DIM_VOLTAGE, 2.5e3},
     {"10 Pa", HFDEA_DIM_PRESSURE, 10.0},   {"64.5 kPa", HFDEA_DIM_PRESSURE, 64.5e3},
@@ -101,10 +103,11 @@ static const bad_case bad_[] = {
     {"4 kv", HFDEA_DIM_VOLTAGE, "(found 'kv' after the number; did you mean 'kV'?; expected a "
                                 "voltage such as 250 V or 2 kV"},
     {"3 Mpa", HFDEA_DIM_PRESSURE, "did you mean 'MPa'?"},
-    {"3 mv", HFDEA_DIM_VOLTAGE, "did you mean 'mV' or 'MV'?"},
+    {"3 mv", HFDEA_DIM_VOLTAGE, "did you mean 'mV'?"}, /* not 'MV': m is milli */
     {"3 KG/M^3", HFDEA_DIM_DENSITY, "did you mean 'kg/m^3'?"},
     {"3 hz", HFDEA_DIM_FREQUENCY, "did you mean 'Hz'?"},
-    {"3 mhz", HFDEA_DIM_FREQUENCY, "did you mean 'MHz'?"},
+    {"3 mhz", HFDEA_DIM_FREQUENCY, "did you mean 'mHz'?"},
+    {"3 Khz", HFDEA_DIM_FREQUENCY, "did you mean 'kHz'?"},
     {"3 kpa", HFDEA_DIM_LENGTH, "did you mean 'kPa'?"}, /* another dimension: still a hint */
     /* % only for fractions */
     {"20 %", HFDEA_DIM_NONE, "a percentage is not accepted here (found '20 %'; expected a plain "
@@ -151,6 +154,14 @@ int main(int argc, char **argv) {
               d == HFDEA_DIM_VOLTAGE && v == 2000.0, "any: 2 kV");
     CHECKF(hfdea_parse_quantity_any("5", &v, &d, why, sizeof why) == HFDEA_OK &&
               d == HFDEA_DIM_NONE, "any: 5");
+  }
+  /* milli and mega differ in case only: 3 mPa (a real unit the table lacks)
+   * must not be hinted as 3 MPa, 10^9 larger */
+  {
+    double v;
+    CHECKF(hfdea_parse_quantity("3 mPa", HFDEA_DIM_PRESSURE, &v, why, sizeof why) ==
+              HFDEA_ERR_INPUT && strstr(why, "unknown unit") && !strstr(why, "did you mean"),
+          "3 mPa: %s", why);
   }
   /* an output name's unit suffix gives its dimension; the longest suffix wins */
   {

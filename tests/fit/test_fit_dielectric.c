@@ -12,7 +12,7 @@
  *    a missing column, a frequency <= 0, an unknown column and a bad --terms
  *    exit 2 with file:line:col or the option named; a negative loss column
  *    (the other sign convention) and one row's sign slip exit 2 naming the
- *    line and column, noise about zero loss is fitted.
+ *    line and column, noise about zero loss is fitted; frequency_mHz is read.
  * argv[1]: the hfdea command. */
 #include <math.h>
 #include <stdio.h>
@@ -172,6 +172,11 @@ static void loss_sign(const char *hfdea, const spectrum *s) {
   printf("one row negated: %s", r.err);
   snprintf(where, sizeof where, "drs-slip.csv:%d:", peak + 2);
   CHECK(strstr(r.err, where) && strstr(r.err, "more than a tenth of the largest |eps''|"));
+  spawn_free(&r);
+  /* frequencies in mHz (review F8: refused with "did you mean 'MHz'?") */
+  write_spectrum("drs-mhz.csv", "mHz", 1e-3, s, 1.0, -1, 0.0);
+  CHECK(command(hfdea, "drs-mhz.csv", "--terms=2", &r) == 0);
+  CHECK(strstr(r.out, "eps_inf  2.8\n") && strstr(r.out, "delta 1.2  tau 1 ms"));
   spawn_free(&r);
   write_spectrum("drs-noise.csv", "Hz", 1.0, s, 1.0, N_FREQ - 1, -1e-4);
   CHECK(command(hfdea, "drs-noise.csv", "--terms=2", &r) == 0);
