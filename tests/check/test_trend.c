@@ -8,25 +8,13 @@
 #include <string.h>
 
 #include "check.h"
+#include "check/check_spawn.h"
 #include "spawn.h"
 #include "workdir.h"
 
-static int has(const char *text, const char *needle) {
-  const int ok = strstr(text, needle) != NULL;
-  if (!ok) printf("missing: %s\n", needle);
-  return ok;
-}
-
 static int check_file(const char *command, const char *src, const char *scratch,
                       const char *name, spawn_result *r) {
-  char file[4096], work[4096], sp[4096];
-  snprintf(file, sizeof file, "%s/trend/%s", src, name);
-  snprintf(work, sizeof work, "%s/trend-runs", scratch);
-  snprintf(sp, sizeof sp, "%s/spawn-trend", scratch);
-  char *argv[] = {(char *)command, "check", file, "--work", work, NULL};
-  spawn_run(argv, sp, r);
-  printf("---- check %s: exit %d\n%s%s", name, r->exit_code, r->out, r->err);
-  return r->exit_code;
+  return check_folder_file(command, src, scratch, "trend", name, r);
 }
 
 int main(int argc, char **argv) {

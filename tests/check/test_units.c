@@ -12,14 +12,9 @@
 #include <string.h>
 
 #include "check.h"
+#include "check/check_spawn.h"
 #include "spawn.h"
 #include "workdir.h"
-
-static int has(const char *text, const char *needle) {
-  const int ok = strstr(text, needle) != NULL;
-  if (!ok) printf("missing: %s\n", needle);
-  return ok;
-}
 
 /* 1 if a line of `text` holds `needle` and starts with `word` (PASS, FAIL). */
 static int verdict(const char *text, const char *word, const char *needle) {
@@ -36,35 +31,35 @@ static int verdict(const char *text, const char *word, const char *needle) {
 
 static int check_file(const char *command, const char *src, const char *scratch,
                       const char *name, spawn_result *r) {
-  char file[4096], work[4096], sp[4096];
-  snprintf(file, sizeof file, "%s/units/%s", src, name);
-  snprintf(work, sizeof work, "%s/units-runs", scratch);
-  snprintf(sp, sizeof sp, "%s/spawn-units", scratch);
-  char *argv[] = {(char *)command, "check", file, "--work", work, NULL};
-  spawn_run(argv, sp, r);
-  printf("---- check %s: exit %d\n%s%s", name, r->exit_code, r->out, r->err);
-  return r->exit_code;
+  return check_folder_file(command, src, scratch, "units", name, r);
 }
+
+/* The verdicts of in-units.yaml: its line, PASS or FAIL, and what follows. */
+typedef struct verdict_case {
+  int line;
+  const char *word, *text;
+} verdict_case;
+static const verdict_case in_units_[] = {
+    {14, "PASS", "steady.blocked_force_N at 2000 V = 0.00065535035 (expected 0.000655 ± 1%)"},
+    {15, "PASS", "steady.blocked_force_N at 2000 V = 0.00065535035 (expected 0.000655 ± 1e-06)"},
+    {16, "FAIL", "steady.blocked_force_N at 2000 V = 0.00065535035 (expected 0.000655 ± 1e-07; "
+                 "off by 3.5e-07)"},
+    {17, "PASS", "steady.blocked_force_N at 2000 V = 0.00065535035 (expected 0.0001 ± 0.001)"},
+    {18, "PASS", "steady.length_m at 2000 V = 0.022501984 (expected 0.0225 ± 1e-05)"},
+    {19, "PASS", "steady.max_field_V_m at 2000 V = 29953462 (expected 20000000 ± 50%)"},
+    {20, "PASS", "steady.axial_strain at 2000 V = 0 (expected 0 ± 1e-05)"},
+};
 
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
   if (argc < 4) return 2;
   spawn_result r;
   CHECK(check_file(argv[1], argv[2], argv[3], "in-units.yaml", &r) == 1);
-  CHECK(verdict(r.out, "PASS", "units/in-units.yaml:14 steady.blocked_force_N at 2000 V = 0.00065535035 "
-                   "(expected 0.000655 ± 1%)"));
-  CHECK(verdict(r.out, "PASS", "units/in-units.yaml:15 steady.blocked_force_N at 2000 V = 0.00065535035 "
-                   "(expected 0.000655 ± 1e-06)"));
-  CHECK(verdict(r.out, "FAIL", "units/in-units.yaml:16 steady.blocked_force_N at 2000 V = 0.00065535035 "
-                   "(expected 0.000655 ± 1e-07; off by 3.5e-07)"));
-  CHECK(verdict(r.out, "PASS", "units/in-units.yaml:17 steady.blocked_force_N at 2000 V = 0.00065535035 "
-                   "(expected 0.0001 ± 0.001)"));
-  CHECK(verdict(r.out, "PASS", "units/in-units.yaml:18 steady.length_m at 2000 V = 0.022501984 "
-                   "(expected 0.0225 ± 1e-05)"));
-  CHECK(verdict(r.out, "PASS", "units/in-units.yaml:19 steady.max_field_V_m at 2000 V = 29953462 "
-                   "(expected 20000000 ± 50%)"));
-  CHECK(verdict(r.out, "PASS", "units/in-units.yaml:20 steady.axial_strain at 2000 V = 0 "
-                   "(expected 0 ± 1e-05)"));
+  for (size_t i = 0; i < sizeof in_units_ / sizeof in_units_[0]; i++) {
+    char want[256];
+    snprintf(want, sizeof want, "units/in-units.yaml:%d %s", in_units_[i].line, in_units_[i].text);
+    CHECK(verdict(r.out, in_units_[i].word, want));
+  }
   CHECK(has(r.out, "6 passed, 1 failed\n"));
   spawn_free(&r);
 
