@@ -799,9 +799,15 @@ void hfdea_key_inactive_reason(const hfdea_scenario *s, int i, char *buf, size_t
       snprintf(buf, size, "only meaningful for a sealed core (found core.type open; expected "
                "core.type: sealed)");
       return;
-    case WHEN_MASS:
-    case WHEN_PRESTRETCH:
-      snprintf(buf, size, "give either load.hanging_mass or load.prestretch, not both");
+    case WHEN_MASS: /* given with a prestretch, or swept while the file gives one */
+      snprintf(buf, size, "not used with load.prestretch, which replaces the hanging mass "
+               "(found load.prestretch; expected one of load.hanging_mass and "
+               "load.prestretch: to use the mass, --unset load.prestretch)");
+      return;
+    case WHEN_PRESTRETCH: /* swept while the scenario gives a hanging mass */
+      snprintf(buf, size, "used only in place of load.hanging_mass (found load.hanging_mass "
+               "and no load.prestretch; expected a prestretch instead of the mass: "
+               "--unset load.hanging_mass --set load.prestretch=1.2)");
       return;
     default:
       snprintf(buf, size, "not meaningful here");

@@ -223,9 +223,35 @@ static void command_line_hint(const char *key, char *hint, size_t size) {
   if (best) snprintf(hint, size, "; did you mean '%s'?", best);
 }
 
+/* `key` is LIST[i]... of a list-valued key (material.viscoelastic[0].x):
+ * report that, not "unknown key" (review F16).  Returns 1 if reported. */
+static int element_override(loader *L, const char *option, const char *key) {
+  char base[FULL_KEY];
+  const char *bracket = strchr(key, '[');
+  if (!bracket || (size_t)(bracket - key) >= sizeof base) return 0;
+  memcpy(base, key, (size_t)(bracket - key));
+  base[bracket - key] = '\0';
+  const int k = hfdea_key_find(base);
+  if (k < 0) return 0;
+  const key_info *ki = hfdea_key_get(k);
+  sweep_key_ref ref;
+  if (hfdea_sweep_key_parse(key, &ref))
+    hfdea_diag_addf(L->c.diag, "%s %s: %s: one element of a list cannot be %s alone (found "
+                    "'%s'; expected the whole list, e.g. %s '%s=%s'; a sweep, calibrate or "
+                    "optimize takes the element path)", option, key, key,
+                    strcmp(option, "--set") ? "unset" : "set", key, option, base, ki->example);
+  else
+    hfdea_diag_addf(L->c.diag, "%s %s: %s: no such element or field of %s (found '%s'; "
+                    "expected an item of the form %s)", option, key, key, base, key,
+                    ki->example);
+  L->c.n_errors++;
+  return 1;
+}
+
 /* An unknown key after --set or --unset (`option`). */
 static void unknown_override(loader *L, const char *option, const char *key) {
   char hint[FULL_KEY + 32];
+  if (element_override(L, option, key)) return;
   command_line_hint(key, hint, sizeof hint);
   hfdea_diag_addf(L->c.diag, "%s %s: %s: unknown key%s (found '%s'; expected a key path such "
                   "as geometry.inner_radius; `hfdea keys` lists them)", option, key, key, hint,

@@ -457,6 +457,18 @@ static void test_issue_13_settings(void) {
         "sweep.parameter: sweeps a key the run does not use");
   loads("study=sweep;sweep.parameter=geometry.length;sweep.values=[20 mm];sweep.hold=load.gravity",
         "sweep.hold: holds a key only while a radius is swept");
+  /* a prestretch swept over a file that gives only a mass: the fix, not "not both" (F16) */
+  loads("study=sweep;sweep.parameter=load.prestretch;sweep.values=[1.1, 1.2]",
+        "cannot be swept here: used only in place of load.hanging_mass (found "
+        "load.hanging_mass and no load.prestretch; expected a prestretch instead of the mass: "
+        "--unset load.hanging_mass --set load.prestretch=1.2)");
+  /* one element of a list: not an "unknown key" (F16) */
+  loads("material.viscoelastic[0].shear_modulus=10 kPa",
+        "material.viscoelastic[0].shear_modulus: one element of a list cannot be set alone "
+        "(found 'material.viscoelastic[0].shear_modulus'; expected the whole list, e.g. --set "
+        "'material.viscoelastic=[{shear_modulus: 20 kPa, relaxation_time: 0.5 s}]'");
+  loads("material.viscoelastic[0].x=10 kPa",
+        "material.viscoelastic[0].x: no such element or field of material.viscoelastic");
   remove("measured.csv");
 }
 
