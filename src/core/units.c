@@ -10,8 +10,9 @@
  * of the dimension a key expects from it, and `hfdea keys` prints it into
  * docs/scenario-reference.md.  Units are case-sensitive (mV and MV differ); a
  * unit that matches only when case is ignored ("kv", "Mpa") is refused with a
- * "did you mean" naming the right spelling.  Micro is written u, µ (U+00B5)
- * or μ (U+03BC); ohm also Ω (U+03A9) or Ω (U+2126).  Current and capacitance
+ * "did you mean" naming the right spelling, unless the case changes the
+ * prefix (mPa is not hinted as MPa: milli and mega are 10^9 apart).  Micro
+ * is written u, µ (U+00B5) or μ (U+03BC); ohm also Ω (U+03A9) or Ω (U+2126).  Current and capacitance
  * are for data-file columns (output/csv_read.c reads its units here): no key
  * has them.  In core: the scenario, output and fit floors all read units. */
 #include <ctype.h>
@@ -61,8 +62,10 @@ static const unit_def units_[] = {
     {"kg", HFDEA_DIM_MASS, 0, 1},         {"g", HFDEA_DIM_MASS, -3, 1},
     {"mg", HFDEA_DIM_MASS, -6, 1},
     {"s", HFDEA_DIM_TIME, 0, 1},          {"ms", HFDEA_DIM_TIME, -3, 1},
-    MICRO("s", HFDEA_DIM_TIME),           {"min", HFDEA_DIM_TIME, 0, SECONDS_PER_MINUTE},
+    MICRO("s", HFDEA_DIM_TIME),           {"ns", HFDEA_DIM_TIME, -9, 1},
+    {"min", HFDEA_DIM_TIME, 0, SECONDS_PER_MINUTE},
     {"h", HFDEA_DIM_TIME, 0, SECONDS_PER_HOUR},
+    {"mHz", HFDEA_DIM_FREQUENCY, -3, 1},  /* dielectric spectra, loss-peak sweeps */
     {"Hz", HFDEA_DIM_FREQUENCY, 0, 1},    {"kHz", HFDEA_DIM_FREQUENCY, 3, 1},
     {"MHz", HFDEA_DIM_FREQUENCY, 6, 1},   {"GHz", HFDEA_DIM_FREQUENCY, 9, 1},
     {"V", HFDEA_DIM_VOLTAGE, 0, 1},       {"mV", HFDEA_DIM_VOLTAGE, -3, 1},
@@ -143,6 +146,57 @@ void hfdea_dimension_units(hfdea_dimension d, char *buf, size_t size) {
     if (w < 0) return;
     used += (size_t)w;
   }
+}
+
+/* Units that output names carry but the table has no dimension for: a value
+ * of such a quantity is a bare number in this SI unit. */
+typedef struct column_unit {
+  const char *suffix, *unit;
+} column_unit;
+static const column_unit dimensionless_columns_[] = {
+    {"J", "J"},     {"J_m3", "J/m^3"}, {"C_m2", "C/m^2"},          {"m_s", "m/s"},
+    {"S", "S"},     {"deg", "deg"},    {"strain_V", "strain x V"},
+};
+enum { COLUMN_SUFFIX_LEN = 32 };
+
+/* The SI unit `si` as a name suffix: '/' and ' ' become '_', '^' is dropped. */
+static void column_suffix(const char *si, char *buf, size_t size) {
+  size_t k = 0;
+  for (const char *p = si; *p && k + 1 < size; p++)
+    if (*p != '^') buf[k++] = (*p == '/' || *p == ' ') ? '_' : *p;
+  buf[k] = '\0';
+}
+
+/* 1 when `name` ends with "_" + suffix. */
+static int has_suffix(const char *name, const char *suffix) {
+  const size_t n = strlen(name), m = strlen(suffix);
+  return n > m && name[n - m - 1] == '_' && !strcmp(name + n - m, suffix);
+}
+
+hfdea_dimension hfdea_column_dimension(const char *name, const char **unit) {
+  const char *dot = strrchr(name, '.');
+  const char *last = dot ? dot + 1 : name;
+  hfdea_dimension best = HFDEA_DIM_FRACTION;
+  size_t best_len = 0;
+  *unit = "";
+  for (int d = 0; d < N_DIMS; d++) {
+    char suffix[COLUMN_SUFFIX_LEN];
+    column_suffix(dims_[d].si, suffix, sizeof suffix);
+    if (suffix[0] && strlen(suffix) > best_len && has_suffix(last, suffix)) {
+      best = (hfdea_dimension)d;
+      best_len = strlen(suffix);
+      *unit = dims_[d].si;
+    }
+  }
+  for (size_t i = 0; i < sizeof dimensionless_columns_ / sizeof dimensionless_columns_[0]; i++) {
+    const column_unit *c = &dimensionless_columns_[i];
+    if (strlen(c->suffix) > best_len && has_suffix(last, c->suffix)) {
+      best = HFDEA_DIM_NONE;
+      best_len = strlen(c->suffix);
+      *unit = c->unit;
+    }
+  }
+  return best;
 }
 
 /* Split `text` into a decimal number and a unit.
@@ -302,6 +356,12 @@ static int same_ignoring_case(const char *u, size_t ulen, const char *name) {
   return 1;
 }
 
+/* 1 when u and name differ in the case of a leading m/M: milli and mega, a
+ * factor 10^9 apart (mPa is not MPa), so not a slip of case to hint at. */
+static int other_prefix(const char *u, const char *name) {
+  return u[0] != name[0] && (u[0] == 'm' || u[0] == 'M');
+}
+
 /* "; did you mean 'kV'?" (or "'mV' or 'MV'") for a unit written in the wrong
  * case, preferring units of dimension `want` (HFDEA_DIM_NONE: any); "" if
  * none matches. */
@@ -314,6 +374,7 @@ static void case_hint(const char *u, size_t ulen, hfdea_dimension want, char *bu
     for (int i = 0; i < N_UNITS; i++) {
       if (pass == 0 && want != HFDEA_DIM_NONE && units_[i].dim != want) continue;
       if (!same_ignoring_case(u, ulen, units_[i].name)) continue;
+      if (other_prefix(u, units_[i].name)) continue;
       int w = snprintf(buf + used, size - used, "%s'%s'", count ? " or " : "; did you mean ",
                        units_[i].name);
       if (w < 0 || (size_t)w >= size - used) break;

@@ -680,7 +680,12 @@ static const key_info keys_[] = {
 
     {SPECIAL("expect", KEY_EXPECT), .use = ALL,
      .example = "[{quantity: steady.axial_strain, at: 2 kV, value: 0.015, rel_tol: 0.02}]",
-     .doc = "values and trends `hfdea check` compares (README)", .default_text = "[]",
+     .doc = "values and trends `hfdea check` compares (README): each item is quantity "
+            "(steady./history./sweep.<column> or summary.<key>), at (a voltage, or a time "
+            "for history), then value with rel_tol (a fraction) and/or abs_tol (in the "
+            "quantity's unit, from its name: blocked_force_N in N; no % unless "
+            "dimensionless), or trend: increasing/decreasing",
+     .default_text = "[]",
      .rule_text = "at most 64 items"},
 };
 enum { N_KEYS = (int)(sizeof keys_ / sizeof keys_[0]) };
@@ -795,9 +800,15 @@ void hfdea_key_inactive_reason(const hfdea_scenario *s, int i, char *buf, size_t
       snprintf(buf, size, "only meaningful for a sealed core (found core.type open; expected "
                "core.type: sealed)");
       return;
-    case WHEN_MASS:
-    case WHEN_PRESTRETCH:
-      snprintf(buf, size, "give either load.hanging_mass or load.prestretch, not both");
+    case WHEN_MASS: /* given with a prestretch, or swept while the file gives one */
+      snprintf(buf, size, "not used with load.prestretch, which replaces the hanging mass "
+               "(found load.prestretch; expected one of load.hanging_mass and "
+               "load.prestretch: to use the mass, --unset load.prestretch)");
+      return;
+    case WHEN_PRESTRETCH: /* swept while the scenario gives a hanging mass */
+      snprintf(buf, size, "used only in place of load.hanging_mass (found load.hanging_mass "
+               "and no load.prestretch; expected a prestretch instead of the mass: "
+               "--unset load.hanging_mass --set load.prestretch=1.2)");
       return;
     default:
       snprintf(buf, size, "not meaningful here");
