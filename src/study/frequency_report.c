@@ -204,6 +204,79 @@ static void write_agreement(hfdea_json *j, const fr_run *r) {
   hfdea_json_close_object(j);
 }
 
+/* summary.json's small-signal block after its features: half-power
+ * points, quality factor, the phasor solver's statistics. */
+static void write_small_signal(hfdea_json *j, const fr_summary *sm, int method) {
+  const fr_run *r = sm->r;
+  const fr_features *ft = &sm->ft[method];
+  json_maybe(j, "half_power_low_Hz", ft->has_width, ft->f_half_lo);
+  json_maybe(j, "half_power_high_Hz", ft->has_width, ft->f_half_hi);
+  json_maybe(j, "quality_factor", ft->has_width,
+             ft->f_peak / (ft->f_half_hi - ft->f_half_lo));
+  hfdea_json_key(j, "solver");
+  hfdea_json_object(j);
+  hfdea_json_key(j, "linear_solver");
+  hfdea_json_string(j, "KLU complex (klu_zl), one symbolic analysis");
+  if (r->ss) {
+    hfdea_harmonic_stats st;
+    hfdea_small_signal_stats(r->ss, &st);
+    hfdea_json_key(j, "state_size");
+    hfdea_json_integer(j, st.n);
+    hfdea_json_key(j, "jacobian_nonzeros");
+    hfdea_json_integer(j, st.nnz);
+    hfdea_json_key(j, "symbolic_analyses");
+    hfdea_json_integer(j, st.analyses);
+    hfdea_json_key(j, "factorizations");
+    hfdea_json_integer(j, st.factorizations);
+    hfdea_json_key(j, "solves");
+    hfdea_json_integer(j, st.solves);
+    hfdea_json_key(j, "factor_nonzeros");
+    hfdea_json_integer(j, st.factor_nnz);
+    hfdea_json_key(j, "btf_blocks");
+    hfdea_json_integer(j, st.blocks);
+    hfdea_json_key(j, "last_rcond");
+    hfdea_json_number(j, st.rcond);
+    hfdea_json_key(j, "factor_seconds");
+    hfdea_json_number(j, st.factor_seconds);
+    hfdea_json_key(j, "solve_seconds");
+    hfdea_json_number(j, st.solve_seconds);
+  }
+  hfdea_json_key(j, "wall_seconds");
+  hfdea_json_number(j, r->ss_wall);
+  hfdea_json_close_object(j);
+}
+
+/* summary.json's time-domain block after its features: the periodicity
+ * settings, cycles, distortion and the integrator's statistics. */
+static void write_time_domain(hfdea_json *j, const fr_run *r, int method) {
+  const hfdea_frequency_response *fr = &r->s->frequency_response;
+  hfdea_json_key(j, "tolerance");
+  hfdea_json_number(j, fr->tolerance);
+  hfdea_json_key(j, "max_cycles");
+  hfdea_json_integer(j, fr->cycles);
+  hfdea_json_key(j, "cycles_total");
+  hfdea_json_integer(j, r->td_cycles);
+  hfdea_json_key(j, "frequencies_not_periodic");
+  hfdea_json_integer(j, r->td_unconverged);
+  double thd = 0.0;
+  for (int i = 0; i < r->done[method]; i++) thd = fmax(thd, r->distortion[i]);
+  hfdea_json_key(j, "max_distortion");
+  hfdea_json_number(j, thd);
+  hfdea_json_key(j, "solver");
+  hfdea_json_object(j);
+  hfdea_json_key(j, "integrator");
+  hfdea_json_string(j, "IDA (variable-order BDF) with KLU");
+  hfdea_json_key(j, "steps");
+  hfdea_json_integer(j, r->td_steps);
+  hfdea_json_key(j, "residual_evaluations");
+  hfdea_json_integer(j, r->td_res);
+  hfdea_json_key(j, "jacobian_evaluations");
+  hfdea_json_integer(j, r->td_jac);
+  hfdea_json_key(j, "wall_seconds");
+  hfdea_json_number(j, r->td_wall);
+  hfdea_json_close_object(j);
+}
+
 int hfdea_fr_write_summary(FILE *f, void *ctx) {
   fr_summary *sm = ctx;
   fr_run *r = sm->r;
@@ -243,70 +316,8 @@ int hfdea_fr_write_summary(FILE *f, void *ctx) {
     hfdea_json_integer(&j, r->done[method]);
     write_features(&j, &sm->ft[method]);
     hfdea_loss_peak_json(&j, &sm->lp[method]);
-    if (method == METHOD_SMALL_SIGNAL) {
-      const fr_features *ft = &sm->ft[method];
-      json_maybe(&j, "half_power_low_Hz", ft->has_width, ft->f_half_lo);
-      json_maybe(&j, "half_power_high_Hz", ft->has_width, ft->f_half_hi);
-      json_maybe(&j, "quality_factor", ft->has_width,
-                 ft->f_peak / (ft->f_half_hi - ft->f_half_lo));
-      hfdea_json_key(&j, "solver");
-      hfdea_json_object(&j);
-      hfdea_json_key(&j, "linear_solver");
-      hfdea_json_string(&j, "KLU complex (klu_zl), one symbolic analysis");
-      if (r->ss) {
-        hfdea_harmonic_stats st;
-        hfdea_small_signal_stats(r->ss, &st);
-        hfdea_json_key(&j, "state_size");
-        hfdea_json_integer(&j, st.n);
-        hfdea_json_key(&j, "jacobian_nonzeros");
-        hfdea_json_integer(&j, st.nnz);
-        hfdea_json_key(&j, "symbolic_analyses");
-        hfdea_json_integer(&j, st.analyses);
-        hfdea_json_key(&j, "factorizations");
-        hfdea_json_integer(&j, st.factorizations);
-        hfdea_json_key(&j, "solves");
-        hfdea_json_integer(&j, st.solves);
-        hfdea_json_key(&j, "factor_nonzeros");
-        hfdea_json_integer(&j, st.factor_nnz);
-        hfdea_json_key(&j, "btf_blocks");
-        hfdea_json_integer(&j, st.blocks);
-        hfdea_json_key(&j, "last_rcond");
-        hfdea_json_number(&j, st.rcond);
-        hfdea_json_key(&j, "factor_seconds");
-        hfdea_json_number(&j, st.factor_seconds);
-        hfdea_json_key(&j, "solve_seconds");
-        hfdea_json_number(&j, st.solve_seconds);
-      }
-      hfdea_json_key(&j, "wall_seconds");
-      hfdea_json_number(&j, r->ss_wall);
-      hfdea_json_close_object(&j);
-    } else {
-      hfdea_json_key(&j, "tolerance");
-      hfdea_json_number(&j, fr->tolerance);
-      hfdea_json_key(&j, "max_cycles");
-      hfdea_json_integer(&j, fr->cycles);
-      hfdea_json_key(&j, "cycles_total");
-      hfdea_json_integer(&j, r->td_cycles);
-      hfdea_json_key(&j, "frequencies_not_periodic");
-      hfdea_json_integer(&j, r->td_unconverged);
-      double thd = 0.0;
-      for (int i = 0; i < r->done[method]; i++) thd = fmax(thd, r->distortion[i]);
-      hfdea_json_key(&j, "max_distortion");
-      hfdea_json_number(&j, thd);
-      hfdea_json_key(&j, "solver");
-      hfdea_json_object(&j);
-      hfdea_json_key(&j, "integrator");
-      hfdea_json_string(&j, "IDA (variable-order BDF) with KLU");
-      hfdea_json_key(&j, "steps");
-      hfdea_json_integer(&j, r->td_steps);
-      hfdea_json_key(&j, "residual_evaluations");
-      hfdea_json_integer(&j, r->td_res);
-      hfdea_json_key(&j, "jacobian_evaluations");
-      hfdea_json_integer(&j, r->td_jac);
-      hfdea_json_key(&j, "wall_seconds");
-      hfdea_json_number(&j, r->td_wall);
-      hfdea_json_close_object(&j);
-    }
+    if (method == METHOD_SMALL_SIGNAL) write_small_signal(&j, sm, method);
+    else write_time_domain(&j, r, method);
     hfdea_json_close_object(&j);
   }
   if (fr->method == HFDEA_FR_BOTH) write_agreement(&j, r);
