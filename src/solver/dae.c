@@ -132,29 +132,7 @@ int hfdea_dae_initial_state(hfdea_dae *dae, const double *x0, double *y, double 
 
 void hfdea_dae_set_segment_end(hfdea_dae *dae, double t_end) { dae->t_segment_end = t_end; }
 
-/* The source voltage at t.  The protocol is right-continuous at a jump, but
- * the segment that ends there is the dwell before it: up to and at its stop
- * time the source takes its left limit, so the state IDA returns at the stop
- * (and the steady row written from it) belongs to the old level whether IDA
- * solved there or interpolated to it; the integrator switches to the new level. */
-double hfdea_dae_source(const hfdea_dae *dae, double t) {
-  if (t >= dae->t_segment_end) t = nextafter(dae->t_segment_end, -INFINITY);
-  return dae->prm.source(dae->prm.source_ctx, t);
-}
-
-/* The control at time t and state y (charge comes from the circuit). */
-hfdea_control hfdea_dae_control_at(const hfdea_dae *dae, double t, const double *y) {
-  hfdea_control c = dae->prm.control;
-  c.lines_open = 1; /* resistive electrodes: the lines carry their nodes' charges */
-  if (dae->nq) {
-    c.charge_control = 1;
-    c.charge = y[dae->q_index] * dae->charge_scale;
-  } else {
-    c.charge_control = 0;
-    c.voltage = hfdea_dae_source(dae, t);
-  }
-  return c;
-}
+double hfdea_dae_source(const hfdea_dae *dae, double t) { return hfdea_dae_source_at(dae, t); }
 
 int hfdea_dae_residual(hfdea_dae *dae, double t, const double *y, const double *yp, double *r) {
   const double t0 = hfdea_wall_clock();
@@ -196,7 +174,7 @@ int hfdea_dae_residual(hfdea_dae *dae, double t, const double *y, const double *
   }
   if (dae->nq) {
     const hfdea_index q = dae->q_index;
-    const double Vs = hfdea_dae_source(dae, t) / m->voltage_scale;
+    const double Vs = hfdea_dae_source_at(dae, t) / m->voltage_scale;
     r[q] = dae->R_hat * yp[q] - (Vs - y[m->ve_index]) + dae->R_hat * dae->prm.leakage_rate * y[q];
   }
   dae->residual_seconds += hfdea_wall_clock() - t0;
@@ -238,7 +216,7 @@ int hfdea_dae_observe(hfdea_dae *dae, double t, const double *y, const double *y
   HFDEA_CALL(hfdea_dae_internal_charge(dae, y, &qi));
   out->o.charge += qi; /* the Debye terms' polarization */
   out->time = t;
-  out->source_voltage = hfdea_dae_source(dae, t);
+  out->source_voltage = hfdea_dae_source_at(dae, t);
   out->mass_velocity = -yp[m->w_index] * m->length_scale;
   if (dae->nq) {
     /* the source current feeds the electrode charge and the leakage */

@@ -7,6 +7,8 @@
 #ifndef HFDEA_SOLVER_DAE_IMPL_H
 #define HFDEA_SOLVER_DAE_IMPL_H
 
+#include <math.h>
+
 #include "fem/csc_pattern.h"
 #include "solver/dae.h"
 
@@ -81,8 +83,32 @@ struct hfdea_dae {
   double residual_seconds, jacobian_seconds;
 };
 
-/* The control at (t, y): the source's voltage, or the circuit's charge. */
-hfdea_control hfdea_dae_control_at(const hfdea_dae *dae, double t, const double *y);
+/* The source and the control are inline here: every piece of the DAE
+ * (residual, matrices, linearization, stability) evaluates under them. */
+/* The source voltage at t.  The protocol is right-continuous at a jump, but
+ * the segment that ends there is the dwell before it: up to and at its stop
+ * time the source takes its left limit, so the state IDA returns at the stop
+ * (and the steady row written from it) belongs to the old level whether IDA
+ * solved there or interpolated to it; the integrator switches to the new level. */
+static inline double hfdea_dae_source_at(const hfdea_dae *dae, double t) {
+  if (t >= dae->t_segment_end) t = nextafter(dae->t_segment_end, -INFINITY);
+  return dae->prm.source(dae->prm.source_ctx, t);
+}
+
+/* The control at time t and state y (charge comes from the circuit). */
+static inline hfdea_control hfdea_dae_control_at(const hfdea_dae *dae, double t,
+                                                 const double *y) {
+  hfdea_control c = dae->prm.control;
+  c.lines_open = 1; /* resistive electrodes: the lines carry their nodes' charges */
+  if (dae->nq) {
+    c.charge_control = 1;
+    c.charge = y[dae->q_index] * dae->charge_scale;
+  } else {
+    c.charge_control = 0;
+    c.voltage = hfdea_dae_source_at(dae, t);
+  }
+  return c;
+}
 
 /* The internal variables' part of the inner electrode's charge at the state
  * y (C; the Debye terms' polarization, 0 without): what observe's charge of
