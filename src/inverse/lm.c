@@ -34,8 +34,8 @@ const char *hfdea_lm_reason_name(hfdea_lm_reason r) {
 
 const char *hfdea_lm_reason_text(hfdea_lm_reason r) {
   static const char *const text[] = {
-      "the gradient vanished: every column of the Jacobian is orthogonal to the residuals "
-      "(a local minimum)",
+      ("the gradient vanished: every column of the Jacobian is orthogonal to the residuals "
+       "(a local minimum)"),
       "the step became negligible against the parameters (converged)",
       "the residuals fell to round-off of their start (the model reproduces the data)",
       "the sum of squares stopped decreasing (relative reduction below ftol)",
