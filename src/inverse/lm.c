@@ -105,18 +105,18 @@ static int jacobian(lm_work *w, const double *z, const double *r) {
   double zb[NMAX * NMAX], h[NMAX];
   int done[NMAX] = {0};
   for (int pass = 0; pass < 2; pass++) {
-    int todo[NMAX], nt = 0;
+    int pending[NMAX], nt = 0; /* this pass's columns */
     for (int j = 0; j < n; j++) {
       if (done[j]) continue;
       h[j] = (pass == 0 ? 1.0 : -1.0) * w->o.fd_step * fmax(1.0, fabs(z[j]));
       memcpy(zb + nt * n, z, sizeof(double) * n);
       zb[nt * n + j] += h[j];
-      todo[nt++] = j;
+      pending[nt++] = j;
     }
     if (nt == 0) break;
     HFDEA_CALL(eval_z(w, nt, zb));
     for (int k = 0; k < nt; k++) {
-      const int j = todo[k];
+      const int j = pending[k];
       if (!w->okb[k]) continue;
       done[j] = 1;
       for (int i = 0; i < m; i++)

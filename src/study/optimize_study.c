@@ -79,8 +79,7 @@ static double quantity(const optimization *o, const hfdea_design_quantity *q,
     return cy >= 0 ? hfdea_compare_at(t, cx, cy, n, at) : NAN;
   }
   const hfdea_geometry *g = &o->run->geometry;
-  const double volume = HFDEA_PI * (g->outer_radius * g->outer_radius -
-                                    g->inner_radius * g->inner_radius) * g->length;
+  const double volume = hfdea_study_wall_volume(g);
   if (!strcmp(q->quantity, "electrostatic_energy_density_J_m3")) {
     /* Q V / 2 per volume of the wall, as points.csv's column */
     const int cq = hfdea_table_column(t, "charge_C");

@@ -6,6 +6,7 @@
 #ifndef HFDEA_STUDY_IMPL_H
 #define HFDEA_STUDY_IMPL_H
 
+#include "core/constants.h"
 #include "hfdea/scenario.h"
 #include "hfdea/study.h"
 #include "equilibrium/equilibrium.h"
@@ -108,5 +109,12 @@ int hfdea_study_optimize(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_consol
 /* Transient study: history.csv, steady.csv (end of each dwell), summary.json. */
 int hfdea_study_transient(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *con,
                           const hfdea_run_options *opt);
+
+/* m^3: the undeformed wall's volume pi (B^2 - A^2) L0, which a nearly
+ * incompressible wall keeps (the energy densities' denominator). */
+static inline double hfdea_study_wall_volume(const hfdea_geometry *g) {
+  return HFDEA_PI * (g->outer_radius * g->outer_radius - g->inner_radius * g->inner_radius) *
+         g->length;
+}
 
 #endif

@@ -51,12 +51,6 @@ static int level_row(const hfdea_sweep_outcome *o, int cv, int top, double v) {
   return best;
 }
 
-/* m^3: the wall's volume, which an incompressible wall keeps. */
-static double wall_volume(const hfdea_scenario *run) {
-  const hfdea_geometry *g = &run->geometry;
-  return HFDEA_PI * (g->outer_radius * g->outer_radius - g->inner_radius * g->inner_radius) *
-         g->length;
-}
 
 static double quantity_at(const hfdea_scenario *run, const hfdea_sweep_outcome *o, int row,
                           hfdea_sweep_quantity q) {
@@ -66,7 +60,7 @@ static double quantity_at(const hfdea_scenario *run, const hfdea_sweep_outcome *
   const double x = hfdea_sweep_cell(o, row, c);
   if (q != HFDEA_SWEEP_Q_ENERGY) return x;
   const int cv = column_of(o, "voltage_V");
-  return cv < 0 ? NAN : HALF * x * hfdea_sweep_cell(o, row, cv) / wall_volume(run);
+  return cv < 0 ? NAN : HALF * x * hfdea_sweep_cell(o, row, cv) / hfdea_study_wall_volume(&run->geometry);
 }
 
 /* The result columns' values of one point into v; NaN where the point has
