@@ -65,6 +65,7 @@ static double quantity(const optimization *o, const hfdea_design_quantity *q,
   if (!strcmp(q->quantity, "pullin_voltage_V")) {
     if (out->summary.pull_in == HFDEA_PULL_IN_BRACKET)
       return 0.5 * (out->summary.pull_in_voltage[0] + out->summary.pull_in_voltage[1]);
+    if (out->summary.pull_in == HFDEA_PULL_IN_FOLD) return out->summary.pull_in_voltage[0];
     return out->status == HFDEA_OK ? s->protocol.max : NAN; /* not reached: its lower bound */
   }
   const hfdea_table *t = &out->table;

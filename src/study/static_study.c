@@ -3,7 +3,10 @@
  * reached is reported as the electromechanical instability (pull-in) with the
  * bracket of the last converged and the first failed value.  Under charge
  * control the levels trace V(Q) past its peak, and the pull-in voltage is
- * that peak, interpolated between the levels (charge_peak).  steady.csv is
+ * that peak, interpolated between the levels (charge_peak); where the charge
+ * path itself folds before V peaks (the axisymmetric wall under a hanging
+ * mass snaps into a bulge just below the long tube's peak), the pull-in is
+ * the last converged state before the fold (fold_point).  steady.csv is
  * written whole (a temporary renamed into place, also after a pull-in): a
  * static run is short, and its table is never seen half-written. */
 #include <math.h>
@@ -41,6 +44,9 @@ typedef struct charge_peak {
   level_point at;   /* the interpolated peak (reached) or that level          */
 } charge_peak;
 
+static const char FOLD_METHOD[] =
+    "the charge path folds before the voltage peaks: no equilibrium beyond the last "
+    "converged charge (charge_bracket_C), whose voltage and strains are given";
 static const char PEAK_METHOD[] =
     "parabola through the three charge levels around the largest voltage: its vertex "
     "gives the peak charge and voltage, the strains are interpolated quadratically in "
@@ -66,6 +72,8 @@ typedef struct static_run {
   hfdea_fields fields;         /* VTK snapshots                        */
   double last_voltage;         /* V of the last converged level        */
   charge_peak peak;            /* charge protocol                      */
+  int folded;                  /* 1: the charge path folded (fold_point) */
+  level_point fold_point;      /* the last converged state before it   */
 } static_run;
 
 static const char *unit_of(const hfdea_scenario *s) {
@@ -182,11 +190,26 @@ static void write_pull_in(hfdea_json *j, const static_run *r) {
   const charge_peak *p = &r->peak;
   hfdea_json_key(j, "pull_in");
   hfdea_json_object(j);
+  const int fold = !p->reached && r->folded;
   hfdea_json_key(j, "reached");
-  hfdea_json_bool(j, p->reached);
+  hfdea_json_bool(j, p->reached || fold);
   hfdea_json_key(j, "method");
-  hfdea_json_string(j, PEAK_METHOD);
-  if (p->reached) {
+  hfdea_json_string(j, fold ? FOLD_METHOD : PEAK_METHOD);
+  if (fold) {
+    hfdea_json_key(j, "voltage_V");
+    hfdea_json_number(j, r->fold_point.voltage);
+    hfdea_json_key(j, "charge_C");
+    hfdea_json_number(j, r->fold_point.charge);
+    for (int c = 0; c < 4; c++) {
+      hfdea_json_key(j, strain_keys[c]);
+      hfdea_json_number(j, r->fold_point.strain[c]);
+    }
+    hfdea_json_key(j, "charge_bracket_C");
+    hfdea_json_array(j);
+    hfdea_json_number(j, r->bracket[0]);
+    hfdea_json_number(j, r->bracket[1]);
+    hfdea_json_close_array(j);
+  } else if (p->reached) {
     hfdea_json_key(j, "voltage_V");
     hfdea_json_number(j, p->at.voltage);
     hfdea_json_key(j, "charge_C");
@@ -297,26 +320,44 @@ static int stop(static_run *r, int event, int code, double lo, double hi, const 
   return HFDEA_RECORD(code, "%s", r->event_message);
 }
 
-/* Level k could not be reached from `last`: a solver failure or the pull-in. */
+/* Under charge control the path folded between lo and hi (C): the wall
+ * snaps, and the last converged state, o, is the pull-in (FOLD_METHOD). */
+static int charge_fold(static_run *r, int k, double level, double lo, double hi,
+                       const hfdea_observables *o) {
+  level_point *p = &r->fold_point;
+  *p = (level_point){.charge = o->charge, .voltage = o->voltage};
+  hfdea_strains(&r->ref.obs, o, p->strain);
+  r->folded = 1;
+  return stop(r, EVENT_PULL_IN, HFDEA_ERR_PHYSICS, lo, hi,
+              "electromechanical instability (pull-in) under charge control: no static "
+              "equilibrium beyond %.6g C (last converged %.6g C at %.6g V, first failed %.6g C) "
+              "on the way to level %d of %d (%.6g C). The charge path folds there: the wall "
+              "snaps, which no charge level can hold, and %.6g V is this path's pull-in "
+              "voltage. Last solver message: %s",
+              lo, lo, p->voltage, hi, k + 1, r->n_levels, level, p->voltage, r->solver_message);
+}
+
+/* Level k could not be reached from `last`: a solver failure or the pull-in.
+ * o: the observables of the last converged state (level k - 1 or a partial
+ * step towards level k). */
 static int level_failed(static_run *r, int k, double last, double level, double s_good,
-                        double s_bad) {
+                        double s_bad, const hfdea_observables *o) {
   const char *u = unit_of(r->s);
   if (level == last) /* nothing changed since the last converged state: not an instability */
     return stop(r, EVENT_SOLVER_FAILURE, HFDEA_ERR_SOLVER, last, last,
                 "the solver failed to re-converge level %d (%.6g %s): %s", k + 1, level, u,
                 r->solver_message);
   const double lo = last + s_good * (level - last), hi = last + s_bad * (level - last);
-  if (r->s->protocol.type != HFDEA_PROTOCOL_CHARGE) {
-    r->con->summary.pull_in = HFDEA_PULL_IN_BRACKET;
-    r->con->summary.pull_in_voltage[0] = lo;
-    r->con->summary.pull_in_voltage[1] = hi;
-  }
+  if (r->s->protocol.type == HFDEA_PROTOCOL_CHARGE) return charge_fold(r, k, level, lo, hi, o);
+  r->con->summary.pull_in = HFDEA_PULL_IN_BRACKET;
+  r->con->summary.pull_in_voltage[0] = lo;
+  r->con->summary.pull_in_voltage[1] = hi;
   return stop(r, EVENT_PULL_IN, HFDEA_ERR_PHYSICS, lo, hi,
-              "electromechanical instability (pull-in): no static equilibrium beyond %.6g %s "
-              "(last converged %.6g %s, first failed %.6g %s) on the way to level %d of %d "
-              "(%.6g %s). Try protocol type 'charge' to trace the curve past its peak. "
+              "electromechanical instability (pull-in): no static equilibrium beyond %.6g V "
+              "(last converged %.6g V, first failed %.6g V) on the way to level %d of %d "
+              "(%.6g V). Try protocol type 'charge' to trace the curve past its peak. "
               "Last solver message: %s",
-              lo, u, lo, u, hi, u, k + 1, r->n_levels, level, u, r->solver_message);
+              lo, lo, hi, k + 1, r->n_levels, level, r->solver_message);
 }
 
 /* Level k converged under `c` with observables o: its row, snapshot and the
@@ -368,7 +409,7 @@ static int run_levels(static_run *r, hfdea_out_table *csv, const double *levels)
     else lp.to.voltage = levels[k];
     const int rc = hfdea_follow(r->eq, &lp, &obs, &s_good, &s_bad, r->solver_message,
                                 sizeof r->solver_message);
-    if (rc == HFDEA_ERR_SOLVER) return level_failed(r, k, last, levels[k], s_good, s_bad);
+    if (rc == HFDEA_ERR_SOLVER) return level_failed(r, k, last, levels[k], s_good, s_bad, &obs);
     HFDEA_CALL(rc);
     cur = lp.to;
     last = levels[k];
@@ -408,10 +449,13 @@ static void summary_pull_in(static_run *r) {
   m->highest_voltage = r->n_done ? r->points[r->n_done - 1].voltage : 0.0;
   if (r->s->protocol.type == HFDEA_PROTOCOL_CHARGE) {
     find_peak(r);
-    m->pull_in = r->peak.reached ? HFDEA_PULL_IN_PEAK : HFDEA_PULL_IN_NONE;
-    m->pull_in_voltage[0] = m->pull_in_voltage[1] = r->peak.at.voltage;
-    m->pull_in_charge = r->peak.at.charge;
-    if (!r->peak.reached) m->highest_voltage = r->peak.at.voltage;
+    const int fold = !r->peak.reached && r->folded;
+    const level_point *p = fold ? &r->fold_point : &r->peak.at;
+    m->pull_in = r->peak.reached ? HFDEA_PULL_IN_PEAK : fold ? HFDEA_PULL_IN_FOLD
+                                                             : HFDEA_PULL_IN_NONE;
+    m->pull_in_voltage[0] = m->pull_in_voltage[1] = p->voltage;
+    m->pull_in_charge = p->charge;
+    if (!r->peak.reached) m->highest_voltage = fmax(r->peak.at.voltage, p->voltage);
   } else if (m->pull_in != HFDEA_PULL_IN_BRACKET) {
     m->pull_in = HFDEA_PULL_IN_NONE;
   }
@@ -420,8 +464,8 @@ static void summary_pull_in(static_run *r) {
 /* The voltage of the state the equilibrium holds at the end: the last level,
  * or after a pull-in the last converged point on the way to the next one. */
 static double shown_voltage(const static_run *r) {
-  if (r->event == EVENT_PULL_IN && r->s->protocol.type != HFDEA_PROTOCOL_CHARGE)
-    return r->bracket[0];
+  if (r->folded) return r->fold_point.voltage;
+  if (r->event == EVENT_PULL_IN) return r->bracket[0];
   return r->last_voltage;
 }
 

@@ -85,7 +85,8 @@ static hfdea_point_status classify(int rc, const hfdea_run_summary *m, hfdea_stu
   if (rc == HFDEA_OK) return m->pull_in == HFDEA_PULL_IN_PEAK ? HFDEA_POINT_PULLIN : HFDEA_POINT_OK;
   if (rc != HFDEA_ERR_PHYSICS) return HFDEA_POINT_FAILED;
   if (strstr(m->event, "dielectric breakdown at")) return HFDEA_POINT_BREAKDOWN;
-  if (m->pull_in == HFDEA_PULL_IN_BRACKET || study == HFDEA_STUDY_TRANSIENT)
+  if (m->pull_in == HFDEA_PULL_IN_BRACKET || m->pull_in == HFDEA_PULL_IN_FOLD ||
+      study == HFDEA_STUDY_TRANSIENT)
     return HFDEA_POINT_PULLIN;
   return HFDEA_POINT_FAILED;
 }

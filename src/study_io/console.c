@@ -195,6 +195,11 @@ static void summary_pull_in(hfdea_console *c) {
                          "charge path; summary.json \"pull_in\")", m->pull_in_voltage[0],
                          m->pull_in_charge);
       return;
+    case HFDEA_PULL_IN_FOLD:
+      hfdea_console_line(c, "  pull-in           %.6g V at %.6g C (the charge path folds there: "
+                         "the wall snaps; summary.json \"pull_in\")", m->pull_in_voltage[0],
+                         m->pull_in_charge);
+      return;
   }
 }
 

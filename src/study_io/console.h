@@ -33,7 +33,8 @@ typedef enum hfdea_pull_in_kind {
   HFDEA_PULL_IN_UNKNOWN = 0, /* not a static study                                   */
   HFDEA_PULL_IN_NONE,        /* static: every level converged, no peak               */
   HFDEA_PULL_IN_BRACKET,     /* voltage control stopped: between voltage[0] and [1]  */
-  HFDEA_PULL_IN_PEAK         /* charge control passed the peak voltage[0]            */
+  HFDEA_PULL_IN_PEAK,        /* charge control passed the peak voltage[0]            */
+  HFDEA_PULL_IN_FOLD         /* charge control stopped at a fold: voltage[0] before it */
 } hfdea_pull_in_kind;
 
 typedef struct hfdea_run_summary {

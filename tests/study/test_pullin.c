@@ -195,6 +195,37 @@ int main(int argc, char **argv) {
   CHECK_REL(qa, q_fold, PEAK_CHARGE_REL_TOL, 0.0);
   CHECK_REL(vpeak, v_fold, FEM_PEAK_REL_TOL, 0.0);
 
+  /* charge control on the full-length fiber: the path folds before V peaks,
+   * and the pull-in is the last converged state, just below the tube's fold */
+  char fold_yaml[2048], out_f[2048];
+  snprintf(fold_yaml, sizeof fold_yaml, "%s/pullin-charge-fold.yaml", argv[2]);
+  snprintf(out_f, sizeof out_f, "%s/pullin-charge-fold", dir);
+  char *af[] = {hfdea, "run", fold_yaml, "-o", out_f, "--quiet", NULL};
+  snprintf(path, sizeof path, "%s/spawn-f", dir);
+  CHECK(spawn_run(af, path, &r) == 3);
+  CHECK(strstr(r.err, "under charge control") != NULL);
+  CHECK(strstr(r.err, "Try protocol type 'charge'") == NULL); /* it is the charge protocol */
+  spawn_free(&r);
+  snprintf(path, sizeof path, "%s/summary.json", out_f);
+  summary = spawn_slurp(path);
+  pull_in = summary ? strstr(summary, "\"pull_in\": {") : NULL;
+  CHECK(pull_in && strstr(pull_in, "\"reached\": true") && strstr(pull_in, "folds"));
+  const double vf = pull_in ? json_number(pull_in, "\"voltage_V\"") : NAN;
+  const double qf = pull_in ? json_number(pull_in, "\"charge_C\"") : NAN;
+  free(summary);
+  double v_tube = NAN, q_tube = NAN;
+  CHECK(analytic_fold(fold_yaml, &v_tube, &q_tube) == HFDEA_OK);
+  printf("full length, charge control: the path folds at %.9g V, %.6g C; the tube's fold %.9g V, "
+         "%.6g C (rel. %.2g)\n", vf, qf, v_tube, q_tube, vf / v_tube - 1.0);
+  CHECK(vf < v_tube && qf < q_tube); /* the snap comes before the tube's peak */
+  CHECK_REL(vf, v_tube, FEM_PEAK_REL_TOL, 0.0);
+  snprintf(path, sizeof path, "%s/steady.csv", out_f);
+  CHECK(hfdea_table_read(path, &t) == 0);
+  /* V still rose at every level: no interior peak for the parabola */
+  for (int i = 1; i < t.n_rows; i++) CHECK(t.data[i * t.n_columns] > t.data[(i - 1) * t.n_columns]);
+  CHECK(t.n_rows > 2 && vf >= t.data[(t.n_rows - 1) * t.n_columns]);
+  hfdea_table_free(&t);
+
   /* breakdown in a static study: the level that reaches the field is kept,
    * the run stops there with exit 3 and a dielectric_breakdown event */
   char out_b[2048];
