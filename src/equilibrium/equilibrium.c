@@ -357,30 +357,40 @@ int hfdea_equilibrium_probe(hfdea_equilibrium *e, const hfdea_control *c, hfdea_
   }
   if (!e->have_last) HFDEA_ERROR(HFDEA_ERR_INTERNAL, "a probe needs an accepted state");
   const hfdea_control back = e->c_last;
+  const int voltage_only = voltage_only_change(c, &back);
+  if (!voltage_only) {
+    /* the probe's solve drops the history (another control), so its first
+     * slot keeps the accepted state to return to */
+    memcpy(e->x_hist[0], e->x, sizeof(double) * (size_t)e->model->n);
+    memcpy(e->t_hist[0], e->t_last, sizeof(double) * (size_t)e->model->n);
+    e->t_hist_ok[0] = e->t_last_ok;
+    e->v_hist[0] = e->v_last;
+  }
   const int rc = hfdea_equilibrium_solve(e, c, o);
   if (rc != HFDEA_OK) {
     e->model->ops->set_control(e->model, &back); /* the accepted state's loads */
+    if (!voltage_only) e->n_hist = 0;              /* its first slot is taken */
     HFDEA_CALL(rc);
   }
-  if (e->n_hist > 0 && voltage_only_change(c, &back)) {
-    /* the state before the probe is the newest of the history: swap it
-     * back, and the probe takes its place there */
-    double *x = e->x, *t = e->t_last;
-    e->x = e->x_hist[0];
-    e->x_hist[0] = x;
-    e->t_last = e->t_hist[0];
-    e->t_hist[0] = t;
-    const int t_ok = e->t_last_ok;
-    e->t_last_ok = e->t_hist_ok[0];
-    e->t_hist_ok[0] = t_ok;
-    const double v = e->v_last;
-    e->v_last = e->v_hist[0];
-    e->v_hist[0] = v;
-    e->c_last = back;
-    return e->model->ops->set_control(e->model, &back);
-  }
-  hfdea_observables ob;
-  return hfdea_equilibrium_solve(e, &back, &ob);
+  /* The state before the probe is the newest of the history now (a voltage
+   * probe's solve pushed it there; under another control it was put there
+   * above): swap it back, exactly, not re-solved from the probe's state (7
+   * Krylov iterations at 7e4 unknowns); a voltage probe's state takes its
+   * place in the history, another control's leaves none. */
+  double *x = e->x, *t = e->t_last;
+  e->x = e->x_hist[0];
+  e->x_hist[0] = x;
+  e->t_last = e->t_hist[0];
+  e->t_hist[0] = t;
+  const int t_ok = e->t_last_ok;
+  e->t_last_ok = e->t_hist_ok[0];
+  e->t_hist_ok[0] = t_ok;
+  const double v = e->v_last;
+  e->v_last = e->v_hist[0];
+  e->v_hist[0] = v;
+  e->c_last = back;
+  if (!voltage_only) e->n_hist = 0;
+  return e->model->ops->set_control(e->model, &back);
 }
 
 void hfdea_equilibrium_get_stats(const hfdea_equilibrium *e, hfdea_equilibrium_stats *st) {
@@ -392,6 +402,7 @@ void hfdea_equilibrium_get_stats(const hfdea_equilibrium *e, hfdea_equilibrium_s
   hfdea_static_stats ss;
   hfdea_static_solver_stats(e->solver, &ss);
   st->newton_iterations = ss.newton_iterations_total;
+  st->krylov_iterations = ss.krylov_iterations;
   st->residual_evals = ss.residual_evals;
   st->jacobian_evals = ss.jacobian_evals;
   st->residual_seconds = ss.residual_seconds;

@@ -21,6 +21,7 @@ typedef struct hfdea_equilibrium hfdea_equilibrium;
 
 typedef struct hfdea_equilibrium_stats {
   long newton_iterations;  /* cumulative */
+  long krylov_iterations;  /* of the Newton–Krylov steps on kept factors */
   long residual_evals;
   long jacobian_evals;
   double residual_seconds, jacobian_seconds, solve_seconds;

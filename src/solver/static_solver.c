@@ -1,3 +1,7 @@
+/* The static solver (static_solver.h says what it does): KINSOL and KLU set
+ * up once per model, the Newton on kept factors (Newton–Krylov for the
+ * static study, modified Newton for polished starts), the exact retry that
+ * decides where no equilibrium is found, and the polish. */
 #include "solver/static_solver.h"
 
 #include <kinsol/kinsol.h>
@@ -11,6 +15,7 @@
 #include "core/clock.h"
 #include "hfdea/status.h"
 #include "solver/klu_linsol.h"
+#include "solver/static_krylov.h"
 #include "solver/sundials_call.h"
 
 /* Convergence: max-norm of the (non-dimensional) residual, and the scaled
@@ -36,17 +41,33 @@ enum { STATIC_MAX_NEWTON = 60 };
  * to that tolerance, for a fraction of the factorizations. */
 enum { STATIC_MAX_SETUP_CALLS = 10 };
 
-/* Modified Newton on the kept factors (see kept_factors_solve): the
- * iteration limit before KINSOL takes over, and the growth of the residual
- * over the best so far that counts as divergence. */
+/* Newton–Krylov on the kept factors (see kept_factors_solve): the Newton
+ * step limit before KINSOL takes over, the growth of the residual over the
+ * best so far that counts as divergence, and the Krylov space of a step. */
 enum { KEPT_FACTORS_MAX_ITERATIONS = 20 };
 #define KEPT_FACTORS_DIVERGENCE 10.0
-/* A solve that needed more iterations than this on the kept factors leaves
- * fresh ones (Jacobian at its solution) for the solves after it, which start
- * near there.  A Jacobian and its refactorization cost about ten such
- * iterations on every mesh measured (bench/README.md), and fresh factors
- * bring a level down to about three: below this count they do not pay. */
-enum { KEPT_FACTORS_STALE_ITERATIONS = 8 };
+enum { KRYLOV_MAX_DIM = 20 };
+/* A step's GMRES stops where its linear residual is this fraction of the
+ * tolerance over the residual (then the step's nonlinear residual meets the
+ * tolerance, the linear part being the larger near the solution), and never
+ * asks for more than this reduction: the directional differences' own error
+ * (~√ε relative) leaves no more to gain in one step. */
+#define KRYLOV_TOL_MARGIN 0.3
+#define KRYLOV_MIN_RATIO 1e-6
+/* A step whose full Krylov space still leaves this fraction of the residual
+ * has factors too far from the current Jacobian to precondition it: it
+ * refactors there (once per solve) and is redone. */
+#define KRYLOV_REFRESH_RATIO 1e-1
+/* The modified Newton's (modified_newton_solve) limit on its iterations
+ * with stale factors: a contraction slower than reaching the tolerance in
+ * this many iterations refactors, for a Jacobian and its refactorization
+ * cost about ten iterations on every mesh measured (bench/README.md). */
+enum { MODIFIED_NEWTON_STALE_ITERATIONS = 8 };
+/* A solve that needed more Krylov iterations than this leaves fresh
+ * factors (Jacobian at its solution) for the solves after it, which start
+ * near there.  A Jacobian and its refactorization cost about twenty Krylov
+ * iterations at 7e4 unknowns and ten at 5e3 (bench/README.md). */
+enum { KEPT_FACTORS_STALE_ITERATIONS = 12 };
 
 struct hfdea_static_solver {
   hfdea_model *model;
@@ -56,6 +77,7 @@ struct hfdea_static_solver {
   SUNMatrix J;
   SUNLinearSolver LS;
   N_Vector r, dx;    /* work of the final corrections */
+  hfdea_nk *nk;      /* Newton–Krylov workspace of kept_factors_solve */
   int have_factors;  /* a solve succeeded: KLU holds factors to start from */
   int polish_on;     /* finish each converged solve by polish() */
   hfdea_static_stats stats;
@@ -104,6 +126,7 @@ static int solver_setup(hfdea_static_solver *s, const hfdea_model *m) {
   /* hfdea's KLU solver (AMD + BTF) keeps the ordering and the pivots across
    * KINSol calls: one analysis for all continuation levels. */
   HFDEA_CALL(hfdea_klu_linsol_create(s->ctx, &s->LS));
+  HFDEA_CALL(hfdea_nk_create(s->x, KRYLOV_MAX_DIM, &s->nk));
   HFDEA_SUN_NEW(s->kin, KINCreate(s->ctx));
   KIN_CALL(KINInit(s->kin, kin_residual, s->x));
   KIN_CALL(KINSetUserData(s->kin, s));
@@ -204,9 +227,28 @@ static void polish(hfdea_static_solver *s, double *fnorm) {
   }
 }
 
-/* Modified Newton on the factors KLU holds: x -= J⁻¹ r(x) with the
- * Jacobian of an earlier state.  From a predicted start its linear
- * contraction needs 2-5 iterations to the tolerance, each a residual and a
+/* The Newton–Krylov step's residual and preconditioner (static_krylov.h). */
+static int nk_residual(void *user, N_Vector x, N_Vector r) { return kin_residual(x, r, user); }
+
+static int nk_precondition(void *user, N_Vector v, N_Vector z) {
+  hfdea_static_solver *s = user;
+  return SUNLinSolSolve(s->LS, s->J, z, v, 0.0) == SUNLS_SUCCESS ? 0 : -1;
+}
+
+/* Fresh factors: the Jacobian at s->x, refactored; 1 if done. */
+static int refresh_factors(hfdea_static_solver *s) {
+  return kin_jacobian(s->x, s->r, s->J, s, NULL, NULL) == 0 &&
+         SUNLinSolSetup(s->LS, s->J) == SUNLS_SUCCESS;
+}
+
+/* Modified Newton on the factors KLU holds, for the solves that are
+ * polished (a transient's or a small-signal study's start): x -= J⁻¹ r(x)
+ * with the Jacobian of an earlier state.  Those studies keep this path, not
+ * kept_factors_solve's Newton–Krylov, because their start state's last bits
+ * come from it: the transient's classification of a collapse (the stability
+ * test where IDA stalls, tests/robustness/test_failures.c) changed with a
+ * 1e-14 change of that state (bench/README.md, issue 16, fourth round).
+ * From a predicted start its linear contraction needs 2-5 iterations to the tolerance, each a residual and a
  * triangular solve, where a fresh Jacobian costs a refactorization (about
  * ten such iterations).  Anderson mixing of the steps was tried: depths 2, 4
  * and 6 gave the counts of none (fiber I's staircase), the stale Jacobian's
@@ -215,8 +257,8 @@ static void polish(hfdea_static_solver *s, double *fnorm) {
  * iteration limit) returns 0 with s->x undefined, and the caller starts over
  * with KINSOL.  1 if the residual met the tolerance; *fnorm, *iters: the
  * final residual and the iterations. */
-static int kept_factors_solve(hfdea_static_solver *s, const double *x_start, double *fnorm,
-                              long *iters) {
+static int modified_newton_solve(hfdea_static_solver *s, const double *x_start,
+                                 double *fnorm, long *iters) {
   const hfdea_index n = s->model->n;
   memcpy(N_VGetArrayPointer(s->x), x_start, sizeof(double) * (size_t)n);
   double best = INFINITY, prev = INFINITY;
@@ -235,16 +277,54 @@ static int kept_factors_solve(hfdea_static_solver *s, const double *x_start, dou
      * or another control, a poor start): refactor here, once, and go on */
     const double rho = fn / prev;
     if (!refreshed && (diverging || (*iters >= 2 && (!(rho < 1.0) ||
-                       log(STATIC_FNORM_TOL / fn) / log(rho) > KEPT_FACTORS_STALE_ITERATIONS)))) {
+                       log(STATIC_FNORM_TOL / fn) / log(rho) > MODIFIED_NEWTON_STALE_ITERATIONS)))) {
       refreshed = 1;
-      if (kin_jacobian(s->x, s->r, s->J, s, NULL, NULL) != 0 ||
-          SUNLinSolSetup(s->LS, s->J) != SUNLS_SUCCESS || scaled_residual(s) < 0.0)
-        return 0;
+      if (!refresh_factors(s) || scaled_residual(s) < 0.0) return 0;
       s->stats.kept_factor_refreshes++;
     }
     prev = fn;
     if (SUNLinSolSolve(s->LS, s->J, s->dx, s->r, 0.0) != SUNLS_SUCCESS) return 0;
     N_VLinearSum(1.0, s->x, -1.0, s->dx, s->x);
+  }
+  return 0;
+}
+
+/* Newton on the factors KLU holds, each step by GMRES preconditioned by
+ * them (static_krylov.h): from a predicted start one or two steps of a few
+ * Krylov iterations each reach the tolerance, where the modified Newton's
+ * linear contraction took 3-6 iterations and a fresh Jacobian per level or
+ * two (bench/README.md).  No line search: from a predicted start it is not
+ * needed, and any trouble (an inverted element, a growing residual, the
+ * iteration limit) returns 0 with s->x undefined, and the caller starts over
+ * with KINSOL.  1 if the residual met the tolerance; *fnorm, *iters: the
+ * final residual and the Newton steps. */
+static int kept_factors_solve(hfdea_static_solver *s, const double *x_start, double *fnorm,
+                              long *iters) {
+  const hfdea_nk_ops ops = {.user = s, .residual = nk_residual, .precondition = nk_precondition};
+  memcpy(N_VGetArrayPointer(s->x), x_start, sizeof(double) * (size_t)s->model->n);
+  double best = INFINITY;
+  int refreshed = 0;
+  for (*iters = 0; *iters <= KEPT_FACTORS_MAX_ITERATIONS; (*iters)++) {
+    const double fn = scaled_residual(s); /* r in s->r */
+    if (!(fn >= 0.0) || fn > KEPT_FACTORS_DIVERGENCE * best) return 0;
+    *fnorm = fn;
+    if (fn <= STATIC_FNORM_TOL) return 1;
+    best = fmin(best, fn);
+    if (*iters == KEPT_FACTORS_MAX_ITERATIONS) return 0;
+    const double target = fmax(KRYLOV_MIN_RATIO, KRYLOV_TOL_MARGIN * STATIC_FNORM_TOL / fn);
+    for (;;) {
+      int its;
+      double ratio;
+      const int rc = hfdea_nk_step(s->nk, &ops, s->x, s->r, s->scale, target, s->dx, &its, &ratio);
+      s->stats.krylov_iterations += its;
+      if (rc != 0) return 0;
+      if (ratio <= KRYLOV_REFRESH_RATIO || refreshed) break;
+      /* factors of another state or another control: refactor here, once */
+      refreshed = 1;
+      if (!refresh_factors(s)) return 0;
+      s->stats.kept_factor_refreshes++;
+    }
+    N_VLinearSum(1.0, s->x, 1.0, s->dx, s->x);
   }
   return 0;
 }
@@ -267,15 +347,18 @@ int hfdea_static_solver_solve(hfdea_static_solver *s, double *x) {
   }
   if (s->have_factors) {
     const double t0 = hfdea_wall_clock();
-    converged = kept_factors_solve(s, x, &fnorm, &iters);
+    const long krylov0 = s->stats.krylov_iterations;
+    converged = s->polish_on ? modified_newton_solve(s, x, &fnorm, &iters)
+                             : kept_factors_solve(s, x, &fnorm, &iters);
     s->stats.solve_seconds += hfdea_wall_clock() - t0;
     s->stats.newton_iterations += iters;
     s->stats.newton_iterations_total += iters;
     s->stats.kept_factor_iterations += iters;
     s->stats.final_residual = fnorm;
-    if (converged && iters > KEPT_FACTORS_STALE_ITERATIONS && !s->polish_on) {
+    if (converged && s->stats.krylov_iterations - krylov0 > KEPT_FACTORS_STALE_ITERATIONS &&
+        !s->polish_on) {
       const double t1 = hfdea_wall_clock();
-      if (kin_jacobian(s->x, s->r, s->J, s, NULL, NULL) == 0) SUNLinSolSetup(s->LS, s->J);
+      refresh_factors(s);
       s->stats.solve_seconds += hfdea_wall_clock() - t1;
     }
   }
@@ -324,6 +407,7 @@ void hfdea_static_solver_free(hfdea_static_solver **ps) {
   if (s->scale) N_VDestroy(s->scale);
   if (s->r) N_VDestroy(s->r);
   if (s->dx) N_VDestroy(s->dx);
+  hfdea_nk_free(&s->nk);
   if (s->ctx) SUNContext_Free(&s->ctx);
   free(s);
   *ps = NULL;

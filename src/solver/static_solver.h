@@ -1,8 +1,10 @@
 /* Static equilibrium of a model with the model's analytic sparse Jacobian
  * and KLU: the first solve factors the Jacobian at its start, and every
- * solve iterates on the kept factors (modified Newton);
- * where that fails, KINSOL's Newton with line search takes over from the
- * same start (modified, then exact). */
+ * solve iterates on the kept factors: Newton steps by GMRES preconditioned
+ * by them (static_krylov.h), or, for the polished solves a transient or a
+ * small-signal study starts from, the modified Newton; where that fails,
+ * KINSOL's Newton with line search takes over from the same start
+ * (modified, then exact). */
 #ifndef HFDEA_STATIC_SOLVER_H
 #define HFDEA_STATIC_SOLVER_H
 
@@ -23,6 +25,9 @@ typedef struct hfdea_static_stats {
   long kept_factor_iterations; /* of the modified Newton on the kept
                                factors (cumulative; part of
                                newton_iterations_total)                  */
+  long krylov_iterations;   /* GMRES iterations of the Newton steps on the
+                               kept factors (each a KLU solve and a
+                               residual; cumulative)                      */
   long kept_factor_refreshes; /* fresh factors inside the modified Newton,
                                its contraction being too slow (cumulative) */
   long exact_retries;       /* solves redone by exact Newton after the

@@ -251,6 +251,10 @@ static void write_solver(hfdea_json *j, const static_run *r) {
   hfdea_json_integer(j, st.residual_evals);
   hfdea_json_key(j, "jacobian_evaluations");
   hfdea_json_integer(j, st.jacobian_evals);
+  hfdea_json_key(j, "factorizations"); /* KLU's: the first, re-pivotings, refactorizations */
+  hfdea_json_integer(j, st.klu.factorizations + st.klu.refactorizations);
+  hfdea_json_key(j, "linear_solves");  /* KLU solves: Krylov iterations, corrections */
+  hfdea_json_integer(j, st.klu.solves);
   hfdea_json_key(j, "residual_seconds");
   hfdea_json_number(j, st.residual_seconds);
   hfdea_json_key(j, "jacobian_seconds");

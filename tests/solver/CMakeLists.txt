@@ -3,3 +3,4 @@ hfdea_add_test(solver_continuation SOURCES test_continuation.c LABELS solver ver
 # ... and with resistive electrodes along the fiber (their line unknowns)
 hfdea_add_test(solver_dae_jacobian_lines SOURCES test_dae_jacobian_lines.c LABELS solver verification)
 hfdea_add_test(solver_small_signal SOURCES test_small_signal.c LABELS solver frequency verification)
+hfdea_add_test(solver_static_krylov SOURCES test_static_krylov.c LABELS solver verification)
