@@ -179,6 +179,10 @@ static int stability_reference(hfdea_transient *tr) {
  * returns 1 when the wall has lost stability (K_V singular against its start,
  * or det K_V flipped), 0 otherwise (also when the test cannot run). */
 static int unstable(hfdea_transient *tr) {
+  if (hfdea_tr_full_state(tr) != HFDEA_OK) {
+    hfdea_error_clear();
+    return 0;
+  }
   const double *y = N_VGetArrayPointer(tr->y);
   hfdea_transient_instability *in = &tr->instability;
   int sign;
@@ -208,6 +212,7 @@ int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
   int rc = hfdea_dae_create(m, x0, prm, &tr->dae);
   if (rc == HFDEA_OK) rc = solver_vectors(tr);
   if (rc == HFDEA_OK) rc = initial_state(tr, x0);
+  if (rc == HFDEA_OK) rc = hfdea_tr_observed_setup(tr);
   if (rc == HFDEA_OK) rc = integrator_setup(tr);
   if (rc == HFDEA_OK) rc = stability_reference(tr);
   if (rc != HFDEA_OK) {
@@ -223,6 +228,7 @@ int hfdea_transient_set_stop(hfdea_transient *tr, double t_stop) {
     HFDEA_ERROR(HFDEA_ERR_INTERNAL, "stop time %g s is behind the integrator (%g s)", t_stop,
                 tr->t);
   hfdea_dae_set_segment_end(tr->dae, t_stop);
+  tr->stop_reached = 0;
   return HFDEA_OK;
 }
 
@@ -305,20 +311,92 @@ static int stop_error(hfdea_transient *tr, int code, int flag, int stalled, cons
               tr->t, cause, flag, ida_flag_hint(flag));
 }
 
-int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached) {
-  const double t0 = hfdea_wall_clock();
-  double tret = tr->t, t_chunk = tr->t;
+/* IDA in normal mode to t_out (IDA interpolates the whole state there):
+ * with a root function, whose search intervals IDA's normal mode bounds
+ * by t_out.  *tret where it stopped, *stalled when a chunk of steps
+ * advanced less than IDA_STALL_ADVANCE; returns IDA's flag. */
+static int advance_normal(hfdea_transient *tr, double t_out, double *tret, int *stalled) {
+  double t_chunk = tr->t;
   long steps = 0;
-  int flag, stalled = 0;
-  tr->event = HFDEA_TR_EVENT_NONE;
+  int flag;
   for (;;) {
-    flag = IDASolve(tr->ida, t_out, &tret, tr->y, tr->yp, IDA_NORMAL);
+    flag = IDASolve(tr->ida, t_out, tret, tr->y, tr->yp, IDA_NORMAL);
     if (flag != IDA_TOO_MUCH_WORK) break;
     steps += IDA_STEP_CHUNK;
-    stalled = tret - t_chunk < IDA_STALL_ADVANCE;
-    if (stalled || steps >= IDA_MAX_STEPS) break;
-    t_chunk = tret;
+    *stalled = *tret - t_chunk < IDA_STALL_ADVANCE;
+    if (*stalled || steps >= IDA_MAX_STEPS) break;
+    t_chunk = *tret;
   }
+  return flag;
+}
+
+/* The state at t_out from IDA's last step, which ends at tn >= t_out: the
+ * observed part interpolated (transient_interp.c), or the whole state
+ * where IDA stopped at t_out (its stop time, already in y). */
+static int output_at(hfdea_transient *tr, double t_out, double *tret) {
+  if (tr->stop_reached && t_out == tr->t_stop && !tr->state_partial &&
+      tr->t == tr->t_stop) {
+    *tret = t_out;
+    return IDA_TSTOP_RETURN;
+  }
+  if (hfdea_tr_interpolate_observed(tr, t_out) != HFDEA_OK) return IDA_ILL_INPUT;
+  *tret = t_out;
+  return IDA_SUCCESS;
+}
+
+/* IDA in one-step mode to t_out: the same steps as normal mode (IDA's
+ * steps do not depend on t_out but for the first step's size, which
+ * IDASolve takes from the same t_out), but the rows between steps
+ * interpolate only the observed entries (transient_interp.c), and IDA
+ * stops at its stop time as in normal mode.  Arguments as advance_normal. */
+static int advance_one_step(hfdea_transient *tr, double t_out, double *tret, int *stalled) {
+  double t_chunk = tr->t, tn = tr->t;
+  long steps = 0;
+  *tret = tr->t;
+  if (t_out == tr->t) return IDA_SUCCESS; /* as IDA: t_out is its last return */
+  for (;;) {
+    if (IDAGetCurrentTime(tr->ida, &tn) != IDA_SUCCESS) return IDA_MEM_NULL;
+    if (tr->stop_reached && t_out > tn) {
+      if (t_out > tr->t_stop) {
+        tr->stop_reached = 0; /* past the stop time (no new one set): on */
+      } else {
+        /* at (or within round-off before) the stop time: IDA returns the stop */
+        if ((tr->state_partial || tr->t != tr->t_stop) &&
+            hfdea_tr_state_at(tr, tr->t_stop) != HFDEA_OK)
+          return IDA_ILL_INPUT;
+        *tret = tr->t_stop;
+        return IDA_TSTOP_RETURN;
+      }
+    }
+    if (tn >= t_out) return output_at(tr, t_out, tret);
+    const int flag = IDASolve(tr->ida, t_out, tret, tr->y, tr->yp, IDA_ONE_STEP);
+    /* IDA wrote the whole state at *tret (its step's end, the stop time,
+     * or where it failed) */
+    tr->state_partial = 0;
+    tr->t = *tret;
+    if (flag < 0) return flag;
+    if (flag == IDA_TSTOP_RETURN) {
+      tr->stop_reached = 1;
+      tr->t_stop = *tret;
+      if (IDAGetCurrentTime(tr->ida, &tn) != IDA_SUCCESS) return IDA_MEM_NULL;
+      if (t_out <= tn || t_out == tr->t_stop) return output_at(tr, t_out, tret);
+    }
+    if (++steps % IDA_STEP_CHUNK == 0) {
+      *stalled = *tret - t_chunk < IDA_STALL_ADVANCE;
+      if (*stalled || steps >= IDA_MAX_STEPS) return IDA_TOO_MUCH_WORK;
+      t_chunk = *tret;
+    }
+  }
+}
+
+int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached) {
+  const double t0 = hfdea_wall_clock();
+  double tret = tr->t;
+  int stalled = 0;
+  tr->event = HFDEA_TR_EVENT_NONE;
+  const int flag = tr->ida_normal || tr->dae->prm.breakdown_field > 0.0
+                       ? advance_normal(tr, t_out, &tret, &stalled)
+                       : advance_one_step(tr, t_out, &tret, &stalled);
   tr->wall_seconds += hfdea_wall_clock() - t0;
   tr->t = tret;
   *t_reached = tret;
@@ -365,7 +443,9 @@ hfdea_transient_event hfdea_transient_last_event(const hfdea_transient *tr,
 }
 
 int hfdea_transient_reinit_jump(hfdea_transient *tr) {
+  HFDEA_CALL(hfdea_tr_full_state(tr));
   accumulate_counters(tr);
+  tr->stop_reached = 0;
   hfdea_dae_set_segment_end(tr->dae, INFINITY); /* the jump is taken: the new level from now */
   if (IDAReInit(tr->ida, tr->t, tr->y, tr->yp) != IDA_SUCCESS)
     HFDEA_ERROR(HFDEA_ERR_INTERNAL, "IDAReInit failed at t = %g s", tr->t);
@@ -421,7 +501,9 @@ void hfdea_transient_get_stats(const hfdea_transient *tr, hfdea_transient_stats 
 }
 
 int hfdea_transient_restart(hfdea_transient *tr) {
+  HFDEA_CALL(hfdea_tr_full_state(tr));
   accumulate_counters(tr);
+  tr->stop_reached = 0;
   if (tr->ida) IDAFree(&tr->ida);
   if (tr->LS) SUNLinSolFree(tr->LS);
   tr->LS = NULL;
@@ -429,8 +511,9 @@ int hfdea_transient_restart(hfdea_transient *tr) {
   return HFDEA_OK;
 }
 
-int hfdea_transient_get_state(const hfdea_transient *tr, double *t, const double **y,
+int hfdea_transient_get_state(hfdea_transient *tr, double *t, const double **y,
                               const double **yp) {
+  HFDEA_CALL(hfdea_tr_full_state(tr));
   *t = tr->t;
   *y = N_VGetArrayPointer(tr->y);
   *yp = N_VGetArrayPointer(tr->yp);
@@ -446,6 +529,7 @@ int hfdea_transient_set_state(hfdea_transient *tr, double t, const double *y, co
   memcpy(N_VGetArrayPointer(tr->y), y, sizeof(double) * (size_t)N);
   memcpy(N_VGetArrayPointer(tr->yp), yp, sizeof(double) * (size_t)N);
   tr->t = t;
+  tr->state_partial = 0;
   HFDEA_CALL(hfdea_transient_restart(tr));
   /* the counters of the run so far replace those of the integrator that
    * was created only to be restarted (wall times count from here) */
@@ -478,5 +562,6 @@ hfdea_index hfdea_transient_size(const hfdea_transient *tr) { return tr->dae->N;
 hfdea_dae *hfdea_transient_dae(hfdea_transient *tr) { return tr->dae; }
 
 int hfdea_transient_energy(hfdea_transient *tr, double *kinetic, double *potential) {
+  HFDEA_CALL(hfdea_tr_full_state(tr));
   return hfdea_dae_energy(tr->dae, tr->t, N_VGetArrayPointer(tr->y), kinetic, potential);
 }

@@ -77,8 +77,10 @@ int hfdea_transient_reinit_jump(hfdea_transient *tr);
 int hfdea_transient_restart(hfdea_transient *tr);
 
 /* The current time and DAE state (hfdea_transient_size values each,
- * borrowed: valid until the next advance). */
-int hfdea_transient_get_state(const hfdea_transient *tr, double *t, const double **y,
+ * borrowed: valid until the next advance).  Between IDA's steps only the
+ * observed part of the state is interpolated at first (transient_interp.c):
+ * this completes it. */
+int hfdea_transient_get_state(hfdea_transient *tr, double *t, const double **y,
                               const double **yp);
 
 /* Replace the state by (t, y, y') of a checkpoint and restart there.
@@ -98,7 +100,8 @@ int hfdea_transient_observe(hfdea_transient *tr, hfdea_transient_observables *ou
  * dissipation, at a constant source voltage, their sum is conserved. */
 int hfdea_transient_energy(hfdea_transient *tr, double *kinetic, double *potential);
 
-/* The static part x of the current state (m->n values, borrowed). */
+/* The static part x of the current state (m->n values, borrowed; always
+ * current: the observables read it). */
 const double *hfdea_transient_static_state(const hfdea_transient *tr);
 
 void hfdea_transient_get_stats(const hfdea_transient *tr, hfdea_transient_stats *st);

@@ -35,6 +35,19 @@ struct hfdea_transient {
   /* what the last advance ended on, and the instability's data */
   hfdea_transient_event event;
   hfdea_transient_instability instability;
+  /* the observed entries of y (index ranges [obs_lo, obs_hi)): what
+   * hfdea_dae_observe reads; y and ẏ hold only these at t while
+   * state_partial (transient_interp.c) */
+  hfdea_index obs_lo[3], obs_hi[3];
+  int n_obs_ranges;
+  int state_partial;
+  /* 1: IDA's normal mode, which interpolates the whole state at every
+   * output time (with a root function, and in tests/solver to compare) */
+  int ida_normal;
+  /* IDA returned at its stop time t_stop (and has cleared it): its last
+   * step ends within round-off of t_stop and no step may pass it */
+  int stop_reached;
+  double t_stop;
 };
 
 /* IDA's Jacobian function: the DAE's condensed matrix at cj into tr->J. */
@@ -46,6 +59,21 @@ int hfdea_tr_condensed_jacobian(double t, double cj, N_Vector yy, N_Vector ypv, 
  * the condensed matrix with KLU (tr->klu, made here) and recovers the
  * velocities and internal variables.  *out is SUNLinSolFree'd by its owner. */
 int hfdea_tr_condensed_solver(hfdea_transient *tr, SUNLinearSolver *out);
+
+/* The output between IDA's steps (transient_interp.c):
+ *   observed_setup        the observed ranges of y from the DAE's layout
+ *   interpolate_observed  y, ẏ at t on the observed ranges, with IDA's
+ *                         interpolant over its last step (t in it, else
+ *                         HFDEA_ERR_INTERNAL), bit for bit as IDAGetSolution;
+ *                         tr->t = t, the state partial
+ *   state_at              the whole of y, ẏ at t in IDA's last step
+ *                         (IDAGetSolution); tr->t = t
+ *   full_state            state_at tr->t when only the observed part is
+ *                         there; no-op otherwise */
+int hfdea_tr_observed_setup(hfdea_transient *tr);
+int hfdea_tr_interpolate_observed(hfdea_transient *tr, double t);
+int hfdea_tr_state_at(hfdea_transient *tr, double t);
+int hfdea_tr_full_state(hfdea_transient *tr);
 
 /* A fold is a singular value of K_V this far below its value at the start
  * (a stable equilibrium).  Along a stable branch σ_min ∝ √(V_c - V), so the

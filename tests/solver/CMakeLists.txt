@@ -4,3 +4,5 @@ hfdea_add_test(solver_continuation SOURCES test_continuation.c LABELS solver ver
 hfdea_add_test(solver_dae_jacobian_lines SOURCES test_dae_jacobian_lines.c LABELS solver verification)
 hfdea_add_test(solver_small_signal SOURCES test_small_signal.c LABELS solver frequency verification)
 hfdea_add_test(solver_static_krylov SOURCES test_static_krylov.c LABELS solver verification)
+# the output between IDA's steps: the observed part interpolated, bit for bit as IDA's own
+hfdea_add_test(solver_transient_interp SOURCES test_transient_interp.c LABELS solver verification)
