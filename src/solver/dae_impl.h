@@ -40,11 +40,20 @@ typedef struct hfdea_internal_elim {
   hfdea_index *row_start, *row_end, *row;
   hfdea_index *col_start, *col_end, *col;
   size_t *kxa_off, *gax_off, *d_off, *s_off;  /* n_blocks + 1               */
+  double *dense;                     /* kxa, gax and d, one allocation        */
   double *kxa, *gax, *d;
+  size_t *pair_dest;                 /* per pair: its entry of dense          */
   int *piv;                          /* na: D's pivots, at var_start[b]       */
+  unsigned char *diag;               /* n_blocks: D diagonal (no LU needed)   */
   hfdea_index *schur_slot;
+  /* runs of consecutive blocks on the same rows and columns (one element's
+   * Gauss points and branches): blocks run_start[k] .. run_start[k + 1) */
+  hfdea_index n_runs, *run_start;
   double *work;                      /* work_size: D⁻¹ G_Ax of one block      */
   size_t work_size;
+  double *acc;                       /* acc_size: a run's Schur terms, rows    */
+  size_t acc_size;
+  double *row_work;                  /* the widest block's columns            */
 } hfdea_internal_elim;
 
 struct hfdea_dae {

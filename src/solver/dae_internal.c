@@ -16,8 +16,16 @@
  * The blocks are found from the model's pair pattern (variables joined by
  * an internal-internal entry share a block), so the model's numbering is
  * not assumed.  Each block is small and dense: D is factored by LU with
- * partial pivoting, once per Jacobian. */
+ * partial pivoting, once per Jacobian -- or, where it is diagonal (the
+ * Maxwell branches: gA = (A - C̄⁻¹(x))/τ, so D = (cj + 1/τ) I and every
+ * block is one variable), divided by, which is what the LU of a diagonal
+ * matrix computes.  Consecutive blocks on the same rows and columns (one
+ * element's Gauss points and branches) form a run: their Schur terms are
+ * subtracted from a dense copy of the element's block, in the blocks'
+ * order, and the copy is written back once, so the values are the same to
+ * the last bit as subtracting each block's terms from the matrix. */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -173,14 +181,78 @@ static int dense_layout(hfdea_internal_elim *e) {
     e->s_off[b + 1] = e->s_off[b] + r * c;
     if (m * (c > 1 ? c : 1) > e->work_size) e->work_size = m * (c > 1 ? c : 1);
   }
-  e->kxa = malloc(sizeof(double) * (e->kxa_off[nb] + 1));
-  e->gax = malloc(sizeof(double) * (e->gax_off[nb] + 1));
-  e->d = malloc(sizeof(double) * (e->d_off[nb] + 1));
+  size_t c_max = 1;
+  for (hfdea_index b = 0; b < nb; b++)
+    if ((size_t)(e->col_end[b] - e->col_start[b]) > c_max)
+      c_max = (size_t)(e->col_end[b] - e->col_start[b]);
+  e->dense = malloc(sizeof(double) * (e->kxa_off[nb] + e->gax_off[nb] + e->d_off[nb] + 1));
   e->piv = malloc(sizeof(int) * (size_t)(e->var_start[nb] + 1));
+  e->diag = calloc((size_t)nb + 1, 1);
   e->schur_slot = malloc(sizeof(hfdea_index) * (e->s_off[nb] + 1));
   e->work = malloc(sizeof(double) * e->work_size);
-  if (!e->kxa || !e->gax || !e->d || !e->piv || !e->schur_slot || !e->work)
+  e->row_work = malloc(sizeof(double) * c_max);
+  if (!e->dense || !e->piv || !e->diag || !e->schur_slot || !e->work || !e->row_work)
     HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal-variable blocks");
+  e->kxa = e->dense;
+  e->gax = e->kxa + e->kxa_off[nb];
+  e->d = e->gax + e->gax_off[nb];
+  return HFDEA_OK;
+}
+
+/* Each pair's entry of the dense arrays (after dense_layout). */
+static int pair_destinations(const hfdea_dae *dae, hfdea_internal_elim *e) {
+  const hfdea_index np = dae->dyn.n_internal_pairs;
+  e->pair_dest = malloc(sizeof(size_t) * (size_t)(np + 1));
+  if (!e->pair_dest) HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal-variable pairs");
+  for (hfdea_index k = 0; k < np; k++) {
+    if (e->pair_kind[k] == PAIR_OTHER) {
+      e->pair_dest[k] = SIZE_MAX; /* its block, i and j are not set */
+      continue;
+    }
+    const hfdea_index b = e->pair_block[k], i = e->pair_i[k], j = e->pair_j[k];
+    const size_t m = (size_t)(e->var_start[b + 1] - e->var_start[b]);
+    const size_t c = (size_t)(e->col_end[b] - e->col_start[b]);
+    switch (e->pair_kind[k]) {
+      case PAIR_KXA: e->pair_dest[k] = (size_t)(e->kxa - e->dense) + e->kxa_off[b] +
+                                       (size_t)i * m + (size_t)j; break;
+      case PAIR_GAX: e->pair_dest[k] = (size_t)(e->gax - e->dense) + e->gax_off[b] +
+                                       (size_t)i * c + (size_t)j; break;
+      case PAIR_GAA: e->pair_dest[k] = (size_t)(e->d - e->dense) + e->d_off[b] +
+                                       (size_t)i * m + (size_t)j; break;
+      default: e->pair_dest[k] = SIZE_MAX; break;
+    }
+  }
+  return HFDEA_OK;
+}
+
+/* Do blocks a and b couple to the same rows and columns, in the same order? */
+static int same_rows_cols(const hfdea_internal_elim *e, hfdea_index a, hfdea_index b) {
+  const hfdea_index r = e->row_end[a] - e->row_start[a], c = e->col_end[a] - e->col_start[a];
+  if (r != e->row_end[b] - e->row_start[b] || c != e->col_end[b] - e->col_start[b]) return 0;
+  return memcmp(e->row + e->row_start[a], e->row + e->row_start[b],
+                sizeof(hfdea_index) * (size_t)r) == 0 &&
+         memcmp(e->col + e->col_start[a], e->col + e->col_start[b],
+                sizeof(hfdea_index) * (size_t)c) == 0;
+}
+
+/* The runs of consecutive blocks on the same rows and columns, and the
+ * room for a run's dense Schur block (its rows, its columns). */
+static int find_runs(hfdea_internal_elim *e) {
+  const hfdea_index nb = e->n_blocks;
+  e->run_start = malloc(sizeof(hfdea_index) * (size_t)(nb + 1));
+  if (!e->run_start) HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal-variable runs");
+  e->n_runs = 0;
+  e->acc_size = 1;
+  for (hfdea_index b = 0; b < nb; b++) {
+    if (b == 0 || !same_rows_cols(e, b - 1, b)) e->run_start[e->n_runs++] = b;
+    const size_t r = (size_t)(e->row_end[b] - e->row_start[b]);
+    const size_t c = (size_t)(e->col_end[b] - e->col_start[b]);
+    const size_t need = r * c > r + c ? r * c : r + c;
+    if (need > e->acc_size) e->acc_size = need;
+  }
+  e->run_start[e->n_runs] = nb;
+  e->acc = malloc(sizeof(double) * e->acc_size);
+  if (!e->acc) HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal-variable runs");
   return HFDEA_OK;
 }
 
@@ -191,6 +263,8 @@ int hfdea_dae_internal_setup(hfdea_dae *dae) {
   int rc = find_blocks(dae, e);
   if (rc == HFDEA_OK) rc = place_pairs(dae, e);
   if (rc == HFDEA_OK) rc = dense_layout(e);
+  if (rc == HFDEA_OK) rc = pair_destinations(dae, e);
+  if (rc == HFDEA_OK) rc = find_runs(e);
   if (rc != HFDEA_OK) hfdea_dae_internal_release(dae);
   return rc;
 }
@@ -260,28 +334,60 @@ static void lu_solve(int m, const double *a, const int *piv, int nrhs, double *x
 static void gather_blocks(hfdea_dae *dae, double cj) {
   hfdea_internal_elim *e = &dae->elim;
   const hfdea_index nb = e->n_blocks;
-  memset(e->kxa, 0, sizeof(double) * e->kxa_off[nb]);
-  memset(e->gax, 0, sizeof(double) * e->gax_off[nb]);
-  memset(e->d, 0, sizeof(double) * e->d_off[nb]);
-  for (hfdea_index k = 0; k < dae->dyn.n_internal_pairs; k++) {
-    if (e->pair_kind[k] == PAIR_OTHER) continue;
-    const hfdea_index b = e->pair_block[k], i = e->pair_i[k], j = e->pair_j[k];
-    const double v = dae->internal_val[k];
-    const hfdea_index m = e->var_start[b + 1] - e->var_start[b];
-    switch (e->pair_kind[k]) {
-      case PAIR_KXA: e->kxa[e->kxa_off[b] + (size_t)(i * m + j)] += v; break;
-      case PAIR_GAX: {
-        const hfdea_index c = e->col_end[b] - e->col_start[b];
-        e->gax[e->gax_off[b] + (size_t)(i * c + j)] += v;
-        break;
-      }
-      case PAIR_GAA: e->d[e->d_off[b] + (size_t)(i * m + j)] += v; break;
-      default: break;
-    }
-  }
+  memset(e->dense, 0, sizeof(double) * (e->kxa_off[nb] + e->gax_off[nb] + e->d_off[nb]));
+  for (hfdea_index k = 0; k < dae->dyn.n_internal_pairs; k++)
+    if (e->pair_kind[k] != PAIR_OTHER) e->dense[e->pair_dest[k]] += dae->internal_val[k];
   for (hfdea_index b = 0; b < nb; b++) {
     const hfdea_index m = e->var_start[b + 1] - e->var_start[b];
     for (hfdea_index l = 0; l < m; l++) e->d[e->d_off[b] + (size_t)(l * m + l)] += cj;
+  }
+}
+
+/* Is the m x m row-major a diagonal? */
+static int is_diagonal(int m, const double *a) {
+  for (int i = 0; i < m; i++)
+    for (int j = 0; j < m; j++)
+      if (i != j && a[i * m + j] != 0.0) return 0;
+  return 1;
+}
+
+/* T = D⁻¹ G_Ax of block b (m x c, into e->work): D factored in place (or,
+ * diagonal, divided by).  Returns 0, or 1 for a singular D. */
+static int block_solve(hfdea_internal_elim *e, hfdea_index b, int m, int c) {
+  double *d = e->d + e->d_off[b], *T = e->work;
+  int *piv = e->piv + e->var_start[b];
+  const double *gax = e->gax + e->gax_off[b];
+  e->diag[b] = (unsigned char)is_diagonal(m, d);
+  if (e->diag[b]) {
+    for (int l = 0; l < m; l++) {
+      const double dl = d[l * m + l];
+      if (!(dl != 0.0)) return 1;
+      piv[l] = l;
+      for (int j = 0; j < c; j++) T[l * c + j] = gax[l * c + j] / dl;
+    }
+    return 0;
+  }
+  if (lu_factor(m, d, piv) != 0) return 1;
+  memcpy(T, gax, sizeof(double) * (size_t)(m * c));
+  lu_solve(m, d, piv, c, T);
+  return 0;
+}
+
+/* acc (r x c) -= K_xA T of block b, T = e->work (m x c): each entry's sum
+ * over l from 0 in order, as the Schur term's dot product. */
+static void schur_subtract(hfdea_internal_elim *e, hfdea_index b, int m, int r, int c,
+                           double *acc) {
+  const double *kxa = e->kxa + e->kxa_off[b], *T = e->work;
+  double *s = e->row_work;
+  for (int i = 0; i < r; i++) {
+    for (int j = 0; j < c; j++) s[j] = 0.0;
+    for (int l = 0; l < m; l++) {
+      const double k = kxa[i * m + l];
+      const double *Tl = T + l * c;
+      for (int j = 0; j < c; j++) s[j] += k * Tl[j];
+    }
+    double *ai = acc + (size_t)i * (size_t)c;
+    for (int j = 0; j < c; j++) ai[j] -= s[j];
   }
 }
 
@@ -289,62 +395,78 @@ int hfdea_dae_internal_eliminate(hfdea_dae *dae, double cj, double *val) {
   hfdea_internal_elim *e = &dae->elim;
   if (e->n_blocks == 0) return 0;
   gather_blocks(dae, cj);
-  for (hfdea_index b = 0; b < e->n_blocks; b++) {
-    const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
-    const int r = (int)(e->row_end[b] - e->row_start[b]);
-    const int c = (int)(e->col_end[b] - e->col_start[b]);
-    double *d = e->d + e->d_off[b];
-    int *piv = e->piv + e->var_start[b];
-    if (lu_factor(m, d, piv) != 0) return 1; /* recoverable: IDA retries a smaller step */
-    /* T = D⁻¹ G_Ax, then the Schur term K_xA T off the element's block */
-    double *T = e->work;
-    memcpy(T, e->gax + e->gax_off[b], sizeof(double) * (size_t)(m * c));
-    lu_solve(m, d, piv, c, T);
-    const double *kxa = e->kxa + e->kxa_off[b];
-    const hfdea_index *slot = e->schur_slot + e->s_off[b];
-    for (int i = 0; i < r; i++)
-      for (int j = 0; j < c; j++) {
-        double s = 0.0;
-        for (int l = 0; l < m; l++) s += kxa[i * m + l] * T[l * c + j];
-        val[slot[i * c + j]] -= s;
-      }
+  for (hfdea_index k = 0; k < e->n_runs; k++) {
+    const hfdea_index b0 = e->run_start[k], b1 = e->run_start[k + 1];
+    const int r = (int)(e->row_end[b0] - e->row_start[b0]);
+    const int c = (int)(e->col_end[b0] - e->col_start[b0]);
+    const hfdea_index *slot = e->schur_slot + e->s_off[b0];
+    double *acc = e->acc;
+    for (int q = 0; q < r * c; q++) acc[q] = val[slot[q]];
+    for (hfdea_index b = b0; b < b1; b++) {
+      const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
+      if (block_solve(e, b, m, c) != 0) return 1; /* recoverable: IDA retries a smaller step */
+      schur_subtract(e, b, m, r, c, acc);
+    }
+    for (int q = 0; q < r * c; q++) val[slot[q]] = acc[q];
   }
   return 0;
 }
 
+/* u = D⁻¹ u of block b (m values), with the factors of the last Jacobian. */
+static void block_apply(const hfdea_internal_elim *e, hfdea_index b, int m, double *u) {
+  const double *d = e->d + e->d_off[b];
+  if (e->diag[b]) {
+    for (int l = 0; l < m; l++) u[l] /= d[l * m + l];
+    return;
+  }
+  lu_solve(m, d, e->piv + e->var_start[b], 1, u);
+}
+
 void hfdea_dae_internal_rhs(const hfdea_dae *dae, const double *bA, double *cx) {
   const hfdea_internal_elim *e = &dae->elim;
-  for (hfdea_index b = 0; b < e->n_blocks; b++) {
-    const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
-    const int r = (int)(e->row_end[b] - e->row_start[b]);
-    double u[INTERNAL_BLOCK_MAX];
-    for (int l = 0; l < m; l++) u[l] = bA[e->var[e->var_start[b] + l]];
-    lu_solve(m, e->d + e->d_off[b], e->piv + e->var_start[b], 1, u);
-    const double *kxa = e->kxa + e->kxa_off[b];
-    for (int i = 0; i < r; i++) {
-      double s = 0.0;
-      for (int l = 0; l < m; l++) s += kxa[i * m + l] * u[l];
-      cx[e->row[e->row_start[b] + i]] -= s;
+  for (hfdea_index k = 0; k < e->n_runs; k++) {
+    const hfdea_index b0 = e->run_start[k], b1 = e->run_start[k + 1];
+    const int r = (int)(e->row_end[b0] - e->row_start[b0]);
+    const hfdea_index *row = e->row + e->row_start[b0];
+    double *acc = e->acc;
+    for (int i = 0; i < r; i++) acc[i] = cx[row[i]];
+    for (hfdea_index b = b0; b < b1; b++) {
+      const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
+      double u[INTERNAL_BLOCK_MAX];
+      for (int l = 0; l < m; l++) u[l] = bA[e->var[e->var_start[b] + l]];
+      block_apply(e, b, m, u);
+      const double *kxa = e->kxa + e->kxa_off[b];
+      for (int i = 0; i < r; i++) {
+        double s = 0.0;
+        for (int l = 0; l < m; l++) s += kxa[i * m + l] * u[l];
+        acc[i] -= s;
+      }
     }
+    for (int i = 0; i < r; i++) cx[row[i]] = acc[i];
   }
 }
 
 void hfdea_dae_internal_recover(const hfdea_dae *dae, const double *bA, const double *dx,
-                               double *dA) {
+                                double *dA) {
   const hfdea_internal_elim *e = &dae->elim;
-  for (hfdea_index b = 0; b < e->n_blocks; b++) {
-    const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
-    const int c = (int)(e->col_end[b] - e->col_start[b]);
-    const double *gax = e->gax + e->gax_off[b];
-    const hfdea_index *col = e->col + e->col_start[b];
-    double u[INTERNAL_BLOCK_MAX];
-    for (int l = 0; l < m; l++) {
-      double s = bA[e->var[e->var_start[b] + l]];
-      for (int j = 0; j < c; j++) s -= gax[l * c + j] * dx[col[j]];
-      u[l] = s;
+  for (hfdea_index k = 0; k < e->n_runs; k++) {
+    const hfdea_index b0 = e->run_start[k], b1 = e->run_start[k + 1];
+    const int c = (int)(e->col_end[b0] - e->col_start[b0]);
+    const hfdea_index *col = e->col + e->col_start[b0];
+    double *xc = e->acc;
+    for (int j = 0; j < c; j++) xc[j] = dx[col[j]];
+    for (hfdea_index b = b0; b < b1; b++) {
+      const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
+      const double *gax = e->gax + e->gax_off[b];
+      double u[INTERNAL_BLOCK_MAX];
+      for (int l = 0; l < m; l++) {
+        double s = bA[e->var[e->var_start[b] + l]];
+        for (int j = 0; j < c; j++) s -= gax[l * c + j] * xc[j];
+        u[l] = s;
+      }
+      block_apply(e, b, m, u);
+      for (int l = 0; l < m; l++) dA[e->var[e->var_start[b] + l]] = u[l];
     }
-    lu_solve(m, e->d + e->d_off[b], e->piv + e->var_start[b], 1, u);
-    for (int l = 0; l < m; l++) dA[e->var[e->var_start[b] + l]] = u[l];
   }
 }
 
@@ -368,11 +490,14 @@ void hfdea_dae_internal_release(hfdea_dae *dae) {
   free(e->gax_off);
   free(e->d_off);
   free(e->s_off);
-  free(e->kxa);
-  free(e->gax);
-  free(e->d);
+  free(e->dense);
+  free(e->pair_dest);
   free(e->piv);
+  free(e->diag);
   free(e->schur_slot);
+  free(e->run_start);
   free(e->work);
+  free(e->acc);
+  free(e->row_work);
   memset(e, 0, sizeof *e);
 }
