@@ -36,6 +36,18 @@ static inline void dae_small_fiber1(hfdea_scenario *s, int model, int visco) {
   }
 }
 
+/* The DAE tests' problem: the 0.6 g weight, rtol 1e-6, and with
+ * `rc_circuit` a 1 GΩ series resistance (and leakage without Debye terms,
+ * bit 1 of `visco`: a scenario refuses the two together). */
+static inline hfdea_transient_params dae_test_params(int visco, int rc_circuit,
+                                                     double (*source)(void *, double)) {
+  return (hfdea_transient_params){.control = {.hanging_mass = 0.6e-3},
+                                  .rtol = 1e-6, .atol = 1e-10,
+                                  .series_resistance = rc_circuit ? 1e9 : 0.0,
+                                  .leakage_rate = rc_circuit && !(visco & 2) ? 0.3 : 0.0,
+                                  .source = source};
+}
+
 /* y, ẏ (N = hfdea_transient_size(tr) values each, caller's) of transient
  * tr on model m, from the seed. */
 static inline void dae_perturbed_state(hfdea_transient *tr, const hfdea_model *m, unsigned seed,

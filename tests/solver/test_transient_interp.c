@@ -61,11 +61,7 @@ static int run_case(int model, int visco, int rc_circuit) {
   hfdea_model *m = NULL;
   CHECK(hfdea_model_create(&s, &m) == HFDEA_OK);
   double *x0 = calloc((size_t)m->n, sizeof(double));
-  hfdea_transient_params prm = {.control = {.hanging_mass = 0.6e-3},
-                                .rtol = 1e-6, .atol = 1e-10,
-                                .series_resistance = rc_circuit ? 1e9 : 0.0,
-                                .leakage_rate = rc_circuit && !(visco & 2) ? 0.3 : 0.0,
-                                .source = step_source};
+  hfdea_transient_params prm = dae_test_params(visco, rc_circuit, step_source);
   hfdea_transient *tr[2] = {NULL, NULL};
   for (int k = 0; k < 2; k++) CHECK(hfdea_transient_create(m, x0, 0.0, &prm, &tr[k]) == HFDEA_OK);
   if (!tr[0] || !tr[1]) {
