@@ -24,10 +24,18 @@
  * the one this file links against. */
 #include <ida/ida.h>
 #include <ida/ida_impl.h>
+#include <sundials/sundials_config.h>
 #include <math.h>
 
 #include "hfdea/status.h"
 #include "solver/transient_impl.h"
+
+/* IDA's private memory is laid out as in the release this was written
+ * against; another release must be checked (test_transient_interp compares
+ * bit for bit) before this file is built against it. */
+#if SUNDIALS_VERSION_MAJOR != 6 || SUNDIALS_VERSION_MINOR != 4
+#error "transient_interp.c reads IDA's private interpolant as in SUNDIALS 6.4: check it against this release"
+#endif
 
 /* IDA's interpolation of the whole state (ida.c): exported by
  * libsundials_ida 6.4 and what IDASolve itself calls, but declared in no
