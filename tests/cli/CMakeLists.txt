@@ -13,3 +13,12 @@ add_dependencies(test_console hfdea_cli)
 hfdea_add_test(test_capability_cli SOURCES test_capability_cli.c LABELS cli scenario
   ARGS $<TARGET_FILE:hfdea_cli> ${PROJECT_SOURCE_DIR}/scenarios)
 add_dependencies(test_capability_cli hfdea_cli)
+# The README walkthrough's validate printout and typos against the real
+# command (the Python interpreter of python/CMakeLists.txt).
+if(DEFINED HFDEA_PYTHON)
+  add_test(NAME cli_readme_walkthrough
+    COMMAND ${HFDEA_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/readme_walkthrough.py
+            ${CMAKE_CURRENT_BINARY_DIR}/work/cli_readme_walkthrough $<TARGET_FILE:hfdea_cli>
+            ${PROJECT_SOURCE_DIR}/README.md)
+  set_tests_properties(cli_readme_walkthrough PROPERTIES LABELS "cli;docs")
+endif()
