@@ -103,6 +103,8 @@ void hfdea_dae_free(hfdea_dae **ptr) {
   hfdea_dae *dae = *ptr;
   hfdea_dae_slot_map_release(&dae->full);
   hfdea_dae_slot_map_release(&dae->cond);
+  free(dae->cond_base);
+  free(dae->s_rate);
   hfdea_dae_internal_release(dae);
   void *arrays[] = {dae->full_val, dae->moving_mass_row, dae->moving_mass_col,
                     dae->moving_mass_val, dae->vel_of, dae->disp_of, dae->s_colptr,

@@ -54,6 +54,18 @@ typedef struct hfdea_internal_elim {
   double *acc;                       /* acc_size: a run's Schur terms, rows    */
   size_t acc_size;
   double *row_work;                  /* the widest block's columns            */
+  /* what the elimination keeps from the pieces of the last Jacobian, so a
+   * new cj recombines without them (hfdea_dae_internal_apply): D0 = ∂gA/∂A
+   * (d's layout), and for a run of diagonal blocks its terms grouped by
+   * their diagonal δ: the Schur term is Σ_g P_g / (cj + δ_g), with P_g the
+   * sum of the group's K_xA[:, l] G_Ax[l, :] (r x c each) */
+  double *d0;
+  unsigned char *run_fast;           /* n_runs: every block diagonal, grouped */
+  hfdea_index *grp_start;            /* n_runs + 1: the run's groups          */
+  double *grp_delta;                 /* per group: δ                          */
+  double *grp_P;                     /* per group: P_g at grp_off[g]          */
+  size_t *grp_off;                   /* na + 1: each group's P               */
+  size_t grp_P_size;                 /* room in grp_P (grown as needed)       */
 } hfdea_internal_elim;
 
 struct hfdea_dae {
@@ -84,6 +96,13 @@ struct hfdea_dae {
   hfdea_slot_map cond;
   hfdea_internal_elim elim;     /* the internal variables, eliminated from it  */
   double cj_setup;              /* cj of the condensed matrix last built       */
+  /* the condensed matrix's values without its cj terms and the Schur
+   * complement, from the pieces of the last assembly (cond.pattern.nnz):
+   * hfdea_dae_condensed_recombine builds the matrix at another cj from it */
+  double *cond_base;
+  double *s_rate;               /* 2 s_nnz: the static rows' rate terms per cj, then
+                                 * the rest (at cj = 0), of the last assembly */
+  int cond_kept;                /* 1: cond_base and the elimination's pieces kept */
   /* the mass entries between velocity-carrying dofs (static indices) */
   hfdea_index n_moving_mass, *moving_mass_row, *moving_mass_col;
   double *moving_mass_val;
@@ -137,6 +156,15 @@ void hfdea_dae_slot_map_release(hfdea_slot_map *s);
 int hfdea_dae_condensed_matrix(hfdea_dae *dae, double t, double cj, const double *y,
                                const double *yp, double *val);
 
+/* The condensed matrix at a new cj from the pieces of the last
+ * hfdea_dae_condensed_matrix (their state y is kept: the static and
+ * internal Jacobians are those of the last assembly, the cj terms and the
+ * internal variables' elimination are exact at cj).  For a Newton iteration
+ * that tolerates a stale Jacobian (IDA's modified Newton: its convergence
+ * test catches one too stale).  No pieces kept: HFDEA_ERR_INTERNAL.
+ * Returns as hfdea_dae_residual. */
+int hfdea_dae_condensed_recombine(hfdea_dae *dae, double cj, double *val);
+
 /* With the condensed matrix at cj_setup: c = the condensed right-hand side
  * of b (N values in, Nz out), and x = the full correction (N) from the
  * condensed solution z and b. */
@@ -148,14 +176,19 @@ void hfdea_dae_expand_solution(const hfdea_dae *dae, const double *z, const doub
  *   setup      the blocks from the model's pairs (no-op without branches)
  *   pattern    adds each block's Schur pairs (static rows x columns) to pl
  *   slots      their slots in the condensed pattern P
- *   eliminate  the blocks at cj from internal_val: D factored, val -= the
- *              Schur terms; 0, or 1 (recoverable) for a singular block
+ *   prepare    the blocks from internal_val (the pieces of a Jacobian):
+ *              kept for apply (D0, and the grouped Schur terms of the runs
+ *              of diagonal blocks)
+ *   apply      the elimination at cj from the kept blocks: D = D0 + cj I
+ *              factored (or, diagonal, divided by), val -= the Schur terms;
+ *              0, or 1 (recoverable) for a singular block
  *   rhs        c_x -= K_xA D⁻¹ c_A (bA: the internal rows' right-hand side)
  *   recover    δA = D⁻¹ (c_A - G_Ax δx) into dA (na) */
 int hfdea_dae_internal_setup(hfdea_dae *dae);
 int hfdea_dae_internal_pattern(const hfdea_dae *dae, hfdea_pair_list *pl);
 void hfdea_dae_internal_slots(hfdea_dae *dae, const hfdea_csc_pattern *P);
-int hfdea_dae_internal_eliminate(hfdea_dae *dae, double cj, double *val);
+int hfdea_dae_internal_prepare(hfdea_dae *dae);
+int hfdea_dae_internal_apply(hfdea_dae *dae, double cj, double *val);
 void hfdea_dae_internal_rhs(const hfdea_dae *dae, const double *bA, double *cx);
 void hfdea_dae_internal_recover(const hfdea_dae *dae, const double *bA, const double *dx,
                                 double *dA);

@@ -20,10 +20,19 @@
  * Maxwell branches: gA = (A - C̄⁻¹(x))/τ, so D = (cj + 1/τ) I and every
  * block is one variable), divided by, which is what the LU of a diagonal
  * matrix computes.  Consecutive blocks on the same rows and columns (one
- * element's Gauss points and branches) form a run: their Schur terms are
- * subtracted from a dense copy of the element's block, in the blocks'
- * order, and the copy is written back once, so the values are the same to
- * the last bit as subtracting each block's terms from the matrix. */
+ * element's Gauss points and branches) form a run, whose Schur terms go
+ * into a dense copy of the element's block, written back once.
+ *
+ * IDA asks for most of its matrices at a new cj alone (transient_linsol.c),
+ * and only D depends on cj.  So the elimination is in two parts: prepare
+ * keeps the blocks of a Jacobian (K_xA, G_Ax, D0 = ∂gA/∂A), and apply
+ * eliminates them at a cj.  For a run of diagonal blocks the Schur term is
+ *     Σ_b Σ_l K_xA[:, l] G_Ax[l, :] / (cj + δ_bl) = Σ_g P_g / (cj + δ_g),
+ * the terms grouped by their diagonal δ (one group per branch: δ = 1/τ), so
+ * prepare sums the P_g once and apply divides r x c values per group: the
+ * elimination at a new cj costs a few element blocks' worth of arithmetic
+ * instead of a rank-72 update of every element.  Other blocks (not
+ * diagonal) are factored at each apply. */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -191,7 +200,11 @@ static int dense_layout(hfdea_internal_elim *e) {
   e->schur_slot = malloc(sizeof(hfdea_index) * (e->s_off[nb] + 1));
   e->work = malloc(sizeof(double) * e->work_size);
   e->row_work = malloc(sizeof(double) * c_max);
-  if (!e->dense || !e->piv || !e->diag || !e->schur_slot || !e->work || !e->row_work)
+  e->d0 = malloc(sizeof(double) * (e->d_off[nb] + 1));
+  e->grp_delta = malloc(sizeof(double) * (size_t)(e->var_start[nb] + 1));
+  e->grp_off = malloc(sizeof(size_t) * (size_t)(e->var_start[nb] + 1));
+  if (!e->dense || !e->piv || !e->diag || !e->schur_slot || !e->work || !e->row_work ||
+      !e->d0 || !e->grp_delta || !e->grp_off)
     HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal-variable blocks");
   e->kxa = e->dense;
   e->gax = e->kxa + e->kxa_off[nb];
@@ -240,7 +253,10 @@ static int same_rows_cols(const hfdea_internal_elim *e, hfdea_index a, hfdea_ind
 static int find_runs(hfdea_internal_elim *e) {
   const hfdea_index nb = e->n_blocks;
   e->run_start = malloc(sizeof(hfdea_index) * (size_t)(nb + 1));
-  if (!e->run_start) HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal-variable runs");
+  e->run_fast = calloc((size_t)nb + 1, 1);
+  e->grp_start = malloc(sizeof(hfdea_index) * (size_t)(nb + 1));
+  if (!e->run_start || !e->run_fast || !e->grp_start)
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal-variable runs");
   e->n_runs = 0;
   e->acc_size = 1;
   for (hfdea_index b = 0; b < nb; b++) {
@@ -330,17 +346,14 @@ static void lu_solve(int m, const double *a, const int *piv, int nrhs, double *x
   }
 }
 
-/* The dense blocks from the pair values and cj. */
-static void gather_blocks(hfdea_dae *dae, double cj) {
+/* The dense blocks from the pair values: K_xA, G_Ax and D0 = ∂gA/∂A. */
+static void gather_blocks(hfdea_dae *dae) {
   hfdea_internal_elim *e = &dae->elim;
   const hfdea_index nb = e->n_blocks;
   memset(e->dense, 0, sizeof(double) * (e->kxa_off[nb] + e->gax_off[nb] + e->d_off[nb]));
   for (hfdea_index k = 0; k < dae->dyn.n_internal_pairs; k++)
     if (e->pair_kind[k] != PAIR_OTHER) e->dense[e->pair_dest[k]] += dae->internal_val[k];
-  for (hfdea_index b = 0; b < nb; b++) {
-    const hfdea_index m = e->var_start[b + 1] - e->var_start[b];
-    for (hfdea_index l = 0; l < m; l++) e->d[e->d_off[b] + (size_t)(l * m + l)] += cj;
-  }
+  memcpy(e->d0, e->d, sizeof(double) * e->d_off[nb]);
 }
 
 /* Is the m x m row-major a diagonal? */
@@ -391,10 +404,109 @@ static void schur_subtract(hfdea_internal_elim *e, hfdea_index b, int m, int r, 
   }
 }
 
-int hfdea_dae_internal_eliminate(hfdea_dae *dae, double cj, double *val) {
+/* The group of the run's groups [g0, *g1) with diagonal δ: found, or a new
+ * one appended. */
+static hfdea_index group_of(hfdea_internal_elim *e, hfdea_index g0, hfdea_index *g1,
+                            double delta) {
+  for (hfdea_index g = g0; g < *g1; g++)
+    if (e->grp_delta[g] == delta) return g;
+  e->grp_delta[*g1] = delta;
+  return (*g1)++;
+}
+
+/* The groups of the runs of diagonal blocks and the room for their P. */
+static int find_groups(hfdea_internal_elim *e) {
+  hfdea_index ng = 0;
+  size_t size = 0;
+  for (hfdea_index k = 0; k < e->n_runs; k++) {
+    const hfdea_index b0 = e->run_start[k], b1 = e->run_start[k + 1];
+    e->grp_start[k] = ng;
+    int fast = 1;
+    for (hfdea_index b = b0; b < b1 && fast; b++) fast = e->diag[b];
+    e->run_fast[k] = (unsigned char)fast;
+    if (!fast) continue;
+    const size_t rc = (size_t)(e->row_end[b0] - e->row_start[b0]) *
+                      (size_t)(e->col_end[b0] - e->col_start[b0]);
+    for (hfdea_index b = b0; b < b1; b++) {
+      const hfdea_index m = e->var_start[b + 1] - e->var_start[b];
+      for (hfdea_index l = 0; l < m; l++) {
+        const hfdea_index before = ng;
+        group_of(e, e->grp_start[k], &ng, e->d0[e->d_off[b] + (size_t)(l * m + l)]);
+        if (ng > before) {
+          e->grp_off[before] = size;
+          size += rc;
+        }
+      }
+    }
+  }
+  e->grp_start[e->n_runs] = ng;
+  if (size > e->grp_P_size) {
+    double *P = realloc(e->grp_P, sizeof(double) * size);
+    if (!P) HFDEA_ERROR(HFDEA_ERR_MEMORY, "internal-variable Schur terms");
+    e->grp_P = P;
+    e->grp_P_size = size;
+  }
+  if (size) memset(e->grp_P, 0, sizeof(double) * size);
+  return HFDEA_OK;
+}
+
+int hfdea_dae_internal_prepare(hfdea_dae *dae) {
+  hfdea_internal_elim *e = &dae->elim;
+  if (e->n_blocks == 0) return HFDEA_OK;
+  gather_blocks(dae);
+  for (hfdea_index b = 0; b < e->n_blocks; b++) {
+    const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
+    e->diag[b] = (unsigned char)is_diagonal(m, e->d0 + e->d_off[b]);
+  }
+  HFDEA_CALL(find_groups(e));
+  /* P_g = Σ K_xA[:, l] G_Ax[l, :] over the group's terms */
+  for (hfdea_index k = 0; k < e->n_runs; k++) {
+    if (!e->run_fast[k]) continue;
+    const hfdea_index b0 = e->run_start[k], b1 = e->run_start[k + 1];
+    const int r = (int)(e->row_end[b0] - e->row_start[b0]);
+    const int c = (int)(e->col_end[b0] - e->col_start[b0]);
+    hfdea_index g1 = e->grp_start[k + 1];
+    for (hfdea_index b = b0; b < b1; b++) {
+      const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
+      const double *kxa = e->kxa + e->kxa_off[b], *gax = e->gax + e->gax_off[b];
+      for (int l = 0; l < m; l++) {
+        const hfdea_index g =
+            group_of(e, e->grp_start[k], &g1, e->d0[e->d_off[b] + (size_t)(l * m + l)]);
+        double *P = e->grp_P + e->grp_off[g];
+        const double *gl = gax + l * c;
+        for (int i = 0; i < r; i++) {
+          const double ki = kxa[i * m + l];
+          double *Pi = P + (size_t)i * (size_t)c;
+          for (int j = 0; j < c; j++) Pi[j] += ki * gl[j];
+        }
+      }
+    }
+  }
+  return HFDEA_OK;
+}
+
+/* acc -= Σ_g P_g / (cj + δ_g) over run k's groups; 1 for a singular one. */
+static int grouped_subtract(const hfdea_internal_elim *e, hfdea_index k, double cj, size_t rc,
+                            double *acc) {
+  for (hfdea_index g = e->grp_start[k]; g < e->grp_start[k + 1]; g++) {
+    const double den = cj + e->grp_delta[g];
+    if (!(den != 0.0)) return 1;
+    const double *P = e->grp_P + e->grp_off[g];
+    for (size_t q = 0; q < rc; q++) acc[q] -= P[q] / den;
+  }
+  return 0;
+}
+
+int hfdea_dae_internal_apply(hfdea_dae *dae, double cj, double *val) {
   hfdea_internal_elim *e = &dae->elim;
   if (e->n_blocks == 0) return 0;
-  gather_blocks(dae, cj);
+  /* D = D0 + cj I: what the right-hand sides and the recovery divide by (or
+   * factor, below) */
+  memcpy(e->d, e->d0, sizeof(double) * e->d_off[e->n_blocks]);
+  for (hfdea_index b = 0; b < e->n_blocks; b++) {
+    const hfdea_index m = e->var_start[b + 1] - e->var_start[b];
+    for (hfdea_index l = 0; l < m; l++) e->d[e->d_off[b] + (size_t)(l * m + l)] += cj;
+  }
   for (hfdea_index k = 0; k < e->n_runs; k++) {
     const hfdea_index b0 = e->run_start[k], b1 = e->run_start[k + 1];
     const int r = (int)(e->row_end[b0] - e->row_start[b0]);
@@ -402,10 +514,14 @@ int hfdea_dae_internal_eliminate(hfdea_dae *dae, double cj, double *val) {
     const hfdea_index *slot = e->schur_slot + e->s_off[b0];
     double *acc = e->acc;
     for (int q = 0; q < r * c; q++) acc[q] = val[slot[q]];
-    for (hfdea_index b = b0; b < b1; b++) {
-      const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
-      if (block_solve(e, b, m, c) != 0) return 1; /* recoverable: IDA retries a smaller step */
-      schur_subtract(e, b, m, r, c, acc);
+    if (e->run_fast[k]) {
+      if (grouped_subtract(e, k, cj, (size_t)(r * c), acc) != 0) return 1;
+    } else {
+      for (hfdea_index b = b0; b < b1; b++) {
+        const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
+        if (block_solve(e, b, m, c) != 0) return 1; /* recoverable: IDA retries a smaller step */
+        schur_subtract(e, b, m, r, c, acc);
+      }
     }
     for (int q = 0; q < r * c; q++) val[slot[q]] = acc[q];
   }
@@ -499,5 +615,11 @@ void hfdea_dae_internal_release(hfdea_dae *dae) {
   free(e->work);
   free(e->acc);
   free(e->row_work);
+  free(e->d0);
+  free(e->run_fast);
+  free(e->grp_start);
+  free(e->grp_delta);
+  free(e->grp_P);
+  free(e->grp_off);
   memset(e, 0, sizeof *e);
 }

@@ -65,12 +65,15 @@ static int jacobian_pieces(hfdea_dae *dae, double t, double cj, const double *y,
   return rc == HFDEA_OK ? 0 : rc > 0 ? 1 : -1;
 }
 
-/* Values common to both matrices: the static rows with their rate terms,
- * the internal pieces, the internal variables' cj and the circuit's row. */
-static void add_common(const hfdea_dae *dae, const hfdea_slot_map *s, double cj,
-                       double *val) {
+/* Values common to both matrices: the static rows with their rate terms
+ * (add_static), the internal pieces, the internal variables' cj and the
+ * circuit's row (add_rest). */
+static void add_static(const hfdea_dae *dae, const hfdea_slot_map *s, double *val) {
   for (hfdea_index k = 0; k < dae->s_nnz; k++)
     val[s->static_slot[k]] += dae->s_val[k];
+}
+
+static void add_rest(const hfdea_dae *dae, const hfdea_slot_map *s, double cj, double *val) {
   for (hfdea_index k = 0; k < dae->dyn.n_internal_pairs; k++)
     if (s->internal_slot[k] >= 0) val[s->internal_slot[k]] += dae->internal_val[k];
   for (hfdea_index k = 0; k < dae->na; k++)
@@ -90,7 +93,8 @@ int hfdea_dae_iteration_matrix(hfdea_dae *dae, double t, double cj, const double
   memset(val, 0, sizeof(double) * (size_t)s->pattern.nnz);
   const int rc = jacobian_pieces(dae, t, cj, y, yp);
   if (rc == 0) {
-    add_common(dae, s, cj, val);
+    add_static(dae, s, val);
+    add_rest(dae, s, cj, val);
     for (hfdea_index k = 0; k < dae->nv; k++) {
       val[s->kin_diag[k]] += cj;
       val[s->kin_vel[k]] -= 1.0;
@@ -107,19 +111,58 @@ int hfdea_dae_condensed_matrix(hfdea_dae *dae, double t, double cj, const double
                                const double *yp, double *val) {
   const double t0 = hfdea_wall_clock();
   const hfdea_slot_map *s = &dae->cond;
-  memset(val, 0, sizeof(double) * (size_t)s->pattern.nnz);
-  const int rc = jacobian_pieces(dae, t, cj, y, yp);
+  const size_t nnz = (size_t)s->pattern.nnz;
+  dae->cond_kept = 0;
+  if (!dae->cond_base && !(dae->cond_base = malloc(sizeof(double) * (nnz + 1))))
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "condensed matrix");
+  if (!dae->s_rate && !(dae->s_rate = malloc(sizeof(double) * (size_t)(2 * dae->s_nnz + 1))))
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "condensed matrix");
+  /* the static rows are affine in cj (the Kelvin-Voigt rate terms): their
+   * values at cj = 1 and 0 give both parts */
+  int rc = jacobian_pieces(dae, t, 1.0, y, yp);
   if (rc == 0) {
-    add_common(dae, s, cj, val);
-    /* the eliminated velocities: cj (cj M + C) on the momentum rows */
-    for (hfdea_index k = 0; k < dae->dyn.n_mass; k++)
-      if (s->mass_slot[k] >= 0) val[s->mass_slot[k]] += cj * cj * dae->dyn.mass_val[k];
-    if (s->damp_slot >= 0) val[s->damp_slot] += cj * dae->dyn.w_damping;
-    dae->cj_setup = cj;
+    memcpy(dae->s_rate, dae->s_val, sizeof(double) * (size_t)dae->s_nnz);
+    hfdea_model *m = dae->model;
+    rc = m->ops->rate_jacobian(m, y, yp, 0.0, dae->s_colptr, dae->s_rowval, dae->s_val);
+    rc = rc == HFDEA_OK ? 0 : rc > 0 ? 1 : -1;
   }
-  const int erc = rc == 0 ? hfdea_dae_internal_eliminate(dae, cj, val) : rc;
+  if (rc == 0) {
+    double *K = dae->s_rate + dae->s_nnz;
+    for (hfdea_index k = 0; k < dae->s_nnz; k++) {
+      dae->s_rate[k] -= dae->s_val[k];
+      K[k] = dae->s_val[k];
+    }
+    /* the values without cj and the static rows: the internal pieces, the
+     * circuit's constants */
+    memset(dae->cond_base, 0, sizeof(double) * nnz);
+    add_rest(dae, s, 0.0, dae->cond_base);
+    rc = hfdea_dae_internal_prepare(dae) == HFDEA_OK ? 0 : -1;
+  }
+  if (rc == 0) {
+    dae->cond_kept = 1;
+    rc = hfdea_dae_condensed_recombine(dae, cj, val);
+  }
   dae->jacobian_seconds += hfdea_wall_clock() - t0;
-  return erc;
+  return rc;
+}
+
+int hfdea_dae_condensed_recombine(hfdea_dae *dae, double cj, double *val) {
+  if (!dae->cond_kept)
+    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "no condensed matrix to recombine at cj = %g", cj);
+  const hfdea_slot_map *s = &dae->cond;
+  memcpy(val, dae->cond_base, sizeof(double) * (size_t)s->pattern.nnz);
+  const double *K = dae->s_rate + dae->s_nnz;
+  for (hfdea_index k = 0; k < dae->s_nnz; k++)
+    val[s->static_slot[k]] += K[k] + cj * dae->s_rate[k];
+  for (hfdea_index k = 0; k < dae->na; k++)
+    if (s->a_diag[k] >= 0) val[s->a_diag[k]] += cj;
+  if (dae->nq) val[s->q_q] += cj * dae->R_hat;
+  /* the eliminated velocities: cj (cj M + C) on the momentum rows */
+  for (hfdea_index k = 0; k < dae->dyn.n_mass; k++)
+    if (s->mass_slot[k] >= 0) val[s->mass_slot[k]] += cj * cj * dae->dyn.mass_val[k];
+  if (s->damp_slot >= 0) val[s->damp_slot] += cj * dae->dyn.w_damping;
+  dae->cj_setup = cj;
+  return hfdea_dae_internal_apply(dae, cj, val);
 }
 
 /* ---- patterns ------------------------------------------------------------- */

@@ -113,6 +113,7 @@ static int initial_state(hfdea_transient *tr, const double *x0) {
  * state came from memory or from a checkpoint file. */
 static int integrator_setup(hfdea_transient *tr) {
   const hfdea_transient_params *prm = &tr->dae->prm;
+  tr->dae->cond_kept = 0; /* a fresh integrator starts from a fresh Jacobian */
   /* the condensed solver (transient_linsol.c) on hfdea's KLU: AMD on A + Aᵀ (far
    * less fill than SUNDIALS' default COLAMD on this structurally symmetric
    * matrix), one analysis for the whole run, kept across the IDAReInit of
@@ -446,6 +447,7 @@ int hfdea_transient_reinit_jump(hfdea_transient *tr) {
   HFDEA_CALL(hfdea_tr_full_state(tr));
   accumulate_counters(tr);
   tr->stop_reached = 0;
+  tr->dae->cond_kept = 0; /* the jump moved the state: a fresh Jacobian */
   hfdea_dae_set_segment_end(tr->dae, INFINITY); /* the jump is taken: the new level from now */
   if (IDAReInit(tr->ida, tr->t, tr->y, tr->yp) != IDA_SUCCESS)
     HFDEA_ERROR(HFDEA_ERR_INTERNAL, "IDAReInit failed at t = %g s", tr->t);

@@ -48,6 +48,11 @@ struct hfdea_transient {
    * step ends within round-off of t_stop and no step may pass it */
   int stop_reached;
   double t_stop;
+  /* the last iteration matrix IDA asked for (transient_linsol.c): its t and
+   * cj, and how many were recombined at a new cj from the pieces kept */
+  double jac_t, jac_cj;
+  long jac_ncf;                 /* IDA's Newton failures then               */
+  long jac_recombined;
 };
 
 /* IDA's Jacobian function: the DAE's condensed matrix at cj into tr->J. */

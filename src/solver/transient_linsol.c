@@ -5,26 +5,57 @@
  * condensed solve against the full iteration matrix.  Here and not in the
  * DAE because only an integrator that solves Newton systems on y with
  * SUNDIALS needs this wrapping; the DAE hands out values on patterns. */
+#include <ida/ida.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+#include "core/clock.h"
 #include "hfdea/status.h"
 #include "solver/klu_linsol.h"
 #include "solver/transient_impl.h"
 
+/* IDA asks for a new iteration matrix when cj has moved out of its window
+ * (a new step size: most of the main job's Jacobians), after a jump or a
+ * restart, and when Newton failed to converge with the matrix it had.  Only
+ * the last needs the model's Jacobian at the new state: IDA's modified
+ * Newton iterates with a matrix from an older state as long as it
+ * converges, and the static and internal Jacobians barely move while cj
+ * doubles or quarters.  So a new cj at a new time recombines the pieces of
+ * the last assembly at the new cj, exactly in cj (the mass, drag and
+ * circuit terms and the internal variables' elimination); a call at the
+ * same t and cj as the one before is Newton's retry after a failure with
+ * that matrix, and assembles anew, as does the first call after a jump or
+ * a restart (tr->dae->cond_kept cleared). */
 int hfdea_tr_condensed_jacobian(double t, double cj, N_Vector yy, N_Vector ypv, N_Vector rr,
                                 SUNMatrix Jm, void *user, N_Vector t1, N_Vector t2,
                                 N_Vector t3) {
   (void)rr; (void)t1; (void)t2; (void)t3;
   hfdea_transient *tr = user;
-  const hfdea_csc_pattern *P = &tr->dae->cond.pattern;
+  hfdea_dae *dae = tr->dae;
+  const hfdea_csc_pattern *P = &dae->cond.pattern;
   /* SUNMatZero clears the index arrays too: restore them */
   memcpy(SUNSparseMatrix_IndexPointers(Jm), P->colptr, sizeof(hfdea_index) * (size_t)(P->n + 1));
   memcpy(SUNSparseMatrix_IndexValues(Jm), P->rowval, sizeof(hfdea_index) * (size_t)P->nnz);
-  return hfdea_dae_condensed_matrix(tr->dae, t, cj, N_VGetArrayPointer(yy),
-                                    N_VGetArrayPointer(ypv), SUNSparseMatrix_Data(Jm));
+  /* a Newton failure since the last matrix: IDA marks a recombined matrix
+   * current and does not ask again within the step, but cuts the step and
+   * asks anew; and a call at the same t and cj is a retry (IDACalcIC) */
+  long ncf = 0;
+  if (IDAGetNumNonlinSolvConvFails(tr->ida, &ncf) != IDA_SUCCESS) ncf = -1;
+  const int retry = (t == tr->jac_t && cj == tr->jac_cj) || ncf != tr->jac_ncf;
+  tr->jac_t = t;
+  tr->jac_cj = cj;
+  tr->jac_ncf = ncf;
+  if (dae->cond_kept && !retry) {
+    const double t0 = hfdea_wall_clock();
+    const int rc = hfdea_dae_condensed_recombine(dae, cj, SUNSparseMatrix_Data(Jm));
+    dae->jacobian_seconds += hfdea_wall_clock() - t0;
+    tr->jac_recombined++;
+    return rc;
+  }
+  return hfdea_dae_condensed_matrix(dae, t, cj, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv),
+                                    SUNSparseMatrix_Data(Jm));
 }
 
 typedef struct cond_content {
@@ -153,6 +184,7 @@ int hfdea_transient_check_condensed(hfdea_transient *tr, double t, double cj, co
       seed = seed * 1103515245u + 12345u;
       b[i] = (double)(seed >> 8) / (double)(1u << 24) - 0.5;
     }
+    dae->cond_kept = 0; /* the matrix at (t, y, ẏ) itself, not a recombined one */
     if (hfdea_dae_iteration_matrix(dae, t, cj, y, yp, G) != 0 ||
         hfdea_tr_condensed_jacobian(t, cj, Y, YP, B, tr->J, tr, NULL, NULL, NULL) != 0 ||
         SUNLinSolSetup(tr->LS, tr->J) != SUNLS_SUCCESS ||
