@@ -118,8 +118,11 @@ int hfdea_dae_condensed_matrix(hfdea_dae *dae, double t, double cj, const double
   if (!dae->s_rate && !(dae->s_rate = malloc(sizeof(double) * (size_t)(2 * dae->s_nnz + 1))))
     HFDEA_ERROR(HFDEA_ERR_MEMORY, "condensed matrix");
   /* the static rows are affine in cj (the Kelvin-Voigt rate terms): their
-   * values at cj = 1 and 0 give both parts */
-  int rc = jacobian_pieces(dae, t, 1.0, y, yp);
+   * values at this cj and at 0 give both parts (at this cj, not at 1: the
+   * difference then carries round-off of the size of the values at this cj,
+   * and a recombination at a cj near it reproduces them) */
+  const double cj_split = cj != 0.0 ? cj : 1.0;
+  int rc = jacobian_pieces(dae, t, cj_split, y, yp);
   if (rc == 0) {
     memcpy(dae->s_rate, dae->s_val, sizeof(double) * (size_t)dae->s_nnz);
     hfdea_model *m = dae->model;
@@ -129,7 +132,7 @@ int hfdea_dae_condensed_matrix(hfdea_dae *dae, double t, double cj, const double
   if (rc == 0) {
     double *K = dae->s_rate + dae->s_nnz;
     for (hfdea_index k = 0; k < dae->s_nnz; k++) {
-      dae->s_rate[k] -= dae->s_val[k];
+      dae->s_rate[k] = (dae->s_rate[k] - dae->s_val[k]) / cj_split;
       K[k] = dae->s_val[k];
     }
     /* the values without cj and the static rows: the internal pieces, the

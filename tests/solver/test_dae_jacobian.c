@@ -8,15 +8,46 @@
  * Newton iteration uses (the velocities and the Maxwell branches' internal
  * variables eliminated) solves that matrix's
  * system to round-off, at a small and a large cj (the mass terms cj² M
- * dominating). */
+ * dominating).  And the condensed matrix recombined at a new cj from the
+ * pieces of an assembly at another (what IDA gets when only its cj moved:
+ * solver/transient_linsol.c) equals a fresh assembly at the new cj at the
+ * same state: it is exact in cj (the Kelvin-Voigt rate terms, the mass and
+ * circuit terms, the internal variables' elimination). */
+#include <math.h>
 #include <stdlib.h>
 
 #include "check.h"
 #include "dae_state.h"
 #include "hfdea/status.h"
 #include "model/model_impl.h"
+#include "solver/dae_impl.h"
 #include "solver/transient.h"
 #include "workdir.h"
+
+/* The recombination's agreement with a fresh assembly: round-off of the
+ * rate terms' split (|cj_new / cj_old| ε of the values; 5e-16 measured). */
+#define RECOMBINE_TOL 1e-11
+
+/* max |recombined - fresh| / max |fresh| of the condensed matrix at cj_new
+ * after an assembly at cj_old, state (y, ẏ) at t. */
+static double recombine_error(hfdea_dae *dae, double t, double cj_old, double cj_new,
+                              const double *y, const double *yp) {
+  const size_t nnz = (size_t)dae->cond.pattern.nnz;
+  double *a = malloc(sizeof(double) * nnz), *b = malloc(sizeof(double) * nnz);
+  double big = 0.0, diff = INFINITY;
+  if (a && b && hfdea_dae_condensed_matrix(dae, t, cj_old, y, yp, a) == 0 &&
+      hfdea_dae_condensed_recombine(dae, cj_new, a) == 0 &&
+      hfdea_dae_condensed_matrix(dae, t, cj_new, y, yp, b) == 0) {
+    diff = 0.0;
+    for (size_t k = 0; k < nnz; k++) {
+      big = fmax(big, fabs(b[k]));
+      diff = fmax(diff, fabs(a[k] - b[k]));
+    }
+  }
+  free(a);
+  free(b);
+  return big > 0.0 ? diff / big : INFINITY;
+}
 
 static double constant_source(void *ctx, double t) {
   (void)ctx;
@@ -63,6 +94,15 @@ int main(int argc, char **argv) {
             printf("%-12s visco %d  RC %d  sealed %d: condensed solve at cj %.0e, relative "
                    "residual %.2e\n", m->ops->name, visco, rc_circuit, sealed, cj, res);
             CHECK(res < 1e-10); /* 1e-12 measured; 0.1 % off in the mass terms: 4e-7 */
+          }
+          for (int c = 0; c < 2; c++) {
+            const double cj_old = c ? 1e7 : 350.0, cj_new = c ? 2.5e6 : 700.0;
+            const double rerr = recombine_error(hfdea_transient_dae(tr), 0.001, cj_old, cj_new,
+                                                y, yp);
+            printf("%-12s visco %d  RC %d  sealed %d: recombined at cj %.1e from %.1e: relative "
+                   "difference %.2e\n", m->ops->name, visco, rc_circuit, sealed, cj_new, cj_old,
+                   rerr);
+            CHECK(rerr < RECOMBINE_TOL);
           }
           free(y);
           free(yp);
