@@ -548,10 +548,16 @@ void hfdea_dae_internal_rhs(const hfdea_dae *dae, const double *bA, double *cx) 
     for (int i = 0; i < r; i++) acc[i] = cx[row[i]];
     for (hfdea_index b = b0; b < b1; b++) {
       const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
+      const double *kxa = e->kxa + e->kxa_off[b];
+      if (m == 1 && e->diag[b]) {
+        /* a variable of its own (the branches): the same sums, unrolled */
+        const double u0 = bA[e->var[e->var_start[b]]] / e->d[e->d_off[b]];
+        for (int i = 0; i < r; i++) acc[i] -= 0.0 + kxa[i] * u0;
+        continue;
+      }
       double u[INTERNAL_BLOCK_MAX];
       for (int l = 0; l < m; l++) u[l] = bA[e->var[e->var_start[b] + l]];
       block_apply(e, b, m, u);
-      const double *kxa = e->kxa + e->kxa_off[b];
       for (int i = 0; i < r; i++) {
         double s = 0.0;
         for (int l = 0; l < m; l++) s += kxa[i * m + l] * u[l];
@@ -574,6 +580,13 @@ void hfdea_dae_internal_recover(const hfdea_dae *dae, const double *bA, const do
     for (hfdea_index b = b0; b < b1; b++) {
       const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
       const double *gax = e->gax + e->gax_off[b];
+      if (m == 1 && e->diag[b]) {
+        const hfdea_index v = e->var[e->var_start[b]];
+        double s = bA[v];
+        for (int j = 0; j < c; j++) s -= gax[j] * xc[j];
+        dA[v] = s / e->d[e->d_off[b]];
+        continue;
+      }
       double u[INTERNAL_BLOCK_MAX];
       for (int l = 0; l < m; l++) {
         double s = bA[e->var[e->var_start[b] + l]];
