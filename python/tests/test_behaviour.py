@@ -74,7 +74,13 @@ def test_rate_dependent_pull_in_is_the_event():
     r = stopped.result
     assert r.events == [stopped.event] and r.status == stopped.code == -5
     ev = r.summary["events"][0]
-    assert ev["kind"] == "rate-dependent pull-in" and ev["stability_test"]["determinant_flipped"]
+    # the stability test says the wall lost stability: det K_V flipped, or
+    # K_V singular against its start (an inertial wall caught in its
+    # collapse stops within ~1e-4 of the fold, on either side of it:
+    # docs/viscoelasticity.md, section 5a)
+    test = ev["stability_test"]
+    assert ev["kind"] == "rate-dependent pull-in"
+    assert test["determinant_flipped"] or test["sigma_min_ratio"] < 1e-2
     # past the instantaneous fold (596 V), the history up to the collapse
     assert ev["voltage_V"] > 596 and r.history.rows > 1
     assert r.history["time_s"][-1] <= ev["time_s"]
