@@ -248,9 +248,9 @@ static int refresh_factors(hfdea_static_solver *s) {
  * come from it: the transient's classification of a collapse (the stability
  * test where IDA stalls, tests/robustness/test_failures.c) changed with a
  * 1e-14 change of that state (bench/README.md, issue 16, fourth round).
- * From a predicted start its linear contraction needs 2-5 iterations to the tolerance, each a residual and a
- * triangular solve, where a fresh Jacobian costs a refactorization (about
- * ten such iterations).  Anderson mixing of the steps was tried: depths 2, 4
+ * From a predicted start its linear contraction needs 2-5 iterations to
+ * the tolerance, each a residual and a triangular solve, where a fresh
+ * Jacobian costs a refactorization (about ten such iterations).  Anderson mixing of the steps was tried: depths 2, 4
  * and 6 gave the counts of none (fiber I's staircase), the stale Jacobian's
  * error being broadband.  No line search: from a predicted start it is not
  * needed, and any trouble (an inverted element, a growing residual, the
@@ -276,8 +276,9 @@ static int modified_newton_solve(hfdea_static_solver *s, const double *x_start,
      * in a fresh Jacobian's worth of iterations (factors of another state
      * or another control, a poor start): refactor here, once, and go on */
     const double rho = fn / prev;
-    if (!refreshed && (diverging || (*iters >= 2 && (!(rho < 1.0) ||
-                       log(STATIC_FNORM_TOL / fn) / log(rho) > MODIFIED_NEWTON_STALE_ITERATIONS)))) {
+    const int slow = *iters >= 2 && (!(rho < 1.0) || log(STATIC_FNORM_TOL / fn) / log(rho) >
+                                                         MODIFIED_NEWTON_STALE_ITERATIONS);
+    if (!refreshed && (diverging || slow)) {
       refreshed = 1;
       if (!refresh_factors(s) || scaled_residual(s) < 0.0) return 0;
       s->stats.kept_factor_refreshes++;
