@@ -68,7 +68,7 @@ load:
   # and fiber I's section pi (235^2 - 142^2) um^2 = 0.110 mm^2, the 0.6 g
   # weight (5.9 mN) gives a nominal stress of ~53 kPa, i.e. only ~12.5 % stretch
   # in this model, not the 20 % the paper reports.  To reproduce the paper's
-  # condition instead, use `--set load.prestretch=1.2` (hfdea then solves for
+  # condition instead, use `--unset load.hanging_mass --set load.prestretch=1.2` (hfdea then solves for
   # the mass that gives it).
   hanging_mass: 0.6 g
   gravity: 9.81 m/s^2

@@ -19,7 +19,7 @@ material:
   density: 1000 kg/m^3
   relative_permittivity: 2.8  # see fiber1-staircase.yaml
 load:
-  hanging_mass: 0.6 g         # paper; --set load.prestretch=1.2 for its 20 %
+  hanging_mass: 0.6 g         # paper; --unset load.hanging_mass --set load.prestretch=1.2: its 20 %
 protocol: {type: staircase, start: 0 V, step: 250 V, max: 2 kV}   # paper
 study: static
 model: axisymmetric

@@ -74,7 +74,7 @@ load:
   # and fiber II's section pi (303^2 - 222^2) um^2 = 0.133 mm^2, the 0.6 g
   # weight (5.9 mN) gives a nominal stress of ~44 kPa, i.e. only ~10 % stretch
   # in this model, not the 20 % the paper reports.  To reproduce the paper's
-  # condition instead, use `--set load.prestretch=1.2` (hfdea then solves for
+  # condition instead, use `--unset load.hanging_mass --set load.prestretch=1.2` (hfdea then solves for
   # the mass that gives it).
   hanging_mass: 0.6 g
   gravity: 9.81 m/s^2

@@ -62,7 +62,7 @@ void cli_help_main(FILE *out) {
           "Examples:\n"
           "  hfdea validate scenarios/fiber1-staircase.yaml\n"
           "  hfdea run scenarios/fiber1-staircase.yaml -o out/fiber1\n"
-          "  hfdea run fiber.yaml --set geometry.inner_radius=\"150 um\" --set load.prestretch=1.2\n"
+          "  hfdea run fiber.yaml --set geometry.inner_radius=\"150 um\" --set load.gravity=9.8\n"
           "\n",
           hfdea_version());
   static const int codes[] = {HFDEA_EXIT_OK, HFDEA_EXIT_CHECKS_FAILED, HFDEA_EXIT_BAD_INPUT,

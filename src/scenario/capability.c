@@ -64,7 +64,7 @@ int hfdea_use_covers(const hfdea_scenario *s, key_use use) {
 }
 
 int hfdea_key_used(const hfdea_scenario *s, int i) {
-  return hfdea_use_covers(s, hfdea_key_get(i)->use);
+  return hfdea_use_covers(s, hfdea_key_get(i)->use) && !hfdea_key_idle(s, i, NULL, 0, NULL, 0);
 }
 
 int hfdea_key_is_off(const hfdea_scenario *s, int i) {
@@ -96,6 +96,60 @@ static const key_use *value_use_of(const hfdea_scenario *s, int i) {
   for (int j = 0; k->names[j]; j++)
     if (j == v) return &k->value_use[j];
   return NULL;
+}
+
+/* ---- keys that act only under other choices (KEYF_IF) ----------------------------- */
+
+/* Text into buf (size bytes) when buf is not NULL. */
+static void say(char *buf, size_t size, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+static void say(char *buf, size_t size, const char *fmt, ...) {
+  if (!buf || !size) return;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(buf, size, fmt, ap);
+  va_end(ap);
+}
+
+/* The masks say which model and study read a key; these are the cases where
+ * a key they read still changes nothing, because another choice of the
+ * scenario leaves it nothing to act on.  Each is refused like an unused key
+ * (issue 13), and left out of the resolved scenario (write.c). */
+int hfdea_key_idle(const hfdea_scenario *s, int i, char *why, size_t why_size, char *expected,
+                   size_t expected_size) {
+  const key_info *k = hfdea_key_get(i);
+  if (!(k->flags & KEYF_IF)) return 0;
+  const hfdea_study_type run = hfdea_scenario_inner_study(s);
+  if (!strcmp(k->path, "output.section_scale") && !s->output.plots) {
+    say(why, why_size, "section.png, which it scales, is not drawn with output.plots false");
+    say(expected, expected_size, "output.plots true");
+    return 1;
+  }
+  if (!strcmp(k->path, "sweep.pullin_tolerance") && s->study == HFDEA_STUDY_SWEEP &&
+      s->sweep.inner_study == HFDEA_STUDY_TRANSIENT) {
+    say(why, why_size, "a transient inner study records the pull-in it meets without "
+        "locating it");
+    say(expected, expected_size, "sweep.inner_study static");
+    return 1;
+  }
+  if (!strcmp(k->path, "output.fields") && s->output.fields == HFDEA_FIELDS_TIMES &&
+      run == HFDEA_STUDY_STATIC) {
+    say(why, why_size, "a static study's levels are voltages, not times");
+    say(expected, expected_size, "end, steps (a snapshot per level) or none; times need a "
+        "transient study");
+    return 1;
+  }
+  if (!strcmp(k->path, "output.fields") && s->output.fields == HFDEA_FIELDS_STEPS &&
+      run == HFDEA_STUDY_TRANSIENT && s->protocol.type != HFDEA_PROTOCOL_STAIRCASE) {
+    say(why, why_size, "steps snapshots the end of every dwell, and protocol %s has none",
+        hfdea_protocol_name(s->protocol.type));
+    say(expected, expected_size, "end, a list of times or none; steps needs a staircase");
+    return 1;
+  }
+  return 0;
 }
 
 /* ---- words ------------------------------------------------------------------------ */
@@ -208,6 +262,15 @@ static void report_unused(const hfdea_scenario *s, check_ctx *c, int k) {
   const int model_ok = models_cover(s, ki->use.models);
   char found[TEXT_LEN], choice[TEXT_LEN], need[TEXT_LEN], off[TEXT_LEN] = "";
   node_text(c->src[k].node, found, sizeof found);
+  if (hfdea_use_covers(s, ki->use)) { /* used by both, idle under the other choices */
+    hfdea_key_idle(s, k, choice, sizeof choice, need, sizeof need);
+    if (c->unused)
+      hfdea_diag_addf(c->unused, "%s (no effect: %s)", ki->path, choice);
+    else
+      hfdea_check_report(c, k, "has no effect here: %s (found %s; expected %s, or no %s: "
+                         "remove it or --unset %s)", choice, found, need, ki->path, ki->path);
+    return;
+  }
   choice_text(s, c, !model_ok, choice, sizeof choice);
   if (c->unused) {
     hfdea_diag_addf(c->unused, "%s (not used by %s)", ki->path, choice);

@@ -56,7 +56,9 @@ static void yaml_data(FILE *o, const hfdea_inverse *inv) {
     for (int j = 0; j < d->n_set; j++) {
       const char *eq = strchr(d->set[j], '=');
       fprintf(o, "%s%.*s: ", j ? ", " : "", (int)(eq - d->set[j]), d->set[j]);
-      if (eq[1] == '[') /* a list, as written */
+      char *end = NULL;
+      if (eq[1] != '\0') (void)strtod(eq + 1, &end);
+      if (eq[1] == '[' || (end && *end == '\0')) /* a list, or an SI number (inverse_keys.c) */
         fputs(eq + 1, o);
       else
         hfdea_yaml_write_string(o, eq + 1);
@@ -206,6 +208,27 @@ static void check_parameter(const hfdea_scenario *s, hfdea_scenario *t, check_ct
            calibrate ? "" : " =", calibrate ? "" : "=", hi);
 }
 
+/* A data file's set: must not give a key the calibration fits (or the list
+ * holding one): the fit would override it for that file without a word. */
+static void check_sets(const hfdea_scenario *s, check_ctx *c) {
+  const hfdea_inverse *inv = &s->inverse;
+  for (int i = 0; i < inv->n_data; i++)
+    for (int j = 0; j < inv->data[i].n_set; j++) {
+      const char *set = inv->data[i].set[j];
+      const size_t n = strcspn(set, "=");
+      for (int p = 0; p < inv->n_parameters; p++) {
+        const char *key = inv->parameter[p].key;
+        if (strncmp(key, set, n) || (key[n] && key[n] != '[' && key[n] != '.')) continue;
+        char path[2 * HFDEA_KEY_LEN];
+        snprintf(path, sizeof path, "calibrate.data[%d].set.%.*s", i, (int)n, set);
+        report(c, inv->data[i].set_loc[j], path, "%s is fitted (calibrate.parameters[%d]), so "
+               "this value would be replaced by the fit (found %s; expected a key the "
+               "calibration does not fit: remove it from set:, or the parameter from "
+               "calibrate.parameters)", key, p, set + n + 1);
+      }
+    }
+}
+
 /* Design quantity q (objective or constraint) can be read from the run. */
 static void check_quantity(const hfdea_scenario *s, check_ctx *c, const hfdea_design_quantity *q,
                            const char *path) {
@@ -263,6 +286,7 @@ int hfdea_check_inverse(const hfdea_scenario *s, check_ctx *c) {
   t->study = s->inverse.inner_study;
   for (int i = 0; i < s->inverse.n_parameters; i++) check_parameter(s, t, c, i, block);
   free(t);
+  if (calibrate) check_sets(s, c);
   if (!calibrate) {
     check_quantity(s, c, &s->inverse.objective, "optimize.objective");
     for (int i = 0; i < s->inverse.n_constraints; i++) {

@@ -28,6 +28,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/format.h"
+#include "core/units.h"
 #include "core/words.h"
 #include "hfdea/status.h"
 #include "output/output.h"
@@ -242,14 +244,32 @@ static int convert_parameters(loader *L, int k) {
   return rc;
 }
 
-/* The --set text of one `set:` value: a scalar, or a list of scalars. */
-static int set_value_text(const ynode *v, char *out, size_t size) {
-  if (v->type == YN_SCALAR) return snprintf(out, size, "%s", v->text) < (int)size;
+/* A scalar of key k as the --set text: a number in the key's dimension in
+ * SI (so `validate` shows "1 g" as 0.001, as every other value), anything
+ * else as written (an enum's word; a value the key refuses, which the
+ * file's own scenario then reports). */
+static int set_scalar_text(int k, const ynode *v, char *out, size_t size) {
+  const key_info *ki = hfdea_key_get(k);
+  const hfdea_dimension d = ki->kind == KEY_COVERAGE ? HFDEA_DIM_FRACTION : ki->dim;
+  double x;
+  char why[8], num[HFDEA_NUMBER_TEXT];
+  if ((ki->kind == KEY_NUMBER || ki->kind == KEY_COVERAGE) &&
+      hfdea_parse_quantity_for(v->text, d, NULL, &x, why, sizeof why) == HFDEA_OK)
+    return snprintf(out, size, "%s", hfdea_format_double(x, num, sizeof num)) < (int)size;
+  return snprintf(out, size, "%s", v->text) < (int)size;
+}
+
+/* The --set text of one `set:` value of key k: a scalar, or a list of
+ * scalars. */
+static int set_value_text(int k, const ynode *v, char *out, size_t size) {
+  if (v->type == YN_SCALAR) return set_scalar_text(k, v, out, size);
   if (v->type != YN_SEQ) return 0;
   size_t used = (size_t)snprintf(out, size, "[");
   for (int i = 0; i < v->n_kids && used < size; i++) {
-    if (v->kid[i]->type != YN_SCALAR) return 0;
-    used += (size_t)snprintf(out + used, size - used, "%s%s", i ? ", " : "", v->kid[i]->text);
+    char item[HFDEA_SET_TEXT_LEN];
+    if (v->kid[i]->type != YN_SCALAR || !set_scalar_text(k, v->kid[i], item, sizeof item))
+      return 0;
+    used += (size_t)snprintf(out + used, size - used, "%s%s", i ? ", " : "", item);
   }
   return used + 1 < size && snprintf(out + used, size - used, "]") == 1;
 }
@@ -279,7 +299,7 @@ static int data_sets(loader *L, const key_src *o, const ynode *map, const char *
       hfdea_ld_error(L, o, kn, q, "too many keys (found more than %d; expected at most %d)",
                      HFDEA_MAX_DATA_SETS, HFDEA_MAX_DATA_SETS);
       return HFDEA_ERR_INPUT;
-    } else if (!set_value_text(vn, value, sizeof value) ||
+    } else if (!set_value_text(hfdea_key_find(kn->text), vn, value, sizeof value) ||
                strlen(kn->text) + strlen(value) + 2 > HFDEA_SET_TEXT_LEN) {
       hfdea_ld_error(L, o, vn, q, "must be a single value or a list of values, at most %d "
                      "characters (found %s)", HFDEA_SET_TEXT_LEN - 2, hfdea_ld_node_kind(vn));

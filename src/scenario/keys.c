@@ -368,7 +368,7 @@ static const key_info keys_[] = {
      .rule_text = "0 <= m <= 100 kg, and the stretch it gives at 0 V at most 10 (checked by the "
                   "run: exit 3); give hanging_mass or prestretch"},
     {NUM("load.prestretch", load.prestretch, PLAIN), .lo = 1, .hi = HFDEA_MAX_PRESTRETCH,
-     .flags = LO_OPEN | CUSTOM, .when = WHEN_PRESTRETCH, .use = ALL, .example = "1.2",
+     .flags = LO_OPEN | CUSTOM, .when = WHEN_PRESTRETCH, .use = ALL, .example = "1.1",
      .doc = "instead of the mass: the axial stretch lambda of the loaded 0 V state (hfdea "
             "solves for the mass); a stretch ratio, so 20 % prestretch is 1.2",
      .default_text = "(this or hanging_mass)"},
@@ -476,11 +476,13 @@ static const key_info keys_[] = {
      .example = "10 ms", .doc = "time between rows of history.csv",
      .default_text = "staircase dwell / 2500, ramp or table duration / 2500, sine period / "
                      "200, rounded down to 1, 2 or 5 x 10^k"},
-    {SPECIAL("output.fields", KEY_FIELDS), .flags = KEYF_OFF,
+    {SPECIAL("output.fields", KEY_FIELDS), .flags = KEYF_OFF | KEYF_IF,
      .use = {KEY_M_AXI, S_LEVELS}, .example = "[0.5 s, 1 s, end]",
      .doc = "VTK snapshots of the section: at the end, at the end of every level (steps), "
             "at times, or none (off)",
-     .default_text = "[end]", .rule_text = "end | steps | none | [t..., end]"},
+     .default_text = "[end]",
+     .rule_text = "end | steps | none | [t..., end]; times need a transient study (a static "
+                  "study's levels are voltages), steps a staircase (or a static study)"},
     {INT("output.revolve", output.revolve), .hi = HFDEA_MAX_REVOLVE, .flags = KEYF_OFF,
      .use = {KEY_M_AXI, S_LEVELS}, .example = "32",
      .doc = "also write each snapshot revolved about the axis in this many segments; 0: "
@@ -492,9 +494,11 @@ static const key_info keys_[] = {
      .flags = KEYF_OFF, .use = {KEY_M_ALL, KEY_S_TRANSIENT}, .example = "1 s",
      .doc = "write a resumable checkpoint this often (simulated time); 0: none"},
     {NUM("output.section_scale", output.section_scale, PLAIN), .def = DEF_SECTION_SCALE,
-     .hi = MAX_SECTION_SCALE, .flags = LO_OPEN, .use = {KEY_M_AXI, S_LEVELS}, .example = "1",
+     .hi = MAX_SECTION_SCALE, .flags = LO_OPEN | KEYF_IF, .use = {KEY_M_AXI, S_LEVELS},
+     .example = "1",
      .doc = "how many times the voltage-induced displacement is drawn in section.png (1: "
-            "true positions; lowered where it would invert the drawn wall)"},
+            "true positions; lowered where it would invert the drawn wall)",
+     .rule_text = "0 < value <= 10000; needs output.plots true"},
 
     {STR("compare.file", KEY_PATH, compare_file), .flags = REQ, .when = WHEN_COMPARE,
      .use = {KEY_M_ALL, KEY_S_STATIC | KEY_S_TRANSIENT}, .example = "table.csv",
@@ -586,8 +590,9 @@ static const key_info keys_[] = {
      .example = "transient", .context = SWEEP_CTX, .doc = "the study run at every point",
      .rule_text = "static | transient"},
     {NUM("sweep.pullin_tolerance", sweep.pullin_tolerance, HFDEA_DIM_FRACTION),
-     .def = DEF_PULLIN_TOL, .lo = MIN_PULLIN_TOL, .hi = MAX_PULLIN_TOL, .when = WHEN_SWEEP,
-     .use = {KEY_M_ALL, KEY_S_SWEEP}, .example = "1e-5", .context = SWEEP_CTX,
+     .def = DEF_PULLIN_TOL, .lo = MIN_PULLIN_TOL, .hi = MAX_PULLIN_TOL, .flags = KEYF_IF,
+     .when = WHEN_SWEEP, .use = {KEY_M_ALL, KEY_S_SWEEP}, .example = "1e-5",
+     .context = SWEEP_CTX, .rule_text = "1e-9 <= value <= 0.1; needs sweep.inner_study static",
      .doc = "relative tolerance of each point's pull-in voltage, the peak of V along the "
             "equilibrium path, located by charge control (a static inner study; a transient "
             "one records the pull-in without locating it)"},

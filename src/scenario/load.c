@@ -344,14 +344,29 @@ static int apply_override(loader *L, const hfdea_override *o) {
     hfdea_key_parent(parent, up, sizeof up);
     memcpy(parent, up, sizeof parent);
   }
-  /* `--set load.prestretch` replaces the file's hanging_mass and vice versa */
-  int km = hfdea_key_find("load.hanging_mass"), kp = hfdea_key_find("load.prestretch");
-  if (k == km && L->src[kp].origin == SRC_FILE) memset(&L->src[kp], 0, sizeof L->src[kp]);
-  if (k == kp && L->src[km].origin == SRC_FILE) memset(&L->src[km], 0, sizeof L->src[km]);
   return HFDEA_OK;
 }
 
 static int given(const loader *L, int k) { return L->src[k].origin != SRC_DEFAULT; }
+
+/* load.hanging_mass and load.prestretch exclude each other.  A --set of one
+ * on a file that gives the other is refused as a file giving both is (it
+ * used to drop the file's value without a word), naming the --unset that
+ * makes the --set a replacement; a file giving both is WHEN_MASS's. */
+static void exclusive_load(loader *L) {
+  const int km = hfdea_key_find("load.hanging_mass"), kp = hfdea_key_find("load.prestretch");
+  if (!given(L, km) || !given(L, kp) || L->bad[km] || L->bad[kp]) return;
+  if (L->src[km].origin != SRC_SET && L->src[kp].origin != SRC_SET) return;
+  const int k = L->src[kp].origin == SRC_SET ? kp : km, other = k == kp ? km : kp;
+  const char *name = hfdea_key_get(k)->path, *gone = hfdea_key_get(other)->path;
+  if (L->src[other].origin == SRC_SET)
+    hfdea_check_report(&L->c, k, "give one of load.hanging_mass and load.prestretch (found "
+                       "--set of both; expected one --set)");
+  else
+    hfdea_check_report(&L->c, k, "replaces %s, which the file gives (found both; expected one "
+                       "of them: --unset %s --set %s=...)", gone, gone, name);
+  L->bad[km] = L->bad[kp] = 1;
+}
 
 static void required_missing(loader *L, int k) {
   char exp[LIST_LEN];
@@ -423,9 +438,23 @@ static void resolve_geometry(loader *L) {
       char a[64], b[64];
       hfdea_format_quantity(g->wall_thickness, HFDEA_DIM_LENGTH, a, sizeof a);
       hfdea_format_quantity(d, HFDEA_DIM_LENGTH, b, sizeof b);
-      hfdea_check_report(&L->c, kt, "inconsistent with the radii (found %s, but outer_radius - "
-                         "inner_radius = %s; expected two of the three, or three that agree)",
-                         a, b);
+      /* a --set of the third: say which --unset makes it replace one */
+      const int three[3] = {ka, kb, kt};
+      int ks = -1, n_set = 0;
+      for (int i = 0; i < 3; i++)
+        if (L->src[three[i]].origin == SRC_SET) ks = three[i], n_set++;
+      if (n_set == 1) {
+        const char *o[2];
+        for (int i = 0, j = 0; i < 3; i++)
+          if (three[i] != ks) o[j++] = hfdea_key_get(three[i])->path;
+        hfdea_check_report(&L->c, ks, "disagrees with the file's %s and %s (found wall %s, but "
+                           "outer_radius - inner_radius = %s; expected two of the three: add "
+                           "--unset %s or --unset %s)", o[0], o[1], a, b, o[0], o[1]);
+      } else {
+        hfdea_check_report(&L->c, kt, "inconsistent with the radii (found %s, but outer_radius "
+                           "- inner_radius = %s; expected two of the three, or three that "
+                           "agree)", a, b);
+      }
       L->bad[ka] = L->bad[kb] = L->bad[kt] = 1;
       return;
     }
@@ -522,6 +551,7 @@ static int run_loader(loader *L, const ynode *root, const hfdea_override *ov, in
   s->inverse.has_calibrate = L->sec[hfdea_section_find("calibrate")].origin != SRC_DEFAULT;
   s->inverse.has_optimize = L->sec[hfdea_section_find("optimize")].origin != SRC_DEFAULT;
   s->has_compare = L->sec[hfdea_section_find("compare")].origin != SRC_DEFAULT;
+  exclusive_load(L);
   s->load.prestretch_given = given(L, hfdea_key_find("load.prestretch"));
   /* a sweep's inner study is known before it is converted: default static */
   s->sweep.inner_study = HFDEA_STUDY_STATIC;

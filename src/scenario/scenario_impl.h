@@ -113,10 +113,14 @@ enum {
   KEYF_HI_OPEN = 1u << 2,   /* value < hi (else value <= hi)                 */
   KEYF_NO_YAML = 1u << 3,   /* derived: not written by write_yaml            */
   KEYF_CUSTOM = 1u << 4,    /* required/default handled by custom code       */
-  KEYF_OFF = 1u << 5        /* the default means "this effect is off" (0 ohm,
+  KEYF_OFF = 1u << 5,       /* the default means "this effect is off" (0 ohm,
                                sliding ends, full coverage, no branches, ...):
                                that value may be given with any model and
                                study, because each of them represents it     */
+  KEYF_IF = 1u << 6         /* used by its models and studies only when the
+                               scenario's other choices let it act (plots
+                               drawn, levels in time, ...): capability.c's
+                               hfdea_key_idle says when it does nothing     */
 };
 
 /* ---- capabilities: which models and studies use a key ------------------------
@@ -216,8 +220,14 @@ void hfdea_key_when_text(int i, char *buf, size_t size);
 const char *const *hfdea_model_names(void);
 const char *const *hfdea_study_names(void);
 
-/* 1 if the model and study of s use key i (its `use`; capability.c). */
+/* 1 if the model and study of s use key i (its `use`; capability.c), and,
+ * for a KEYF_IF key, the other choices of s let it act. */
 int hfdea_key_used(const hfdea_scenario *s, int i);
+/* 1 if KEYF_IF key i does nothing in s although its model and study use it;
+ * then why and expected (each may be NULL) receive the reason and what
+ * would make it act ("output.plots true"), for messages. */
+int hfdea_key_idle(const hfdea_scenario *s, int i, char *why, size_t why_size, char *expected,
+                   size_t expected_size);
 /* 1 if `use` covers the model and study of s. */
 int hfdea_use_covers(const hfdea_scenario *s, key_use use);
 /* 1 if key i holds its "off" value in s (KEYF_OFF keys only). */

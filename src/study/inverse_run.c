@@ -18,7 +18,7 @@
 #pragma GCC diagnostic ignored "-Wformat-truncation"
 #endif
 
-enum { MAX_BASE_OVERRIDES = HFDEA_MAX_DATA_SETS + 4 };
+enum { MAX_BASE_OVERRIDES = HFDEA_MAX_DATA_SETS + 5 };
 _Static_assert((int)HFDEA_MAX_INVERSE_PARAMETERS <= (int)HFDEA_MAX_SWEEP_KEYS,
                "the parameters are set at once as a sweep point's keys");
 
@@ -53,6 +53,15 @@ int hfdea_inverse_base(const hfdea_scenario *s, const char *const *sets, int n_s
     if (!eq) HFDEA_ERROR(HFDEA_ERR_INTERNAL, "override '%s' without '='", sets[i]);
     snprintf(keys[i], sizeof keys[i], "%.*s", (int)(eq - sets[i]), sets[i]);
     ov[n++] = (hfdea_override){keys[i], eq + 1};
+  }
+  /* a file's set: of the mass or the prestretch is its load, replacing the
+   * scenario's other one (set: cannot --unset; the loader refuses both) */
+  for (int i = 0; i < n_sets; i++) {
+    const int mass = !strcmp(keys[i], "load.hanging_mass");
+    if (mass || !strcmp(keys[i], "load.prestretch")) {
+      ov[n++] = (hfdea_override){mass ? "load.prestretch" : "load.hanging_mass", HFDEA_UNSET};
+      break;
+    }
   }
   char *text = NULL;
   size_t len = 0;

@@ -169,13 +169,27 @@ static int replaced(const hfdea_override *ov, int n, int i) {
   return 0;
 }
 
+/* Documented (the key table's Allowed column): a key its model and study
+ * use that still does nothing with the examples' values -- output.fields
+ * times (the example) in a static run, sweep.pullin_tolerance in a
+ * transient sweep.  Restated here, not read from capability.c. */
+static int idle(const key_info *k, const context *c) {
+  const int compound = c->study == HFDEA_STUDY_SWEEP || c->study == HFDEA_STUDY_CALIBRATE ||
+                       c->study == HFDEA_STUDY_OPTIMIZE;
+  const int run = compound ? c->inner : c->study;
+  if (!strcmp(k->path, "output.fields")) return run == HFDEA_STUDY_STATIC;
+  if (!strcmp(k->path, "sweep.pullin_tolerance"))
+    return c->study == HFDEA_STUDY_SWEEP && c->inner == HFDEA_STUDY_TRANSIENT;
+  return 0;
+}
+
 /* Every override's key (and enum value) is used in the effective context. */
 static int expected_ok(const hfdea_override *ov, int n) {
   const context c = effective(ov, n);
   for (int i = 0; i < n; i++) {
     if (replaced(ov, n, i)) continue;
     const key_info *k = hfdea_key_get(hfdea_key_find(ov[i].key));
-    if (!covers(k->use, &c)) return 0;
+    if (!covers(k->use, &c) || (!strcmp(ov[i].value, k->example) && idle(k, &c))) return 0;
     if (k->kind == KEY_ENUM && k->value_use) {
       int v = index_of(k->names, ov[i].value);
       if (v >= 0 && !covers(k->value_use[v], &c)) return 0;
@@ -620,6 +634,58 @@ static void test_set_did_you_mean(void) {
   }
 }
 
+/* Review 3, F11: keys the model and study use but that act on nothing under
+ * the scenario's other choices are refused (they were accepted and ignored),
+ * and left out of the resolved scenario; a data file's set: of a fitted key
+ * is refused; set: values are resolved to SI like every other value. */
+static void test_idle_keys(void) {
+  loads("study=static;output.fields=[3 s, 5 s]", "--set output.fields: output.fields: has no "
+        "effect here: a static study's levels are voltages, not times (found [3 s, 5 s];");
+  loads("study=sweep;sweep.parameter=geometry.length;sweep.values=[20 mm];"
+        "sweep.inner_study=static;output.fields=[1 s, end]", "output.fields: has no effect here");
+  loads("protocol.type=ramp;protocol.rate=1 kV/s;output.fields=steps", "output.fields: has no "
+        "effect here: steps snapshots the end of every dwell, and protocol ramp has none");
+  loads("output.plots=false;output.section_scale=10", "output.section_scale: has no effect "
+        "here: section.png, which it scales, is not drawn with output.plots false (found 10; "
+        "expected output.plots true");
+  loads("study=sweep;sweep.parameter=geometry.length;sweep.values=[20 mm];"
+        "sweep.inner_study=transient;sweep.pullin_tolerance=1e-6", "sweep.pullin_tolerance: has "
+        "no effect here: a transient inner study records the pull-in it meets without locating "
+        "it (found 1e-6; expected sweep.inner_study static");
+  /* where they act, they are taken */
+  CHECKF(loads("study=static;output.fields=steps;output.section_scale=10", NULL) &&
+             loads("output.fields=[1 s, end]", NULL) &&
+             loads("study=sweep;sweep.parameter=geometry.length;sweep.values=[20 mm];"
+                   "sweep.pullin_tolerance=1e-6", NULL),
+         "fields, section_scale and pullin_tolerance where they act");
+  /* output.plots false: section_scale is not written, so validate's output loads again */
+  hfdea_override ov = {"output.plots", "false"};
+  hfdea_scenario *s = load(bases_[0], &ov, 1, NULL);
+  CHECKF(s && reloads_identically(s), "plots false reloads");
+  hfdea_scenario_free(&s);
+  static const char *const cal = "study=calibrate;calibrate.parameters=[{key: "
+                                 "material.relative_permittivity, min: 1.5, max: 8}];";
+  char sets[CTX_TEXT];
+  snprintf(sets, sizeof sets, "%scalibrate.data=[{file: table.csv, set: "
+           "{material.relative_permittivity: 3}}]", cal);
+  loads(sets, "calibrate.data[0].set.material.relative_permittivity: "
+        "material.relative_permittivity is fitted (calibrate.parameters[0]), so this value "
+        "would be replaced by the fit (found 3;");
+  /* set: values in SI: the resolved scenario says 0.001 (kg) for "1 g" */
+  hfdea_override cv[3] = {{"study", "calibrate"},
+                          {"calibrate.parameters",
+                           "[{key: material.relative_permittivity, min: 1.5, max: 8}]"},
+                          {"calibrate.data", "[{file: table.csv, set: {load.hanging_mass: \"1 "
+                                             "g\", electrodes.outer_coverage: [10 %, 90 %]}}]"}};
+  s = load(bases_[0], cv, 3, NULL);
+  CHECKF(s && s->inverse.n_data == 1 &&
+             !strcmp(s->inverse.data[0].set[0], "load.hanging_mass=0.001") &&
+             !strcmp(s->inverse.data[0].set[1], "electrodes.outer_coverage=[0.1, 0.9]"),
+         "set: in SI: '%s' '%s'", s ? s->inverse.data[0].set[0] : "", s ? s->inverse.data[0].set[1] : "");
+  CHECKF(s && reloads_identically(s), "set: in SI reloads");
+  hfdea_scenario_free(&s);
+}
+
 int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
   FILE *t = fopen("table.csv", "w"); /* protocol.file / compare.file examples */
@@ -634,6 +700,7 @@ int main(int argc, char **argv) {
   test_resistive_electrodes();
   test_blocks_and_unset();
   test_set_did_you_mean();
+  test_idle_keys();
   remove("table.csv");
   CHECK_DONE();
 }

@@ -225,7 +225,7 @@ static void test_round_trip(void) {
       "  viscoelastic: [{shear_modulus: 20 kPa, relaxation_time: 0.5 s},\n"
       "                 {shear_modulus: 5 kPa, relaxation_time: 20 s}]\n",
       "protocol: {type: ramp, start: 100 V, rate: 50 V/s, max: 3 kV}\n"
-      "output: {fields: steps}\nload: {hanging_mass: 1 g, fixed_length: true}\n",
+      "output: {fields: [1 s, end]}\nload: {hanging_mass: 1 g, fixed_length: true}\n",
       "protocol: {step: 125 V, max: 1.5 kV, down: true, rise_time: 0 s}\noutput: {fields: none}\n",
       "material:\n  hyperelastic: {model: arruda-boyce, mu: 120 kPa, locking_stretch: 2.3}\n"
       "  relative_permittivity: 3\n",
@@ -363,11 +363,32 @@ static void test_set_every_key(void) {
   CHECKF(!s && strstr(hfdea_diagnostics_message(d, 0), "--set electrodes.outer_coverage: yaml:"),
         "syntax --set: '%s'", hfdea_diagnostics_message(d, 0));
   hfdea_diagnostics_free(&d);
-  /* --set prestretch replaces the file's hanging mass */
-  hfdea_override pre = {"load.prestretch", "1.2"};
-  s = load(base_mr_, &pre, 1, 1, NULL);
+  /* --set prestretch on a file with a hanging mass is refused like a file
+   * giving both (it used to drop the mass silently), naming the --unset;
+   * with that --unset it replaces the mass */
+  hfdea_override pre[] = {{"load.prestretch", "1.2"}, {"load.hanging_mass", HFDEA_UNSET}};
+  s = load(base_mr_, pre, 1, 0, &d);
+  CHECKF(!s && hfdea_diagnostics_count(d) == 1 &&
+             strstr(hfdea_diagnostics_message(d, 0), "--set load.prestretch: load.prestretch: "
+                    "replaces load.hanging_mass, which the file gives") &&
+             strstr(hfdea_diagnostics_message(d, 0), "--unset load.hanging_mass"),
+         "--set load.prestretch over the file's mass: '%s'",
+         hfdea_diagnostics_count(d) ? hfdea_diagnostics_message(d, 0) : "(accepted)");
+  hfdea_diagnostics_free(&d);
+  hfdea_scenario_free(&s);
+  s = load(base_mr_, pre, 2, 1, NULL);
   CHECKF(s && s->load.prestretch_given && s->load.prestretch == 1.2 && s->load.hanging_mass == 0,
-        "--set load.prestretch");
+        "--unset load.hanging_mass --set load.prestretch");
+  hfdea_scenario_free(&s);
+  /* the same for the third of the geometry: the message names the --unset */
+  hfdea_override wall = {"geometry.wall_thickness", "90 um"};
+  s = load(base_mr_, &wall, 1, 0, &d);
+  CHECKF(!s && strstr(hfdea_diagnostics_message(d, 0), "--set geometry.wall_thickness: "
+                      "geometry.wall_thickness: disagrees with the file's") &&
+             strstr(hfdea_diagnostics_message(d, 0), "--unset geometry.inner_radius or --unset "
+                    "geometry.outer_radius"),
+         "--set of a third radius: '%s'", s ? "(accepted)" : hfdea_diagnostics_message(d, 0));
+  hfdea_diagnostics_free(&d);
   hfdea_scenario_free(&s);
 }
 

@@ -1,0 +1,17 @@
+# expect: 17:18 output.section_scale
+hfdea: 1
+name: m
+geometry:
+  inner_radius: 142 um
+  outer_radius: 235 um
+  length: 20 mm
+material:
+  hyperelastic: {model: mooney-rivlin, C10: 64.5 kPa, C01: 17.3 kPa}
+  relative_permittivity: 2.8
+load:
+  hanging_mass: 0.6 g
+study: static
+model: axisymmetric
+output:
+  plots: false
+  section_scale: 10   # review F11: nothing draws section.png
