@@ -63,8 +63,9 @@ const char *hfdea_exit_code_meaning(int code) {
                                "the message says file:line:column, the key, what was found "
                                "and what was expected; nothing was written",
       [HFDEA_EXIT_STOPPED] = "the simulation stopped on a physical event (pull-in, breakdown) "
-                             "or a solver failure: the outputs so far are kept and valid, "
-                             "summary.json says what happened",
+                             "or a solver failure, or an optimization found no feasible "
+                             "design: the outputs so far are kept and valid, summary.json "
+                             "says what happened",
       [HFDEA_EXIT_INTERNAL] = "internal error or out of memory: run again with --debug and "
                               "report the output"};
   return code >= 0 && code < HFDEA_EXIT_CODE_COUNT ? meaning[code] : NULL;

@@ -12,7 +12,12 @@
  * the constraints, each divided by its limit's magnitude so that violations
  * of different units add up.  A last run at the optimum with the scenario's
  * plots leaves optimum/ as the optimum's run; then summary.json, path.csv,
- * plots/objective.png and optimized.yaml. */
+ * plots/objective.png and optimized.yaml.  A search that finds no point
+ * satisfying every constraint is not an optimum: summary.json keeps the
+ * least violating point (feasible false, each constraint's violation),
+ * optimum/ its run, no optimized.yaml is written, and the study ends with
+ * exit 3 naming the violated constraints (review F15: it exited 0 and
+ * printed an "optimum"). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -163,6 +168,24 @@ static void progress(void *ctx, int iteration, double value, const double *x, in
 
 /* ---- outputs --------------------------------------------------------------------- */
 
+/* 1 if no point of the search satisfies every constraint. */
+static int infeasible(const optimization *o) { return o->res.violation > 0.0; }
+
+/* " V/m": the unit of design quantity `name` after a space, "" for a fraction. */
+static const char *unit_suffix(const char *name, char *buf, size_t size) {
+  const char *u = hfdea_design_quantity_unit(name);
+  snprintf(buf, size, "%s%s", strcmp(u, "1") ? " " : "", strcmp(u, "1") ? u : "");
+  return buf;
+}
+
+/* How far value v of constraint c is past its limit, in its unit (0: within). */
+static double violated_by(const hfdea_design_quantity *c, double v) {
+  double d = 0.0;
+  if (c->has_min) d = fmax(d, c->min - v);
+  if (c->has_max) d = fmax(d, v - c->max);
+  return d;
+}
+
 static void json_quantity(hfdea_json *j, const hfdea_design_quantity *q, double v, int active) {
   hfdea_json_object(j);
   hfdea_json_key(j, "quantity");
@@ -180,6 +203,8 @@ static void json_quantity(hfdea_json *j, const hfdea_design_quantity *q, double 
     hfdea_json_number(j, q->has_max ? q->max : NAN);
     hfdea_json_key(j, "active");
     hfdea_json_bool(j, active);
+    hfdea_json_key(j, "violated_by");
+    hfdea_json_number(j, violated_by(q, v));
   }
   hfdea_json_close_object(j);
 }
@@ -236,7 +261,12 @@ static void json_optimization(hfdea_json *j, const optimization *o) {
   hfdea_json_key(j, "failed_evaluations");
   hfdea_json_integer(j, o->failures);
   hfdea_json_key(j, "feasible");
-  hfdea_json_bool(j, o->res.violation == 0.0);
+  hfdea_json_bool(j, !infeasible(o));
+  hfdea_json_key(j, "optimized_scenario");
+  if (infeasible(o))
+    hfdea_json_null(j); /* not written: no design satisfies the constraints */
+  else
+    hfdea_json_string(j, HFDEA_FILE_OPTIMIZED);
   json_parameters(j, o);
   hfdea_json_key(j, "objective");
   json_quantity(j, &inv->objective, o->values[0], -1);
@@ -258,7 +288,7 @@ static int write_summary(FILE *f, void *ctx) {
   const optimization *o = ctx;
   hfdea_json j;
   hfdea_json_begin(&j, f);
-  hfdea_summary_head(&j, o->s, HFDEA_EXIT_OK);
+  hfdea_summary_head(&j, o->s, infeasible(o) ? HFDEA_EXIT_STOPPED : HFDEA_EXIT_OK);
   json_optimization(&j, o);
   hfdea_console_json_warnings(&j, o->con, 0);
   const int rc = hfdea_summary_scenario(&j, o->s);
@@ -341,7 +371,9 @@ static int report(optimization *o) {
   if (rc == HFDEA_OK) {
     char why[HFDEA_INVERSE_MESSAGE];
     rc = hfdea_inverse_point(o->base, &o->s->inverse, o->res.x, o->run, why, sizeof why);
-    if (rc == HFDEA_OK) {
+    if (rc == HFDEA_OK && infeasible(o)) {
+      /* no optimized.yaml: the least violating point is not a design */
+    } else if (rc == HFDEA_OK) {
       snprintf(o->run->name, sizeof o->run->name, "%.100s-optimized", o->s->name);
       snprintf(o->run->output.directory, sizeof o->run->output.directory, "%.900s-optimized",
                hfdea_rundir_dir(o->rd));
@@ -404,22 +436,57 @@ static void console_result(optimization *o) {
   hfdea_inverse_values_text(o->s, &o->s->inverse, o->res.x, v, sizeof v);
   hfdea_console_line(o->con, "search stopped: %s (step %.3g of each box) after %d evaluations",
                      hfdea_pattern_reason_name(o->res.reason), o->res.step, o->res.evaluations);
-  hfdea_console_line(o->con, "  %s %s = %.9g at %s", inv->objective.goal == HFDEA_GOAL_MAXIMIZE
-                     ? "maximum" : "minimum", inv->objective.quantity, o->values[0], v);
-  for (int k = 0; k < inv->n_constraints; k++)
-    hfdea_console_line(o->con, "  constraint %s = %.9g%s", inv->constraint[k].quantity,
-                       o->values[k + 1], constraint_active(o, k) ? " (active)" : "");
-  if (o->res.violation > 0)
-    hfdea_console_warning(o->con, "no point found satisfies every constraint (the least "
-                          "violating one is reported)");
+  const char *what = infeasible(o) ? "no feasible design; the least violating point:"
+                     : inv->objective.goal == HFDEA_GOAL_MAXIMIZE ? "maximum" : "minimum";
+  hfdea_console_line(o->con, "  %s %s = %.9g at %s", what, inv->objective.quantity,
+                     o->values[0], v);
+  for (int k = 0; k < inv->n_constraints; k++) {
+    const hfdea_design_quantity *c = &inv->constraint[k];
+    const double d = violated_by(c, o->values[k + 1]);
+    char past[TEXT] = "", unit[32];
+    if (d > 0)
+      snprintf(past, sizeof past, " (violated by %.6g%s)", d,
+               unit_suffix(c->quantity, unit, sizeof unit));
+    hfdea_console_line(o->con, "  constraint %s = %.9g%s", c->quantity, o->values[k + 1],
+                       d > 0 ? past : constraint_active(o, k) ? " (active)" : "");
+  }
   if (o->res.reason == HFDEA_PATTERN_MAX_EVALUATIONS)
     hfdea_console_warning(o->con, "the search stopped at optimize.max_evaluations (%d) before "
                           "its step reached optimize.tolerance", inv->max_evaluations);
   hfdea_run_summary *m = &o->con->summary;
   m->has_reference = m->has_final = 0;
   m->pull_in = HFDEA_PULL_IN_UNKNOWN;
-  snprintf(m->note, sizeof m->note, "optimum           %s = %.9g (%s)", inv->objective.quantity,
-           o->values[0], HFDEA_FILE_OPTIMIZED);
+  if (infeasible(o))
+    snprintf(m->note, sizeof m->note, "no feasible design (the least violating point: "
+             "summary.json, %s/; no %s)", HFDEA_OPTIMUM_DIR, HFDEA_FILE_OPTIMIZED);
+  else
+    snprintf(m->note, sizeof m->note, "optimum           %s = %.9g (%s)",
+             inv->objective.quantity, o->values[0], HFDEA_FILE_OPTIMIZED);
+}
+
+/* The outcome of an infeasible search: HFDEA_ERR_PHYSICS (exit 3) naming
+ * every violated constraint by how much, after the outputs are written. */
+static int no_feasible_design(const optimization *o) {
+  const hfdea_inverse *inv = &o->s->inverse;
+  char text[TEXT] = "";
+  for (int k = 0; k < inv->n_constraints; k++) {
+    const hfdea_design_quantity *c = &inv->constraint[k];
+    const double d = violated_by(c, o->values[k + 1]);
+    if (!(d > 0)) continue;
+    const size_t used = strlen(text);
+    char lim[TEXT] = "";
+    if (c->has_min) snprintf(lim, sizeof lim, ">= %.6g", c->min);
+    if (c->has_max)
+      snprintf(lim + strlen(lim), sizeof lim - strlen(lim), "%s<= %.6g", c->has_min ? ", " : "",
+               c->max);
+    char unit[32];
+    snprintf(text + used, sizeof text - used, "%sconstraint %s %s violated by %.6g%s (found "
+             "%.9g)", used ? "; " : "", c->quantity, lim, d,
+             unit_suffix(c->quantity, unit, sizeof unit), o->values[k + 1]);
+  }
+  HFDEA_ERROR(HFDEA_ERR_PHYSICS, "no feasible design: %s, at the least violating point of %d "
+              "evaluations (summary.json feasible false; its run in %s/; no %s written)", text,
+              o->res.evaluations, HFDEA_OPTIMUM_DIR, HFDEA_FILE_OPTIMIZED);
 }
 
 int hfdea_study_optimize(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *con,
@@ -433,6 +500,7 @@ int hfdea_study_optimize(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_consol
   o->wall_seconds = hfdea_wall_clock() - start;
   if (rc == HFDEA_OK) console_result(o);
   if (rc == HFDEA_OK) rc = report(o);
+  if (rc == HFDEA_OK && infeasible(o)) rc = no_feasible_design(o);
   hfdea_pattern_result_free(&o->res);
   hfdea_scenario_free(&o->base);
   const int vrc = hfdea_study_close_view(rd, &o->view);

@@ -13,7 +13,12 @@
  *   3. work_density_J_m3 and electrostatic_energy_density_J_m3 are the
  *      work on the weight and Q V / 2 per wall volume (from steady.csv);
  *   4. bad input (an unknown quantity, a pull-in at a level) is exit 2 at
- *      validate with file:line:col.
+ *      validate with file:line:col;
+ *   5. a constraint no point can meet (the field at 2 kV at most 1 V/um,
+ *      while the long tube's least field over the box is ~24 V/um) is no
+ *      optimum: exit 3 naming the constraint and by how much, summary.json
+ *      feasible false with the least violating point and its violation,
+ *      no optimized.yaml (review F15: exit 0 and an "optimum").
  *
  * usage: test_optimize WORKDIR HFDEA_EXECUTABLE */
 #include <math.h>
@@ -150,6 +155,45 @@ static void test_active_constraint(void) {
   CHECK(cli_same_file("out-field/path.csv", "out-field-jobs2/path.csv"));
 }
 
+static void test_infeasible(void) {
+  char text[OPT_TEXT];
+  snprintf(text, sizeof text, "%s  objective: {quantity: axial_strain, at: 2 kV, goal: "
+           "maximize}\n  parameters: [{key: geometry.inner_radius, min: 50 um, max: 220 um}]\n"
+           "  constraints: [{quantity: max_field_V_m, at: 2 kV, max: 1 V/um}]\n"
+           "  max_evaluations: 40\n", HEAD);
+  cli_write_file("infeasible.yaml", text);
+  spawn_result r;
+  const int code = cli_run(hfdea_, "run", "infeasible.yaml", "out-infeasible", &r);
+  printf("infeasible: exit %d\n%s", code, r.err);
+  CHECK(code == HFDEA_EXIT_STOPPED);
+  CHECK(strstr(r.err, "no feasible design: constraint max_field_V_m <= 1e+06 violated by ") !=
+        NULL);
+  spawn_free(&r);
+  /* the console (not --quiet) says so, and does not call the constraint active */
+  char *av[] = {(char *)hfdea_, "run", "infeasible.yaml", "-o", "out-infeasible", "--force",
+                NULL};
+  CHECK(spawn_run(av, "spawn-infeasible-console", &r) == HFDEA_EXIT_STOPPED);
+  CHECK(strstr(r.out, "no feasible design; the least violating point: axial_strain = ") &&
+        strstr(r.out, "(violated by ") != NULL && strstr(r.out, "(active)") == NULL);
+  spawn_free(&r);
+  struct stat st;
+  CHECK(stat("out-infeasible/optimized.yaml", &st) != 0);
+  CHECK(stat("out-infeasible/path.csv", &st) == 0);
+  CHECK(cli_summary_number("out-infeasible", "exit_status") == HFDEA_EXIT_STOPPED);
+  CHECK(cli_summary_number("out-infeasible", "optimization.feasible") == 0);
+  const double e = cli_summary_number("out-infeasible", "optimization.constraints.0.value");
+  const double by = cli_summary_number("out-infeasible", "optimization.constraints.0.violated_by");
+  const double a = cli_summary_number("out-infeasible", "optimization.parameters.0.value");
+  printf("infeasible: least violating inner radius %.6g um, field %.6g V/m, violated by %.6g\n",
+         a * 1e6, e, by);
+  CHECK(fabs(by - (e - 1e6)) <= 1e-9 * e && by > 0);
+  CHECK(a >= 50e-6 && a <= 220e-6);
+  /* the least violating point: no point of the box has a smaller field */
+  for (int k = 0; k <= 20; k++)
+    CHECK(field_at_2kV(50e-6 + k * 0.05 * BOX) >= e * (1 - 1e-3) ||
+          isnan(field_at_2kV(50e-6 + k * 0.05 * BOX)));
+}
+
 static void test_bad_input(void) {
   static const struct {
     const char *block, *want;
@@ -181,6 +225,7 @@ int main(int argc, char **argv) {
   test_bound();
   test_energy_quantities();
   test_active_constraint();
+  test_infeasible();
   test_bad_input();
   CHECK_DONE();
 }
