@@ -176,32 +176,39 @@ static int stability_reference(hfdea_transient *tr) {
   return HFDEA_OK;
 }
 
-/* The test at the current state (tr->t, tr->y): fills tr->instability and
- * returns 1 when the wall has lost stability (K_V singular against its start,
- * or det K_V flipped), 0 otherwise (also when the test cannot run). */
+int hfdea_transient_stability_at(hfdea_transient *tr, double t, const double *y,
+                                 hfdea_transient_instability *in) {
+  int sign;
+  double sigma;
+  memset(in, 0, sizeof *in);
+  in->time = t;
+  in->source_voltage = hfdea_dae_source(tr->dae, t);
+  const int rc = hfdea_dae_stability(tr->dae, y, &sign, &sigma);
+  /* the model's control back to the integrator's own state */
+  const double *now = N_VGetArrayPointer(tr->y);
+  const hfdea_control c = hfdea_dae_control_at(tr->dae, tr->t, now);
+  tr->dae->model->ops->set_control(tr->dae->model, &c);
+  if (rc != HFDEA_OK) {
+    hfdea_error_clear();
+    return -1;
+  }
+  if (isnan(sigma)) return -1; /* an inverted element: no tangent to judge */
+  in->sigma_ratio = tr->stab_sigma0 > 0.0 ? sigma / tr->stab_sigma0 : NAN;
+  in->det_flipped = sign != 0 && tr->stab_sign0 != 0 && sign != tr->stab_sign0;
+  const int singular = sign == 0 && sigma == 0.0;
+  return in->det_flipped || singular || in->sigma_ratio < HFDEA_TR_FOLD_SIGMA_RATIO;
+}
+
+/* The test at the current state (tr->t, tr->y) into tr->instability: 1
+ * when the wall has lost stability, 0 otherwise (also when the test cannot
+ * run). */
 static int unstable(hfdea_transient *tr) {
   if (hfdea_tr_full_state(tr) != HFDEA_OK) {
     hfdea_error_clear();
     return 0;
   }
-  const double *y = N_VGetArrayPointer(tr->y);
-  hfdea_transient_instability *in = &tr->instability;
-  int sign;
-  double sigma;
-  memset(in, 0, sizeof *in);
-  in->time = tr->t;
-  in->source_voltage = hfdea_dae_source(tr->dae, tr->t);
-  const int rc = hfdea_dae_stability(tr->dae, y, &sign, &sigma);
-  const hfdea_control c = hfdea_dae_control_at(tr->dae, tr->t, y);
-  tr->dae->model->ops->set_control(tr->dae->model, &c);
-  if (rc != HFDEA_OK) {
-    hfdea_error_clear();
-    return 0;
-  }
-  in->sigma_ratio = tr->stab_sigma0 > 0.0 ? sigma / tr->stab_sigma0 : NAN;
-  in->det_flipped = sign != 0 && tr->stab_sign0 != 0 && sign != tr->stab_sign0;
-  const int singular = sign == 0 && sigma == 0.0;
-  return in->det_flipped || singular || in->sigma_ratio < HFDEA_TR_FOLD_SIGMA_RATIO;
+  return hfdea_transient_stability_at(tr, tr->t, N_VGetArrayPointer(tr->y), &tr->instability) ==
+         1;
 }
 
 int hfdea_transient_create(hfdea_model *m, const double *x0, double t0,
@@ -426,9 +433,11 @@ int hfdea_transient_advance(hfdea_transient *tr, double t_out, double *t_reached
   }
   if (flag < 0) {
     snprintf(cause, sizeof cause, "%s", ida_flag_text(flag));
-    /* inverted elements or a singular iteration matrix: where the wall
-     * collapses too, so the stability test tells */
-    if (flag == IDA_REP_RES_ERR || flag == IDA_LSETUP_FAIL)
+    /* inverted elements, a singular iteration matrix, Newton or the error
+     * test failing: where the wall collapses too (an inertial wall running
+     * away past its fold: review F18), so the stability test tells */
+    if (flag == IDA_REP_RES_ERR || flag == IDA_LSETUP_FAIL || flag == IDA_CONV_FAIL ||
+        flag == IDA_ERR_FAIL)
       return stop_error(tr, flag == IDA_REP_RES_ERR ? HFDEA_ERR_PHYSICS : HFDEA_ERR_SOLVER,
                         flag, 0, cause);
     HFDEA_ERROR(HFDEA_ERR_SOLVER, "the transient integration stopped at t = %.9g s: %s (IDA "
@@ -511,6 +520,10 @@ int hfdea_transient_restart(hfdea_transient *tr) {
   tr->LS = NULL;
   HFDEA_CALL(integrator_setup(tr));
   return HFDEA_OK;
+}
+
+const double *hfdea_transient_row_state(const hfdea_transient *tr) {
+  return N_VGetArrayPointer(tr->y);
 }
 
 int hfdea_transient_get_state(hfdea_transient *tr, double *t, const double **y,

@@ -76,6 +76,24 @@ int hfdea_transient_reinit_jump(hfdea_transient *tr);
  * bit.  The statistics keep counting across restarts. */
 int hfdea_transient_restart(hfdea_transient *tr);
 
+/* The stability test (dae_stability.c) of the state y at time t, e.g. one
+ * saved at an earlier output time, against the start state; the model's
+ * control is restored to the integrator's own state after.
+ *   y   in   hfdea_transient_size values (borrowed)
+ *   in  out  the test: time t, the source there, σ_min ratio, det flip
+ * Returns 1 unstable (past the fold, or singular), 0 stable, -1 when the
+ * test cannot judge y (an inverted element). */
+int hfdea_transient_stability_at(hfdea_transient *tr, double t, const double *y,
+                                 hfdea_transient_instability *in);
+
+/* The DAE state as the last output left it, without completing it (borrowed,
+ * hfdea_transient_size values, valid until the next advance): the observed
+ * entries at the output time, the others (a viscoelastic wall's branch
+ * variables) as of IDA's last step, at most one step later.  What the study
+ * keeps of each history row for a later stability test, at no cost to the
+ * rows (hfdea_transient_get_state interpolates the whole state). */
+const double *hfdea_transient_row_state(const hfdea_transient *tr);
+
 /* The current time and DAE state (hfdea_transient_size values each,
  * borrowed: valid until the next advance).  Between IDA's steps only the
  * observed part of the state is interpolated at first (transient_interp.c):

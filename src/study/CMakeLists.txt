@@ -7,7 +7,8 @@ if(HFDEA_HAVE_MPI)
 endif()
 hfdea_module(study
   SOURCES calibrate_data.c calibrate_report.c calibrate_study.c common.c distribute.c
-          frequency_report.c frequency_study.c inputs.c instability.c inverse_run.c loss_peak.c
+          frequency_report.c frequency_study.c inputs.c instability.c instability_watch.c
+          inverse_run.c loss_peak.c
           optimize_study.c points.c pullin.c response.c response_plots.c settle.c
           static_study.c study.c sweep_plots.c sweep_point.c sweep_study.c sweep_table.c
           transient_study.c

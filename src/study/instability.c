@@ -88,6 +88,12 @@ void hfdea_tr_event_json(hfdea_json *j, const hfdea_tr_event *ev) {
   }
   hfdea_json_key(j, "strains_at_s"); /* time_s, or the last state that could be observed */
   hfdea_json_number(j, ev->has_strain ? ev->strain_time_s : NAN);
+  if (ev->has_past) { /* located on the history rows (instability_watch.c) */
+    hfdea_json_key(j, "last_stable_time_s");
+    hfdea_json_number(j, ev->past.has_stable ? ev->past.last_stable.t : NAN);
+    hfdea_json_key(j, "last_stable_voltage_V");
+    hfdea_json_number(j, ev->past.has_stable ? ev->past.last_stable.source_V : NAN);
+  }
   if (ev->kind == HFDEA_TR_EVENT_INSTABILITY || ev->kind == HFDEA_TR_EVENT_STALL) {
     /* the stability test (solver/dae_stability.c) */
     hfdea_json_key(j, "stability_test");

@@ -59,6 +59,7 @@ typedef struct transient_run {
   int history_observed;      /* 1 when this process wrote a row: its strains */
   double history_strain[4];
   hfdea_tr_event event;      /* what stopped the run (event.code 0: nothing) */
+  hfdea_tr_watch watch;      /* the states of the last history rows      */
   double wall_start;
   int status;
   double *x_ref;             /* static state at t = 0 (plots) */
@@ -132,6 +133,7 @@ static int write_history(transient_run *r) {
   memcpy(r->history_strain, e, sizeof r->history_strain);
   r->history_observed = 1;
   hfdea_console_final(r->con, t.time, t.source_voltage, e);
+  hfdea_tr_watch_push(&r->watch, r->tr, t.time, t.source_voltage, t.o.voltage, e);
   return HFDEA_OK;
 }
 
@@ -305,7 +307,13 @@ static int integrate(transient_run *r) {
         hfdea_error_clear();
         if (r->history_observed)
           hfdea_tr_event_strains(&r->event, r->history_t, r->history_strain);
-        return HFDEA_RECORD(rc, "%s", r->event.message);
+        /* a collapse that ran on past the instability: the first row past
+         * it is the event, the last stable row the final state (F18) */
+        if (hfdea_tr_event_locate(&r->event, &r->watch, r->tr) && r->event.past.has_stable) {
+          const hfdea_tr_watch_row *w = &r->event.past.last_stable;
+          hfdea_console_final(r->con, w->t, w->source_V, w->strain);
+        }
+        return HFDEA_RECORD(r->event.code, "%s", r->event.message);
       }
       if (field_due && r->t >= tout) {
         HFDEA_CALL(snapshot(r, r->t));
@@ -387,6 +395,9 @@ static int write_summary(FILE *f, void *ctx) {
   hfdea_json_integer(&j, r->history_rows);
   hfdea_json_key(&j, "steady");
   hfdea_json_integer(&j, r->steady_rows);
+  /* history.csv keeps what was computed; rows from here on are a collapse */
+  hfdea_json_key(&j, "history_past_instability_from_s");
+  hfdea_json_number(&j, r->event.has_past ? r->event.past.first.t : NAN);
   hfdea_json_close_object(&j);
   hfdea_json_key(&j, "settling");
   hfdea_json_object(&j);
@@ -529,6 +540,7 @@ static int run(transient_run *r) {
   if (!r->x_ref) HFDEA_ERROR(HFDEA_ERR_MEMORY, "initial state");
   memcpy(r->x_ref, hfdea_equilibrium_state(r->eq), sizeof(double) * (size_t)m->n);
   HFDEA_CALL(hfdea_transient_create(m, r->x_ref, 0.0, &prm, &r->tr));
+  HFDEA_CALL(hfdea_tr_watch_init(&r->watch, hfdea_transient_size(r->tr)));
   const hfdea_table_spec history_spec = {history_columns, history_units, history_count(s), -1};
   if (r->resumed) {
     HFDEA_CALL(resume_state(r));
@@ -584,6 +596,7 @@ int hfdea_study_transient(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_conso
   int src = HFDEA_OK;
   if (r.eq && report) src = hfdea_rundir_write(rd, HFDEA_FILE_SUMMARY, write_summary, &r);
   hfdea_transient_free(&r.tr);
+  hfdea_tr_watch_free(&r.watch);
   free(r.x_ref);
   free(r.scenario_text);
   hfdea_checkpoint_release(&r.resume);

@@ -101,3 +101,10 @@ hfdea_add_test(study_dynamic_pullin SOURCES test_dynamic_pullin.c LABELS study v
 if(HFDEA_SANITIZE)
   target_compile_definitions(study_dynamic_pullin PRIVATE HFDEA_TEST_SANITIZE=1)
 endif()
+# An elastic long fiber ramped past pull-in (review F18): the rate-dependent
+# pull-in at the first history row past the fold, the last stable row as the
+# final state, the collapse's rows marked; the located voltage above the
+# static pull-in and falling toward it as the ramp slows.
+hfdea_add_test(study_ramp_collapse SOURCES test_ramp_collapse.c LABELS study verification transient
+  ARGS $<TARGET_FILE:hfdea_cli> ${CMAKE_CURRENT_SOURCE_DIR}/ramp-collapse.yaml)
+add_dependencies(study_ramp_collapse hfdea_cli)
