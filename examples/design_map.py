@@ -46,7 +46,7 @@ def main():
     k = np.nanargmax(t[STRAIN])
     statuses = {s: int((t["status"] == s).sum()) for s in ("ok", "pullin", "breakdown", "failed")}
     print(f"largest axial strain at 2 kV {t[STRAIN][k] * PERCENT:.3f} % at inner radius "
-          f"{t['geometry.inner_radius'][k] * UM:.0f} um, prestretch "
+          f"{t['geometry.inner_radius_m'][k] * UM:.0f} um, prestretch "
           f"{t['load.prestretch'][k]:.3g}; points: {statuses}")
 
 

@@ -21,7 +21,7 @@ def main():
     r = hfdea.run(scenario("fiber-inner-diameter", a.quick))
     t = r.sweep
     top = t["voltage_V"] == t["voltage_V"].max()
-    radius = t["geometry.inner_radius"][top] * UM
+    radius = t["geometry.inner_radius_m"][top] * UM
     fig, ax = plt.subplots(figsize=(6, 4.2))
     for col, label in STRAINS:
         ax.plot(radius, t[col][top] * PERCENT, marker="o", label=label)

@@ -81,10 +81,15 @@ def test_rate_dependent_pull_in_is_the_event():
     test = ev["stability_test"]
     assert ev["kind"] == "rate-dependent pull-in"
     assert test["determinant_flipped"] or test["sigma_min_ratio"] < 1e-2
-    # past the instantaneous fold (596 V), the history up to the collapse
+    # past the instantaneous fold (596 V); the history keeps the rows of the
+    # collapse after it, and the summary says from when they are past it
     assert ev["voltage_V"] > 596 and r.history.rows > 1
-    assert r.history["time_s"][-1] <= ev["time_s"]
-    assert r.history["voltage_source_V"][-1] <= ev["voltage_V"]
+    past = r.summary["rows"]["history_past_instability_from_s"]
+    if past is None:  # it stopped at the fold: the history ends there
+        assert r.history["time_s"][-1] <= ev["time_s"]
+    else:  # it ran on: the event is the first row past the fold
+        assert past == ev["time_s"] and ev["last_stable_time_s"] < ev["time_s"]
+        assert ev["time_s"] in list(r.history["time_s"]) and r.history["time_s"][-1] > past
 
 
 def test_ctrl_c_stops_a_long_run_cleanly(tmp_path):

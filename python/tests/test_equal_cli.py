@@ -20,12 +20,12 @@ SUFFIX_UNITS = [("_C_m2", "C/m^2"), ("_m_s", "m/s"), ("_V_m", "V/m"), ("_J_m3", 
                 ("_m", "m"), ("_C", "C"), ("_A", "A"), ("_F", "F"), ("_N", "N"), ("_S", "S")]
 # the tables whose column names do not carry their units, the units
 NAMED_UNITS = {
-    "residuals": {"data": "1", "quantity": "", "abscissa": "V", "measured": "1",
+    "residuals": {"data": "1", "quantity": "", "voltage_V": "V", "measured": "1",
                   "simulated": "1", "deviation": "1", "sigma": "1", "residual": "1"},
     "path": {"evaluations": "1", "axial_strain": "1", "violation": "1",
-             "geometry.inner_radius": "m"}}
-# the unit of a swept key (a name with a dot)
-KEY_UNITS = {"geometry.inner_radius": "m"}
+             "geometry.inner_radius_m": "m"}}
+# the unit of a swept key (a name with a dot, its unit after it)
+KEY_UNITS = {"geometry.inner_radius_m": "m"}
 
 
 def unit_of_name(name):
@@ -82,8 +82,13 @@ def test_tables_equal_files(name, tables, cli, tmp_path):
                 assert list(table[c]) == cols[c]
                 continue
             assert same_doubles(table[c], cols[c]), f"{t}.{c} differs from the file"
-    summary = out / "summary.json"
-    assert drop_timings(r.summary) == drop_timings(json.loads(summary.read_text()))
+    summary = json.loads((out / "summary.json").read_text())
+    # the file records the directory it was written to (-o); the run in
+    # memory, which wrote none, its scenario's own
+    assert summary["scenario"]["output"]["directory"] == str(out)
+    for s in (summary, r.summary):
+        del s["scenario"]["output"]["directory"]
+    assert drop_timings(r.summary) == drop_timings(summary)
     assert r.events == [] and r.status == 0
 
 

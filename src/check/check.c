@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "core/units.h"
 #include "hfdea/status.h"
 #include "hfdea/study.h"
 #include "output/output.h"
@@ -398,13 +399,23 @@ hfdea_check_verdict hfdea_check_expectation(const hfdea_expect *e, const char *f
 
 /* ---- printing ------------------------------------------------------------------- */
 
+/* " N": the SI unit the quantity's name carries after a space, "" for a
+ * fraction (a strain) or a name without one. */
+static const char *unit_of(const hfdea_expect *e) {
+  const char *u = "";
+  hfdea_column_dimension(e->quantity, &u);
+  return u[0] ? u : NULL;
+}
+
 static void format_tolerance(const hfdea_expect *e, char *buf, size_t size) {
+  const char *u = unit_of(e);
   if (e->rel_tol >= 0.0 && e->abs_tol >= 0.0)
-    snprintf(buf, size, "± max(%g, %g%%)", e->abs_tol, e->rel_tol * PERCENT);
+    snprintf(buf, size, "± max(%g%s%s, %g%%)", e->abs_tol, u ? " " : "", u ? u : "",
+             e->rel_tol * PERCENT);
   else if (e->rel_tol >= 0.0)
     snprintf(buf, size, "± %g%%", e->rel_tol * PERCENT);
   else if (e->abs_tol >= 0.0)
-    snprintf(buf, size, "± %g", e->abs_tol);
+    snprintf(buf, size, "± %g%s%s", e->abs_tol, u ? " " : "", u ? u : "");
   else
     snprintf(buf, size, "± %g%% (default)", HFDEA_CHECK_DEFAULT_REL_TOL * PERCENT);
 }
@@ -416,6 +427,9 @@ static void print_result(FILE *out, const char *file, const hfdea_expect *e,
     return;
   }
   char at[64] = "", tol[96];
+  /* every number in SI with its unit (review: bare SI numbers) */
+  const char *u = unit_of(e), *sp = u ? " " : "";
+  if (!u) u = "";
   if (e->has_at)
     snprintf(at, sizeof at, " at %.10g %s", e->at,
              starts_with(e->quantity, HISTORY_PREFIX) ? "s" : "V");
@@ -424,18 +438,22 @@ static void print_result(FILE *out, const char *file, const hfdea_expect *e,
     const char *what = starts_with(e->quantity, SWEEP_PREFIX) ? "runs"
                        : starts_with(e->quantity, STEADY_PREFIX) ? "levels" : "rows";
     if (r->verdict == HFDEA_CHECK_PASS)
-      fprintf(out, "PASS %s:%d %s%s %s over %d %s (%.8g ... %.8g)\n", file, e->loc.line,
-              e->quantity, at, dir, r->n_values, what, r->first, r->last);
+      fprintf(out, "PASS %s:%d %s%s %s over %d %s (%.8g%s%s ... %.8g%s%s)\n", file,
+              e->loc.line, e->quantity, at, dir, r->n_values, what, r->first, sp, u, r->last, sp,
+              u);
     else
-      fprintf(out, "FAIL %s:%d %s%s not %s over %d %s: value %d is %.8g after %.8g "
-              "(%.8g ... %.8g)\n", file, e->loc.line, e->quantity, at, dir, r->n_values, what,
-              r->broken_at + 1, r->after, r->before, r->first, r->last);
+      fprintf(out, "FAIL %s:%d %s%s not %s over %d %s: value %d is %.8g%s%s after %.8g%s%s "
+              "(%.8g%s%s ... %.8g%s%s)\n", file, e->loc.line, e->quantity, at, dir,
+              r->n_values, what, r->broken_at + 1, r->after, sp, u, r->before, sp, u, r->first,
+              sp, u, r->last, sp, u);
     return;
   }
   format_tolerance(e, tol, sizeof tol);
-  fprintf(out, "%s %s:%d %s%s = %.8g (expected %.8g %s", r->verdict == HFDEA_CHECK_PASS ?
-          "PASS" : "FAIL", file, e->loc.line, e->quantity, at, r->got, e->value, tol);
-  if (r->verdict == HFDEA_CHECK_FAIL) fprintf(out, "; off by %.3g", fabs(r->got - e->value));
+  fprintf(out, "%s %s:%d %s%s = %.8g%s%s (expected %.8g%s%s %s", r->verdict == HFDEA_CHECK_PASS
+          ? "PASS" : "FAIL", file, e->loc.line, e->quantity, at, r->got, sp, u, e->value, sp, u,
+          tol);
+  if (r->verdict == HFDEA_CHECK_FAIL)
+    fprintf(out, "; off by %.3g%s%s", fabs(r->got - e->value), sp, u);
   fprintf(out, ")\n");
 }
 

@@ -1,8 +1,10 @@
 /* Uniaxial tension data for `hfdea fit`, read by the shared data reader
  * (src/output/csv_read.h): the stretch (or the strain, as a fraction or in
  * percent) and a stress in any pressure unit, converted to λ and the nominal
- * stress in Pa.  Other columns are ignored, as the fit always did: a tensile
- * tester's export carries time, force and displacement too. */
+ * stress in Pa.  Any other column is refused, as every data file's is
+ * (README "Data files"), and so is a second stretch or stress column: the
+ * fit would take one and leave the other unread without a word (review F17:
+ * a nominal stress fitted next to a disagreeing true stress). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,7 +22,7 @@ static const hfdea_data_quantity fit_quantities_[FIT_QUANTITIES] = {
     [FIT_STRESS] = {"stress", HFDEA_DIM_PRESSURE, HFDEA_DATA_BLANK, NULL},
     [FIT_TRUE] = {"true_stress", HFDEA_DIM_PRESSURE, HFDEA_DATA_BLANK, NULL}};
 static const hfdea_data_spec fit_spec_ = {"stretch,nominal_stress_Pa", fit_quantities_,
-                                          FIT_QUANTITIES, 1};
+                                          FIT_QUANTITIES, 0};
 
 void hfdea_uniaxial_free(hfdea_uniaxial_data *d) {
   if (!d) return;
@@ -59,6 +61,16 @@ static int uniaxial_points(const hfdea_data_table *t, hfdea_uniaxial_data *d) {
                             "stress_<unit>, true_stress_<unit>; see 'hfdea fit --help')",
                             t->n_columns, t->n_columns == 1 ? "" : "s",
                             hfdea_data_expected(&fit_spec_, FIT_NOMINAL, a, sizeof a));
+  /* one of each: a second would be read by nothing */
+  for (int q = FIT_STRETCH; q < FIT_QUANTITIES; q++) {
+    const int c = hfdea_data_find(t, q, 0);
+    const int stress = q >= FIT_NOMINAL;
+    if (c >= 0 && c != (stress ? cp : cs)) /* exit2: fit-two-columns */
+      return hfdea_data_error(t, -1, c, "a second %s column (found '%s' and '%s'; expected "
+                              "one: the fit reads one %s, remove the other)",
+                              stress ? "stress" : "stretch", t->columns[stress ? cp : cs].header,
+                              t->columns[c].header, stress ? "stress" : "stretch or strain");
+  }
   HFDEA_CALL(hfdea_data_require(t, cs));
   HFDEA_CALL(hfdea_data_require(t, cp));
   snprintf(d->stretch_column, sizeof d->stretch_column, "%s", t->columns[cs].header);

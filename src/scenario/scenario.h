@@ -87,6 +87,16 @@ const char *hfdea_design_quantity_unit(const char *name);
  * such a key; static storage): the unit of a sweep table's swept column. */
 const char *hfdea_key_unit(const hfdea_scenario *s, const char *key);
 
+/* The column a table (points.csv, sweep.csv, path.csv) names numeric key
+ * `key` by: the key with its SI unit like every other column,
+ * "geometry.inner_radius_m", "load.hanging_mass_kg" ('/' and ' ' written
+ * '_', '^' dropped: "material.density_kg_m3"); a dimensionless key bare
+ * ("load.prestretch", "electrodes.outer_coverage[1]").  Into buf (size
+ * bytes, HFDEA_KEY_COLUMN_LEN suffices). */
+enum { HFDEA_KEY_COLUMN_LEN = HFDEA_KEY_LEN + 16 };
+void hfdea_key_column(const hfdea_scenario *s, const char *key, char *buf, size_t size);
+
+
 /* Write the resolved scenario as a JSON object, the next value of `j` (after
  * a key or inside an array), in the writer's style (summary.json).
  * HFDEA_ERR_IO if the stream failed. */

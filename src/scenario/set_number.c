@@ -151,3 +151,16 @@ const char *hfdea_key_unit(const hfdea_scenario *s, const char *key) {
   const hfdea_dimension d = hfdea_sweep_key_dimension(s, key);
   return d == HFDEA_DIM_NONE || d == HFDEA_DIM_FRACTION ? "1" : hfdea_dimension_si_unit(d);
 }
+
+void hfdea_key_column(const hfdea_scenario *s, const char *key, char *buf, size_t size) {
+  const char *u = hfdea_key_unit(s, key);
+  if (!strcmp(u, "1")) {
+    snprintf(buf, size, "%s", key);
+    return;
+  }
+  size_t n = (size_t)snprintf(buf, size, "%s_", key);
+  if (n >= size) return; /* truncated: as much of the name as fits */
+  for (const char *p = u; *p && n + 1 < size; p++)
+    if (*p != '^') buf[n++] = *p == '/' || *p == ' ' ? '_' : *p;
+  if (n < size) buf[n] = '\0';
+}

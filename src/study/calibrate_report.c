@@ -248,17 +248,42 @@ static const char *common_unit(const hfdea_calibration *c, int abscissa) {
   return unit ? unit : "1";
 }
 
+/* Column `base` named with unit u as every other table's ("measured_C");
+ * bare for a fraction ("1") or rows of several units (the quantity column
+ * names each row's: "charge_C"). */
+static void unit_name(char *buf, size_t size, const char *base, const char *u) {
+  if (!strcmp(u, "1") || !strcmp(u, MIXED_UNIT)) {
+    snprintf(buf, size, "%s", base);
+    return;
+  }
+  snprintf(buf, size, "%s_%s", base, u);
+  for (char *p = buf; *p; p++)
+    if (*p == '/') *p = '_'; /* V/m -> V_m, as max_field_V_m */
+}
+
 static int write_residuals(hfdea_calibration *c) {
-  static const char *const cols[] = {"data", "quantity", "abscissa", "measured", "simulated",
-                                     "deviation", "sigma", "residual"};
-  const char *y = common_unit(c, 0);
+  enum { N_COLS = 8, NAME_LEN = 48 };
+  static const char *const base[N_COLS] = {"data", "quantity", "abscissa", "measured",
+                                           "simulated", "deviation", "sigma", "residual"};
+  const char *y = common_unit(c, 0), *x = common_unit(c, 1);
   /* a residual is divided by its sigma when the files give one */
-  const char *const units[] = {"1", "", common_unit(c, 1), y, y, y, y,
-                               c->measured_sigma ? "1" : y};
-  const hfdea_table_spec spec = {cols, units, 8, 1};
+  const char *const units[N_COLS] = {"1", "", x, y, y, y, y, c->measured_sigma ? "1" : y};
+  char names[N_COLS][NAME_LEN];
+  const char *cols[N_COLS];
+  for (int i = 0; i < N_COLS; i++) {
+    if (i == 2 && strcmp(x, MIXED_UNIT)) /* one kind of abscissa: voltage_V or time_s */
+      snprintf(names[i], NAME_LEN, "%s_%s", strcmp(x, "s") ? "voltage" : "time", x);
+    else if (i >= 3)
+      unit_name(names[i], NAME_LEN, base[i], units[i]);
+    else
+      snprintf(names[i], NAME_LEN, "%s", base[i]);
+    cols[i] = names[i];
+  }
+  const hfdea_table_spec spec = {cols, units, N_COLS, 1};
   hfdea_out_table *csv = NULL;
   HFDEA_CALL(hfdea_rundir_table_open(c->rd, HFDEA_FILE_RESIDUALS, &spec, HFDEA_TABLE_WHOLE,
                                      &csv));
+  hfdea_out_table_blank_nan(csv); /* no sigma column: blank, as "not measured" elsewhere */
   int rc = HFDEA_OK, k = 0;
   for (int i = 0; i < c->n_sets && rc == HFDEA_OK; i++) {
     const hfdea_calibrate_set *d = &c->sets[i];
@@ -268,7 +293,9 @@ static int write_residuals(hfdea_calibration *c) {
         const double sim = c->simulated[k], sg = d->sigma[q] ? d->sigma[q][r] : NAN;
         const double row[8] = {i + 1, 0, d->x[r], d->y[q][r], sim, sim - d->y[q][r], sg,
                                c->fit.r[k]};
-        rc = hfdea_out_table_row(csv, row, hfdea_calibrate_quantity_name(d->quantity[q]));
+        /* the quantity as steady.csv or history.csv names it, its unit with it */
+        rc = hfdea_out_table_row(csv, row,
+                                 hfdea_calibrate_simulated_column(d->quantity[q], d->history));
         k++;
       }
   }

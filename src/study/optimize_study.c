@@ -300,15 +300,20 @@ static int write_summary(FILE *f, void *ctx) {
 static int write_path(optimization *o) {
   const hfdea_inverse *inv = &o->s->inverse;
   const char *cols[PATH_COLUMNS_MAX];
+  char keys[HFDEA_MAX_INVERSE_PARAMETERS][HFDEA_KEY_COLUMN_LEN]; /* each with its unit */
   cols[0] = "evaluations";
   cols[1] = inv->objective.quantity;
   cols[2] = "violation";
-  for (int p = 0; p < inv->n_parameters; p++) cols[3 + p] = inv->parameter[p].key;
+  for (int p = 0; p < inv->n_parameters; p++) {
+    hfdea_key_column(o->s, inv->parameter[p].key, keys[p], sizeof keys[p]);
+    cols[3 + p] = keys[p];
+  }
   const char *units[PATH_COLUMNS_MAX];
   units[0] = "1";
   units[1] = hfdea_design_quantity_unit(inv->objective.quantity);
   units[2] = "1"; /* the constraints' violation, each relative to its limit */
-  for (int p = 0; p < inv->n_parameters; p++) units[3 + p] = hfdea_key_unit(o->s, cols[3 + p]);
+  for (int p = 0; p < inv->n_parameters; p++)
+    units[3 + p] = hfdea_key_unit(o->s, inv->parameter[p].key);
   const hfdea_table_spec spec = {cols, units, 3 + inv->n_parameters, -1};
   hfdea_out_table *csv = NULL;
   HFDEA_CALL(hfdea_rundir_table_open(o->rd, HFDEA_FILE_OPTIMIZE_PATH, &spec, HFDEA_TABLE_WHOLE,

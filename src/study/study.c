@@ -4,6 +4,10 @@
  * end-of-run summary (study_io/console.h). */
 #include "hfdea/study.h"
 
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
 #include "hfdea/status.h"
 #include "output/output.h"
 #include "output/rundir.h"
@@ -97,5 +101,14 @@ int hfdea_study_run(const hfdea_scenario *s, const hfdea_run_options *opt) {
   const int rank0 = hfdea_distribute_rank() == 0;
   if (s->study != HFDEA_STUDY_SWEEP && s->study != HFDEA_STUDY_FREQUENCY_RESPONSE && !rank0)
     return HFDEA_OK;
-  return run_in(s, dir, opt, rank0);
+  if (!strcmp(dir, s->output.directory)) return run_in(s, dir, opt, rank0);
+  /* `-o DIR`: the scenario summary.json records is the one run, in DIR
+   * (review F13: it named the file's output.directory) */
+  hfdea_scenario *in_dir = malloc(sizeof *in_dir);
+  if (!in_dir) HFDEA_ERROR(HFDEA_ERR_MEMORY, "the scenario");
+  *in_dir = *s; /* shares the lists: only the directory differs */
+  snprintf(in_dir->output.directory, sizeof in_dir->output.directory, "%s", dir);
+  const int rc = run_in(in_dir, dir, opt, rank0);
+  free(in_dir);
+  return rc;
 }

@@ -123,8 +123,9 @@ int hfdea_sweep_write_levels(const hfdea_scenario *s, hfdea_rundir *rd,
 
 /* For each sweep.map column: over a grid of two keys a map (plots/map_<col>.png),
  * over one key its line (plots/sweep_<col>.png); points that pulled in marked.
- * Other spaces (more keys, points or a sample of two) get none.  Rank 0. */
-int hfdea_sweep_plot_maps(const hfdea_scenario *s, hfdea_rundir *rd,
+ * Other spaces (more keys, points or a sample of two) get none, nor does a
+ * column without a value at any point (a warning on con says so).  Rank 0. */
+int hfdea_sweep_plot_maps(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *con,
                           const hfdea_sweep_outcome *o, const hfdea_sweep_values *t);
 
 #endif /* HFDEA_STUDY_SWEEP_IMPL_H */

@@ -199,7 +199,15 @@ static int draw_line(const hfdea_scenario *s, const hfdea_sweep_outcome *o,
   return rc;
 }
 
-int hfdea_sweep_plot_maps(const hfdea_scenario *s, hfdea_rundir *rd,
+/* 1 if column c has a value at some point (pullin_voltage_V has none when
+ * no point pulls in). */
+static int column_has_value(const hfdea_sweep_values *t, int c) {
+  for (int i = 0; i < t->n_points; i++)
+    if (isfinite(t->v[(size_t)i * t->n_cols + c])) return 1;
+  return 0;
+}
+
+int hfdea_sweep_plot_maps(const hfdea_scenario *s, hfdea_rundir *rd, hfdea_console *con,
                           const hfdea_sweep_outcome *o, const hfdea_sweep_values *t) {
   const int nk = hfdea_sweep_key_count(s);
   const int map = nk == 2 && hfdea_sweep_get_form(s) == HFDEA_SWEEP_GRID;
@@ -209,6 +217,14 @@ int hfdea_sweep_plot_maps(const hfdea_scenario *s, hfdea_rundir *rd,
     int c = 0;
     while (c < t->n_cols && strcmp(t->cols[c].name, s->sweep.maps[m])) c++;
     if (c == t->n_cols) continue; /* the scenario check names only columns that are there */
+    if (!column_has_value(t, c)) { /* an empty frame says nothing (review F17) */
+      hfdea_console_warning(con, "sweep.map %s: no point has a value (%s), so no plot of it "
+                            "is written", s->sweep.maps[m],
+                            !strcmp(s->sweep.maps[m], "pullin_voltage_V")
+                                ? "no point pulled in up to its protocol.max"
+                                : "every point failed before it");
+      continue;
+    }
     char file[HFDEA_KEY_LEN + 16], path[HFDEA_PATH_LEN + 64];
     snprintf(file, sizeof file, map ? HFDEA_PLOT_SWEEP_MAP_FORMAT : HFDEA_PLOT_SWEEP_LINE_FORMAT,
              s->sweep.maps[m]);

@@ -237,7 +237,7 @@ static int finish(sweep_run *sw, hfdea_rundir *rd, const hfdea_point_result *res
   if (rc == HFDEA_OK && hfdea_study_plots_wanted(s, rd) && with_rows > 1) {
     /* the one-key form's figures from sweep.csv (Fig. 8), the maps of any form */
     if (s->sweep.parameter[0]) hfdea_study_plot_warn(sw->con, hfdea_study_plot_sweep(s, rd));
-    hfdea_study_plot_warn(sw->con, hfdea_sweep_plot_maps(s, rd, sw->out, &t));
+    hfdea_study_plot_warn(sw->con, hfdea_sweep_plot_maps(s, rd, sw->con, sw->out, &t));
   }
   hfdea_sweep_values_free(&t);
   if (rc == HFDEA_OK && hfdea_console_cancelled(sw->con)) { /* the points so far */

@@ -124,15 +124,25 @@ void hfdea_sweep_values_free(hfdea_sweep_values *t) {
   memset(t, 0, sizeof *t);
 }
 
+/* The swept keys' column names, each with its unit (hfdea_key_column). */
+typedef struct key_columns {
+  char name[HFDEA_MAX_SWEEP_KEYS][HFDEA_KEY_COLUMN_LEN];
+} key_columns;
+
+static void key_columns_of(const hfdea_scenario *s, key_columns *kc) {
+  for (int k = 0; k < hfdea_sweep_key_count(s) && k < HFDEA_MAX_SWEEP_KEYS; k++)
+    hfdea_key_column(s, hfdea_sweep_key(s, k), kc->name[k], sizeof kc->name[k]);
+}
+
 /* The header of points.csv: point, the keys, status, the result columns. */
 static const char **points_header(const hfdea_scenario *s, const hfdea_sweep_values *t,
-                                  int *n) {
+                                  const key_columns *kc, int *n) {
   const int nk = hfdea_sweep_key_count(s);
   *n = 2 + nk + t->n_cols;
   const char **names = malloc(sizeof *names * (size_t)*n);
   if (!names) return NULL;
   names[0] = "point";
-  for (int k = 0; k < nk; k++) names[1 + k] = hfdea_sweep_key(s, k);
+  for (int k = 0; k < nk; k++) names[1 + k] = kc->name[k];
   names[1 + nk] = "status";
   for (int c = 0; c < t->n_cols; c++) names[2 + nk + c] = t->cols[c].name;
   return names;
@@ -154,7 +164,9 @@ static const char **points_units(const hfdea_scenario *s, const hfdea_sweep_valu
 int hfdea_sweep_write_points(const hfdea_scenario *s, hfdea_rundir *rd,
                              const hfdea_sweep_outcome *o, const hfdea_sweep_values *t) {
   int width = 0;
-  const char **names = points_header(s, t, &width);
+  key_columns kc;
+  key_columns_of(s, &kc);
+  const char **names = points_header(s, t, &kc, &width);
   const char **units = names ? points_units(s, t, width) : NULL;
   double *row = units ? malloc(sizeof(double) * (size_t)width) : NULL;
   int rc = row ? HFDEA_OK : HFDEA_RECORD(HFDEA_ERR_MEMORY, "points.csv");
@@ -188,9 +200,11 @@ int hfdea_sweep_write_levels(const hfdea_scenario *s, hfdea_rundir *rd,
   const char *names[HFDEA_MAX_SWEEP_KEYS + HFDEA_SWEEP_MAX_STEADY];
   const char *units[HFDEA_MAX_SWEEP_KEYS + HFDEA_SWEEP_MAX_STEADY];
   double row[HFDEA_MAX_SWEEP_KEYS + HFDEA_SWEEP_MAX_STEADY];
+  key_columns kc;
+  key_columns_of(s, &kc);
   for (int k = 0; k < nk; k++) {
-    names[k] = hfdea_sweep_key(s, k);
-    units[k] = hfdea_key_unit(s, names[k]);
+    names[k] = kc.name[k];
+    units[k] = hfdea_key_unit(s, hfdea_sweep_key(s, k));
   }
   for (int c = 0; c < nc; c++) {
     names[nk + c] = o[first].names[c];

@@ -542,17 +542,24 @@ static int run(transient_run *r) {
   HFDEA_CALL(hfdea_transient_create(m, r->x_ref, 0.0, &prm, &r->tr));
   HFDEA_CALL(hfdea_tr_watch_init(&r->watch, hfdea_transient_size(r->tr)));
   const hfdea_table_spec history_spec = {history_columns, history_units, history_count(s), -1};
+  /* steady.csv has a row per dwell: a protocol without dwells (ramp, sine,
+   * table) writes none, rather than a header alone (review F13) */
+  int dwells = 0;
+  for (int i = 0, nbp = hfdea_source_breakpoints(r->source, &bp); i < nbp; i++)
+    dwells |= bp[i].dwell_end;
   if (r->resumed) {
     HFDEA_CALL(resume_state(r));
     HFDEA_CALL(hfdea_rundir_table_resume(r->rd, HFDEA_FILE_HISTORY, &history_spec,
                                          r->history_rows, &r->history));
-    HFDEA_CALL(hfdea_rundir_table_resume(r->rd, HFDEA_FILE_STEADY, &hfdea_steady_spec,
-                                         r->steady_rows, &r->steady));
+    if (dwells)
+      HFDEA_CALL(hfdea_rundir_table_resume(r->rd, HFDEA_FILE_STEADY, &hfdea_steady_spec,
+                                           r->steady_rows, &r->steady));
   } else {
     HFDEA_CALL(hfdea_rundir_table_open(r->rd, HFDEA_FILE_HISTORY, &history_spec,
                                        HFDEA_TABLE_STREAM, &r->history));
-    HFDEA_CALL(hfdea_rundir_table_open(r->rd, HFDEA_FILE_STEADY, &hfdea_steady_spec,
-                                       HFDEA_TABLE_STREAM, &r->steady));
+    if (dwells)
+      HFDEA_CALL(hfdea_rundir_table_open(r->rd, HFDEA_FILE_STEADY, &hfdea_steady_spec,
+                                         HFDEA_TABLE_STREAM, &r->steady));
   }
   r->started = 1;
   HFDEA_CALL(integrate(r));

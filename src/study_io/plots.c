@@ -12,6 +12,7 @@
 #include "output/output.h"
 #include "output/plot.h"
 #include "output/schema.h"
+#include "scenario/scenario.h"
 #include "study_io/compare.h"
 #include "study_io/section_view.h"
 #include "study_io/study_io.h"
@@ -366,7 +367,9 @@ int hfdea_study_plot_sweep(const hfdea_scenario *s, hfdea_rundir *rd) {
   char path[HFDEA_PATH_LEN + 64], title[256], x_label[HFDEA_KEY_LEN + 16];
   hfdea_table t;
   HFDEA_CALL(hfdea_rundir_read_table(rd, HFDEA_FILE_SWEEP, &t));
-  const int c_par = hfdea_table_column(&t, s->sweep.parameter);
+  char key_col[HFDEA_KEY_COLUMN_LEN]; /* the swept key's column, its unit in the name */
+  hfdea_key_column(s, s->sweep.parameter, key_col, sizeof key_col);
+  const int c_par = hfdea_table_column(&t, key_col);
   const int c_v = hfdea_table_column(&t, HFDEA_COL_VOLTAGE);
   const int c_len = hfdea_table_column(&t, "length_m");
   const int c_ax = hfdea_table_column(&t, HFDEA_COL_AXIAL_STRAIN);

@@ -29,7 +29,9 @@ static int entries(const char *dir) {
 }
 
 /* The summaries a and b agree line by line, but for the wall-clock lines
- * (their keys name "seconds": wall_seconds, point_seconds_max). */
+ * (their keys name "seconds": wall_seconds, point_seconds_max) and the
+ * directory the run was written to (summary.json records -o; a run in
+ * memory its scenario's own). */
 static void check_same_summary(const char *a, const char *b, const char *what) {
   CHECKF(a && b, "%s: a summary is missing", what);
   if (!a || !b) return;
@@ -39,7 +41,8 @@ static void check_same_summary(const char *a, const char *b, const char *what) {
     const size_t na = ea ? (size_t)(ea - a) : strlen(a), nb = eb ? (size_t)(eb - b) : strlen(b);
     const int same = na == nb && !memcmp(a, b, na);
     const char *sec = strstr(a, "seconds"), *colon = strchr(a, ':');
-    const int timing = sec && colon && sec < colon && colon < a + na;
+    const char *dir = strstr(a, "\"directory\": ");
+    const int timing = (sec && colon && sec < colon && colon < a + na) || (dir && dir < a + na);
     if (!same && !timing) {
       differ++;
       fprintf(stderr, "%s: summary line %d differs:\n  %.*s\n  %.*s\n", what, lines + 1,

@@ -117,6 +117,9 @@ int main(int argc, char **argv) {
   CHECK(strstr(r.out, "fiber-analytic.yaml:17 summary.prestretch = 1.1250992 (expected "
                       "1.1250992 ± 0.0001% (default))") != NULL);
   CHECK(strstr(r.out, "fiber-analytic.yaml:18 summary.reference.length_m = ") != NULL);
+  /* a quantity with a unit: every number with it, the tolerance too (SI bare before) */
+  line_with(r.out, "fiber-analytic.yaml:18", line, sizeof line);
+  CHECKF(strstr(line, " m (expected 0.02250198 m ± 1e-06 m)") != NULL, "%s", line);
   CHECK(last_line_is(r.out, "3 passed, 0 failed"));
   spawn_free(&r);
 

@@ -38,7 +38,7 @@ int main(int argc, char **argv) {
   CHECK(has(r.out, "FAIL ") && has(r.out, "sweep-trend.yaml:20 sweep.inner_radial_strain at "
                                            "2000 V not increasing over 3 runs: value 2"));
   CHECK(has(r.out, "ERROR ") && has(r.out, "sweep-trend.yaml:21: sweep.axial_strain: run 1 of "
-                                            "the sweep (geometry.inner_radius = 5e-05) has no row "
+                                            "the sweep (geometry.inner_radius_m = 5e-05) has no row "
                                             "at 2500 V in sweep.csv"));
   CHECK(has(r.out, "sweep-trend.yaml:22 sweep.outer_radial_strain increasing over 3 runs"));
   CHECK(has(r.out, "2 passed, 2 failed\n"));

@@ -40,13 +40,16 @@ typedef struct verdict_case {
   const char *word, *text;
 } verdict_case;
 static const verdict_case in_units_[] = {
-    {14, "PASS", "steady.blocked_force_N at 2000 V = 0.00065535035 (expected 0.000655 ± 1%)"},
-    {15, "PASS", "steady.blocked_force_N at 2000 V = 0.00065535035 (expected 0.000655 ± 1e-06)"},
-    {16, "FAIL", "steady.blocked_force_N at 2000 V = 0.00065535035 (expected 0.000655 ± 1e-07; "
-                 "off by 3.5e-07)"},
-    {17, "PASS", "steady.blocked_force_N at 2000 V = 0.00065535035 (expected 0.0001 ± 0.001)"},
-    {18, "PASS", "steady.length_m at 2000 V = 0.022501984 (expected 0.0225 ± 1e-05)"},
-    {19, "PASS", "steady.max_field_V_m at 2000 V = 29953462 (expected 20000000 ± 50%)"},
+    /* every number with the unit the quantity's name carries (bare SI before) */
+    {14, "PASS", "steady.blocked_force_N at 2000 V = 0.00065535035 N (expected 0.000655 N ± 1%)"},
+    {15, "PASS", "steady.blocked_force_N at 2000 V = 0.00065535035 N (expected 0.000655 N ± "
+                 "1e-06 N)"},
+    {16, "FAIL", "steady.blocked_force_N at 2000 V = 0.00065535035 N (expected 0.000655 N ± "
+                 "1e-07 N; off by 3.5e-07 N)"},
+    {17, "PASS", "steady.blocked_force_N at 2000 V = 0.00065535035 N (expected 0.0001 N ± "
+                 "0.001 N)"},
+    {18, "PASS", "steady.length_m at 2000 V = 0.022501984 m (expected 0.0225 m ± 1e-05 m)"},
+    {19, "PASS", "steady.max_field_V_m at 2000 V = 29953462 V/m (expected 20000000 V/m ± 50%)"},
     {20, "PASS", "steady.axial_strain at 2000 V = 0 (expected 0 ± 1e-05)"},
 };
 

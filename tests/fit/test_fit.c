@@ -197,10 +197,21 @@ static void expect_fit_error(const char *text, hfdea_hyper_model model, const ch
 static void test_bad_files(void) {
   expect_read_error("# comment\nstrain_x,stress_Pa\n1.1,3\n", HFDEA_ERR_INPUT, "bad.csv:2:1:",
                     "column 'strain_x': the strain is dimensionless (found the unit 'x'");
-  expect_read_error("# comment\nlength_mm,stress_Pa\n1.1,3\n", HFDEA_ERR_INPUT, "bad.csv:2:1:",
+  expect_read_error("# comment\nstress_Pa\n3\n", HFDEA_ERR_INPUT, "bad.csv:2:1:",
                     "no stretch column");
-  expect_read_error("stretch,force_N\n1.1,3\n", HFDEA_ERR_INPUT, "bad.csv:1:",
-                    "no stress column");
+  expect_read_error("stretch\n1.1\n", HFDEA_ERR_INPUT, "bad.csv:1:", "no stress column");
+  /* any other column, and a second stress or stretch, are refused (review F17: read past
+   * without a word, the nominal stress fitted next to a disagreeing true one) */
+  expect_read_error("stretch,stress_Pa,force_N\n1.1,3,2\n", HFDEA_ERR_INPUT, "bad.csv:1:",
+                    "unknown column (found 'force_N'");
+  expect_read_error("strain_pct,engineering_stress_kPa,true_stress_kPa\n10,3,3.3\n",
+                    HFDEA_ERR_INPUT, "bad.csv:1:", "unknown column (found "
+                    "'engineering_stress_kPa'");
+  expect_read_error("stretch,nominal_stress_kPa,true_stress_kPa\n1.1,3,3.4\n", HFDEA_ERR_INPUT,
+                    "bad.csv:1:", "column 'true_stress_kPa': a second stress column (found "
+                    "'nominal_stress_kPa' and 'true_stress_kPa'; expected one");
+  expect_read_error("stretch,strain,stress_Pa\n1.1,0.1,3\n", HFDEA_ERR_INPUT, "bad.csv:1:",
+                    "a second stretch column");
   expect_read_error("stretch,stress_Pa\n1.1,3\n\n-0.5,2\n", HFDEA_ERR_INPUT, "bad.csv:4:1:",
                     "not a stretch (found -0.5; expected a stretch > 0)");
   expect_read_error("stretch,stress_Pa\n0,2\n", HFDEA_ERR_INPUT, "bad.csv:2:1:", "expected a stretch > 0");
@@ -238,12 +249,12 @@ static void test_bad_files(void) {
 }
 
 /* Column names, units (strain in percent, any pressure unit), comments,
- * CRLF, quotes, extra columns. */
+ * CRLF, quotes, columns in any order. */
 static void test_formats(void) {
   const hfdea_hyperelastic mr = {.model = HFDEA_HYPER_MOONEY_RIVLIN, .C10 = 64.5e3, .C01 = 17.3e3};
   const char *heads[] = {"strain,stress_kPa", "stretch,true_stress_MPa",
-                         "\"time_s\", \"stretch\" ,nominal_stress_Pa,stress_MPa",
-                         "force_N,strain_pct,nominal_stress_MPa", "strain_%,true_stress_GPa"};
+                         " \"stretch\" ,nominal_stress_Pa",
+                         "nominal_stress_MPa,strain_pct", "strain_%,true_stress_GPa"};
   for (int k = 0; k < 5; k++) {
     FILE *f = fopen("formats.csv", "w");
     CHECK(f != NULL);
@@ -256,8 +267,8 @@ static void test_formats(void) {
       if (i == 3) fprintf(f, "   # a comment between rows\r\n\r\n");
       if (k == 0) fprintf(f, "%.17g,%.17g\r\n", l - 1.0, P / 1e3);
       if (k == 1) fprintf(f, "%.17g,%.17g\r\n", l, P * l / 1e6);
-      if (k == 2) fprintf(f, "%d, %.17g ,%.17g,999\r\n", i, l, P);
-      if (k == 3) fprintf(f, "0.5,%.17g,%.17g\r\n", 100.0 * (l - 1.0), P / 1e6);
+      if (k == 2) fprintf(f, " %.17g ,%.17g\r\n", l, P);
+      if (k == 3) fprintf(f, "%.17g,%.17g\r\n", P / 1e6, 100.0 * (l - 1.0));
       if (k == 4) fprintf(f, "%.17g,%.17g\r\n", 100.0 * (l - 1.0), P * l / 1e9);
     }
     fclose(f);

@@ -264,8 +264,10 @@ int main(int argc, char **argv) {
     write_text("bad.csv", "stretch,stress\n1.1,100\n");
     expect(a1, 2, NULL, "bad.csv:1:9: column 'stress': no unit (found 'stress'; expected "
            "stress_<unit> (a pressure: Pa, kPa, MPa, GPa)");
-    write_text("bad.csv", "stretch,force_N\n1.1,100\n");
+    write_text("bad.csv", "stretch\n1.1\n");
     expect(a1, 2, NULL, "bad.csv:1:1: no stress column");
+    write_text("bad.csv", "stretch,nominal_stress_kPa,true_stress_kPa\n1.1,3,3.4\n");
+    expect(a1, 2, NULL, "bad.csv:1:28: column 'true_stress_kPa': a second stress column");
     write_text("bad.csv", "stretch,stress_Pa\n1.1,100\n-1,3\n");
     expect(a1, 2, NULL, "bad.csv:3:1: column 'stretch': not a stretch (found -1; expected a stretch > 0)");
     write_text("bad.csv", "stretch,stress_Pa\n");

@@ -269,12 +269,15 @@ static inline int robust_same_summary(const char *a, const char *b) {
   while (same && *pa && *pb) {
     const char *ea = strchr(pa, '\n'), *eb = strchr(pb, '\n');
     const size_t la = ea ? (size_t)(ea - pa) : strlen(pa), lb = eb ? (size_t)(eb - pb) : strlen(pb);
+    /* the wall clock, the resume time and the directory written (-o) may differ */
     const int masked_a = (strstr(pa, "seconds\":") && strstr(pa, "seconds\":") < pa + la) ||
                          (strstr(pa, "\"resumed_from_s\"") &&
-                          strstr(pa, "\"resumed_from_s\"") < pa + la);
+                          strstr(pa, "\"resumed_from_s\"") < pa + la) ||
+                         (strstr(pa, "\"directory\": ") && strstr(pa, "\"directory\": ") < pa + la);
     const int masked_b = (strstr(pb, "seconds\":") && strstr(pb, "seconds\":") < pb + lb) ||
                          (strstr(pb, "\"resumed_from_s\"") &&
-                          strstr(pb, "\"resumed_from_s\"") < pb + lb);
+                          strstr(pb, "\"resumed_from_s\"") < pb + lb) ||
+                         (strstr(pb, "\"directory\": ") && strstr(pb, "\"directory\": ") < pb + lb);
     if (masked_a != masked_b || (!masked_a && (la != lb || memcmp(pa, pb, la) != 0))) {
       fprintf(stderr, "summaries differ: '%.*s' vs '%.*s'\n", (int)la, pa, (int)lb, pb);
       same = 0;

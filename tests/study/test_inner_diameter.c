@@ -26,7 +26,7 @@ int main(int argc, char **argv) {
   hfdea_table t;
   snprintf(path, sizeof path, "%s/sweep.csv", out);
   CHECK(hfdea_table_read(path, &t) == 0);
-  const int cr = hfdea_table_column(&t, "geometry.inner_radius"),
+  const int cr = hfdea_table_column(&t, "geometry.inner_radius_m"),
             cv = hfdea_table_column(&t, "voltage_V"), ca = hfdea_table_column(&t, "axial_strain"),
             ci = hfdea_table_column(&t, "inner_radial_strain"),
             co = hfdea_table_column(&t, "outer_radial_strain");

@@ -206,10 +206,13 @@ static const input_case cases_[] = {
     {"resume-checkpoint", RESUME, TRANSIENT, NULL, "not a checkpoint\n", 0, {NULL},
      "not an hfdea checkpoint"},
     /* hfdea fit */
-    {"fit-no-stretch", FIT, NULL, NULL, "length_mm,stress_kPa\n1,2\n", 0, {NULL},
-     ":1:1: no stretch column (found 2 columns; expected stretch[_pct|_%], or strain"},
-    {"fit-no-stress", FIT, NULL, NULL, "strain_pct,force_N\n10,2\n", 0, {NULL},
-     ":1:1: no stress column (found 2 columns; expected nominal_stress_<unit> (a pressure"},
+    {"fit-no-stretch", FIT, NULL, NULL, "stress_kPa\n2\n", 0, {NULL},
+     ":1:1: no stretch column (found 1 column; expected stretch[_pct|_%], or strain"},
+    {"fit-no-stress", FIT, NULL, NULL, "strain_pct\n10\n", 0, {NULL},
+     ":1:1: no stress column (found 1 column; expected nominal_stress_<unit> (a pressure"},
+    {"fit-two-columns", FIT, NULL, NULL, "strain_pct,stress_kPa,true_stress_kPa\n10,2,2.2\n", 0,
+     {NULL}, ":1:23: column 'true_stress_kPa': a second stress column (found 'stress_kPa' and "
+     "'true_stress_kPa'; expected one"},
     {"fit-stretch-range", FIT, NULL, NULL, "strain_pct,stress_kPa\n10,2\n-100,3\n", 0, {NULL},
      ":3:1: column 'strain_pct': not a strain (found -1, the stretch 0"},
     {"csv-no-unit", FIT, NULL, NULL, "stretch,stress\n1.1,100\n", 0, {NULL},

@@ -188,7 +188,7 @@ static int read_points(const char *dir, row *rows, int max) {
   if (!f) return 0;
   char *names[MAX_CELLS], *cell[MAX_CELLS];
   const int nn = fgets(head, sizeof head, f) ? split(head, names, MAX_CELLS) : 0;
-  const int cr = find(names, nn, "geometry.inner_radius"),
+  const int cr = find(names, nn, "geometry.inner_radius_m"),
             ce = find(names, nn, "material.relative_permittivity"),
             cs = find(names, nn, "status"), cv = find(names, nn, "pullin_voltage_V");
   CHECK(nn > 0 && !strcmp(names[0], "point") && cr == 1 && cs == (ce < 0 ? 2 : 3) &&
