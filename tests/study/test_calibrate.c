@@ -123,6 +123,14 @@ static void test_exact(void) {
   struct stat st;
   CHECK(stat("out-exact/residuals.csv", &st) == 0 && stat("out-exact/calibrated.yaml", &st) == 0);
   CHECK(stat("out-exact/plots/calibration-1.png", &st) == 0);
+  /* residuals.csv says its units (review F13): the abscissa by name, each row's
+   * quantity as steady.csv names it (a strain bare, the length in m), the
+   * values in that quantity's unit; no sigma column: blank cells, not nan */
+  char *res = spawn_slurp("out-exact/residuals.csv");
+  CHECK(res && !strncmp(res, "data,quantity,voltage_V,measured,simulated,deviation,sigma,"
+                             "residual\n", 68));
+  CHECK(res && strstr(res, ",axial_strain,") && strstr(res, ",length_m,") && !strstr(res, "nan"));
+  free(res);
   /* the Jacobians' columns in two worker processes: the same fit, bit for bit */
   CHECK(cli_run_jobs(hfdea_, "run", "exact.yaml", "out-exact-jobs2", 2, &r) == 0);
   spawn_free(&r);

@@ -359,6 +359,20 @@ static void check_plots(const char *cli, const char *scenarios) {
   CHECK(spawn_run(line, "line", &r) == 0);
   spawn_free(&r);
   CHECK(file_size("line/plots/sweep_pullin_voltage_V.png") > 0);
+  /* up to 2 kV no point pulls in: no empty frame of pullin_voltage_V (review F17), the
+   * summary's warning says why; the strain's line is still drawn */
+  char *none[] = {(char *)cli, "run", file, "-q", "--force", "-o", "none", "--set",
+                  "sweep.grid={geometry.inner_radius: [25 um, 600 um]}", "--set",
+                  "sweep.map=[pullin_voltage_V, axial_strain_at_2000V]", "--set",
+                  "protocol.max=2 kV", NULL};
+  CHECK(spawn_run(none, "none", &r) == 0);
+  spawn_free(&r);
+  CHECK(file_size("none/plots/sweep_pullin_voltage_V.png") < 0);
+  CHECK(file_size("none/plots/sweep_axial_strain_at_2000V.png") > 0);
+  char *json = spawn_slurp("none/summary.json");
+  CHECK(json && strstr(json, "sweep.map pullin_voltage_V: no point has a value (no point "
+                             "pulled in up to its protocol.max)"));
+  free(json);
 }
 
 int main(int argc, char **argv) {

@@ -58,6 +58,15 @@ static double source_error(const char *out, double (*expected)(double), int *row
   return worst;
 }
 
+/* 1 if run directory `out` has steady.csv. */
+static int has_steady(const char *out) {
+  char path[2200];
+  snprintf(path, sizeof path, "%s/steady.csv", out);
+  FILE *f = fopen(path, "r");
+  if (f) fclose(f);
+  return f != NULL;
+}
+
 static double staircase(double t) {
   /* levels 0, 500, ..., 2000 V: 0.2 s dwell, 1 ms rises */
   if (t <= 0.2) return 0.0;
@@ -100,6 +109,7 @@ int main(int argc, char **argv) {
   double e = source_error(out, staircase, &rows, &peak);
   printf("staircase: %d rows, source voltage error %.3g V\n", rows, e);
   CHECK(e < 1e-6 && rows == 1005); /* 0.2 s + 4 x 0.201 s at 1 ms */
+  CHECK(has_steady(out)); /* a row per dwell */
 
   const char *rp[] = {"protocol.type=ramp", "protocol.rate=1 kV/s", "protocol.max=200 V",
                       "protocol.start=0 V"};
@@ -108,6 +118,7 @@ int main(int argc, char **argv) {
   e = source_error(out, ramp, &rows, &peak);
   printf("ramp: %d rows, source voltage error %.3g V\n", rows, e);
   CHECK(e < 1e-6 && rows == 201);
+  CHECK(!has_steady(out));
 
   const char *sn[] = {"protocol.type=sine", "protocol.dc=300 V", "protocol.amplitude=100 V",
                       "protocol.frequency=20 Hz", "protocol.cycles=4"};
@@ -132,6 +143,8 @@ int main(int argc, char **argv) {
     printf("%s: %d rows, source voltage error %.3g V, peak %.17g V\n", tables[k].file, rows, e,
            peak);
     CHECK(e < 1e-6 && rows == 151 && peak == tables[k].peak);
+    /* no dwells, no steady.csv (review F13: a header alone) */
+    CHECKF(!has_steady(out), "%s: a steady.csv without dwells", tables[k].file);
   }
 
   /* breakdown: the field at 2 kV is ~30 V/um; stop at 12 V/um (reached near 800 V) */
