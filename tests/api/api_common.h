@@ -64,7 +64,7 @@ static inline const char *api_unit_of_name(const char *full) {
 /* Compare table `name` of r with the file dir/<name>.csv the same run wrote:
  * the header, the row count, every double bit for bit, and each unit with
  * its name's.  `key_unit` is the expected unit of a column named by a
- * scenario key (a sweep's "geometry.inner_radius": a name with a dot) when
+ * scenario key (a sweep's "geometry.inner_radius_m": a name with a dot) when
  * not NULL; `units`, when not NULL, every column's expected unit (a table
  * whose names do not carry them: residuals.csv).  Returns the number of
  * rows compared. */

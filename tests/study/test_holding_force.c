@@ -63,7 +63,7 @@ int main(int argc, char **argv) {
   int n = 0;
   for (int r = 0; r < s.n_rows && n < 32; r++)
     if (at(&s, r, "voltage_V") == VOLTAGE) {
-      m[n] = at(&s, r, "load.hanging_mass");
+      m[n] = at(&s, r, "load.hanging_mass_kg");
       len[n++] = at(&s, r, "length_m");
     }
   CHECK(n >= 2);
