@@ -186,6 +186,18 @@ int hfdea_static_levels(const hfdea_scenario *s, double **levels, int *n) {
 
 static const char *const strain_keys[4] = {HFDEA_STRAIN_COLUMN_NAMES};
 
+/* The voltage, charge and strains of a point of the charge path. */
+static void write_point(hfdea_json *j, const level_point *p) {
+  hfdea_json_key(j, "voltage_V");
+  hfdea_json_number(j, p->voltage);
+  hfdea_json_key(j, "charge_C");
+  hfdea_json_number(j, p->charge);
+  for (int c = 0; c < 4; c++) {
+    hfdea_json_key(j, strain_keys[c]);
+    hfdea_json_number(j, p->strain[c]);
+  }
+}
+
 static void write_pull_in(hfdea_json *j, const static_run *r) {
   const charge_peak *p = &r->peak;
   hfdea_json_key(j, "pull_in");
@@ -196,28 +208,14 @@ static void write_pull_in(hfdea_json *j, const static_run *r) {
   hfdea_json_key(j, "method");
   hfdea_json_string(j, fold ? FOLD_METHOD : PEAK_METHOD);
   if (fold) {
-    hfdea_json_key(j, "voltage_V");
-    hfdea_json_number(j, r->fold_point.voltage);
-    hfdea_json_key(j, "charge_C");
-    hfdea_json_number(j, r->fold_point.charge);
-    for (int c = 0; c < 4; c++) {
-      hfdea_json_key(j, strain_keys[c]);
-      hfdea_json_number(j, r->fold_point.strain[c]);
-    }
+    write_point(j, &r->fold_point);
     hfdea_json_key(j, "charge_bracket_C");
     hfdea_json_array(j);
     hfdea_json_number(j, r->bracket[0]);
     hfdea_json_number(j, r->bracket[1]);
     hfdea_json_close_array(j);
   } else if (p->reached) {
-    hfdea_json_key(j, "voltage_V");
-    hfdea_json_number(j, p->at.voltage);
-    hfdea_json_key(j, "charge_C");
-    hfdea_json_number(j, p->at.charge);
-    for (int c = 0; c < 4; c++) {
-      hfdea_json_key(j, strain_keys[c]);
-      hfdea_json_number(j, p->at.strain[c]);
-    }
+    write_point(j, &p->at);
     hfdea_json_key(j, "levels");
     hfdea_json_array(j);
     for (int i = 0; i < PEAK_POINTS; i++) hfdea_json_integer(j, p->level + i); /* 1-based */
