@@ -215,3 +215,25 @@ def test_to_pandas_needs_pandas():
     else:
         df = r.to_pandas("steady")
         assert list(df.columns) == r.steady.columns
+
+
+def test_transient_reactions_carry_the_branches():
+    """The main job's clamp carries the weight and the wall: late in each
+    dwell (the ringing gone, the weight creeping) the clamp force is
+    (m + wall) g less the drag on the weight.  Without the Maxwell branches'
+    overstress in the reactions it read 1.2e-3 low at 2 kV (4e-4 at 1 kV)."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    path = os.path.join(here, "..", "..", "scenarios", "fiber1-staircase.yaml")
+    r = hfdea.run(path, set={"protocol.max": "1 kV", "output.plots": "false"})
+    s = r.summary["scenario"]
+    g = s["load"]["gravity"]
+    geo, mat = s["geometry"], s["material"]
+    wall = mat["density"] * np.pi * (geo["outer_radius"] ** 2 - geo["inner_radius"] ** 2) \
+        * geo["length"]
+    weight = (s["load"]["hanging_mass"] + wall) * g
+    t = np.asarray(r.history["time_s"])
+    late = (t % s["protocol"]["dwell"]) > 0.8 * s["protocol"]["dwell"]
+    drag = s["load"]["mass_damping"] * np.asarray(r.history["mass_velocity_m_s"])
+    clamp = np.asarray(r.history["clamp_force_N"])
+    err = np.max(np.abs(clamp[late] - (weight - drag[late]))) / weight
+    assert late.sum() > 100 and err < 1e-6, err

@@ -144,13 +144,6 @@ typedef struct free_rows {
   double ve, w, clamp, G;
 } free_rows;
 
-/* Does element e hold a dof whose reaction is observed (w, the top clamp)? */
-static int holds_reaction(const axi_model *am, int e) {
-  const hfdea_index *ld = am->ldof[e];
-  for (int i = 0; i < WALL_NLOC; i++)
-    if (ld[i] == am->base.w_index || ld[i] == DOF_FIXED_TOP) return 1;
-  return 0;
-}
 
 static int observed_rows(axi_model *am, const double *x, int inner_only, free_rows *f) {
   const hfdea_mesh *mesh = am->mesh;

@@ -274,6 +274,9 @@ static int axi_internal_relaxed(hfdea_model *m, const double *x, double *A);
 static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, double *r,
                              double *gA, double *jac);
 
+static int axi_internal_reactions(hfdea_model *m, const double *x, const double *A,
+                                  double *clamp_force, double *hold_force);
+static int axi_reaction_internal(const hfdea_model *m, hfdea_index lo[], hfdea_index hi[]);
 static int axi_energy(hfdea_model *m, const double *x, double *potential);
 static int axi_internal_energy(hfdea_model *m, const double *x, const double *A,
                                double *stored, double *dissipation);
@@ -295,6 +298,8 @@ static const hfdea_model_ops axi_ops = {
     .energy = axi_energy,
     .internal_energy = axi_internal_energy,
     .internal_charge = hfdea_axi_internal_charge,
+    .internal_reactions = axi_internal_reactions,
+    .reaction_internal = axi_reaction_internal,
     .destroy = axi_destroy,
 };
 
@@ -726,6 +731,64 @@ static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, d
     hfdea_axi_lines_eval(am, x, A + am->line_int0, r, gA + am->line_int0,
                          jac ? jac + am->line_pair0 : NULL);
   return HFDEA_OK;
+}
+
+/* The branches' overstress at the dofs whose reactions are observed (the
+ * top clamp's eliminated u_z, the length w), summed over the elements that
+ * hold them: the history's forces include what the branches carry. */
+static int axi_internal_reactions(hfdea_model *m, const double *x, const double *A,
+                                  double *clamp_force, double *hold_force) {
+  axi_model *am = (axi_model *)m;
+  if (!am->n_branches) return HFDEA_OK;
+  double clamp = 0.0, w = 0.0;
+  const int nr = am->mesh->nr, ne = am->mesh->n_elements;
+  for (int e = 0; e < ne; e = e == nr - 1 && ne > 2 * nr ? ne - nr : e + 1) {
+    /* the bottom and the top row (axi_reaction_internal): the only ones
+     * that hold w or the clamp's u_z */
+    if (!holds_reaction(am, e)) continue;
+    gather(am->ldof[e], WALL_NLOC, x, am->ue);
+    double r_u[AXI_NU] = {0}, gA[HFDEA_SYM4_N];
+    for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
+      const hfdea_wall_qp *q = &am->qp[e][g];
+      double pt[HFDEA_PT_NVAR];
+      hfdea_wall_point_state(q, am->ue, pt, NULL);
+      hfdea_bcol B[AXI_NU];
+      axi_ucols(q, B);
+      for (int k = 0; k < am->n_branches; k++) {
+        const int rc = hfdea_visco_qp(am->branch_G[k], am->branch_tau[k], pt,
+                                      A + axi_aidx(am, e, g, k, 0), B, AXI_NU, q->weight, r_u,
+                                      gA, NULL, NULL, NULL);
+        if (rc != HFDEA_OK) return rc;
+      }
+    }
+    for (int i = 0; i < AXI_NU; i++) {
+      const hfdea_index gi = am->ldof[e][axi_udof(i)];
+      if (gi == DOF_FIXED_TOP) clamp += r_u[i];
+      else if (gi == m->w_index) w += r_u[i];
+    }
+  }
+  const double force_scale = HFDEA_TWO_PI * m->stress_scale * m->length_scale * m->length_scale;
+  *clamp_force += clamp * force_scale;
+  *hold_force -= w * force_scale;
+  return HFDEA_OK;
+}
+
+/* The branches' variables of the bottom and the top row of elements, which
+ * axi_internal_reactions reads (elements are numbered row by row). */
+static int axi_reaction_internal(const hfdea_model *m, hfdea_index lo[], hfdea_index hi[]) {
+  const axi_model *am = (const axi_model *)m;
+  const int nr = am->mesh->nr, ne = am->mesh->n_elements;
+  if (!am->n_branches) return 0;
+  if (ne <= 2 * nr) {
+    lo[0] = 0;
+    hi[0] = axi_aidx(am, ne, 0, 0, 0);
+    return 1;
+  }
+  lo[0] = 0;
+  hi[0] = axi_aidx(am, nr, 0, 0, 0);
+  lo[1] = axi_aidx(am, ne - nr, 0, 0, 0);
+  hi[1] = axi_aidx(am, ne, 0, 0, 0);
+  return 2;
 }
 
 static int axi_internal_energy(hfdea_model *m, const double *x, const double *A,

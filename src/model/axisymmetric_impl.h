@@ -122,6 +122,14 @@ static inline void gather(const hfdea_index *ld, int nloc, const double *x, doub
   for (int i = 0; i < nloc; i++) ue[i] = ld[i] >= 0 ? x[ld[i]] : 0.0;
 }
 
+/* Does element e hold a dof whose reaction is observed (w, the top clamp)? */
+static inline int holds_reaction(const axi_model *am, int e) {
+  const hfdea_index *ld = am->ldof[e];
+  for (int i = 0; i < WALL_NLOC; i++)
+    if (ld[i] == am->base.w_index || ld[i] == DOF_FIXED_TOP) return 1;
+  return 0;
+}
+
 /* Residual (gradient of -P (G - G0)) and Hessian of one inner edge of a
  * sealed bore.
  *   A    in   scaled reference inner radius

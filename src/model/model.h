@@ -76,6 +76,8 @@ typedef struct hfdea_dynamics {
                                            viscoelastic wall; messages say so)     */
 } hfdea_dynamics;
 
+enum { HFDEA_REACTION_RANGES = 2 }; /* internal ranges the reactions read */
+
 typedef struct hfdea_model_ops {
   const char *name;
   /* The prescribed loads of the next solves. */
@@ -122,6 +124,18 @@ typedef struct hfdea_model_ops {
    * C: the Debye terms' polarization (the ideal dielectric's is observe's;
    * *charge = 0 without terms).  NULL: none.  > 0 return: inverted element. */
   int (*internal_charge)(hfdea_model *m, const double *x, const double *A, double *charge);
+  /* The Maxwell branches' share of the observed reactions at (x, A), SI,
+   * added: *clamp_force += the top clamp's, *hold_force += the weight's or
+   * the held length's (N); observe gives the elastic and electric share.
+   * NULL: the DAE takes the row w of internal_eval (no clamp dofs).
+   * > 0 return: inverted element. */
+  int (*internal_reactions)(hfdea_model *m, const double *x, const double *A,
+                            double *clamp_force, double *hold_force);
+  /* The internal variables internal_reactions reads, as at most
+   * HFDEA_REACTION_RANGES index ranges [lo, hi) of A (a transient
+   * interpolates only those at its history rows); returns their count.
+   * NULL: it reads them all. */
+  int (*reaction_internal)(const hfdea_model *m, hfdea_index lo[], hfdea_index hi[]);
   /* The transient's static rows: the residual with the wall's viscous rate
    * terms at (x, ẋ) (the Kelvin-Voigt stress in the momentum rows, the bulk
    * viscosity κ τ_b J̇ in the pressure rows), rows' loads and replacements as

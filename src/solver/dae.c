@@ -207,6 +207,26 @@ int hfdea_dae_internal_charge(hfdea_dae *dae, const double *y, double *q) {
   return m->ops->internal_charge(m, y, y + dae->n + dae->nv, q);
 }
 
+/* The Maxwell branches' share of the observed reactions (observe gives
+ * the elastic and electric stresses' only): the model's own, or the row w
+ * of the branches' forces (a model without clamp dofs: the long fiber,
+ * whose clamp force is its hold force plus the wall's weight). */
+static int internal_reactions(hfdea_dae *dae, const double *y, hfdea_observables *o) {
+  hfdea_model *m = dae->model;
+  if (!dae->dyn.maxwell_branches) return HFDEA_OK;
+  const double *A = y + dae->n + dae->nv;
+  if (m->ops->internal_reactions)
+    return m->ops->internal_reactions(m, y, A, &o->clamp_force, &o->hold_force);
+  memset(dae->r_static, 0, sizeof(double) * (size_t)dae->n);
+  const int rc = m->ops->internal_eval(m, y, A, dae->r_static, dae->gA, NULL);
+  if (rc != HFDEA_OK) HFDEA_ERROR(HFDEA_ERR_PHYSICS, "the branches' reactions: inverted element");
+  const double f = -dae->r_static[m->w_index] * HFDEA_TWO_PI * m->stress_scale *
+                   m->length_scale * m->length_scale;
+  o->hold_force += f;
+  o->clamp_force += f;
+  return HFDEA_OK;
+}
+
 int hfdea_dae_observe(hfdea_dae *dae, double t, const double *y, const double *yp,
                       hfdea_transient_observables *out) {
   hfdea_model *m = dae->model;
@@ -214,6 +234,7 @@ int hfdea_dae_observe(hfdea_dae *dae, double t, const double *y, const double *y
   const hfdea_control c = hfdea_dae_control_at(dae, t, y);
   HFDEA_CALL(m->ops->set_control(m, &c));
   HFDEA_CALL(m->ops->observe(m, y, &out->o));
+  HFDEA_CALL(internal_reactions(dae, y, &out->o));
   double qi;
   HFDEA_CALL(hfdea_dae_internal_charge(dae, y, &qi));
   out->o.charge += qi; /* the Debye terms' polarization */

@@ -38,7 +38,7 @@ struct hfdea_transient {
   /* the observed entries of y (index ranges [obs_lo, obs_hi)): what
    * hfdea_dae_observe reads; y and ẏ hold only these at t while
    * state_partial (transient_interp.c) */
-  hfdea_index obs_lo[3], obs_hi[3];
+  hfdea_index obs_lo[3 + HFDEA_REACTION_RANGES], obs_hi[3 + HFDEA_REACTION_RANGES];
   int n_obs_ranges;
   int state_partial;
   /* 1: IDA's normal mode, which interpolates the whole state at every

@@ -51,9 +51,22 @@ int hfdea_tr_observed_setup(hfdea_transient *tr) {
   int k = 0;
   tr->obs_lo[k] = 0;
   tr->obs_hi[k++] = dae->n;
+  const hfdea_index a0 = dae->n + dae->nv;
+  const hfdea_model_ops *ops = dae->model->ops;
   if (dae->dyn.charged_internal && dae->na > 0) {
-    tr->obs_lo[k] = dae->n + dae->nv;
-    tr->obs_hi[k++] = dae->n + dae->nv + dae->na;
+    tr->obs_lo[k] = a0;
+    tr->obs_hi[k++] = a0 + dae->na;
+  } else if (dae->dyn.maxwell_branches && dae->na > 0 && ops->reaction_internal) {
+    /* the branches' variables the reactions read (hfdea_dae_observe) */
+    hfdea_index lo[HFDEA_REACTION_RANGES], hi[HFDEA_REACTION_RANGES];
+    const int n = ops->reaction_internal(dae->model, lo, hi);
+    for (int i = 0; i < n; i++) {
+      tr->obs_lo[k] = a0 + lo[i];
+      tr->obs_hi[k++] = a0 + hi[i];
+    }
+  } else if (dae->dyn.maxwell_branches && dae->na > 0) {
+    tr->obs_lo[k] = a0;
+    tr->obs_hi[k++] = a0 + dae->na;
   }
   if (dae->nq) {
     tr->obs_lo[k] = dae->q_index;
