@@ -5,7 +5,7 @@
 # Values marked "paper" come from the paper; every other value is our choice
 # and its comment says why.
 #
-# Run time: about 3 s of CPU time for the 45 s of simulated time (median of
+# Run time: about 3.3 s of CPU time for the 45 s of simulated time (median of
 # 3, bench/README.md; on a loaded shared 2-core machine the wall-clock time
 # is 1.5 to 3 times that).  `--set study=static --drop-unused` gives the
 # equilibria at the same levels in about a second.
