@@ -686,6 +686,16 @@ static int axi_internal_relaxed(hfdea_model *m, const double *x, double *A) {
   return HFDEA_OK;
 }
 
+/* Gauss point g of element e (its dofs gathered in am->ue): the point's
+ * state and displacement columns, which the branches' terms take. */
+static const hfdea_wall_qp *branch_point(const axi_model *am, int e, int g,
+                                         double pt[HFDEA_PT_NVAR], hfdea_bcol B[AXI_NU]) {
+  const hfdea_wall_qp *q = &am->qp[e][g];
+  hfdea_wall_point_state(q, am->ue, pt, NULL);
+  axi_ucols(q, B);
+  return q;
+}
+
 static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, double *r,
                              double *gA, double *jac) {
   axi_model *am = (axi_model *)m;
@@ -704,11 +714,9 @@ static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, d
     double *K_uu = J, *blocks = J ? J + AXI_NU * AXI_NU : NULL;
     if (J) memset(K_uu, 0, sizeof(double) * AXI_NU * AXI_NU);
     for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
-      const hfdea_wall_qp *q = &am->qp[e][g];
       double pt[HFDEA_PT_NVAR];
-      hfdea_wall_point_state(q, am->ue, pt, NULL);
       hfdea_bcol B[AXI_NU];
-      axi_ucols(q, B);
+      const hfdea_wall_qp *q = branch_point(am, e, g, pt, B);
       for (int k = 0; k < am->n_branches; k++) {
         const hfdea_index a0 = axi_aidx(am, e, g, k, 0);
         double *K_uA = blocks, *K_Au = blocks ? blocks + AXI_NU * HFDEA_SYM4_N : NULL;
@@ -749,11 +757,9 @@ static int axi_internal_reactions(hfdea_model *m, const double *x, const double 
     gather(am->ldof[e], WALL_NLOC, x, am->ue);
     double r_u[AXI_NU] = {0}, gA[HFDEA_SYM4_N];
     for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
-      const hfdea_wall_qp *q = &am->qp[e][g];
       double pt[HFDEA_PT_NVAR];
-      hfdea_wall_point_state(q, am->ue, pt, NULL);
       hfdea_bcol B[AXI_NU];
-      axi_ucols(q, B);
+      const hfdea_wall_qp *q = branch_point(am, e, g, pt, B);
       for (int k = 0; k < am->n_branches; k++) {
         const int rc = hfdea_visco_qp(am->branch_G[k], am->branch_tau[k], pt,
                                       A + axi_aidx(am, e, g, k, 0), B, AXI_NU, q->weight, r_u,
