@@ -217,14 +217,20 @@ def test_to_pandas_needs_pandas():
         assert list(df.columns) == r.steady.columns
 
 
-def test_transient_reactions_carry_the_branches():
+@pytest.mark.parametrize("model", ["axisymmetric", "long-fiber"])
+def test_transient_reactions_carry_the_branches(model):
     """The main job's clamp carries the weight and the wall: late in each
     dwell (the ringing gone, the weight creeping) the clamp force is
-    (m + wall) g less the drag on the weight.  Without the Maxwell branches'
-    overstress in the reactions it read 1.2e-3 low at 2 kV (4e-4 at 1 kV)."""
+    (m + wall) g less the drag on the weight, in both FEM models.  Without
+    the Maxwell branches' overstress in the reactions it read 1.2e-3 low at
+    2 kV (4e-4 at 1 kV)."""
     here = os.path.dirname(os.path.abspath(__file__))
     path = os.path.join(here, "..", "..", "scenarios", "fiber1-staircase.yaml")
-    r = hfdea.run(path, set={"protocol.max": "1 kV", "output.plots": "false"})
+    sc = hfdea.Scenario.load(path).set("protocol.max", "1 kV").set("output.plots", "false")
+    if model == "long-fiber":
+        sc = sc.set("model", "long-fiber").unset("mesh.axial_elements").unset("ends") \
+            .unset("output.fields")
+    r = hfdea.run(sc)
     s = r.summary["scenario"]
     g = s["load"]["gravity"]
     geo, mat = s["geometry"], s["material"]
