@@ -211,7 +211,8 @@ int hfdea_point_enthalpy(const hfdea_point_params *prm, const double x[HFDEA_PT_
       for (int j = 0; j < NV; j++) HJ[i][j] = t * Hj2[i][j];
     for (int i = A_; i <= D_; i++) set_pair(HJ, i, T_, dj2[i]);
   }
-  k.Jm23 = pow(J, -2.0 / 3.0); /* J^(-4/3) is its square */
+  const double Jm13 = inv_cbrt(J);
+  k.Jm23 = Jm13 * Jm13; /* J^(-4/3) is its square */
 
   /* --- isochoric part, into psi, dpsi and d2psi --- */
   double Wiso;

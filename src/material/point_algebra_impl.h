@@ -4,10 +4,25 @@
 #ifndef HFDEA_POINT_ALGEBRA_IMPL_H
 #define HFDEA_POINT_ALGEBRA_IMPL_H
 
+#include <math.h>
+
 #include "material/material.h"
 
 typedef double vec7[HFDEA_PT_NVAR];
 typedef double mat7[HFDEA_PT_NVAR][HFDEA_PT_NVAR];
+
+/* J^(-1/3), the isochoric scaling's root.  The wall is nearly incompressible
+ * (|J - 1| ~ p/κ, below 1e-2), and there three division-free Newton steps on
+ * y^-3 = J from the linear guess reach the rounding floor (2 ulp against
+ * pow) for half pow's cost; elsewhere it is 1/cbrt. */
+static inline double inv_cbrt(double J) {
+  const double newton_range = 0.1; /* |J - 1| where 3 steps converge (error 1e-19) */
+  const int newton_steps = 3;
+  if (!(fabs(J - 1.0) <= newton_range)) return 1.0 / cbrt(J);
+  double y = 1.0 - (J - 1.0) * (1.0 / 3.0);
+  for (int k = 0; k < newton_steps; k++) y = y * (4.0 - J * y * y * y) * (1.0 / 3.0);
+  return y;
+}
 
 /* H += s (u vᵀ + v uᵀ) */
 static inline void add_sym_outer(mat7 H, double s, const vec7 u, const vec7 v) {

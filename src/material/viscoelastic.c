@@ -74,7 +74,8 @@ int hfdea_maxwell_point(double G, const double x[HFDEA_PT_NVAR], const double A[
 
   /* f = J^α S, α = -2/3. */
   const double alpha = -2.0 / 3.0;
-  const double Ja = pow(J, alpha);
+  const double Jm13 = inv_cbrt(J);
+  const double Ja = Jm13 * Jm13; /* J^α */
   const double Ja1 = alpha * Ja / J;                       /* α J^(α-1)      */
   const double Ja2 = alpha * (alpha - 1.0) * Ja / (J * J); /* α(α-1) J^(α-2) */
   const double hG = 0.5 * G;
@@ -124,7 +125,7 @@ int hfdea_cbar_inverse(const double x[HFDEA_PT_NVAR], double cinv[HFDEA_SYM4_N],
   if (!(t > 0.0) || !(j2 > 0.0)) return HFDEA_RECOVERABLE_INVERTED;
 
   const double Crr = a * a + c * c, Czz = b * b + d * d, Crz = a * b + c * d;
-  const double J23 = cbrt(J * J);         /* J^(2/3)                       */
+  const double J23 = J * inv_cbrt(J);     /* J^(2/3)                       */
   const double g = J23 / (j2 * j2);       /* t^(2/3) j2^(-4/3)             */
   const double gt = J23 / (t * t);        /* j2^(2/3) t^(-4/3) = C̄⁻¹_θθ   */
   cinv[RR_] = g * Czz;

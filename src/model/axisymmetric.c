@@ -717,18 +717,11 @@ static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, d
       double pt[HFDEA_PT_NVAR];
       hfdea_bcol B[AXI_NU];
       const hfdea_wall_qp *q = branch_point(am, e, g, pt, B);
-      for (int k = 0; k < am->n_branches; k++) {
-        const hfdea_index a0 = axi_aidx(am, e, g, k, 0);
-        double *K_uA = blocks, *K_Au = blocks ? blocks + AXI_NU * HFDEA_SYM4_N : NULL;
-        int rc = hfdea_visco_qp(am->branch_G[k], am->branch_tau[k], pt, A + a0, B, AXI_NU,
-                                q->weight, r_u, gA + a0, K_uu, K_uA, K_Au);
-        if (rc != HFDEA_OK) return rc;
-        if (blocks) {
-          double *K_AA = K_Au + HFDEA_SYM4_N * AXI_NU;
-          for (int c = 0; c < HFDEA_SYM4_N; c++) K_AA[c] = 1.0 / am->branch_tau[k];
-          blocks = K_AA + HFDEA_SYM4_N;
-        }
-      }
+      const hfdea_index a0 = axi_aidx(am, e, g, 0, 0);
+      const int rc = hfdea_visco_qp(am->n_branches, am->branch_G, am->branch_tau, pt, A + a0, B,
+                                    AXI_NU, q->weight, r_u, gA + a0, K_uu, blocks);
+      if (rc != HFDEA_OK) return rc;
+      if (blocks) blocks += am->n_branches * HFDEA_VISCO_BLOCK(AXI_NU);
     }
     for (int i = 0; i < AXI_NU; i++) {
       const hfdea_index gi = am->ldof[e][axi_udof(i)];
@@ -755,17 +748,15 @@ static int axi_internal_reactions(hfdea_model *m, const double *x, const double 
      * that hold w or the clamp's u_z */
     if (!holds_reaction(am, e)) continue;
     gather(am->ldof[e], WALL_NLOC, x, am->ue);
-    double r_u[AXI_NU] = {0}, gA[HFDEA_SYM4_N];
+    double r_u[AXI_NU] = {0};
     for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
       double pt[HFDEA_PT_NVAR];
       hfdea_bcol B[AXI_NU];
       const hfdea_wall_qp *q = branch_point(am, e, g, pt, B);
-      for (int k = 0; k < am->n_branches; k++) {
-        const int rc = hfdea_visco_qp(am->branch_G[k], am->branch_tau[k], pt,
-                                      A + axi_aidx(am, e, g, k, 0), B, AXI_NU, q->weight, r_u,
-                                      gA, NULL, NULL, NULL);
-        if (rc != HFDEA_OK) return rc;
-      }
+      const int rc = hfdea_visco_qp(am->n_branches, am->branch_G, am->branch_tau, pt,
+                                    A + axi_aidx(am, e, g, 0, 0), B, AXI_NU, q->weight, r_u,
+                                    NULL, NULL, NULL);
+      if (rc != HFDEA_OK) return rc;
     }
     for (int i = 0; i < AXI_NU; i++) {
       const hfdea_index gi = am->ldof[e][axi_udof(i)];

@@ -615,18 +615,11 @@ static int lf_internal_eval(hfdea_model *m, const double *x, const double *A, do
       hfdea_radial_point_state(q, lm->L0, lm->ue, pt, NULL);
       hfdea_bcol B[LF_NU];
       lf_ucols(q, lm->L0, B);
-      for (int k = 0; k < lm->n_branches; k++) {
-        const hfdea_index a0 = lf_aidx(lm, e, g, k, 0);
-        double *K_uA = blocks, *K_Au = blocks ? blocks + LF_NU * HFDEA_SYM4_N : NULL;
-        int rc = hfdea_visco_qp(lm->branch_G[k], lm->branch_tau[k], pt, A + a0, B, LF_NU,
-                                q->weight * lm->L0, r_u, gA + a0, K_uu, K_uA, K_Au);
-        if (rc != HFDEA_OK) return rc;
-        if (blocks) {
-          double *K_AA = K_Au + HFDEA_SYM4_N * LF_NU;
-          for (int c = 0; c < HFDEA_SYM4_N; c++) K_AA[c] = 1.0 / lm->branch_tau[k];
-          blocks = K_AA + HFDEA_SYM4_N;
-        }
-      }
+      const hfdea_index a0 = lf_aidx(lm, e, g, 0, 0);
+      const int rc = hfdea_visco_qp(lm->n_branches, lm->branch_G, lm->branch_tau, pt, A + a0, B,
+                                    LF_NU, q->weight * lm->L0, r_u, gA + a0, K_uu, blocks);
+      if (rc != HFDEA_OK) return rc;
+      if (blocks) blocks += lm->n_branches * HFDEA_VISCO_BLOCK(LF_NU);
     }
     for (int i = 0; i < LF_NU; i++) {
       const hfdea_index gi = lm->ldof[e][lf_udof(i)];
