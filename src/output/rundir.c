@@ -416,7 +416,21 @@ static int add_entry(hfdea_rundir *rd, entry_kind kind, const char *rel) {
   return save(rd);
 }
 
-/* Create the folders of rel (its parents), listing those made now. */
+/* 1 if path is a folder with nothing in it. */
+static int empty_folder(const char *path) {
+  DIR *d = opendir(path);
+  if (!d) return 0;
+  int empty = 1;
+  for (struct dirent *e; empty && (e = readdir(d));)
+    empty = !strcmp(e->d_name, ".") || !strcmp(e->d_name, "..");
+  closedir(d);
+  return empty;
+}
+
+/* Create the folders of rel (its parents), listing those made now, and an
+ * empty one found there: a run killed between its mkdir and the manifest's
+ * rewrite leaves it unlisted, and it holds nothing of the user's.  A folder
+ * with something in it is not this run's and stays unlisted. */
 static int make_folders(hfdea_rundir *rd, const char *rel) {
   char prefix[RUNDIR_REL], path[RUNDIR_PATH];
   for (const char *slash = strchr(rel, '/'); slash; slash = strchr(slash + 1, '/')) {
@@ -425,7 +439,9 @@ static int make_folders(hfdea_rundir *rd, const char *rel) {
     memcpy(prefix, rel, n);
     prefix[n] = '\0';
     HFDEA_CALL(join(path, sizeof path, rd->dir, prefix, ""));
-    if (mkdir(path, 0777) == 0) {
+    if (mkdir(path, 0777) == 0 ||
+        (errno == EEXIST && manifest_find(&rd->m, ENTRY_FOLDER, prefix) < 0 &&
+         empty_folder(path))) {
       HFDEA_CALL(add_entry(rd, ENTRY_FOLDER, prefix));
     } else {
       struct stat st;

@@ -8,7 +8,8 @@
  * non-writer (MPI rank > 0) never touches the disk; sub-runs (sweep points)
  * are cleaned with their parent (a killed point's manifest temporary too);
  * a run killed while it wrote its first manifest leaves a directory that
- * is still hfdea's; a failed whole-file write leaves nothing.
+ * is still hfdea's, and one killed just after a mkdir leaves an empty folder
+ * that the next run lists; a failed whole-file write leaves nothing.
  * The manifest is read back by tests/rundir_check.h, not by the library. */
 #include <stdlib.h>
 #include <string.h>
@@ -226,6 +227,28 @@ static void killed_first_manifest(const char *dir) {
   CHECK(rc_manifest_consistent(dir, NULL, 0)); /* the temporary was replaced */
 }
 
+/* A run killed between a folder's mkdir and the manifest's rewrite leaves
+ * it empty and unlisted: the next run that writes into it lists it, and the
+ * run after that removes it with its files. */
+static void killed_folder(const char *dir) {
+  char sub[RC_PATH];
+  hfdea_rundir *rd = NULL;
+  CHECK(hfdea_rundir_open(dir, HFDEA_RUNDIR_NEW, &info, 1, &rd) == HFDEA_OK);
+  CHECK(hfdea_rundir_write(rd, "history.csv", write_text, "time_s\n") == HFDEA_OK);
+  snprintf(sub, sizeof sub, "%s/fields", dir);
+  CHECK(mkdir(sub, 0777) == 0); /* the kill lands here */
+  hfdea_rundir_free(&rd);
+  CHECK(rc_manifest_consistent(dir, NULL, 1));
+  CHECK(!rc_manifest_consistent(dir, NULL, 0)); /* fields/ is not listed */
+  CHECK(hfdea_rundir_open(dir, HFDEA_RUNDIR_NEW, &info, 1, &rd) == HFDEA_OK);
+  CHECK(hfdea_rundir_write(rd, "fields/0000.vtu", write_text, "vtu") == HFDEA_OK);
+  CHECK(rc_manifest_consistent(dir, NULL, 0));
+  hfdea_rundir_free(&rd);
+  CHECK(hfdea_rundir_open(dir, HFDEA_RUNDIR_NEW, &info, 1, &rd) == HFDEA_OK);
+  CHECK(!rc_exists(dir, "fields"));
+  hfdea_rundir_free(&rd);
+}
+
 static void failed_write(const char *dir) {
   hfdea_rundir *rd = NULL;
   CHECK(hfdea_rundir_open(dir, HFDEA_RUNDIR_NEW, &info, 1, &rd) == HFDEA_OK);
@@ -247,7 +270,7 @@ int main(int argc, char **argv) {
   test_enter_workdir(&argc, argv);
   /* every case in a fresh directory: what a case leaves is its own */
   if (system("rm -rf rd-two rd-foreign rd-tampered rd-resume rd-none rd-sweep rd-fail "
-             "rd-killed outside.txt") != 0)
+             "rd-killed rd-killed-folder outside.txt") != 0)
     return 2;
   two_runs("rd-two");
   foreign("rd-foreign");
@@ -256,6 +279,7 @@ int main(int argc, char **argv) {
   not_writer("rd-none");
   sub_runs("rd-sweep");
   killed_first_manifest("rd-killed");
+  killed_folder("rd-killed-folder");
   failed_write("rd-fail");
   CHECK_DONE();
 }
