@@ -59,6 +59,8 @@ void hfdea_out_table_set_csv(hfdea_out_table *t, hfdea_csv *csv, int whole) {
 
 int hfdea_out_table_whole(const hfdea_out_table *t) { return t->whole; }
 
+int hfdea_out_table_keeps(const hfdea_out_table *t) { return t->keep; }
+
 void hfdea_out_table_blank_nan(hfdea_out_table *t) {
   if (t->csv) hfdea_csv_blank_nan(t->csv);
 }
@@ -266,6 +268,17 @@ int hfdea_out_store_take_children(hfdea_out_store *dst, hfdea_out_store *src) {
   for (int i = 0; src && i < src->n_children && rc == HFDEA_OK; i++)
     rc = hfdea_out_store_add_child(dst, src->children[i].rel, &src->children[i].store);
   return rc;
+}
+
+void hfdea_out_store_remove_table(hfdea_out_store *st, const char *rel) {
+  for (int i = 0; st && i < st->n_tables; i++)
+    if (!strcmp(st->tables[i]->rel, rel)) {
+      hfdea_out_table_free(&st->tables[i]);
+      memmove(st->tables + i, st->tables + i + 1,
+              sizeof *st->tables * (size_t)(st->n_tables - i - 1));
+      st->n_tables--;
+      return;
+    }
 }
 
 const hfdea_out_table *hfdea_out_store_table(const hfdea_out_store *st, const char *rel) {

@@ -58,6 +58,8 @@ int hfdea_out_table_create(const char *rel, const hfdea_table_spec *spec, int ke
 void hfdea_out_table_set_csv(hfdea_out_table *t, hfdea_csv *csv, int whole);
 /* 1 if the table's file is written whole (set_csv). */
 int hfdea_out_table_whole(const hfdea_out_table *t);
+/* 1 if the table keeps its rows (create's keep). */
+int hfdea_out_table_keeps(const hfdea_out_table *t);
 
 /* Its file writes a NaN as an empty cell (points.csv: "no value") instead
  * of `nan`; both read back as NaN, which is what the kept rows hold. */
@@ -117,6 +119,9 @@ int hfdea_out_store_add_child(hfdea_out_store *st, const char *rel, hfdea_out_st
 /* Move every sub-run's store of src (NULL-safe) into dst (a sweep's points
  * run under another view of its directory).  HFDEA_ERR_MEMORY. */
 int hfdea_out_store_take_children(hfdea_out_store *dst, hfdea_out_store *src);
+
+/* Drop and free the kept table named `rel`, if any (st NULL-safe). */
+void hfdea_out_store_remove_table(hfdea_out_store *st, const char *rel);
 
 /* The kept table named `rel` ("history.csv"), or NULL. */
 const hfdea_out_table *hfdea_out_store_table(const hfdea_out_store *st, const char *rel);

@@ -55,6 +55,8 @@ struct hfdea_rundir {
   int written; /* the manifest on disk is this run's (RESUME: after the first write) */
   manifest m;
   hfdea_out_store *store;      /* the results kept in memory, or NULL           */
+  hfdea_out_store *closed;     /* tables written to files and closed, their rows
+                                  kept to be read back (rundir_table.c), or NULL */
   hfdea_rundir *parent;        /* a sub-run's parent: gets the store at the end */
   char rel[RUNDIR_REL];        /* ... under this name                           */
 };
@@ -528,6 +530,20 @@ int hfdea_rundir_has_files(const hfdea_rundir *rd) { return rd->writer && rd->fi
 
 hfdea_out_store *hfdea_rundir_store(const hfdea_rundir *rd) { return rd->store; }
 
+hfdea_out_store *hfdea_rundir_closed(const hfdea_rundir *rd) { return rd->closed; }
+
+int hfdea_rundir_keep_closed(hfdea_rundir *rd, struct hfdea_out_table *t) {
+  if (!rd->closed && !(rd->closed = hfdea_out_store_create())) {
+    hfdea_out_table_free(&t);
+    HFDEA_ERROR(HFDEA_ERR_MEMORY, "a closed table's rows");
+  }
+  return hfdea_out_store_add_table(rd->closed, t); /* frees t on failure */
+}
+
+void hfdea_rundir_forget_closed(hfdea_rundir *rd, const char *rel) {
+  hfdea_out_store_remove_table(rd->closed, rel);
+}
+
 hfdea_out_store *hfdea_rundir_take_store(hfdea_rundir *rd) {
   hfdea_out_store *st = rd->store;
   rd->store = NULL;
@@ -631,6 +647,7 @@ void hfdea_rundir_free(hfdea_rundir **rd) {
       hfdea_out_store_add_child((*rd)->parent->store, (*rd)->rel, &(*rd)->store) != HFDEA_OK)
     hfdea_error_clear();
   hfdea_out_store_free(&(*rd)->store);
+  hfdea_out_store_free(&(*rd)->closed);
   manifest_release(&(*rd)->m);
   free(*rd);
   *rd = NULL;

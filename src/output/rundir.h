@@ -181,6 +181,17 @@ int hfdea_rundir_finish(hfdea_rundir *rd, int exit_status);
 struct hfdea_out_table;
 struct hfdea_table_spec;
 
+/* The tables this run wrote to its files and closed, with their rows kept
+ * so that the summary and the plots read them back without parsing the
+ * files (rundir_table.c); NULL when there are none.  Owned by rd. */
+struct hfdea_out_store *hfdea_rundir_closed(const hfdea_rundir *rd);
+/* Keep the closed table t (ownership passes to rd, which frees it on
+ * failure; one of the same name kept before is replaced).  HFDEA_ERR_MEMORY. */
+int hfdea_rundir_keep_closed(hfdea_rundir *rd, struct hfdea_out_table *t);
+/* Drop the closed table `rel` (NULL-safe, a no-op when there is none): the
+ * run writes that file again. */
+void hfdea_rundir_forget_closed(hfdea_rundir *rd, const char *rel);
+
 /* How a table's file is written. */
 typedef enum hfdea_table_mode {
   HFDEA_TABLE_STREAM = 0, /* the file itself, row by row (history.csv: a killed run
@@ -216,7 +227,8 @@ int hfdea_rundir_table_close(hfdea_rundir *rd, struct hfdea_out_table **t, int r
 int hfdea_rundir_has_table(const hfdea_rundir *rd, const char *rel);
 
 /* The table `rel` as its CSV file would read (hfdea_table_read): from the
- * rows kept in memory if the run keeps them, else from the file.  A table
+ * rows kept in memory if the run keeps them or opened the table itself and
+ * closed it (not a resumed one: rundir_table.c), else from the file.  A table
  * still open reads back with the rows so far only from a file.
  *   out  out  the table (hfdea_table_free) */
 int hfdea_rundir_read_table(const hfdea_rundir *rd, const char *rel, hfdea_table *out);

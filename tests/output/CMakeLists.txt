@@ -22,3 +22,5 @@ endif()
 
 
 hfdea_add_test(output_csv SOURCES test_csv.c LABELS output)
+# A run's closed tables read back from the rows it kept: bit for bit the file's parse.
+hfdea_add_test(output_table_readback SOURCES test_table_readback.c LABELS output)
