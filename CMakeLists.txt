@@ -25,6 +25,8 @@ find_package(SUNDIALS 6.4 REQUIRED
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+# the plots' PNG files (src/output/plot_png.c)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
 find_library(AMD_LIBRARY amd REQUIRED)
@@ -83,7 +85,7 @@ set(HFDEA_KLU_LIBS ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${BTF_LIBRARY
     ${SUITESPARSECONFIG_LIBRARY})
 set(HFDEA_LIB_DEPS
   SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse
-  SUNDIALS::sunlinsolklu PkgConfig::YAML PkgConfig::PLPLOT ${HFDEA_KLU_LIBS})
+  SUNDIALS::sunlinsolklu PkgConfig::YAML PkgConfig::PLPLOT PkgConfig::PNG ${HFDEA_KLU_LIBS})
 if(HFDEA_HAVE_MPI)
   list(APPEND HFDEA_LIB_DEPS MPI::MPI_C)
 endif()

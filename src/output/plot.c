@@ -1,4 +1,4 @@
-/* PNG plots through PLplot's pngcairo device (see plot.h for the API).
+/* PNG plots through PLplot's memcairo device (see plot.h for the API).
  *
  * Why PLplot: it is a plain C library packaged by Debian (libplplot-dev,
  * plplot-driver-cairo), renders in-process to PNG with antialiased UTF-8
@@ -32,6 +32,10 @@
 static const unsigned char PNG_SIGNATURE[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 static const unsigned char PNG_IEND[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
 
+/* Bytes of a pixel of the memcairo page (R, G, B), and the level of each
+ * in the background colour (palette entry 0, white). */
+enum { PLOT_RGB_BYTES = 3, PLOT_BACKGROUND_LEVEL = 255 };
+
 static void set_palette(void) {
   /* white, black, light grey grid, then the order of hfdea_plot_color, then
    * the scratch entry (set where it is used) */
@@ -59,23 +63,33 @@ double hfdea_pl_text_scale(int width, int height) {
 }
 
 int hfdea_pl_session_begin(plot_session *ps, const char *png_path, int width, int height) {
-  if (!device_available("pngcairo"))
+  ps->pixels = NULL;
+  if (!device_available("memcairo"))
     HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED,
-                "PLplot has no pngcairo device (install Debian package plplot-driver-cairo)");
-  /* PLplot would prompt or exit() on a file it cannot open: find out here. */
+                "PLplot has no memcairo device (install Debian package plplot-driver-cairo)");
+  /* find out before drawing that the file can be written */
   FILE *probe = fopen(png_path, "wb");
   if (!probe) HFDEA_ERROR(HFDEA_ERR_IO, "%s: cannot write plot: %s", png_path, strerror(errno));
   fclose(probe);
+  /* memcairo draws over what the memory holds (it paints no background, as
+   * pngcairo did): the page starts in the background colour */
+  const size_t bytes = (size_t)width * (size_t)height * PLOT_RGB_BYTES;
+  ps->pixels = malloc(bytes);
+  if (!ps->pixels) HFDEA_ERROR(HFDEA_ERR_MEMORY, "%s: %d x %d pixels", png_path, width, height);
+  memset(ps->pixels, PLOT_BACKGROUND_LEVEL, bytes);
 
   ps->width = width;
   ps->height = height;
   plgstrm(&ps->previous);
   PLINT stream = -1;
   plmkstrm(&stream);
-  if (stream < 0) HFDEA_ERROR(HFDEA_ERR_INTERNAL, "PLplot: no free stream for %s", png_path);
-  plsdev("pngcairo");
-  plsfnam(png_path);
-  plspage(0.0, 0.0, width, height, 0, 0);
+  if (stream < 0) {
+    free(ps->pixels);
+    ps->pixels = NULL;
+    HFDEA_ERROR(HFDEA_ERR_INTERNAL, "PLplot: no free stream for %s", png_path);
+  }
+  plsdev("memcairo");
+  plsmem(width, height, ps->pixels);
   set_palette();
   plinit();
   pladv(0);
@@ -89,11 +103,16 @@ void hfdea_pl_session_scale(plot_session *ps, double layout_scale) {
   plschr(0.0, ps->text_scale);
 }
 
-/* End the stream (this writes the PNG), restore the caller's stream, and check
- * that a complete PNG came out (signature first, IEND chunk last). */
+/* End the stream (memcairo copies its picture into ps->pixels), restore the
+ * caller's stream, write the PNG and check that a complete one came out
+ * (signature first, IEND chunk last). */
 int hfdea_pl_session_end(plot_session *ps, const char *png_path) {
   plend1();
   plsstrm(ps->previous);
+  const int rc = hfdea_pl_png_write(png_path, ps->pixels, ps->width, ps->height);
+  free(ps->pixels);
+  ps->pixels = NULL;
+  HFDEA_CALL(rc);
   FILE *f = fopen(png_path, "rb");
   if (!f) HFDEA_ERROR(HFDEA_ERR_IO, "%s: plot not written: %s", png_path, strerror(errno));
   unsigned char head[sizeof PNG_SIGNATURE], tail[sizeof PNG_IEND];
@@ -103,7 +122,7 @@ int hfdea_pl_session_end(plot_session *ps, const char *png_path) {
            fread(tail, 1, sizeof tail, f) == sizeof tail &&
            memcmp(tail, PNG_IEND, sizeof tail) == 0;
   fclose(f);
-  if (!ok) HFDEA_ERROR(HFDEA_ERR_IO, "%s: PLplot did not write a complete PNG", png_path);
+  if (!ok) HFDEA_ERROR(HFDEA_ERR_IO, "%s: an incomplete PNG was written", png_path);
   return HFDEA_OK;
 }
 

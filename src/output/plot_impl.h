@@ -101,6 +101,8 @@ static inline double hfdea_pl_clamp(double v, double lo, double hi) {
 typedef struct plot_session {
   PLINT previous;      /* caller's current stream, restored at the end          */
   int width, height;
+  unsigned char *pixels; /* width x height RGB the memcairo device draws into,
+                            top row first (owned; written out at the end)    */
   double layout_scale; /* the margins are pixels at scale 1 times this          */
   double text_scale;   /* plschr scale that gives characters of the same size:
                           PLplot sizes them by the page's mean side             */
@@ -118,9 +120,13 @@ int hfdea_pl_session_begin(plot_session *ps, const char *png_path, int width, in
  * that scale. */
 void hfdea_pl_session_scale(plot_session *ps, double layout_scale);
 
-/* End the stream (this writes the PNG), restore the caller's stream, and check
- * that a complete PNG came out. */
+/* End the stream, restore the caller's stream and write the pixels it drew
+ * to png_path (plot_png.c); the pixels are freed either way. */
 int hfdea_pl_session_end(plot_session *ps, const char *png_path);
+
+/* Write the RGB pixels rgb (width x height, top row first, 3 bytes a pixel)
+ * to the PNG file `path` (plot_png.c).  HFDEA_ERR_IO, HFDEA_ERR_MEMORY. */
+int hfdea_pl_png_write(const char *path, const unsigned char *rgb, int width, int height);
 
 /* The plot box of the page in normalised coordinates, given the right margin. */
 typedef struct page_box {

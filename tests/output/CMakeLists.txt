@@ -24,3 +24,6 @@ endif()
 hfdea_add_test(output_csv SOURCES test_csv.c LABELS output)
 # A run's closed tables read back from the rows it kept: bit for bit the file's parse.
 hfdea_add_test(output_table_readback SOURCES test_table_readback.c LABELS output)
+# The plots' pixels: memcairo draws what pngcairo drew, the PNG writer is lossless.
+hfdea_add_test(output_plot_pixels SOURCES test_plot_pixels.c LABELS output)
+target_link_libraries(output_plot_pixels PRIVATE PkgConfig::PLPLOT PkgConfig::PNG)
