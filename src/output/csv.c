@@ -33,10 +33,11 @@
 #include <unistd.h>
 
 #include "hfdea/status.h"
+#include "output/csv_number.h"
 #include "output/output.h"
 #include "output/schema.h"
 
-enum { CSV_NUMBER_CHARS = 32 };
+enum { CSV_NUMBER_CHARS = HFDEA_CSV_NUMBER_MAX };
 /* Rows never straddle a boundary of this many bytes of the file.  4096 is
  * the smallest page size, and every larger page boundary is also one of
  * these. */
@@ -304,7 +305,7 @@ static int csv_emit(hfdea_csv *c, const double *v, int text_column, const char *
     } else if (v[i] == 0.0) {
       c->row[len++] = '0'; /* also -0: a sign on zero is round-off, not data */
     } else if (isfinite(v[i])) {
-      len += (size_t)snprintf(c->row + len, c->row_capacity - len, "%.17g", v[i]);
+      len += hfdea_csv_number(c->row + len, v[i]); /* as %.17g, faster */
     } else if (!(c->blank_nan && isnan(v[i]))) {
       len += (size_t)snprintf(c->row + len, c->row_capacity - len, "nan");
     }

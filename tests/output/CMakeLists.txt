@@ -27,3 +27,5 @@ hfdea_add_test(output_table_readback SOURCES test_table_readback.c LABELS output
 # The plots' pixels: memcairo draws what pngcairo drew, the PNG writer is lossless.
 hfdea_add_test(output_plot_pixels SOURCES test_plot_pixels.c LABELS output)
 target_link_libraries(output_plot_pixels PRIVATE PkgConfig::PLPLOT PkgConfig::PNG)
+# The CSV number format: printf's %.17g byte for byte, read back bit for bit.
+hfdea_add_test(output_csv_number SOURCES test_csv_number.c LABELS output)
