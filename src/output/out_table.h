@@ -9,8 +9,9 @@
  * without files.  So a table is named columns with units and rows of
  * doubles; the run directory (rundir.h) streams each row to its CSV file
  * when the run has files, and/or appends it to the table's rows when the
- * run keeps its results in memory, and reads a table back from whichever
- * it has.
+ * run keeps its results in memory (or, with files, to read the table back
+ * without parsing it: rundir_table.c), and reads a table back from the rows
+ * when it has them, else from the file.
  *
  * The kept rows are the numbers the CSV file holds, exactly: the file
  * writes every number with %.17g (which reads back to the same double), a

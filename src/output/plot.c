@@ -8,17 +8,19 @@
  * spawning a process and writing data files; that was the fallback only.
  *
  * PLplot state: every plot opens a stream of its own (plmkstrm), sets the
- * device and file, draws, ends that stream with plend1 and makes the
- * caller's stream current again.  plend() is never called: it would end
+ * device and its memory (memcairo draws into our RGB pixels, which
+ * plot_png.c writes: cheaper than pngcairo's PNG writing, same pixels),
+ * draws, ends that stream with plend1 and makes the caller's stream current
+ * again.  plend() is never called: it would end
  * every stream, and re-loading the drivers after it leaks a little on each
  * plot, while plend1 leaves only the (constant-size) font caches of
  * fontconfig and pango, which valgrind reports however often we plot.
  * Not thread-safe (PLplot's stream table is global).
  *
  * PLplot's failure modes are guarded before they can bite: plinit() would
- * prompt on stdin for an unknown device and plOpenFile() would prompt or
- * exit() for an unwritable file, so the device list is checked and the file
- * is opened once here first.  Normal plotting prints nothing. */
+ * prompt on stdin for an unknown device, so the device list is checked
+ * first; the file is opened once before drawing, so that an unwritable path
+ * fails at once.  Normal plotting prints nothing. */
 #include <errno.h>
 #include <math.h>
 #include <stdint.h>

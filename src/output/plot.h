@@ -1,5 +1,5 @@
 /* PNG plots for the plots/ directory (output.plots: true), rendered in-process by
- * PLplot's pngcairo device.
+ * PLplot's memcairo device and written with libpng (plot_png.c).
  *
  * One generic function, hfdea_plot_lines (and hfdea_plot_panels, several
  * such panels stacked on one page), draws x-y series with a legend and an
@@ -22,7 +22,7 @@
  * Errors: HFDEA_OK; HFDEA_ERR_INPUT for a bad spec (NULL arrays, n < 1,
  * unknown enum); HFDEA_ERR_IO if `png_path` cannot be written or no complete
  * PNG came out; HFDEA_ERR_MEMORY; HFDEA_ERR_UNSUPPORTED if this PLplot has
- * no pngcairo device.  Every error carries a message (HFDEA_ERROR).
+ * no memcairo device.  Every error carries a message (HFDEA_ERROR).
  *
  * Thread safety: NONE.  PLplot keeps global state (its stream table, the
  * current stream, the loaded drivers); call these functions from one thread
