@@ -25,6 +25,11 @@ enum { HISTORY_COLUMNS = 16 };
 /* Half a row per 4 KiB block on average is ~3.5 % (14 % with the padding
  * for the longest possible row after every row that this replaced). */
 #define PADDING_MAX 0.05
+/* robust-axi.yaml's dwells: 0.2 s each, 1 ms rises between them */
+#define AXI_DWELL_S 0.2
+#define AXI_RISE_S 0.001
+#define AXI_DWELL_END(k) ((k) * (AXI_DWELL_S + AXI_RISE_S) + AXI_DWELL_S)
+#define TIME_TOL 1e-9 /* s: history times are multiples of the interval */
 
 static char *hfdea, *src, *bin;
 
@@ -66,9 +71,17 @@ int main(int argc, char **argv) {
     CHECK(rows >= kill_rows[i] - 1);
     CHECK(t0 == 0.0);
     CHECK(rc_manifest_consistent(dir, NULL, 1));
-    /* one snapshot per finished dwell (0.201 s each), none of a later one */
-    const int dwells_done = (int)(t_last / 0.201);
-    CHECK(i == 0 ? datasets == 0 : datasets >= dwells_done && datasets <= dwells_done + 1);
+    /* one snapshot per finished dwell, none of a later one: dwell k ends
+     * at t_k, its row is written before its snapshot and the next rows
+     * after it, so a kill leaves every snapshot of t_k < t_last and may
+     * leave the one of t_k = t_last (a late kill may land past a dwell
+     * end, even at 100 rows on a loaded machine) */
+    int before = 0, upto = 0;
+    for (int k = 0; AXI_DWELL_END(k) <= t_last + TIME_TOL; k++) {
+      upto++;
+      if (AXI_DWELL_END(k) < t_last - TIME_TOL) before++;
+    }
+    CHECK(datasets >= before && datasets <= upto);
     if (datasets > 0 && access(PYTHON3, X_OK) == 0) {
       /* and a real XML parser agrees */
       char script[2100], scratch[2200];
