@@ -5,9 +5,9 @@
 # Values marked "paper" come from the paper; every other value is our choice
 # and its comment says why.
 #
-# Run time: about 3.3 s of CPU time for the 45 s of simulated time (median of
-# 3, bench/README.md; on a loaded shared 2-core machine the wall-clock time
-# is 1.5 to 3 times that).  `--set study=static --drop-unused` gives the
+# Run time: about 2.6 s of CPU time for the 45 s of simulated time (median of
+# 5 on the idle machine, bench/README.md; on a loaded shared 2-core machine
+# the wall-clock time is 1.5 to 3 times that).  `--set study=static --drop-unused` gives the
 # equilibria at the same levels in about a second.
 hfdea: 1
 name: fiber1-staircase
@@ -108,9 +108,9 @@ model: axisymmetric
 mesh: {radial_elements: 4, axial_elements: 8, order: 2}
 # Not in the paper: rtol 3e-5, chosen by the accuracy it keeps (bench/README.md,
 # "The main job's tolerance"): against an rtol 1e-9 / atol 1e-13 run of this
-# file, steady.csv's strains are within 2.4e-6 of their range and history.csv's
-# within 3.4e-4 during the mass's ringing (budget 1e-4 and 1e-3; the paper's
-# strains carry ~1e-2).  It takes 2185 IDA steps instead of 5818 at 1e-6;
+# file, steady.csv's strains are within 1.3e-5 of their range and history.csv's
+# within 3.5e-4 during the mass's ringing (budget 1e-4 and 1e-3; the paper's
+# strains carry ~1e-2).  It takes 2126 IDA steps instead of 5818 at 1e-6;
 # looser (1e-4) breaks the history's budget and saves little more.  Studies that check energy or convergence set their own.
 solver: {rtol: 3.0e-5, atol: 1.0e-10, max_step: 0 s}
 output:
