@@ -13,8 +13,12 @@ export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 build=${1:-build-bench}
 meshes=${MESHES:-"2x20 4x80 8x320"}
 repeat=${REPEAT:-2}
-if ! /usr/bin/python3 -c "import dolfinx" >/dev/null 2>&1; then
-  apt-get update && apt-get install -y --no-install-recommends python3-dolfinx-real
+# FEniCSx as a competent user runs it: with an optimized BLAS under MUMPS
+# (Debian's default libblas3 is the reference BLAS; OpenBLAS, one thread
+# here, made the 16x344 clamped solve 1.5x faster)
+if ! /usr/bin/python3 -c "import dolfinx" >/dev/null 2>&1 ||
+   ! [ -e /usr/lib/x86_64-linux-gnu/openblas-pthread/libblas.so.3 ]; then
+  apt-get update && apt-get install -y --no-install-recommends python3-dolfinx-real libopenblas0-pthread
 fi
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j2 --target bench_peer_hfdea >/dev/null
