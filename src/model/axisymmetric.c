@@ -696,6 +696,29 @@ static const hfdea_wall_qp *branch_point(const axi_model *am, int e, int g,
   return q;
 }
 
+/* The branches' terms of element e over its Gauss points, its dofs already
+ * gathered into am->ue (hfdea_visco_qp's arguments, by element):
+ *   A       in   all internal variables
+ *   r_u     i/o  AXI_NU: + the overstress
+ *   gA      out  the element's evolution residuals, at their place in the
+ *                internal vector (NULL: the overstress alone)
+ *   K_uu    i/o  AXI_NU x AXI_NU (NULL: no Jacobian)
+ *   blocks  out  the element's per point and branch blocks (with K_uu) */
+static int branch_element(axi_model *am, int e, const double *A, double *r_u, double *gA,
+                          double *K_uu, double *blocks) {
+  for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
+    double pt[HFDEA_PT_NVAR];
+    hfdea_bcol B[AXI_NU];
+    const hfdea_wall_qp *q = branch_point(am, e, g, pt, B);
+    const hfdea_index a0 = axi_aidx(am, e, g, 0, 0);
+    const int rc = hfdea_visco_qp(am->n_branches, am->branch_G, am->branch_tau, pt, A + a0, B,
+                                  AXI_NU, q->weight, r_u, gA ? gA + a0 : NULL, K_uu, blocks);
+    if (rc != HFDEA_OK) return rc;
+    if (blocks) blocks += am->n_branches * HFDEA_VISCO_BLOCK(AXI_NU);
+  }
+  return HFDEA_OK;
+}
+
 static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, double *r,
                              double *gA, double *jac) {
   axi_model *am = (axi_model *)m;
@@ -713,16 +736,8 @@ static int axi_internal_eval(hfdea_model *m, const double *x, const double *A, d
     double *J = jac ? jac + per * e : NULL;
     double *K_uu = J, *blocks = J ? J + AXI_NU * AXI_NU : NULL;
     if (J) memset(K_uu, 0, sizeof(double) * AXI_NU * AXI_NU);
-    for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
-      double pt[HFDEA_PT_NVAR];
-      hfdea_bcol B[AXI_NU];
-      const hfdea_wall_qp *q = branch_point(am, e, g, pt, B);
-      const hfdea_index a0 = axi_aidx(am, e, g, 0, 0);
-      const int rc = hfdea_visco_qp(am->n_branches, am->branch_G, am->branch_tau, pt, A + a0, B,
-                                    AXI_NU, q->weight, r_u, gA + a0, K_uu, blocks);
-      if (rc != HFDEA_OK) return rc;
-      if (blocks) blocks += am->n_branches * HFDEA_VISCO_BLOCK(AXI_NU);
-    }
+    const int rc = branch_element(am, e, A, r_u, gA, K_uu, blocks); /* recoverable codes too */
+    if (rc != HFDEA_OK) return rc;
     for (int i = 0; i < AXI_NU; i++) {
       const hfdea_index gi = am->ldof[e][axi_udof(i)];
       if (gi >= 0) r[gi] += r_u[i];
@@ -749,15 +764,8 @@ static int axi_internal_reactions(hfdea_model *m, const double *x, const double 
     if (!holds_reaction(am, e)) continue;
     gather(am->ldof[e], WALL_NLOC, x, am->ue);
     double r_u[AXI_NU] = {0};
-    for (int g = 0; g < HFDEA_GAUSS_2D; g++) {
-      double pt[HFDEA_PT_NVAR];
-      hfdea_bcol B[AXI_NU];
-      const hfdea_wall_qp *q = branch_point(am, e, g, pt, B);
-      const int rc = hfdea_visco_qp(am->n_branches, am->branch_G, am->branch_tau, pt,
-                                    A + axi_aidx(am, e, g, 0, 0), B, AXI_NU, q->weight, r_u,
-                                    NULL, NULL, NULL);
-      if (rc != HFDEA_OK) return rc;
-    }
+    const int rc = branch_element(am, e, A, r_u, NULL, NULL, NULL); /* recoverable codes too */
+    if (rc != HFDEA_OK) return rc;
     for (int i = 0; i < AXI_NU; i++) {
       const hfdea_index gi = am->ldof[e][axi_udof(i)];
       if (gi == DOF_FIXED_TOP) clamp += r_u[i];

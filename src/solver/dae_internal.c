@@ -550,7 +550,8 @@ void hfdea_dae_internal_rhs(const hfdea_dae *dae, const double *bA, double *cx) 
       const int m = (int)(e->var_start[b + 1] - e->var_start[b]);
       const double *kxa = e->kxa + e->kxa_off[b];
       if (m == 1 && e->diag[b]) {
-        /* a variable of its own (the branches): the same sums, unrolled */
+        /* a variable of its own (the branches): the general path's sums
+         * unrolled, "0.0 +" keeping its bits (s = 0, s += k u) */
         const double u0 = bA[e->var[e->var_start[b]]] / e->d[e->d_off[b]];
         for (int i = 0; i < r; i++) acc[i] -= 0.0 + kxa[i] * u0;
         continue;
