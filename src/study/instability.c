@@ -67,8 +67,7 @@ const char *hfdea_tr_event_label(const hfdea_tr_event *ev) {
 }
 
 void hfdea_tr_event_json(hfdea_json *j, const hfdea_tr_event *ev) {
-  static const char *const strain_keys[4] = {"axial_strain", "inner_radial_strain",
-                                             "outer_radial_strain", "thickness_strain"};
+  static const char *const strain_keys[4] = {HFDEA_STRAIN_COLUMN_NAMES};
   hfdea_json_object(j);
   hfdea_json_key(j, "type");
   hfdea_json_string(j, hfdea_tr_event_type(ev));
