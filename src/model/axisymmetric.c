@@ -546,6 +546,17 @@ int hfdea_model_axisymmetric_distort(hfdea_model *m, double amplitude) {
   return HFDEA_OK;
 }
 
+int hfdea_model_axisymmetric_layout(const hfdea_model *m, hfdea_axi_layout *out) {
+  if (m->ops != &axi_ops)
+    HFDEA_ERROR(HFDEA_ERR_UNSUPPORTED, "the %s model has no axisymmetric mesh layout",
+                m->ops->name);
+  const axi_model *am = (const axi_model *)m;
+  *out = (hfdea_axi_layout){.nr = am->mesh->nr, .nz = am->mesh->nz,
+                            .nodes_r = am->mesh->nodes_r, .nodes_z = am->mesh->nodes_z,
+                            .Z = am->mesh->Z, .node_dof = (const hfdea_index(*)[4])am->node_dof};
+  return HFDEA_OK;
+}
+
 int hfdea_model_axisymmetric_node_count(const hfdea_model *m) {
   return ((const axi_model *)m)->mesh->n_nodes;
 }

@@ -177,4 +177,24 @@ int hfdea_model_create(const hfdea_scenario *s, hfdea_model **out);
 /* Free `*m` (may be NULL) and set it to NULL. */
 void hfdea_model_free(hfdea_model **m);
 
+/* The axisymmetric model's structured layout, for solvers that use the mesh's
+ * rows (the multigrid prototype of bench/mg): a const view into the model,
+ * valid while it lives.  Node (i, j) = i + nodes_r j, i across the wall, j
+ * along the fiber (mesh/mesh.h); u_r, u_z, φ on every node, p on the corner
+ * nodes (i and j even).  A dof index shared by many nodes is a global unknown
+ * (w on the bottom row's u_z, V_e on the bore's φ); one no node holds (the
+ * sealed core's pressure) is global too. */
+typedef struct hfdea_axi_layout {
+  int nr, nz;                       /* elements across the wall and along the fiber */
+  int nodes_r, nodes_z;             /* 2 nr + 1 and 2 nz + 1                        */
+  const double *Z;                  /* nodes_r nodes_z: reference Z (units of H)    */
+  const hfdea_index (*node_dof)[4]; /* node -> dof of u_r, u_z, φ, p; < 0: eliminated */
+} hfdea_axi_layout;
+
+/* The layout of an axisymmetric model.
+ *   m     in   the model (borrowed)
+ *   out   out  the view (pointers into m, not owned)
+ * Returns HFDEA_OK, or HFDEA_ERR_UNSUPPORTED for any other model. */
+int hfdea_model_axisymmetric_layout(const hfdea_model *m, hfdea_axi_layout *out);
+
 #endif /* HFDEA_MODEL_H */

@@ -1,0 +1,264 @@
+/* bench_mg: the multigrid prototype (mg.h) against KLU on the held fiber's
+ * static Jacobian (bench/peer/fiber1-held.yaml at the long tube's start,
+ * as bench_linsol takes it; or, with --loaded V, at the equilibrium under
+ * V volts after a static solve, where the Maxwell stress softens the
+ * wall), mesh by mesh.  Prints per mesh: unknowns, levels, the coarsest
+ * level's unknowns, GMRES iterations and the true relative residual to
+ * 1e-6 and to 1e-10, the time of a V-cycle and of the solve to 1e-6, the
+ * hierarchy's setup (symbolic; numeric: Galerkin products and strip and
+ * coarsest factorizations, first and again with the kept pivots), its
+ * memory, and KLU's analysis, factorization, refactorization and solve on
+ * the same matrix.  Times are wall seconds, the fastest of --repeat.
+ * What it measures answers issue 16's radial-scaling question
+ * (bench/README.md, "A multigrid preconditioner across the wall").
+ *
+ * Usage: bench_mg [--mesh RxA]... [--clamped] [--partial] [--loaded V]
+ *                 [--sweeps K] [--restart M] [--min-rows R] [--max-levels L]
+ *                 [--repeat K] [--no-klu]
+ * Not a ctest test. */
+#include <klu.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/clock.h"
+#include "hfdea/scenario.h"
+#include "hfdea/status.h"
+#include "mg.h"
+#include "model/model.h"
+#include "solver/static_solver.h"
+
+#ifndef HFDEA_BENCH_SCENARIO
+#define HFDEA_BENCH_SCENARIO "bench/peer/fiber1-held.yaml"
+#endif
+
+enum { MAX_MESHES = 16, MAX_ITERATIONS = 2000 };
+static const double LOOSE_TOL = 1e-6, TIGHT_TOL = 1e-10; /* relative residuals */
+static const double PARTIAL_COVERAGE[2] = {0.2, 0.8};    /* fractions of L0 */
+static const double MIB = 1048576.0;                      /* bytes */
+
+typedef struct options {
+  int meshes[MAX_MESHES][2], n_meshes, clamped, partial, repeat, klu;
+  double loaded; /* V; 0: the long tube's start */
+  mg_options mg;
+  int restart;
+} options;
+
+/* The fine operator in CSR (a) from the model's Jacobian at x (CSC). */
+static int jacobian_csr(hfdea_model *m, const double *x, mg_csr *a) {
+  hfdea_index *cp = malloc(sizeof(hfdea_index) * (size_t)(m->n + 1));
+  hfdea_index *ri = malloc(sizeof(hfdea_index) * (size_t)m->nnz);
+  double *v = malloc(sizeof(double) * (size_t)m->nnz);
+  mg_csr c = {.n = (int)m->n, .m = (int)m->n};
+  c.p = malloc(sizeof(int) * (size_t)(m->n + 1));
+  c.j = malloc(sizeof(int) * (size_t)m->nnz);
+  int rc = cp && ri && v && c.p && c.j ? m->ops->jacobian(m, x, cp, ri, v) : HFDEA_ERR_MEMORY;
+  if (rc == HFDEA_OK) { /* the CSC read as CSR is Aᵀ; its transpose is A in CSR */
+    for (hfdea_index j = 0; j <= m->n; j++) c.p[j] = (int)cp[j];
+    for (hfdea_index k = 0; k < m->nnz; k++) c.j[k] = (int)ri[k];
+    c.x = v;
+    v = NULL;
+    if (mg_csr_transpose(&c, a) != 0) rc = HFDEA_ERR_MEMORY;
+  }
+  mg_csr_free(&c);
+  free(cp);
+  free(ri);
+  free(v);
+  return rc;
+}
+
+/* The state the Jacobian is taken at: the long tube's start, or (loaded >
+ * 0) the equilibrium there under `loaded` volts. */
+static int state(hfdea_model *m, const hfdea_scenario *s, double loaded, double *x) {
+  hfdea_control c = {.length_control = 1, .length = s->load.prestretch * s->geometry.length};
+  m->ops->set_control(m, &c);
+  const double lambda = s->load.prestretch;
+  m->ops->tube_state(m, lambda, s->geometry.inner_radius / sqrt(lambda), 0.0, x);
+  if (!(loaded > 0.0)) return HFDEA_OK;
+  hfdea_static_solver *ss = NULL;
+  HFDEA_CALL(hfdea_static_solver_create(m, &ss));
+  hfdea_static_solver_set_polish(ss, 0);
+  enum { RAMP_STEPS = 4 }; /* the staircase's 500 V steps up to 2 kV */
+  int rc = HFDEA_OK;
+  for (int k = 1; k <= RAMP_STEPS && rc == HFDEA_OK; k++) {
+    c.voltage = loaded * k / RAMP_STEPS;
+    m->ops->set_control(m, &c);
+    rc = hfdea_static_solver_solve(ss, x);
+  }
+  hfdea_static_solver_free(&ss);
+  return rc;
+}
+
+typedef struct klu_times {
+  double analyze, factor, refactor, solve, residual;
+  long fill;
+} klu_times;
+
+static void keep_min(double *best, double t) {
+  if (!(*best > 0.0) || t < *best) *best = t;
+}
+
+static double relres(const mg_csr *a, const double *x, const double *b) {
+  double *r = malloc(sizeof(double) * (size_t)a->n), rn = 0.0, bn = 0.0;
+  mg_csr_residual(a, x, b, r);
+  for (int i = 0; i < a->n; i++) {
+    rn += r[i] * r[i];
+    bn += b[i] * b[i];
+  }
+  free(r);
+  return sqrt(rn / bn);
+}
+
+/* KLU as the static solver runs it (AMD, BTF) on the CSR matrix read as CSC,
+ * i.e. on Aᵀ, solved with klu_tsolve: the factor of Aᵀ has A's fill. */
+static void klu_run(const mg_csr *a, const double *b, int repeat, klu_times *t) {
+  klu_common c;
+  klu_defaults(&c);
+  double *x = malloc(sizeof(double) * (size_t)a->n);
+  memset(t, 0, sizeof *t);
+  for (int r = 0; r < repeat; r++) {
+    double t0 = hfdea_wall_clock();
+    klu_symbolic *S = klu_analyze(a->n, a->p, a->j, &c);
+    keep_min(&t->analyze, hfdea_wall_clock() - t0);
+    t0 = hfdea_wall_clock();
+    klu_numeric *N = klu_factor(a->p, a->j, a->x, S, &c);
+    keep_min(&t->factor, hfdea_wall_clock() - t0);
+    t0 = hfdea_wall_clock();
+    klu_refactor(a->p, a->j, a->x, S, N, &c);
+    keep_min(&t->refactor, hfdea_wall_clock() - t0);
+    memcpy(x, b, sizeof(double) * (size_t)a->n);
+    t0 = hfdea_wall_clock();
+    klu_tsolve(S, N, a->n, 1, x, &c);
+    keep_min(&t->solve, hfdea_wall_clock() - t0);
+    t->fill = (long)(N->lnz + N->unz + N->nzoff);
+    klu_free_numeric(&N, &c);
+    klu_free_symbolic(&S, &c);
+  }
+  t->residual = relres(a, x, b);
+  free(x);
+}
+
+/* One mesh: the hierarchy's setup and solves, then KLU's. */
+static int run_case(const options *o, const hfdea_scenario *base, int k) {
+  hfdea_scenario s = *base;
+  s.mesh.radial_elements = o->meshes[k][0];
+  s.mesh.axial_elements = o->meshes[k][1];
+  if (o->clamped) s.ends.top = s.ends.bottom = HFDEA_END_CLAMPED;
+  if (o->partial) memcpy(s.electrodes.outer_coverage, PARTIAL_COVERAGE, sizeof PARTIAL_COVERAGE);
+  hfdea_model *m = NULL;
+  HFDEA_CALL(hfdea_model_create(&s, &m));
+  double *x = calloc((size_t)m->n, sizeof(double));
+  mg_csr a = {0};
+  mg_layout lay = {0};
+  mg_hierarchy *h = NULL;
+  int rc = x ? state(m, &s, o->loaded, x) : HFDEA_ERR_MEMORY;
+  if (rc == HFDEA_OK) rc = jacobian_csr(m, x, &a);
+  if (rc == HFDEA_OK) rc = mg_layout_from_model(m, &lay);
+  if (rc == HFDEA_OK) rc = mg_create(&lay, &a, &o->mg, &h);
+  if (rc == HFDEA_OK) rc = mg_setup_numeric(h, a.x);
+  double first = 0.0, again = 0.0, vcyc = 0.0, solve6 = 0.0, res6 = 0.0, res10 = 0.0;
+  int its6 = 0, its10 = 0, conv6 = -1, conv10 = -1;
+  double *b = malloc(sizeof(double) * (size_t)m->n), *y = malloc(sizeof(double) * (size_t)m->n);
+  if (rc == HFDEA_OK && b && y) {
+    mg_stats st;
+    mg_get_stats(h, &st);
+    first = st.numeric_seconds;
+    for (int i = 0; i < a.n; i++) b[i] = sin(0.37 * i) + 1.5;
+    for (int r = 0; r < o->repeat; r++) {
+      mg_setup_numeric(h, a.x); /* refactorizations on the kept pivots */
+      mg_get_stats(h, &st);
+      keep_min(&again, st.numeric_seconds);
+      double t0 = hfdea_wall_clock();
+      mg_vcycle(h, b, y);
+      keep_min(&vcyc, hfdea_wall_clock() - t0);
+      t0 = hfdea_wall_clock();
+      conv6 = mg_gmres(h, b, y, o->restart, LOOSE_TOL, MAX_ITERATIONS, &its6, &res6);
+      keep_min(&solve6, hfdea_wall_clock() - t0);
+    }
+    conv10 = mg_gmres(h, b, y, o->restart, TIGHT_TOL, MAX_ITERATIONS, &its10, &res10);
+    const double check = relres(&a, y, b); /* independent of GMRES's own */
+    klu_times kt = {0};
+    if (o->klu) klu_run(&a, b, o->repeat, &kt);
+    printf("%4dx%-5d %7d %9d %2d %6d  %4d%s %7.1e %4d%s %7.1e %7.1e  %8.4f %8.3f  %7.3f %7.3f "
+           "%7.3f %7.1f %7.1f   %7.3f %7.3f %7.3f %8.5f %7.1f %7.1e\n",
+           o->meshes[k][0], o->meshes[k][1], a.n, a.p[a.n], st.levels, st.n_coarsest, its6,
+           conv6 == 0 ? " " : "*", res6, its10, conv10 == 0 ? " " : "*", res10, check, vcyc,
+           solve6, st.symbolic_seconds, first, again, (double)st.operator_bytes / MIB,
+           (double)st.factor_bytes / MIB, kt.analyze, kt.factor, kt.refactor, kt.solve,
+           (double)kt.fill * (sizeof(double) + sizeof(int)) / MIB, kt.residual);
+    fflush(stdout);
+  } else if (rc == HFDEA_OK) {
+    rc = HFDEA_ERR_MEMORY;
+  }
+  free(b);
+  free(y);
+  mg_free(&h);
+  mg_layout_free(&lay);
+  mg_csr_free(&a);
+  free(x);
+  hfdea_model_free(&m);
+  return rc;
+}
+
+static int parse(int argc, char **argv, options *o) {
+  *o = (options){.repeat = 2, .klu = 1, .restart = 40,
+                 .mg = {.min_rows = 4, .max_levels = 12, .sweeps = 1}};
+  for (int i = 1; i < argc; i++) {
+    const int more = i + 1 < argc;
+    if (!strcmp(argv[i], "--mesh") && more && o->n_meshes < MAX_MESHES &&
+        sscanf(argv[i + 1], "%dx%d", &o->meshes[o->n_meshes][0], &o->meshes[o->n_meshes][1]) == 2)
+      o->n_meshes++, i++;
+    else if (!strcmp(argv[i], "--clamped")) o->clamped = 1;
+    else if (!strcmp(argv[i], "--partial")) o->partial = 1;
+    else if (!strcmp(argv[i], "--no-klu")) o->klu = 0;
+    else if (!strcmp(argv[i], "--loaded") && more) o->loaded = atof(argv[++i]);
+    else if (!strcmp(argv[i], "--sweeps") && more) o->mg.sweeps = atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--restart") && more) o->restart = atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--min-rows") && more) o->mg.min_rows = atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--max-levels") && more) o->mg.max_levels = atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--repeat") && more) o->repeat = atoi(argv[++i]);
+    else return -1;
+  }
+  if (o->repeat < 1 || o->restart < 1 || o->mg.sweeps < 1 || o->mg.min_rows < 1 ||
+      o->mg.max_levels < 1)
+    return -1;
+  if (o->n_meshes == 0) {
+    const int def[3][2] = {{4, 344}, {8, 344}, {16, 344}};
+    memcpy(o->meshes, def, sizeof def);
+    o->n_meshes = 3;
+  }
+  return 0;
+}
+
+int main(int argc, char **argv) {
+  options o;
+  if (parse(argc, argv, &o) != 0) {
+    fprintf(stderr, "usage: bench_mg [--mesh RxA]... [--clamped] [--partial] [--loaded V] "
+                    "[--sweeps K] [--restart M] [--min-rows R] [--max-levels L] [--repeat K] "
+                    "[--no-klu]\n");
+    return 2;
+  }
+  hfdea_scenario *base = NULL;
+  hfdea_diagnostics *diag = hfdea_diagnostics_create();
+  if (hfdea_scenario_load(HFDEA_BENCH_SCENARIO, NULL, 0, &base, diag) != HFDEA_OK) {
+    hfdea_diagnostics_print(diag, stderr);
+    return 2;
+  }
+  hfdea_diagnostics_free(&diag);
+  printf("bench_mg: %s, %s ends%s, %s, GMRES(%d), %d sweep(s), fastest of %d; * = not converged\n",
+         HFDEA_BENCH_SCENARIO, o.clamped ? "clamped" : "sliding",
+         o.partial ? ", partial [0.2, 0.8]" : "", o.loaded > 0.0 ? "loaded" : "tube start",
+         o.restart, o.mg.sweeps, o.repeat);
+  if (o.loaded > 0.0) printf("loaded: the equilibrium at %g V\n", o.loaded);
+  printf("%-10s %7s %9s %2s %6s  %5s %7s %5s %7s %7s  %8s %8s  %7s %7s %7s %7s %7s   %7s %7s %7s "
+         "%8s %7s %7s\n",
+         "mesh", "n", "nnz(J)", "lv", "n_crs", "it6", "res6", "it10", "res10", "check",
+         "vcycle", "solve6", "sym", "num1", "num2", "opMiB", "facMiB", "kluAn", "kluFac",
+         "kluRef", "kluSol", "kluMiB", "kluRes");
+  int rc = HFDEA_OK;
+  for (int k = 0; k < o.n_meshes && rc == HFDEA_OK; k++) rc = run_case(&o, base, k);
+  if (rc != HFDEA_OK) hfdea_error_print(stderr);
+  hfdea_scenario_free(&base);
+  return rc == HFDEA_OK ? 0 : 1;
+}
