@@ -3,8 +3,10 @@
  * as bench_linsol takes it; or, with --loaded V, at the equilibrium under
  * V volts after a static solve, where the Maxwell stress softens the
  * wall), mesh by mesh.  Prints per mesh: unknowns, levels, the coarsest
- * level's unknowns, GMRES iterations and the true relative residual to
- * 1e-6 and to 1e-10, the time of a V-cycle and of the solve to 1e-6, the
+ * level's unknowns, GMRES iterations to 1e-6 (and its true relative
+ * residual), those of one solve run to 1e-10 or 100 iterations at which
+ * the residual first fell under 1e-3, 1e-8 and 1e-10 (-1: never) and the
+ * true residual it ended with, the time of a V-cycle and of the solve to 1e-6, the
  * hierarchy's setup (symbolic; numeric: Galerkin products and strip and
  * coarsest factorizations, first and again with the kept pivots), its
  * memory, and KLU's analysis, factorization, refactorization and solve on
@@ -33,8 +35,12 @@
 #define HFDEA_BENCH_SCENARIO "bench/peer/fiber1-held.yaml"
 #endif
 
-enum { MAX_MESHES = 16, MAX_ITERATIONS = 2000 };
+/* The tight solve stops at TIGHT_ITERATIONS: from 16 radial elements on,
+ * 1e-10 lies under the round-off floor of this matrix's residual (KLU's own
+ * solve leaves 5e-10 at 16x344), and GMRES stagnates at ~2e-10. */
+enum { MAX_MESHES = 16, MAX_ITERATIONS = 2000, TIGHT_ITERATIONS = 100 };
 static const double LOOSE_TOL = 1e-6, TIGHT_TOL = 1e-10; /* relative residuals */
+static const double NEWTON_TOL = 1e-3, MID_TOL = 1e-8;   /* read off the tight solve */
 static const double PARTIAL_COVERAGE[2] = {0.2, 0.8};    /* fractions of L0 */
 static const double MIB = 1048576.0;                      /* bytes */
 
@@ -158,8 +164,9 @@ static int run_case(const options *o, const hfdea_scenario *base, int k) {
   if (rc == HFDEA_OK) rc = mg_create(&lay, &a, &o->mg, &h);
   if (rc == HFDEA_OK) rc = mg_setup_numeric(h, a.x);
   double first = 0.0, again = 0.0, vcyc = 0.0, solve6 = 0.0, res6 = 0.0, res10 = 0.0;
-  int its6 = 0, its10 = 0, conv6 = -1, conv10 = -1;
+  int its6 = 0, its10 = 0, conv6 = -1;
   double *b = malloc(sizeof(double) * (size_t)m->n), *y = malloc(sizeof(double) * (size_t)m->n);
+  double hist[TIGHT_ITERATIONS];
   if (rc == HFDEA_OK && b && y) {
     mg_stats st;
     mg_get_stats(h, &st);
@@ -173,17 +180,23 @@ static int run_case(const options *o, const hfdea_scenario *base, int k) {
       mg_vcycle(h, b, y);
       keep_min(&vcyc, hfdea_wall_clock() - t0);
       t0 = hfdea_wall_clock();
-      conv6 = mg_gmres(h, b, y, o->restart, LOOSE_TOL, MAX_ITERATIONS, &its6, &res6);
+      conv6 = mg_gmres(h, b, y, o->restart, LOOSE_TOL, MAX_ITERATIONS, &its6, &res6, NULL);
       keep_min(&solve6, hfdea_wall_clock() - t0);
     }
-    conv10 = mg_gmres(h, b, y, o->restart, TIGHT_TOL, MAX_ITERATIONS, &its10, &res10);
+    mg_gmres(h, b, y, o->restart, TIGHT_TOL, TIGHT_ITERATIONS, &its10, &res10, hist);
     const double check = relres(&a, y, b); /* independent of GMRES's own */
+    int its3 = -1, its8 = -1, its10c = -1; /* first iteration under each, -1: never */
+    for (int q = its10 - 1; q >= 0; q--) {
+      if (hist[q] <= NEWTON_TOL) its3 = q + 1;
+      if (hist[q] <= MID_TOL) its8 = q + 1;
+      if (hist[q] <= TIGHT_TOL) its10c = q + 1;
+    }
     klu_times kt = {0};
     if (o->klu) klu_run(&a, b, o->repeat, &kt);
-    printf("%4dx%-5d %7d %9d %2d %6d  %4d%s %7.1e %4d%s %7.1e %7.1e  %8.4f %8.3f  %7.3f %7.3f "
+    printf("%4dx%-5d %7d %9d %2d %6d  %4d %4d%s %7.1e %4d %4d %7.1e  %8.4f %8.3f  %7.3f %7.3f "
            "%7.3f %7.1f %7.1f   %7.3f %7.3f %7.3f %8.5f %7.1f %7.1e\n",
-           o->meshes[k][0], o->meshes[k][1], a.n, a.p[a.n], st.levels, st.n_coarsest, its6,
-           conv6 == 0 ? " " : "*", res6, its10, conv10 == 0 ? " " : "*", res10, check, vcyc,
+           o->meshes[k][0], o->meshes[k][1], a.n, a.p[a.n], st.levels, st.n_coarsest, its3, its6,
+           conv6 == 0 ? " " : "*", res6, its8, its10c, check, vcyc,
            solve6, st.symbolic_seconds, first, again, (double)st.operator_bytes / MIB,
            (double)st.factor_bytes / MIB, kt.analyze, kt.factor, kt.refactor, kt.solve,
            (double)kt.fill * (sizeof(double) + sizeof(int)) / MIB, kt.residual);
@@ -251,9 +264,9 @@ int main(int argc, char **argv) {
          o.partial ? ", partial [0.2, 0.8]" : "", o.loaded > 0.0 ? "loaded" : "tube start",
          o.restart, o.mg.sweeps, o.repeat);
   if (o.loaded > 0.0) printf("loaded: the equilibrium at %g V\n", o.loaded);
-  printf("%-10s %7s %9s %2s %6s  %5s %7s %5s %7s %7s  %8s %8s  %7s %7s %7s %7s %7s   %7s %7s %7s "
-         "%8s %7s %7s\n",
-         "mesh", "n", "nnz(J)", "lv", "n_crs", "it6", "res6", "it10", "res10", "check",
+  printf("%-10s %7s %9s %2s %6s  %4s %5s %7s %4s %4s %7s  %8s %8s  %7s %7s %7s %7s %7s   %7s %7s "
+         "%7s %8s %7s %7s\n",
+         "mesh", "n", "nnz(J)", "lv", "n_crs", "it3", "it6", "res6", "it8", "it10", "resEnd",
          "vcycle", "solve6", "sym", "num1", "num2", "opMiB", "facMiB", "kluAn", "kluFac",
          "kluRef", "kluSol", "kluMiB", "kluRes");
   int rc = HFDEA_OK;

@@ -133,8 +133,10 @@ void mg_free(mg_hierarchy **h);
  *   max_it   in   at most this many iterations
  *   its      out  iterations (each one V-cycle and one product)
  *   relres   out  the true relative residual at the end
+ *   history  out  NULL, or max_it: the rotations' estimate of the relative
+ *                 residual after each iteration (the first *its written)
  * Returns 0 (converged), 1 (max_it reached), -1 (memory). */
 int mg_gmres(mg_hierarchy *h, const double *b, double *x, int restart, double rtol, int max_it,
-             int *its, double *relres);
+             int *its, double *relres, double *history);
 
 #endif

@@ -19,7 +19,7 @@ static double dot(int n, const double *a, const double *b) {
 /* One cycle of at most `restart` iterations on r (overwritten) from x. */
 static int gmres_cycle(mg_hierarchy *h, double *x, double *r, double beta, double target,
                        int restart, int budget, double *V, double *Z, double *H, double *g,
-                       double *cs, double *sn) {
+                       double *cs, double *sn, double bn, double *history) {
   const mg_csr *A = mg_fine_operator(h);
   const int n = A->n, m1 = restart + 1;
   for (int i = 0; i < n; i++) V[i] = r[i] / beta;
@@ -50,6 +50,7 @@ static int gmres_cycle(mg_hierarchy *h, double *x, double *r, double beta, doubl
     g[k + 1] = -sn[k] * g[k];
     g[k] = cs[k] * g[k];
     k++;
+    if (history) history[k - 1] = fabs(g[k]) / bn;
     if (fabs(g[k]) <= target || hn == 0.0) break;
   }
   for (int i = k - 1; i >= 0; i--) { /* back substitution: y in g */
@@ -63,7 +64,7 @@ static int gmres_cycle(mg_hierarchy *h, double *x, double *r, double beta, doubl
 }
 
 int mg_gmres(mg_hierarchy *h, const double *b, double *x, int restart, double rtol, int max_it,
-             int *its, double *relres) {
+             int *its, double *relres, double *history) {
   const mg_csr *A = mg_fine_operator(h);
   const int n = A->n, m1 = restart + 1;
   double *V = malloc(sizeof(double) * (size_t)n * (size_t)m1);
@@ -86,7 +87,8 @@ int mg_gmres(mg_hierarchy *h, const double *b, double *x, int restart, double rt
   memcpy(r, b, sizeof(double) * (size_t)n);
   double beta = bn;
   while (beta > rtol * bn && *its < max_it) {
-    *its += gmres_cycle(h, x, r, beta, rtol * bn, restart, max_it - *its, V, Z, H, g, cs, sn);
+    *its += gmres_cycle(h, x, r, beta, rtol * bn, restart, max_it - *its, V, Z, H, g, cs, sn, bn,
+                        history ? history + *its : NULL);
     mg_csr_residual(A, x, b, r);
     beta = sqrt(dot(n, r, r));
   }

@@ -195,7 +195,7 @@ static void gmres_solves(ends_case e) {
   for (int i = 0; i < n; i++) b[i] = sin(0.37 * i) + 1.5;
   int its = 0;
   double res = 1.0;
-  CHECK(mg_gmres(h, b, x, RESTART, TIGHT, MAX_ITS, &its, &res) == 0);
+  CHECK(mg_gmres(h, b, x, RESTART, TIGHT, MAX_ITS, &its, &res, NULL) == 0);
   mg_csr_residual(&a, x, b, r); /* the true residual, apart from GMRES */
   double rn = 0.0, bn = 0.0;
   for (int i = 0; i < n; i++) {
