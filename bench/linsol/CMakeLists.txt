@@ -2,7 +2,7 @@
 find_library(UMFPACK_LIBRARY umfpack)
 find_library(CHOLMOD_LIBRARY cholmod)
 if(UMFPACK_LIBRARY AND CHOLMOD_LIBRARY)
-  add_executable(bench_linsol bench_linsol.c)
+  add_executable(bench_linsol bench_linsol.c klu_time.c)
   # a bench sees the non-private headers of the floors it names (and below)
   hfdea_floor_user(bench_linsol model)
   target_include_directories(bench_linsol PRIVATE ${KLU_INCLUDE_DIR})

@@ -23,6 +23,7 @@
 #include <umfpack.h>
 
 #include "core/clock.h"
+#include "klu_time.h"
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
 #include "model/model.h"
@@ -33,33 +34,8 @@
 
 enum { MAX_MESHES = 16 };
 
-/* A matrix in 32-bit CSC (KLU's and UMFPACK's di interfaces). */
-typedef struct csc {
-  int n, *p, *i;
-  double *x;
-} csc;
-
-typedef struct timing {
-  double analyze, factor, refactor, solve, residual;
-  long fill;
-} timing;
-
-static void keep_min(double *best, double t) {
-  if (!(*best > 0.0) || t < *best) *best = t;
-}
-
-/* max |A x - b| / max |b|. */
-static double residual(const csc *A, const double *x, const double *b) {
-  double *r = calloc((size_t)A->n, sizeof(double)), m = 0.0, bm = 0.0;
-  for (int j = 0; j < A->n; j++)
-    for (int k = A->p[j]; k < A->p[j + 1]; k++) r[A->i[k]] += A->x[k] * x[j];
-  for (int i = 0; i < A->n; i++) {
-    m = fmax(m, fabs(r[i] - b[i]));
-    bm = fmax(bm, fabs(b[i]));
-  }
-  free(r);
-  return m / bm;
-}
+typedef bench_csc csc;
+typedef bench_timing timing;
 
 /* METIS nested dissection of A + Aᵀ through CHOLMOD (perm: n). */
 static int metis_order(const csc *A, int *perm) {
@@ -149,35 +125,6 @@ static int rcm_order(const csc *A, int *perm) {
   return 0;
 }
 
-static void run_klu(const csc *A, const double *b, const int *perm, int repeat, timing *t) {
-  klu_common c;
-  klu_defaults(&c);
-  c.ordering = 0;
-  double *x = malloc(sizeof(double) * (size_t)A->n);
-  memset(t, 0, sizeof *t);
-  for (int r = 0; r < repeat; r++) {
-    double t0 = hfdea_wall_clock();
-    klu_symbolic *S = perm ? klu_analyze_given(A->n, A->p, A->i, (int *)perm, (int *)perm, &c)
-                           : klu_analyze(A->n, A->p, A->i, &c);
-    keep_min(&t->analyze, hfdea_wall_clock() - t0);
-    t0 = hfdea_wall_clock();
-    klu_numeric *N = klu_factor(A->p, A->i, A->x, S, &c);
-    keep_min(&t->factor, hfdea_wall_clock() - t0);
-    t0 = hfdea_wall_clock();
-    klu_refactor(A->p, A->i, A->x, S, N, &c);
-    keep_min(&t->refactor, hfdea_wall_clock() - t0);
-    memcpy(x, b, sizeof(double) * (size_t)A->n);
-    t0 = hfdea_wall_clock();
-    klu_solve(S, N, A->n, 1, x, &c);
-    keep_min(&t->solve, hfdea_wall_clock() - t0);
-    t->fill = (long)(N->lnz + N->unz + N->nzoff);
-    klu_free_numeric(&N, &c);
-    klu_free_symbolic(&S, &c);
-  }
-  t->residual = residual(A, x, b);
-  free(x);
-}
-
 static void run_umfpack(const csc *A, const double *b, int ordering, int repeat, timing *t) {
   double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
   umfpack_di_defaults(control);
@@ -188,22 +135,22 @@ static void run_umfpack(const csc *A, const double *b, int ordering, int repeat,
     void *S = NULL, *N = NULL;
     double t0 = hfdea_wall_clock();
     umfpack_di_symbolic(A->n, A->n, A->p, A->i, A->x, &S, control, info);
-    keep_min(&t->analyze, hfdea_wall_clock() - t0);
+    bench_keep_min(&t->analyze, hfdea_wall_clock() - t0);
     t0 = hfdea_wall_clock();
     umfpack_di_numeric(A->p, A->i, A->x, S, &N, control, info);
-    keep_min(&t->factor, hfdea_wall_clock() - t0);
+    bench_keep_min(&t->factor, hfdea_wall_clock() - t0);
     t->fill = (long)(info[UMFPACK_LNZ] + info[UMFPACK_UNZ]);
     umfpack_di_free_numeric(&N);
     t0 = hfdea_wall_clock();
     umfpack_di_numeric(A->p, A->i, A->x, S, &N, control, info);
-    keep_min(&t->refactor, hfdea_wall_clock() - t0);
+    bench_keep_min(&t->refactor, hfdea_wall_clock() - t0);
     t0 = hfdea_wall_clock();
     umfpack_di_solve(UMFPACK_A, A->p, A->i, A->x, x, b, N, control, info);
-    keep_min(&t->solve, hfdea_wall_clock() - t0);
+    bench_keep_min(&t->solve, hfdea_wall_clock() - t0);
     umfpack_di_free_numeric(&N);
     umfpack_di_free_symbolic(&S);
   }
-  t->residual = residual(A, x, b);
+  t->residual = bench_residual(A, x, b);
   free(x);
 }
 
@@ -293,19 +240,19 @@ int main(int argc, char **argv) {
     int *perm = malloc(sizeof(int) * (size_t)A.n);
     timing t;
     const long nnz = A.p[A.n];
-    run_klu(&A, b, NULL, repeat, &t);
+    bench_klu_run(&A, b, NULL, repeat, &t);
     print_row(mesh, A.n, nnz, "KLU AMD", &t);
     double t0 = hfdea_wall_clock();
     if (rcm_order(&A, perm) == 0) {
       const double t_rcm = hfdea_wall_clock() - t0;
-      run_klu(&A, b, perm, repeat, &t);
+      bench_klu_run(&A, b, perm, repeat, &t);
       t.analyze += t_rcm;
       print_row(mesh, A.n, nnz, "KLU RCM (band)", &t);
     }
     t0 = hfdea_wall_clock();
     if (klu_metis && metis_order(&A, perm) == 0) {
       const double t_metis = hfdea_wall_clock() - t0;
-      run_klu(&A, b, perm, repeat, &t);
+      bench_klu_run(&A, b, perm, repeat, &t);
       t.analyze += t_metis;
       print_row(mesh, A.n, nnz, "KLU METIS", &t);
     }

@@ -10,15 +10,15 @@
  * hierarchy's setup (symbolic; numeric: Galerkin products and strip and
  * coarsest factorizations, first and again with the kept pivots), its
  * memory, and KLU's analysis, factorization, refactorization and solve on
- * the same matrix.  Times are wall seconds, the fastest of --repeat.
+ * the same matrix as the solvers give it (bench/linsol/klu_time.h; its
+ * residual is max|A x - b| / max|b|, the hierarchy's are 2-norms).  Times are wall seconds, the fastest of --repeat.
  * What it measures answers issue 16's radial-scaling question
  * (bench/README.md, "A multigrid preconditioner across the wall").
  *
  * Usage: bench_mg [--mesh RxA]... [--clamped] [--partial] [--loaded V]
- *                 [--sweeps K] [--restart M] [--min-rows R] [--max-levels L]
- *                 [--repeat K] [--no-klu]
+ *                 [--sweeps K] [--w-cycle] [--restart M] [--min-rows R]
+ *                 [--max-levels L] [--repeat K] [--no-klu]
  * Not a ctest test. */
-#include <klu.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,6 +27,7 @@
 #include "core/clock.h"
 #include "hfdea/scenario.h"
 #include "hfdea/status.h"
+#include "klu_time.h"
 #include "mg.h"
 #include "model/model.h"
 #include "solver/static_solver.h"
@@ -51,26 +52,26 @@ typedef struct options {
   int restart;
 } options;
 
-/* The fine operator in CSR (a) from the model's Jacobian at x (CSC). */
-static int jacobian_csr(hfdea_model *m, const double *x, mg_csr *a) {
+/* The model's Jacobian at x in 32-bit CSC (k: what the solvers give KLU)
+ * and in CSR (a: the hierarchy's fine operator). */
+static int jacobian(hfdea_model *m, const double *x, bench_csc *k, mg_csr *a) {
   hfdea_index *cp = malloc(sizeof(hfdea_index) * (size_t)(m->n + 1));
   hfdea_index *ri = malloc(sizeof(hfdea_index) * (size_t)m->nnz);
-  double *v = malloc(sizeof(double) * (size_t)m->nnz);
-  mg_csr c = {.n = (int)m->n, .m = (int)m->n};
-  c.p = malloc(sizeof(int) * (size_t)(m->n + 1));
-  c.j = malloc(sizeof(int) * (size_t)m->nnz);
-  int rc = cp && ri && v && c.p && c.j ? m->ops->jacobian(m, x, cp, ri, v) : HFDEA_ERR_MEMORY;
-  if (rc == HFDEA_OK) { /* the CSC read as CSR is Aᵀ; its transpose is A in CSR */
-    for (hfdea_index j = 0; j <= m->n; j++) c.p[j] = (int)cp[j];
-    for (hfdea_index k = 0; k < m->nnz; k++) c.j[k] = (int)ri[k];
-    c.x = v;
-    v = NULL;
-    if (mg_csr_transpose(&c, a) != 0) rc = HFDEA_ERR_MEMORY;
+  *k = (bench_csc){.n = (int)m->n};
+  k->p = malloc(sizeof(int) * (size_t)(m->n + 1));
+  k->i = malloc(sizeof(int) * (size_t)m->nnz);
+  k->x = malloc(sizeof(double) * (size_t)m->nnz);
+  int rc = cp && ri && k->p && k->i && k->x ? m->ops->jacobian(m, x, cp, ri, k->x)
+                                             : HFDEA_ERR_MEMORY;
+  if (rc == HFDEA_OK) {
+    for (hfdea_index j = 0; j <= m->n; j++) k->p[j] = (int)cp[j];
+    for (hfdea_index q = 0; q < m->nnz; q++) k->i[q] = (int)ri[q];
+    /* the CSC read as CSR is Aᵀ; its transpose is A in CSR */
+    const mg_csr t = {.n = k->n, .m = k->n, .p = k->p, .j = k->i, .x = k->x};
+    if (mg_csr_transpose(&t, a) != 0) rc = HFDEA_ERR_MEMORY;
   }
-  mg_csr_free(&c);
   free(cp);
   free(ri);
-  free(v);
   return rc;
 }
 
@@ -96,15 +97,6 @@ static int state(hfdea_model *m, const hfdea_scenario *s, double loaded, double 
   return rc;
 }
 
-typedef struct klu_times {
-  double analyze, factor, refactor, solve, residual;
-  long fill;
-} klu_times;
-
-static void keep_min(double *best, double t) {
-  if (!(*best > 0.0) || t < *best) *best = t;
-}
-
 static double relres(const mg_csr *a, const double *x, const double *b) {
   double *r = malloc(sizeof(double) * (size_t)a->n), rn = 0.0, bn = 0.0;
   mg_csr_residual(a, x, b, r);
@@ -114,35 +106,6 @@ static double relres(const mg_csr *a, const double *x, const double *b) {
   }
   free(r);
   return sqrt(rn / bn);
-}
-
-/* KLU as the static solver runs it (AMD, BTF) on the CSR matrix read as CSC,
- * i.e. on Aᵀ, solved with klu_tsolve: the factor of Aᵀ has A's fill. */
-static void klu_run(const mg_csr *a, const double *b, int repeat, klu_times *t) {
-  klu_common c;
-  klu_defaults(&c);
-  double *x = malloc(sizeof(double) * (size_t)a->n);
-  memset(t, 0, sizeof *t);
-  for (int r = 0; r < repeat; r++) {
-    double t0 = hfdea_wall_clock();
-    klu_symbolic *S = klu_analyze(a->n, a->p, a->j, &c);
-    keep_min(&t->analyze, hfdea_wall_clock() - t0);
-    t0 = hfdea_wall_clock();
-    klu_numeric *N = klu_factor(a->p, a->j, a->x, S, &c);
-    keep_min(&t->factor, hfdea_wall_clock() - t0);
-    t0 = hfdea_wall_clock();
-    klu_refactor(a->p, a->j, a->x, S, N, &c);
-    keep_min(&t->refactor, hfdea_wall_clock() - t0);
-    memcpy(x, b, sizeof(double) * (size_t)a->n);
-    t0 = hfdea_wall_clock();
-    klu_tsolve(S, N, a->n, 1, x, &c);
-    keep_min(&t->solve, hfdea_wall_clock() - t0);
-    t->fill = (long)(N->lnz + N->unz + N->nzoff);
-    klu_free_numeric(&N, &c);
-    klu_free_symbolic(&S, &c);
-  }
-  t->residual = relres(a, x, b);
-  free(x);
 }
 
 /* One mesh: the hierarchy's setup and solves, then KLU's. */
@@ -156,10 +119,11 @@ static int run_case(const options *o, const hfdea_scenario *base, int k) {
   HFDEA_CALL(hfdea_model_create(&s, &m));
   double *x = calloc((size_t)m->n, sizeof(double));
   mg_csr a = {0};
+  bench_csc kcsc = {0};
   mg_layout lay = {0};
   mg_hierarchy *h = NULL;
   int rc = x ? state(m, &s, o->loaded, x) : HFDEA_ERR_MEMORY;
-  if (rc == HFDEA_OK) rc = jacobian_csr(m, x, &a);
+  if (rc == HFDEA_OK) rc = jacobian(m, x, &kcsc, &a);
   if (rc == HFDEA_OK) rc = mg_layout_from_model(m, &lay);
   if (rc == HFDEA_OK) rc = mg_create(&lay, &a, &o->mg, &h);
   if (rc == HFDEA_OK) rc = mg_setup_numeric(h, a.x);
@@ -175,13 +139,13 @@ static int run_case(const options *o, const hfdea_scenario *base, int k) {
     for (int r = 0; r < o->repeat; r++) {
       mg_setup_numeric(h, a.x); /* refactorizations on the kept pivots */
       mg_get_stats(h, &st);
-      keep_min(&again, st.numeric_seconds);
+      bench_keep_min(&again, st.numeric_seconds);
       double t0 = hfdea_wall_clock();
       mg_vcycle(h, b, y);
-      keep_min(&vcyc, hfdea_wall_clock() - t0);
+      bench_keep_min(&vcyc, hfdea_wall_clock() - t0);
       t0 = hfdea_wall_clock();
       conv6 = mg_gmres(h, b, y, o->restart, LOOSE_TOL, MAX_ITERATIONS, &its6, &res6, NULL);
-      keep_min(&solve6, hfdea_wall_clock() - t0);
+      bench_keep_min(&solve6, hfdea_wall_clock() - t0);
     }
     mg_gmres(h, b, y, o->restart, TIGHT_TOL, TIGHT_ITERATIONS, &its10, &res10, hist);
     const double check = relres(&a, y, b); /* independent of GMRES's own */
@@ -191,8 +155,8 @@ static int run_case(const options *o, const hfdea_scenario *base, int k) {
       if (hist[q] <= MID_TOL) its8 = q + 1;
       if (hist[q] <= TIGHT_TOL) its10c = q + 1;
     }
-    klu_times kt = {0};
-    if (o->klu) klu_run(&a, b, o->repeat, &kt);
+    bench_timing kt = {0};
+    if (o->klu) bench_klu_run(&kcsc, b, NULL, o->repeat, &kt);
     printf("%4dx%-5d %7d %9d %2d %6d  %4d %4d%s %7.1e %4d %4d %7.1e  %8.4f %8.3f  %7.3f %7.3f "
            "%7.3f %7.1f %7.1f   %7.3f %7.3f %7.3f %8.5f %7.1f %7.1e\n",
            o->meshes[k][0], o->meshes[k][1], a.n, a.p[a.n], st.levels, st.n_coarsest, its3, its6,
@@ -209,6 +173,9 @@ static int run_case(const options *o, const hfdea_scenario *base, int k) {
   mg_free(&h);
   mg_layout_free(&lay);
   mg_csr_free(&a);
+  free(kcsc.p);
+  free(kcsc.i);
+  free(kcsc.x);
   free(x);
   hfdea_model_free(&m);
   return rc;
@@ -216,7 +183,7 @@ static int run_case(const options *o, const hfdea_scenario *base, int k) {
 
 static int parse(int argc, char **argv, options *o) {
   *o = (options){.repeat = 2, .klu = 1, .restart = 40,
-                 .mg = {.min_rows = 4, .max_levels = 12, .sweeps = 1}};
+                 .mg = {.min_rows = 4, .max_levels = 12, .sweeps = 1, .cycle_index = 1}};
   for (int i = 1; i < argc; i++) {
     const int more = i + 1 < argc;
     if (!strcmp(argv[i], "--mesh") && more && o->n_meshes < MAX_MESHES &&
@@ -227,6 +194,7 @@ static int parse(int argc, char **argv, options *o) {
     else if (!strcmp(argv[i], "--no-klu")) o->klu = 0;
     else if (!strcmp(argv[i], "--loaded") && more) o->loaded = atof(argv[++i]);
     else if (!strcmp(argv[i], "--sweeps") && more) o->mg.sweeps = atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--w-cycle")) o->mg.cycle_index = 2;
     else if (!strcmp(argv[i], "--restart") && more) o->restart = atoi(argv[++i]);
     else if (!strcmp(argv[i], "--min-rows") && more) o->mg.min_rows = atoi(argv[++i]);
     else if (!strcmp(argv[i], "--max-levels") && more) o->mg.max_levels = atoi(argv[++i]);
@@ -248,8 +216,8 @@ int main(int argc, char **argv) {
   options o;
   if (parse(argc, argv, &o) != 0) {
     fprintf(stderr, "usage: bench_mg [--mesh RxA]... [--clamped] [--partial] [--loaded V] "
-                    "[--sweeps K] [--restart M] [--min-rows R] [--max-levels L] [--repeat K] "
-                    "[--no-klu]\n");
+                    "[--sweeps K] [--w-cycle] [--restart M] [--min-rows R] [--max-levels L] "
+                    "[--repeat K] [--no-klu]\n");
     return 2;
   }
   hfdea_scenario *base = NULL;
@@ -259,10 +227,11 @@ int main(int argc, char **argv) {
     return 2;
   }
   hfdea_diagnostics_free(&diag);
-  printf("bench_mg: %s, %s ends%s, %s, GMRES(%d), %d sweep(s), fastest of %d; * = not converged\n",
+  printf("bench_mg: %s, %s ends%s, %s, GMRES(%d), %s-cycle, %d sweep(s), fastest of %d; "
+         "* = not converged\n",
          HFDEA_BENCH_SCENARIO, o.clamped ? "clamped" : "sliding",
          o.partial ? ", partial [0.2, 0.8]" : "", o.loaded > 0.0 ? "loaded" : "tube start",
-         o.restart, o.mg.sweeps, o.repeat);
+         o.restart, o.mg.cycle_index == 2 ? "W" : "V", o.mg.sweeps, o.repeat);
   if (o.loaded > 0.0) printf("loaded: the equilibrium at %g V\n", o.loaded);
   printf("%-10s %7s %9s %2s %6s  %4s %5s %7s %4s %4s %7s  %8s %8s  %7s %7s %7s %7s %7s   %7s %7s "
          "%7s %8s %7s %7s\n",

@@ -35,6 +35,7 @@ typedef struct mg_level {
   mg_strip *strip;
   int n_globals, *globals, *gdiag; /* global dofs, their diagonal slots */
   double *x, *b, *r, *w, *loc;     /* work (loc: the largest strip)    */
+  double *e, *f;                   /* work of a W-cycle's second visit */
 } mg_level;
 
 struct mg_hierarchy {
@@ -153,7 +154,9 @@ static int level_work(mg_level *L) {
   L->b = malloc(sizeof(double) * n);
   L->r = malloc(sizeof(double) * n);
   L->w = malloc(sizeof(double) * n);
-  return L->x && L->b && L->r && L->w ? 0 : -1;
+  L->e = malloc(sizeof(double) * n);
+  L->f = malloc(sizeof(double) * n);
+  return L->x && L->b && L->r && L->w && L->e && L->f ? 0 : -1;
 }
 
 static int csr_copy_pattern(const mg_csr *a, mg_csr *c) {
@@ -307,6 +310,11 @@ static void cycle(mg_hierarchy *h, int l, const double *b, double *x) {
   mg_level *C = &h->lv[l + 1];
   mg_csr_apply(&L->R, L->r, C->b);
   cycle(h, l + 1, C->b, C->x);
+  for (int k = 1; k < h->opt.cycle_index && l + 1 < h->n_levels - 1; k++) {
+    mg_csr_residual(&C->A, C->x, C->b, C->f); /* W-cycle: the coarse level again */
+    cycle(h, l + 1, C->f, C->e);
+    for (int i = 0; i < C->A.n; i++) C->x[i] += C->e[i];
+  }
   mg_csr_apply(&L->P, C->x, L->w);
   for (int i = 0; i < L->A.n; i++) x[i] += L->w[i];
   for (int k = 0; k < h->opt.sweeps; k++) {
@@ -360,6 +368,8 @@ void mg_free(mg_hierarchy **hp) {
     free(L->b);
     free(L->r);
     free(L->w);
+    free(L->e);
+    free(L->f);
     free(L->loc);
   }
   free(h->lv);

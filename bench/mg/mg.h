@@ -82,6 +82,7 @@ typedef struct mg_options {
   int min_rows;   /* stop coarsening at this many element rows or fewer (>= 1) */
   int max_levels; /* at most this many levels (>= 1)                         */
   int sweeps;     /* smoothing sweeps before and after the coarse correction  */
+  int cycle_index;/* coarse-level cycles per correction: 1 (or 0) V, 2 W     */
 } mg_options;
 
 typedef struct mg_hierarchy mg_hierarchy;
