@@ -211,12 +211,7 @@ int main(int argc, char **argv) {
     n_meshes = 4;
   }
   hfdea_scenario *base = NULL;
-  hfdea_diagnostics *diag = hfdea_diagnostics_create();
-  if (hfdea_scenario_load(HFDEA_BENCH_SCENARIO, NULL, 0, &base, diag) != HFDEA_OK) {
-    hfdea_diagnostics_print(diag, stderr);
-    return 2;
-  }
-  hfdea_diagnostics_free(&diag);
+  if (bench_load_scenario(HFDEA_BENCH_SCENARIO, &base) != HFDEA_OK) return 2;
   printf("bench_linsol: %s, %s ends, fastest of %d\n", HFDEA_BENCH_SCENARIO,
          clamped ? "clamped" : "sliding", repeat);
   printf("%-8s %8s %9s  %-16s %10s %6s %9s %9s %9s %9s %9s\n", "mesh", "n", "nnz(J)", "solver",

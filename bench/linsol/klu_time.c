@@ -1,12 +1,22 @@
 /* KLU timed as the static solver runs it (klu_time.h). */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <klu.h>
 
 #include "core/clock.h"
+#include "hfdea/status.h"
 #include "klu_time.h"
+
+int bench_load_scenario(const char *path, hfdea_scenario **out) {
+  hfdea_diagnostics *diag = hfdea_diagnostics_create();
+  const int rc = hfdea_scenario_load(path, NULL, 0, out, diag);
+  if (rc != HFDEA_OK) hfdea_diagnostics_print(diag, stderr);
+  hfdea_diagnostics_free(&diag);
+  return rc;
+}
 
 void bench_keep_min(double *best, double t) {
   if (!(*best > 0.0) || t < *best) *best = t;

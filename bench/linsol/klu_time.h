@@ -1,8 +1,11 @@
 /* KLU timed as the static solver runs it (analysis, first factorization, a
  * refactorization on the kept pivots, one solve), for the benches that
- * weigh other solvers against it (bench_linsol, bench_mg). */
+ * weigh other solvers against it (bench_linsol, bench_mg), and the
+ * scenario both start from. */
 #ifndef HFDEA_BENCH_KLU_TIME_H
 #define HFDEA_BENCH_KLU_TIME_H
+
+#include "hfdea/scenario.h"
 
 /* A matrix in 32-bit CSC (KLU's and UMFPACK's di interfaces). */
 typedef struct bench_csc {
@@ -30,5 +33,11 @@ double bench_residual(const bench_csc *A, const double *x, const double *b);
  *   t       out  the times, fill and residual */
 void bench_klu_run(const bench_csc *A, const double *b, const int *perm, int repeat,
                    bench_timing *t);
+
+/* Load the bench's scenario file; on an error print the diagnostics.
+ *   path  in   the YAML file
+ *   out   out  the scenario (hfdea_scenario_free)
+ * Returns HFDEA_OK or the loader's error. */
+int bench_load_scenario(const char *path, hfdea_scenario **out);
 
 #endif

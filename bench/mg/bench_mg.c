@@ -221,12 +221,7 @@ int main(int argc, char **argv) {
     return 2;
   }
   hfdea_scenario *base = NULL;
-  hfdea_diagnostics *diag = hfdea_diagnostics_create();
-  if (hfdea_scenario_load(HFDEA_BENCH_SCENARIO, NULL, 0, &base, diag) != HFDEA_OK) {
-    hfdea_diagnostics_print(diag, stderr);
-    return 2;
-  }
-  hfdea_diagnostics_free(&diag);
+  if (bench_load_scenario(HFDEA_BENCH_SCENARIO, &base) != HFDEA_OK) return 2;
   printf("bench_mg: %s, %s ends%s, %s, GMRES(%d), %s-cycle, %d sweep(s), fastest of %d; "
          "* = not converged\n",
          HFDEA_BENCH_SCENARIO, o.clamped ? "clamped" : "sliding",
