@@ -11,13 +11,13 @@
  * coarsest factorizations, first and again with the kept pivots), its
  * memory, and KLU's analysis, factorization, refactorization and solve on
  * the same matrix as the solvers give it (bench/linsol/klu_time.h; its
- * residual is max|A x - b| / max|b|, the hierarchy's are 2-norms).  Times are wall seconds, the fastest of --repeat.
- * What it measures answers issue 16's radial-scaling question
+ * residual is max|A x - b| / max|b|, the hierarchy's are 2-norms).  Times are wall seconds, the
+ * fastest of --repeat. What it measures answers issue 16's radial-scaling question
  * (bench/README.md, "A multigrid preconditioner across the wall").
  *
  * Usage: bench_mg [--mesh RxA]... [--clamped] [--partial] [--loaded V]
- *                 [--sweeps K] [--w-cycle] [--restart M] [--min-rows R]
- *                 [--max-levels L] [--repeat K] [--no-klu]
+ *                 [--sweeps K] [--w-cycle] [--fixed-globals] [--restart M]
+ *                 [--min-rows R] [--max-levels L] [--repeat K] [--no-klu]
  * Not a ctest test. */
 #include <math.h>
 #include <stdio.h>
@@ -43,7 +43,7 @@ enum { MAX_MESHES = 16, MAX_ITERATIONS = 2000, TIGHT_ITERATIONS = 100 };
 static const double LOOSE_TOL = 1e-6, TIGHT_TOL = 1e-10; /* relative residuals */
 static const double NEWTON_TOL = 1e-3, MID_TOL = 1e-8;   /* read off the tight solve */
 static const double PARTIAL_COVERAGE[2] = {0.2, 0.8};    /* fractions of L0 */
-static const double MIB = 1048576.0;                      /* bytes */
+static const double MIB = 1048576.0;                     /* bytes */
 
 typedef struct options {
   int meshes[MAX_MESHES][2], n_meshes, clamped, partial, repeat, klu;
@@ -61,8 +61,8 @@ static int jacobian(hfdea_model *m, const double *x, bench_csc *k, mg_csr *a) {
   k->p = malloc(sizeof(int) * (size_t)(m->n + 1));
   k->i = malloc(sizeof(int) * (size_t)m->nnz);
   k->x = malloc(sizeof(double) * (size_t)m->nnz);
-  int rc = cp && ri && k->p && k->i && k->x ? m->ops->jacobian(m, x, cp, ri, k->x)
-                                             : HFDEA_ERR_MEMORY;
+  int rc =
+      cp && ri && k->p && k->i && k->x ? m->ops->jacobian(m, x, cp, ri, k->x) : HFDEA_ERR_MEMORY;
   if (rc == HFDEA_OK) {
     for (hfdea_index j = 0; j <= m->n; j++) k->p[j] = (int)cp[j];
     for (hfdea_index q = 0; q < m->nnz; q++) k->i[q] = (int)ri[q];
@@ -157,13 +157,14 @@ static int run_case(const options *o, const hfdea_scenario *base, int k) {
     }
     bench_timing kt = {0};
     if (o->klu) bench_klu_run(&kcsc, b, NULL, o->repeat, &kt);
-    printf("%4dx%-5d %7d %9d %2d %6d  %4d %4d%s %7.1e %4d %4d %7.1e  %8.4f %8.3f  %7.3f %7.3f "
-           "%7.3f %7.1f %7.1f   %7.3f %7.3f %7.3f %8.5f %7.1f %7.1e\n",
-           o->meshes[k][0], o->meshes[k][1], a.n, a.p[a.n], st.levels, st.n_coarsest, its3, its6,
-           conv6 == 0 ? " " : "*", res6, its8, its10c, check, vcyc,
-           solve6, st.symbolic_seconds, first, again, (double)st.operator_bytes / MIB,
-           (double)st.factor_bytes / MIB, kt.analyze, kt.factor, kt.refactor, kt.solve,
-           (double)kt.fill * (sizeof(double) + sizeof(int)) / MIB, kt.residual);
+    printf(
+        "%4dx%-5d %7d %9d %2d %6d  %4d %4d%s %7.1e %4d %4d %7.1e  %8.4f %8.3f  %7.3f %7.3f "
+        "%7.3f %7.1f %7.1f   %7.3f %7.3f %7.3f %8.5f %7.1f %7.1e\n",
+        o->meshes[k][0], o->meshes[k][1], a.n, a.p[a.n], st.levels, st.n_coarsest, its3, its6,
+        conv6 == 0 ? " " : "*", res6, its8, its10c, check, vcyc, solve6, st.symbolic_seconds, first,
+        again, (double)st.operator_bytes / MIB, (double)st.factor_bytes / MIB, kt.analyze,
+        kt.factor, kt.refactor, kt.solve, (double)kt.fill * (sizeof(double) + sizeof(int)) / MIB,
+        kt.residual);
     fflush(stdout);
   } else if (rc == HFDEA_OK) {
     rc = HFDEA_ERR_MEMORY;
@@ -182,24 +183,39 @@ static int run_case(const options *o, const hfdea_scenario *base, int k) {
 }
 
 static int parse(int argc, char **argv, options *o) {
-  *o = (options){.repeat = 2, .klu = 1, .restart = 40,
+  *o = (options){.repeat = 2,
+                 .klu = 1,
+                 .restart = 40,
                  .mg = {.min_rows = 4, .max_levels = 12, .sweeps = 1, .cycle_index = 1}};
   for (int i = 1; i < argc; i++) {
     const int more = i + 1 < argc;
     if (!strcmp(argv[i], "--mesh") && more && o->n_meshes < MAX_MESHES &&
         sscanf(argv[i + 1], "%dx%d", &o->meshes[o->n_meshes][0], &o->meshes[o->n_meshes][1]) == 2)
       o->n_meshes++, i++;
-    else if (!strcmp(argv[i], "--clamped")) o->clamped = 1;
-    else if (!strcmp(argv[i], "--partial")) o->partial = 1;
-    else if (!strcmp(argv[i], "--no-klu")) o->klu = 0;
-    else if (!strcmp(argv[i], "--loaded") && more) o->loaded = atof(argv[++i]);
-    else if (!strcmp(argv[i], "--sweeps") && more) o->mg.sweeps = atoi(argv[++i]);
-    else if (!strcmp(argv[i], "--w-cycle")) o->mg.cycle_index = 2;
-    else if (!strcmp(argv[i], "--restart") && more) o->restart = atoi(argv[++i]);
-    else if (!strcmp(argv[i], "--min-rows") && more) o->mg.min_rows = atoi(argv[++i]);
-    else if (!strcmp(argv[i], "--max-levels") && more) o->mg.max_levels = atoi(argv[++i]);
-    else if (!strcmp(argv[i], "--repeat") && more) o->repeat = atoi(argv[++i]);
-    else return -1;
+    else if (!strcmp(argv[i], "--clamped"))
+      o->clamped = 1;
+    else if (!strcmp(argv[i], "--partial"))
+      o->partial = 1;
+    else if (!strcmp(argv[i], "--no-klu"))
+      o->klu = 0;
+    else if (!strcmp(argv[i], "--loaded") && more)
+      o->loaded = atof(argv[++i]);
+    else if (!strcmp(argv[i], "--sweeps") && more)
+      o->mg.sweeps = atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--w-cycle"))
+      o->mg.cycle_index = 2;
+    else if (!strcmp(argv[i], "--fixed-globals"))
+      o->mg.fixed_globals = 1;
+    else if (!strcmp(argv[i], "--restart") && more)
+      o->restart = atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--min-rows") && more)
+      o->mg.min_rows = atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--max-levels") && more)
+      o->mg.max_levels = atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--repeat") && more)
+      o->repeat = atoi(argv[++i]);
+    else
+      return -1;
   }
   if (o->repeat < 1 || o->restart < 1 || o->mg.sweeps < 1 || o->mg.min_rows < 1 ||
       o->mg.max_levels < 1)
@@ -215,24 +231,27 @@ static int parse(int argc, char **argv, options *o) {
 int main(int argc, char **argv) {
   options o;
   if (parse(argc, argv, &o) != 0) {
-    fprintf(stderr, "usage: bench_mg [--mesh RxA]... [--clamped] [--partial] [--loaded V] "
-                    "[--sweeps K] [--w-cycle] [--restart M] [--min-rows R] [--max-levels L] "
-                    "[--repeat K] [--no-klu]\n");
+    fprintf(stderr,
+            "usage: bench_mg [--mesh RxA]... [--clamped] [--partial] [--loaded V] "
+            "[--sweeps K] [--w-cycle] [--fixed-globals] [--restart M] [--min-rows R] "
+            "[--max-levels L] [--repeat K] [--no-klu]\n");
     return 2;
   }
   hfdea_scenario *base = NULL;
   if (bench_load_scenario(HFDEA_BENCH_SCENARIO, &base) != HFDEA_OK) return 2;
-  printf("bench_mg: %s, %s ends%s, %s, GMRES(%d), %s-cycle, %d sweep(s), fastest of %d; "
-         "* = not converged\n",
-         HFDEA_BENCH_SCENARIO, o.clamped ? "clamped" : "sliding",
-         o.partial ? ", partial [0.2, 0.8]" : "", o.loaded > 0.0 ? "loaded" : "tube start",
-         o.restart, o.mg.cycle_index == 2 ? "W" : "V", o.mg.sweeps, o.repeat);
+  printf(
+      "bench_mg: %s, %s ends%s, %s, GMRES(%d), %s-cycle, %d sweep(s), fastest of %d; "
+      "* = not converged\n",
+      HFDEA_BENCH_SCENARIO, o.clamped ? "clamped" : "sliding",
+      o.partial ? ", partial [0.2, 0.8]" : "", o.loaded > 0.0 ? "loaded" : "tube start", o.restart,
+      o.mg.cycle_index == 2 ? "W" : "V", o.mg.sweeps, o.repeat);
   if (o.loaded > 0.0) printf("loaded: the equilibrium at %g V\n", o.loaded);
-  printf("%-10s %7s %9s %2s %6s  %4s %5s %7s %4s %4s %7s  %8s %8s  %7s %7s %7s %7s %7s   %7s %7s "
-         "%7s %8s %7s %7s\n",
-         "mesh", "n", "nnz(J)", "lv", "n_crs", "it3", "it6", "res6", "it8", "it10", "resEnd",
-         "vcycle", "solve6", "sym", "num1", "num2", "opMiB", "facMiB", "kluAn", "kluFac",
-         "kluRef", "kluSol", "kluMiB", "kluRes");
+  printf(
+      "%-10s %7s %9s %2s %6s  %4s %5s %7s %4s %4s %7s  %8s %8s  %7s %7s %7s %7s %7s   %7s %7s "
+      "%7s %8s %7s %7s\n",
+      "mesh", "n", "nnz(J)", "lv", "n_crs", "it3", "it6", "res6", "it8", "it10", "resEnd", "vcycle",
+      "solve6", "sym", "num1", "num2", "opMiB", "facMiB", "kluAn", "kluFac", "kluRef", "kluSol",
+      "kluMiB", "kluRes");
   int rc = HFDEA_OK;
   for (int k = 0; k < o.n_meshes && rc == HFDEA_OK; k++) rc = run_case(&o, base, k);
   if (rc != HFDEA_OK) hfdea_error_print(stderr);

@@ -18,11 +18,11 @@
 #include "mg.h"
 
 typedef struct mg_strip {
-  int n;        /* dofs                                               */
-  int *dof;     /* n level dofs, increasing                           */
-  int *p, *i;   /* the submatrix's CSR rows (KLU reads the transpose) */
+  int n;      /* dofs                                               */
+  int *dof;   /* n level dofs, increasing                           */
+  int *p, *i; /* the submatrix's CSR rows (KLU reads the transpose) */
   double *x;
-  int *slot;    /* p[n]: the level operator's entry each value copies  */
+  int *slot; /* p[n]: the level operator's entry each value copies  */
   klu_symbolic *sym;
   klu_numeric *num;
 } mg_strip;
@@ -171,7 +171,8 @@ static int csr_copy_pattern(const mg_csr *a, mg_csr *c) {
 }
 
 static size_t csr_bytes(const mg_csr *a) {
-  return a->p ? sizeof(int) * (size_t)(a->n + 1) + (sizeof(int) + sizeof(double)) * (size_t)a->p[a->n]
+  return a->p ? sizeof(int) * (size_t)(a->n + 1) +
+                    (sizeof(int) + sizeof(double)) * (size_t)a->p[a->n]
               : 0;
 }
 
@@ -199,7 +200,7 @@ static int build_levels(mg_hierarchy *h, const mg_layout *fine, const mg_csr *a)
   }
   while (h->n_levels < max && L->lay.nz % 2 == 0 && L->lay.nz / 2 >= h->opt.min_rows) {
     mg_level *C = &h->lv[h->n_levels];
-    if (mg_coarsen(&L->lay, &C->lay, &L->P) != 0) return -1;
+    if (mg_coarsen(&L->lay, &C->lay, !h->opt.fixed_globals, &L->P) != 0) return -1;
     h->n_levels++; /* mg_free frees what follows if it fails */
     if (mg_csr_transpose(&L->P, &L->R) != 0) return -1;
     if (mg_spgemm_symbolic(&L->A, &L->P, &L->AP) != 0) return -1;
@@ -258,8 +259,8 @@ int mg_setup_numeric(mg_hierarchy *h, const double *ax) {
       for (int k = 0; k < st->p[st->n]; k++) st->x[k] = L->A.x[st->slot[k]];
       const mg_csr pat = {.n = st->n, .m = st->n, .p = st->p, .j = st->i};
       if (factor(st->sym, &st->num, &pat, st->x, &h->kc) != 0)
-        HFDEA_ERROR(HFDEA_ERR_SOLVER, "mg: strip %d of level %d is singular (KLU status %d)", s,
-                    l, h->kc.status);
+        HFDEA_ERROR(HFDEA_ERR_SOLVER, "mg: strip %d of level %d is singular (KLU status %d)", s, l,
+                    h->kc.status);
     }
   }
   mg_level *C = &h->lv[h->n_levels - 1];
@@ -340,10 +341,12 @@ void mg_get_stats(const mg_hierarchy *h, mg_stats *st) {
   st->operator_bytes = 0;
   for (int l = 0; l < h->n_levels; l++) {
     const mg_level *L = &h->lv[l];
-    st->operator_bytes += csr_bytes(&L->A) + csr_bytes(&L->P) + csr_bytes(&L->R) + csr_bytes(&L->AP);
+    st->operator_bytes +=
+        csr_bytes(&L->A) + csr_bytes(&L->P) + csr_bytes(&L->R) + csr_bytes(&L->AP);
     for (int s = 0; s < L->n_strips; s++) /* dofs, rows, columns, values, slots */
-      st->operator_bytes += sizeof(int) * (size_t)(2 * L->strip[s].n + 1) +
-                            (2 * sizeof(int) + sizeof(double)) * (size_t)L->strip[s].p[L->strip[s].n];
+      st->operator_bytes +=
+          sizeof(int) * (size_t)(2 * L->strip[s].n + 1) +
+          (2 * sizeof(int) + sizeof(double)) * (size_t)L->strip[s].p[L->strip[s].n];
   }
   st->factor_bytes = h->kc.memusage;
 }

@@ -57,10 +57,10 @@ int mg_csr_transpose(const mg_csr *a, mg_csr *t);
 /* A level's layout: its element counts, node Z and dof map (owned copies). */
 typedef struct mg_layout {
   int nr, nz, nodes_r, nodes_z;
-  int n;                /* unknowns of the level                       */
-  double *Z;            /* nodes_r nodes_z                             */
-  int (*dof)[4];        /* node -> u_r, u_z, φ, p dof, or -1           */
-  unsigned char *global;/* n: 1 where no single node holds the dof     */
+  int n;                 /* unknowns of the level                       */
+  double *Z;             /* nodes_r nodes_z                             */
+  int (*dof)[4];         /* node -> u_r, u_z, φ, p dof, or -1           */
+  unsigned char *global; /* n: 1 where no single node holds the dof     */
 } mg_layout;
 
 void mg_layout_free(mg_layout *l);
@@ -71,18 +71,23 @@ int mg_layout_from_model(const hfdea_model *m, mg_layout *out);
 
 /* The next coarser layout (nz / 2 element rows) and the prolongation P
  * (fine n x coarse n) from it.
- *   fine    in   the layout (nz even)
- *   coarse  out  its layout (mg_layout_free)
- *   P       out  the prolongation, with values (mg_csr_free)
+ *   fine          in   the layout (nz even)
+ *   coarse        out  its layout (mg_layout_free)
+ *   keep_globals  in   1: the global unknowns map to themselves; 0: they
+ *                      are left out of the coarse levels (their rows are
+ *                      identity rows: fixed mode), as eliminated dofs are
+ *   P             out  the prolongation, with values (mg_csr_free)
  * Returns 0, or -1 (nz odd, memory). */
-int mg_coarsen(const mg_layout *fine, mg_layout *coarse, mg_csr *P);
+int mg_coarsen(const mg_layout *fine, mg_layout *coarse, int keep_globals, mg_csr *P);
 
 /* Options of the hierarchy. */
 typedef struct mg_options {
-  int min_rows;   /* stop coarsening at this many element rows or fewer (>= 1) */
-  int max_levels; /* at most this many levels (>= 1)                         */
-  int sweeps;     /* smoothing sweeps before and after the coarse correction  */
-  int cycle_index;/* coarse-level cycles per correction: 1 (or 0) V, 2 W     */
+  int min_rows;      /* stop coarsening at this many element rows or fewer (>= 1) */
+  int max_levels;    /* at most this many levels (>= 1)                         */
+  int sweeps;        /* smoothing sweeps before and after the coarse correction  */
+  int cycle_index;   /* coarse-level cycles per correction: 1 (or 0) V, 2 W     */
+  int fixed_globals; /* 1: the globals' rows are identity rows (held length and
+                        voltage): the coarse levels leave them out            */
 } mg_options;
 
 typedef struct mg_hierarchy mg_hierarchy;

@@ -9,7 +9,9 @@
  * quadratic in Z is reproduced exactly on a graded mesh too; a fine corner
  * between two coarse corners takes the pressure linear in Z between them.
  * P has one row per fine dof (not per node): a global unknown's row is a 1
- * in its own coarse column. */
+ * in its own coarse column, or (keep_globals 0: the globals' rows are
+ * identity rows, exact after the fine level's point update) empty, the
+ * coarse levels then carrying no correction of them. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -68,7 +70,7 @@ int mg_layout_from_model(const hfdea_model *m, mg_layout *out) {
 
 /* Number the coarse dofs: node dofs node by node, the globals after them
  * in fine order (gmap: fine dof -> coarse index of a global). */
-static void coarse_dofs(const mg_layout *f, mg_layout *c, int *gmap, int *n_out) {
+static void coarse_dofs(const mg_layout *f, mg_layout *c, int keep_globals, int *gmap, int *n_out) {
   int n = 0;
   for (int m = 0; m < c->nodes_z; m++)
     for (int i = 0; i < c->nodes_r; i++) {
@@ -80,7 +82,7 @@ static void coarse_dofs(const mg_layout *f, mg_layout *c, int *gmap, int *n_out)
         c->dof[cn][q] = d < 0 || f->global[d] || (q == FIELD_P && !corner) ? -1 : n++;
       }
     }
-  for (int d = 0; d < f->n; d++) gmap[d] = f->global[d] ? n++ : -1;
+  for (int d = 0; d < f->n; d++) gmap[d] = f->global[d] && keep_globals ? n++ : -1;
   for (int m = 0; m < c->nodes_z; m++)
     for (int i = 0; i < c->nodes_r; i++) {
       const int cn = i + c->nodes_r * m, fn = i + f->nodes_r * (2 * m);
@@ -164,7 +166,7 @@ static int rows_to_csr(int n, int m, const int *cnt, const int (*col)[MAX_ROW],
   return 0;
 }
 
-int mg_coarsen(const mg_layout *f, mg_layout *c, mg_csr *P) {
+int mg_coarsen(const mg_layout *f, mg_layout *c, int keep_globals, mg_csr *P) {
   memset(c, 0, sizeof *c);
   memset(P, 0, sizeof *P);
   if (f->nz % 2 != 0) return -1;
@@ -174,7 +176,7 @@ int mg_coarsen(const mg_layout *f, mg_layout *c, mg_csr *P) {
   int rc = -1, nc = 0;
   /* the coarse count is not known before numbering: allocate for the fine one */
   if (!gmap || !cnt || !col || !val || layout_alloc(c, f->nr, f->nz / 2, f->n) != 0) goto done;
-  coarse_dofs(f, c, gmap, &nc);
+  coarse_dofs(f, c, keep_globals, gmap, &nc);
   c->n = nc;
   for (int d = 0; d < f->n; d++)
     if (gmap[d] >= 0) {

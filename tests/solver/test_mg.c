@@ -30,9 +30,9 @@
 #include "workdir.h"
 
 enum { MAX_ITS = 40, RESTART = 40 };
-#define EXACT 1e-12      /* relative: interpolation and products in round-off */
-#define TIGHT 1e-10      /* GMRES's relative residual */
-#define AGREE 1e-6       /* the answer against KLU's, relative max-norm */
+#define EXACT 1e-12         /* relative: interpolation and products in round-off */
+#define TIGHT 1e-10         /* GMRES's relative residual */
+#define AGREE 1e-6          /* the answer against KLU's, relative max-norm */
 #define LOADED_VOLTS 1500.0 /* the tube start's potential: coupling in the Jacobian */
 
 typedef enum { SLIDING, CLAMPED, PARTIAL } ends_case;
@@ -54,18 +54,21 @@ static void held_fiber(hfdea_scenario *s, int nr, int nz, double grading, ends_c
   s->load.fixed_length = 1;
 }
 
-/* The fields: u_r = (1 + i) q1(Z) (clamped: (1 + i) Z (L - Z)), u_z = (L - Z)(w/L + c i Z) (w at the
- * bottom, 0 at the top), φ = (1 - i/I) V_e + i (I - i) q2(Z) (V_e on the
- * bore, 0 on the outer surface), p = (1 + i)(a + b Z): each quadratic
- * (pressure linear) in Z at every i and consistent with the ties and the
- * eliminations. */
+/* The fields: u_r = (1 + i) q1(Z) (clamped: (1 + i) Z (L - Z)), u_z = (L - Z)(w/L + c i Z) (w at
+ * the bottom, 0 at the top), φ = (1 - i/I) V_e + i (I - i) q2(Z) (V_e on the bore, 0 on the outer
+ * surface), p = (1 + i)(a + b Z): each quadratic (pressure linear) in Z at every i and consistent
+ * with the ties and the eliminations. */
 static double field(ends_case e, int q, int i, int I, double Z, double L) {
   const double w = 0.3, ve = -0.7;
   switch (q) {
-    case 0: return (1.0 + i) * (e == CLAMPED ? 0.01 * Z * (L - Z) : 0.2 + 0.5 * Z - 0.03 * Z * Z);
-    case 1: return (L - Z) * (w / L + 0.01 * i * Z);
-    case 2: return (1.0 - (double)i / I) * ve + i * (I - i) * (0.1 - 0.02 * Z + 0.004 * Z * Z);
-    default: return (1.0 + i) * (1.5 - 0.25 * Z);
+    case 0:
+      return (1.0 + i) * (e == CLAMPED ? 0.01 * Z * (L - Z) : 0.2 + 0.5 * Z - 0.03 * Z * Z);
+    case 1:
+      return (L - Z) * (w / L + 0.01 * i * Z);
+    case 2:
+      return (1.0 - (double)i / I) * ve + i * (I - i) * (0.1 - 0.02 * Z + 0.004 * Z * Z);
+    default:
+      return (1.0 + i) * (1.5 - 0.25 * Z);
   }
 }
 
@@ -77,7 +80,7 @@ static void prolongation_reproduces(ends_case e) {
   mg_layout f = {0}, c = {0};
   mg_csr P = {0};
   CHECK(mg_layout_from_model(m, &f) == HFDEA_OK);
-  CHECK(mg_coarsen(&f, &c, &P) == 0);
+  CHECK(mg_coarsen(&f, &c, 1, &P) == 0);
   CHECK(P.n == f.n && P.m == c.n && c.nz == 4);
   const int I = f.nodes_r - 1;
   const double L = f.Z[f.nodes_r * (f.nodes_z - 1)];
@@ -112,8 +115,8 @@ static void held_jacobian(ends_case e, int nr, int nz, mg_csr *a, mg_layout *lay
   held_fiber(&s, nr, nz, 1.0, e);
   hfdea_model *m = NULL;
   CHECK(hfdea_model_create(&s, &m) == HFDEA_OK);
-  const hfdea_control ctl = {.length_control = 1, .length = 1.1248 * s.geometry.length,
-                             .voltage = LOADED_VOLTS};
+  const hfdea_control ctl = {
+      .length_control = 1, .length = 1.1248 * s.geometry.length, .voltage = LOADED_VOLTS};
   m->ops->set_control(m, &ctl);
   double *x = calloc((size_t)m->n, sizeof(double)), *v = malloc(sizeof(double) * (size_t)m->nnz);
   hfdea_index *cp = malloc(sizeof(hfdea_index) * (size_t)(m->n + 1));
@@ -156,11 +159,13 @@ static void galerkin_is_dense_product(void) {
     const mg_csr *A = mg_level_operator(h, l), *P = mg_level_prolongation(h, l);
     const mg_csr *Ac = mg_level_operator(h, l + 1);
     const int nf = A->n, nc = P->m;
-    double *Ad = dense(A), *Pd = dense(P), *Cd = dense(Ac), *AP = calloc((size_t)nf * nc, sizeof(double));
+    double *Ad = dense(A), *Pd = dense(P), *Cd = dense(Ac),
+           *AP = calloc((size_t)nf * nc, sizeof(double));
     for (int i = 0; i < nf; i++)
       for (int k = 0; k < nf; k++)
         if (Ad[(size_t)i * nf + k] != 0.0)
-          for (int j = 0; j < nc; j++) AP[(size_t)i * nc + j] += Ad[(size_t)i * nf + k] * Pd[(size_t)k * nc + j];
+          for (int j = 0; j < nc; j++)
+            AP[(size_t)i * nc + j] += Ad[(size_t)i * nf + k] * Pd[(size_t)k * nc + j];
     double err = 0.0, big = 0.0;
     for (int i = 0; i < nc; i++)
       for (int j = 0; j < nc; j++) {
@@ -169,8 +174,8 @@ static void galerkin_is_dense_product(void) {
         err = fmax(err, fabs(s - Cd[(size_t)i * nc + j]));
         big = fmax(big, fabs(s));
       }
-    CHECKF(Ac->n == nc && err <= EXACT * big, "level %d: |PᵀAP - A_c| = %.3g of %.3g", l + 1,
-           err, big);
+    CHECKF(Ac->n == nc && err <= EXACT * big, "level %d: |PᵀAP - A_c| = %.3g of %.3g", l + 1, err,
+           big);
     free(Ad);
     free(Pd);
     free(Cd);
@@ -202,8 +207,8 @@ static void gmres_solves(ends_case e) {
     rn += r[i] * r[i];
     bn += b[i] * b[i];
   }
-  CHECKF(sqrt(rn / bn) <= TIGHT && its <= MAX_ITS, "ends %d: %d its, residual %.3g", (int)e,
-         its, sqrt(rn / bn));
+  CHECKF(sqrt(rn / bn) <= TIGHT && its <= MAX_ITS, "ends %d: %d its, residual %.3g", (int)e, its,
+         sqrt(rn / bn));
   klu_common c; /* KLU on the CSR read as CSC (Aᵀ), so klu_tsolve */
   klu_defaults(&c);
   klu_symbolic *S = klu_analyze(n, a.p, a.j, &c);
