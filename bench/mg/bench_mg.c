@@ -16,8 +16,8 @@
  * (bench/README.md, "A multigrid preconditioner across the wall").
  *
  * Usage: bench_mg [--mesh RxA]... [--clamped] [--partial] [--loaded V]
- *                 [--sweeps K] [--w-cycle] [--fixed-globals] [--restart M]
- *                 [--min-rows R] [--max-levels L] [--repeat K] [--no-klu]
+ *                 [--sweeps K] [--w-cycle] [--fixed-globals] [--no-overlap]
+ *                 [--restart M] [--min-rows R] [--max-levels L] [--repeat K] [--no-klu]
  * Not a ctest test. */
 #include <math.h>
 #include <stdio.h>
@@ -206,6 +206,8 @@ static int parse(int argc, char **argv, options *o) {
       o->mg.cycle_index = 2;
     else if (!strcmp(argv[i], "--fixed-globals"))
       o->mg.fixed_globals = 1;
+    else if (!strcmp(argv[i], "--no-overlap"))
+      o->mg.no_overlap = 1;
     else if (!strcmp(argv[i], "--restart") && more)
       o->restart = atoi(argv[++i]);
     else if (!strcmp(argv[i], "--min-rows") && more)
@@ -233,8 +235,8 @@ int main(int argc, char **argv) {
   if (parse(argc, argv, &o) != 0) {
     fprintf(stderr,
             "usage: bench_mg [--mesh RxA]... [--clamped] [--partial] [--loaded V] "
-            "[--sweeps K] [--w-cycle] [--fixed-globals] [--restart M] [--min-rows R] "
-            "[--max-levels L] [--repeat K] [--no-klu]\n");
+            "[--sweeps K] [--w-cycle] [--fixed-globals] [--no-overlap] [--restart M] "
+            "[--min-rows R] [--max-levels L] [--repeat K] [--no-klu]\n");
     return 2;
   }
   hfdea_scenario *base = NULL;

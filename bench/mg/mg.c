@@ -49,10 +49,13 @@ struct mg_hierarchy {
   mg_stats st;
 };
 
-static int strip_create(mg_level *L, int s, int *loc_of, mg_strip *st) {
+/* Strip s: node rows 2s+1, 2s+2 and, overlapping its neighbour (or as the
+ * first strip), 2s. */
+static int strip_create(mg_level *L, int s, int overlap, int *loc_of, mg_strip *st) {
   const mg_layout *y = &L->lay;
+  const int j0 = overlap || s == 0 ? 2 * s : 2 * s + 1;
   int n = 0;
-  for (int j = 2 * s; j <= 2 * s + 2; j++)
+  for (int j = j0; j <= 2 * s + 2; j++)
     for (int i = 0; i < y->nodes_r; i++)
       for (int q = 0; q < 4; q++) {
         const int d = y->dof[i + y->nodes_r * j][q];
@@ -63,7 +66,7 @@ static int strip_create(mg_level *L, int s, int *loc_of, mg_strip *st) {
   if (!st->dof) return -1;
   n = 0;
   for (int d = 0; d < L->A.n; d++) loc_of[d] = 0;
-  for (int j = 2 * s; j <= 2 * s + 2; j++)
+  for (int j = j0; j <= 2 * s + 2; j++)
     for (int i = 0; i < y->nodes_r; i++)
       for (int q = 0; q < 4; q++) {
         const int d = y->dof[i + y->nodes_r * j][q];
@@ -118,7 +121,7 @@ static int level_smoother(mg_hierarchy *h, mg_level *L) {
   int big = 1;
   for (int s = 0; s < L->n_strips; s++) {
     mg_strip *st = &L->strip[s];
-    if (strip_create(L, s, loc_of, st) != 0) {
+    if (strip_create(L, s, !h->opt.no_overlap, loc_of, st) != 0) {
       free(loc_of);
       return -1;
     }
