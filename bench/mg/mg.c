@@ -7,7 +7,9 @@
  * sorted, so the submatrix's rows come out sorted), and KLU analyses it
  * once and refactors it per Jacobian.  Strips overlap by one node row (the
  * even rows, where neighbouring elements meet), so the sweep is an
- * overlapping multiplicative Schwarz method over lines across the wall. */
+ * overlapping multiplicative Schwarz method over lines across the wall.
+ * (Without the overlap, mg_options.no_overlap, a cycle is half as dear but
+ * stagnates on fine rows: bench/README.md.) */
 #include <klu.h>
 #include <math.h>
 #include <stdlib.h>
