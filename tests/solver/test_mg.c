@@ -16,7 +16,11 @@
  *     reaches a true relative residual of 1e-10 and KLU's answer to within
  *     the conditioning, in at most MAX_ITS iterations (measured 19-23;
  *     mutations caught: the coarse correction left out, 40 iterations reach
- *     only 2e-2; the Q2 weights of two rows, 40 reach 8e-7). */
+ *     only 2e-2; the Q2 weights of two rows, 40 reach 8e-7);
+ *   - optimal order across the wall: on 64 element rows, 2, 4, 8 and 16
+ *     radial elements take the same iterations to 1e-6, within SPREAD
+ *     (measured 17 each; mutation caught: point relaxation inside the
+ *     strips instead of their line solves, no convergence in 40). */
 #include <klu.h>
 #include <math.h>
 #include <stdlib.h>
@@ -29,9 +33,10 @@
 #include "model/model.h"
 #include "workdir.h"
 
-enum { MAX_ITS = 40, RESTART = 40 };
+enum { MAX_ITS = 40, RESTART = 40, SPREAD = 2, MAX_LOOSE_ITS = 20 };
 #define EXACT 1e-12         /* relative: interpolation and products in round-off */
 #define TIGHT 1e-10         /* GMRES's relative residual */
+#define LOOSE 1e-6          /* ... for the iteration counts across the wall */
 #define AGREE 1e-6          /* the answer against KLU's, relative max-norm */
 #define LOADED_VOLTS 1500.0 /* the tube start's potential: coupling in the Jacobian */
 
@@ -234,6 +239,37 @@ static void gmres_solves(ends_case e) {
   mg_csr_free(&a);
 }
 
+/* Optimal order across the wall: on 64 element rows, 2 to 16 radial elements
+ * take the same GMRES iterations to 1e-6 (measured 17 each); a smoother
+ * that did not solve the radial lines exactly would need more as the wall
+ * is refined. */
+static void iterations_bounded_across_wall(void) {
+  int lo = 1 << 30, hi = 0;
+  for (int nr = 2; nr <= 16; nr *= 2) {
+    mg_csr a = {0};
+    mg_layout lay = {0};
+    held_jacobian(CLAMPED, nr, 64, &a, &lay);
+    const mg_options opt = {.min_rows = 4, .max_levels = 8, .sweeps = 1};
+    mg_hierarchy *h = NULL;
+    CHECK(mg_create(&lay, &a, &opt, &h) == HFDEA_OK);
+    CHECK(mg_setup_numeric(h, a.x) == HFDEA_OK);
+    double *b = malloc(sizeof(double) * (size_t)a.n), *x = malloc(sizeof(double) * (size_t)a.n);
+    for (int i = 0; i < a.n; i++) b[i] = sin(0.37 * i) + 1.5;
+    int its = 0;
+    double res = 1.0;
+    CHECK(mg_gmres(h, b, x, RESTART, LOOSE, MAX_ITS, &its, &res, NULL) == 0);
+    printf("clamped %dx64: %d GMRES its to %.1e\n", nr, its, res);
+    lo = its < lo ? its : lo;
+    hi = its > hi ? its : hi;
+    free(b);
+    free(x);
+    mg_free(&h);
+    mg_layout_free(&lay);
+    mg_csr_free(&a);
+  }
+  CHECKF(hi - lo <= SPREAD && hi <= MAX_LOOSE_ITS, "iterations %d .. %d across the wall", lo, hi);
+}
+
 /* The layout accessor refuses a model without the axisymmetric mesh. */
 static void layout_refuses_long_fiber(void) {
   hfdea_scenario s;
@@ -251,5 +287,6 @@ int main(int argc, char **argv) {
   for (int e = SLIDING; e <= PARTIAL; e++) prolongation_reproduces((ends_case)e);
   galerkin_is_dense_product();
   for (int e = SLIDING; e <= PARTIAL; e++) gmres_solves((ends_case)e);
+  iterations_bounded_across_wall();
   CHECK_DONE();
 }
