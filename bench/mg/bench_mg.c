@@ -17,7 +17,8 @@
  *
  * Usage: bench_mg [--mesh RxA]... [--clamped] [--partial] [--loaded V]
  *                 [--sweeps K] [--w-cycle] [--fixed-globals] [--no-overlap]
- *                 [--restart M] [--min-rows R] [--max-levels L] [--repeat K] [--no-klu]
+ *                 [--restart M] [--min-rows R] [--max-levels L] [--repeat K]
+ *                 [--factor CYCLES] [--no-klu]
  * Not a ctest test. */
 #include <math.h>
 #include <stdio.h>
@@ -50,6 +51,7 @@ typedef struct options {
   double loaded; /* V; 0: the long tube's start */
   mg_options mg;
   int restart;
+  int factor_cycles; /* > 0: also the V-cycle's convergence factor over so many cycles */
 } options;
 
 /* The model's Jacobian at x in 32-bit CSC (k: what the solvers give KLU)
@@ -108,6 +110,30 @@ static double relres(const mg_csr *a, const double *x, const double *b) {
   return sqrt(rn / bn);
 }
 
+/* The V-cycle as a stationary iteration, x += M⁻¹ (b - A x), from 0: the
+ * residual's 2-norm reduction per cycle, geometric mean over cycles
+ * count/2 .. count (the asymptotic convergence factor of multigrid). */
+static double cycle_factor(mg_hierarchy *h, const double *b, int count) {
+  const mg_csr *a = mg_fine_operator(h);
+  const size_t n = (size_t)a->n;
+  double *x = calloc(n, sizeof(double)), *r = malloc(sizeof(double) * n);
+  double *d = malloc(sizeof(double) * n), half = 0.0, last = 0.0;
+  for (int k = 1; k <= count; k++) {
+    mg_csr_residual(a, x, b, r);
+    mg_vcycle(h, r, d);
+    for (size_t i = 0; i < n; i++) x[i] += d[i];
+    mg_csr_residual(a, x, b, r);
+    double rn = 0.0;
+    for (size_t i = 0; i < n; i++) rn += r[i] * r[i];
+    if (k == count / 2) half = sqrt(rn);
+    if (k == count) last = sqrt(rn);
+  }
+  free(x);
+  free(r);
+  free(d);
+  return pow(last / half, 1.0 / (count - count / 2));
+}
+
 /* One mesh: the hierarchy's setup and solves, then KLU's. */
 static int run_case(const options *o, const hfdea_scenario *base, int k) {
   hfdea_scenario s = *base;
@@ -155,6 +181,10 @@ static int run_case(const options *o, const hfdea_scenario *base, int k) {
       if (hist[q] <= MID_TOL) its8 = q + 1;
       if (hist[q] <= TIGHT_TOL) its10c = q + 1;
     }
+    if (o->factor_cycles > 0)
+      printf("V-cycle as a stationary iteration: residual reduced by %.3f per cycle "
+             "(cycles %d .. %d)\n",
+             cycle_factor(h, b, o->factor_cycles), o->factor_cycles / 2, o->factor_cycles);
     bench_timing kt = {0};
     if (o->klu) bench_klu_run(&kcsc, b, NULL, o->repeat, &kt);
     printf(
@@ -208,6 +238,8 @@ static int parse(int argc, char **argv, options *o) {
       o->mg.fixed_globals = 1;
     else if (!strcmp(argv[i], "--no-overlap"))
       o->mg.no_overlap = 1;
+    else if (!strcmp(argv[i], "--factor") && more)
+      o->factor_cycles = atoi(argv[++i]);
     else if (!strcmp(argv[i], "--restart") && more)
       o->restart = atoi(argv[++i]);
     else if (!strcmp(argv[i], "--min-rows") && more)
@@ -236,7 +268,7 @@ int main(int argc, char **argv) {
     fprintf(stderr,
             "usage: bench_mg [--mesh RxA]... [--clamped] [--partial] [--loaded V] "
             "[--sweeps K] [--w-cycle] [--fixed-globals] [--no-overlap] [--restart M] "
-            "[--min-rows R] [--max-levels L] [--repeat K] [--no-klu]\n");
+            "[--min-rows R] [--max-levels L] [--repeat K] [--factor CYCLES] [--no-klu]\n");
     return 2;
   }
   hfdea_scenario *base = NULL;
