@@ -18,7 +18,7 @@
  * Usage: bench_mg [--mesh RxA]... [--clamped] [--partial] [--loaded V]
  *                 [--sweeps K] [--w-cycle] [--fixed-globals] [--no-overlap]
  *                 [--restart M] [--min-rows R] [--max-levels L] [--repeat K]
- *                 [--factor CYCLES] [--no-klu]
+ *                 [--damping W] [--factor CYCLES] [--no-klu]
  * Not a ctest test. */
 #include <math.h>
 #include <stdio.h>
@@ -238,6 +238,8 @@ static int parse(int argc, char **argv, options *o) {
       o->mg.fixed_globals = 1;
     else if (!strcmp(argv[i], "--no-overlap"))
       o->mg.no_overlap = 1;
+    else if (!strcmp(argv[i], "--damping") && more)
+      o->mg.damping = atof(argv[++i]);
     else if (!strcmp(argv[i], "--factor") && more)
       o->factor_cycles = atoi(argv[++i]);
     else if (!strcmp(argv[i], "--restart") && more)
@@ -268,7 +270,8 @@ int main(int argc, char **argv) {
     fprintf(stderr,
             "usage: bench_mg [--mesh RxA]... [--clamped] [--partial] [--loaded V] "
             "[--sweeps K] [--w-cycle] [--fixed-globals] [--no-overlap] [--restart M] "
-            "[--min-rows R] [--max-levels L] [--repeat K] [--factor CYCLES] [--no-klu]\n");
+            "[--min-rows R] [--max-levels L] [--repeat K] [--damping W] [--factor CYCLES] "
+            "[--no-klu]\n");
     return 2;
   }
   hfdea_scenario *base = NULL;

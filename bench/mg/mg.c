@@ -289,7 +289,8 @@ static void smooth_globals(mg_level *L, const double *b, double *x) {
   }
 }
 
-static void smooth_strip(mg_level *L, mg_strip *st, const double *b, double *x, klu_common *kc) {
+static void smooth_strip(mg_level *L, mg_strip *st, const double *b, double *x, double omega,
+                         klu_common *kc) {
   for (int k = 0; k < st->n; k++) {
     const int d = st->dof[k];
     double r = b[d];
@@ -297,7 +298,7 @@ static void smooth_strip(mg_level *L, mg_strip *st, const double *b, double *x, 
     L->loc[k] = r;
   }
   klu_tsolve(st->sym, st->num, st->n, 1, L->loc, kc);
-  for (int k = 0; k < st->n; k++) x[st->dof[k]] += L->loc[k];
+  for (int k = 0; k < st->n; k++) x[st->dof[k]] += omega * L->loc[k];
 }
 
 static void cycle(mg_hierarchy *h, int l, const double *b, double *x) {
@@ -308,9 +309,10 @@ static void cycle(mg_hierarchy *h, int l, const double *b, double *x) {
     return;
   }
   memset(x, 0, sizeof(double) * (size_t)L->A.n);
+  const double omega = h->opt.damping > 0.0 ? h->opt.damping : 1.0;
   for (int k = 0; k < h->opt.sweeps; k++) {
     smooth_globals(L, b, x);
-    for (int s = 0; s < L->n_strips; s++) smooth_strip(L, &L->strip[s], b, x, &h->kc);
+    for (int s = 0; s < L->n_strips; s++) smooth_strip(L, &L->strip[s], b, x, omega, &h->kc);
   }
   mg_csr_residual(&L->A, x, b, L->r);
   mg_level *C = &h->lv[l + 1];
@@ -325,7 +327,7 @@ static void cycle(mg_hierarchy *h, int l, const double *b, double *x) {
   for (int i = 0; i < L->A.n; i++) x[i] += L->w[i];
   for (int k = 0; k < h->opt.sweeps; k++) {
     smooth_globals(L, b, x);
-    for (int s = L->n_strips - 1; s >= 0; s--) smooth_strip(L, &L->strip[s], b, x, &h->kc);
+    for (int s = L->n_strips - 1; s >= 0; s--) smooth_strip(L, &L->strip[s], b, x, omega, &h->kc);
   }
 }
 

@@ -88,6 +88,7 @@ typedef struct mg_options {
   int cycle_index;   /* coarse-level cycles per correction: 1 (or 0) V, 2 W     */
   int fixed_globals; /* 1: the globals' rows are identity rows (held length and
                         voltage): the coarse levels leave them out            */
+  double damping;    /* strip updates x += damping d; 0 means 1 (undamped)       */
   int no_overlap;    /* 1: strips of node rows 2s+1, 2s+2 (the first also 2s),
                         a partition; 0: each strip also holds row 2s          */
 } mg_options;
