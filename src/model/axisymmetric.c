@@ -216,6 +216,24 @@ static void axi_reference_state(const hfdea_model *m, double *x) {
 /* Radial node positions at most (a tube start's pressures are per radius). */
 enum { TUBE_MAX_RADIAL_NODES = 1025 };
 
+/* Near a clamped end the wall cannot contract, and the long tube's radial
+ * displacement is brought to the clamp's zero over this length (scaled: wall
+ * thicknesses), mesh-independently.  Setting it in the end element alone
+ * left a jump over one element: the start's residual grew as the axial
+ * element shrank, and so did Newton's steps (8 x 2752 clamped: 39 Newton
+ * steps and 4 factorizations, against 16 and 2 with the blend; 0.5, 1 and
+ * 2 thicknesses gave 16-17 steps on 4 x 86 ... 8 x 2752, bench/README.md). */
+#define CLAMP_BLEND_LENGTH 1.0
+
+/* The factor on the tube's radial displacement at Z: 0 at a clamped end,
+ * → 1 a few blend lengths from it; 1 where both ends slide. */
+static double clamp_blend(int clamp_lo, int clamp_hi, double L0, double Z) {
+  double f = 1.0;
+  if (clamp_lo) f *= -expm1(-Z / CLAMP_BLEND_LENGTH);
+  if (clamp_hi) f *= -expm1(-(L0 - Z) / CLAMP_BLEND_LENGTH);
+  return f;
+}
+
 static void axi_tube_state(const hfdea_model *m, double lambda_z, double a, double voltage,
                            double *x) {
   const axi_model *am = (const axi_model *)m;
@@ -228,13 +246,16 @@ static void axi_tube_state(const hfdea_model *m, double lambda_z, double a, doub
   for (int i = 0; i < nr; i++) Ri[i] = mesh->R[hfdea_mesh_node(mesh, i, 0)];
   hfdea_tube_pressures(&am->prm, lambda_z, A, as, Bs, phi_in, nr, Ri, pi);
   memset(x, 0, sizeof(double) * (size_t)m->n);
+  const int clamp_lo = am->node_dof[hfdea_mesh_node(mesh, mesh->nodes_r - 1, 0)][0] == DOF_FIXED;
+  const int clamp_hi =
+      am->node_dof[hfdea_mesh_node(mesh, mesh->nodes_r - 1, mesh->nodes_z - 1)][0] == DOF_FIXED;
   for (int j = 0; j < mesh->nodes_z; j++)
     for (int i = 0; i < mesh->nodes_r; i++) {
       const int nd = hfdea_mesh_node(mesh, i, j);
       const double R = mesh->R[nd], Z = mesh->Z[nd];
       const double r = sqrt(as * as + (R * R - A * A) / lambda_z);
       const hfdea_index *d = am->node_dof[nd];
-      if (d[0] >= 0) x[d[0]] = r - R;
+      if (d[0] >= 0) x[d[0]] = clamp_blend(clamp_lo, clamp_hi, am->L0, Z) * (r - R);
       if (d[1] >= 0) x[d[1]] = (lambda_z - 1.0) * (Z - am->L0);
       if (d[2] >= 0) x[d[2]] = phi_in * log(b / r) / log(b / as);
       if (d[3] >= 0) x[d[3]] = i < nr ? pi[i] : 0.0;

@@ -87,8 +87,11 @@ typedef struct hfdea_model_ops {
   /* Unknowns of the incompressible long-tube deformation: uniform axial
    * stretch lambda_z (the top end held), current radius r² = a² + (R² -
    * A²)/lambda_z, the potential logarithmic in r from `voltage` (V) at the
-   * bore to 0 outside, pressures 0.  A start for Newton far from the
-   * reference state; a (m) is the current inner radius.  NULL: none. */
+   * bore to 0 outside, pressures the tube's (axisymmetric model; 0 in the
+   * long fiber's).  Where an end is clamped, the axisymmetric model brings
+   * the radial displacement to 0 at the clamp over about a wall thickness.
+   * A start for Newton far from the reference state; a (m) is the current
+   * inner radius.  NULL: none. */
   void (*tube_state)(const hfdea_model *m, double lambda_z, double a, double voltage, double *x);
   /* Residual r(x) of the static equations; > 0 return: inverted element. */
   int (*residual)(hfdea_model *m, const double *x, double *r);
