@@ -161,6 +161,9 @@ pc = ksp.getPC()
 pc.setType("lu")
 if args.lu != "petsc":
     pc.setFactorSolverType(args.lu)
+# PETSc options from the environment (PETSC_OPTIONS), e.g. MUMPS's workspace
+# "-mat_mumps_icntl_14 100" (percent above its estimate)
+ksp.setFromOptions()
 t_setup = time.perf_counter() - t_setup0
 
 stats = {"assembly": 0.0, "lu": 0.0, "newton": 0}
@@ -240,10 +243,27 @@ def probe():
     w = xa[uz_bot[0]]
     return (L0 / H - w), (A / H + ur_in), (B / H + ur_out)
 
+phi_space, phi_all = W.sub(2).collapse()
+phi_all = np.asarray(phi_all)
+V_last = [0.0]
+
 def set_voltage(V):
+    """The electrodes at V, and the potential inside started from the last
+    level's scaled by V / V_last (from 0 V: the long tube's logarithmic
+    profile), as a user continuing in V starts the field: the bore's
+    potential alone, over a one-element jump, left the 250 V level's start
+    with a field ~1/dr in the first element row (32x688 clamped: Newton's
+    backtracking stalled there, then MUMPS reported a singular matrix)."""
     xa = sol.x.array
+    if V_last[0] != 0.0:
+        xa[phi_all] *= V / V_last[0]
+    elif V != 0.0:
+        g = fem.Function(phi_space)
+        g.interpolate(lambda x: (V / V0) * np.log((B / H) / x[0]) / np.log(B / A))
+        xa[phi_all] = g.x.array
     xa[phi_in] = V / V0
     xa[phi_out] = 0.0
+    V_last[0] = V
 
 def hold_force():
     """Force on the bottom cap (N): the free residual's bottom u_z rows, as
@@ -257,9 +277,16 @@ t_solve0 = time.perf_counter()
 set_voltage(0.0)
 if held:
     # start from the uniform incompressible stretch (u_z = (lambda - 1)(Z - L0),
-    # u_r = R (lambda^-1/2 - 1)), as hfdea starts from the long tube
+    # u_r = R (lambda^-1/2 - 1)), as hfdea starts from the long tube; clamped,
+    # u_r is brought to 0 at the ends over a wall thickness (exp(-Z/H)), as
+    # hfdea's start does (from the end element alone it took 39 Newton steps
+    # at 8x2752 in hfdea, and this script's 32x688 clamped run failed)
     lam = args.held
-    for sub, f in ((0, lambda x: x[0] * (lam ** -0.5 - 1.0)),
+    if args.ends == "clamped":
+        blend = lambda x: -np.expm1(-x[1]) * -np.expm1(-(L0 / H - x[1]))
+    else:
+        blend = lambda x: 1.0
+    for sub, f in ((0, lambda x: x[0] * (lam ** -0.5 - 1.0) * blend(x)),
                    (1, lambda x: (lam - 1.0) * (x[1] - L0 / H))):
         Vs, dofs = W.sub(0).sub(sub).collapse()
         g = fem.Function(Vs)
