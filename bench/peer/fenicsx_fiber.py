@@ -279,8 +279,8 @@ if held:
     # start from the uniform incompressible stretch (u_z = (lambda - 1)(Z - L0),
     # u_r = R (lambda^-1/2 - 1)), as hfdea starts from the long tube; clamped,
     # u_r is brought to 0 at the ends over a wall thickness (exp(-Z/H)), as
-    # hfdea's start does (from the end element alone it took 39 Newton steps
-    # at 8x2752 in hfdea, and this script's 32x688 clamped run failed)
+    # hfdea's start does (from the end element alone hfdea took 39 Newton
+    # steps at 8x2752)
     lam = args.held
     if args.ends == "clamped":
         blend = lambda x: -np.expm1(-x[1]) * -np.expm1(-(L0 / H - x[1]))
