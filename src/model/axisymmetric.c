@@ -222,7 +222,7 @@ enum { TUBE_MAX_RADIAL_NODES = 1025 };
  * left a jump over one element: the start's residual grew as the axial
  * element shrank, and so did Newton's steps (8 x 2752 clamped: 39 Newton
  * steps and 4 factorizations, against 16 and 2 with the blend; 0.5, 1 and
- * 2 thicknesses gave 16-17 steps on 4 x 86 ... 8 x 2752, bench/README.md). */
+ * 2 thicknesses gave 15-17 steps on 4 x 86 ... 8 x 2752, bench/README.md). */
 #define CLAMP_BLEND_LENGTH 1.0
 
 /* The factor on the tube's radial displacement at Z: 0 at a clamped end,
